@@ -63,7 +63,9 @@ slamr_add_fuzzer(pgm SOURCES pgm_fuzz.cpp LIBS slamr_io)
 slamr_add_fuzzer(relations SOURCES relations_fuzz.cpp LIBS slamr_eval)
 slamr_add_fuzzer(world SOURCES world_fuzz.cpp LIBS slamr_sim_world)
 slamr_add_fuzzer(drive_script SOURCES drive_script_fuzz.cpp LIBS slamr_sim_world)
+slamr_add_fuzzer(measurement_blob SOURCES measurement_blob_fuzz.cpp LIBS slamr_session)
+slamr_add_fuzzer(session_file SOURCES session_file_fuzz.cpp LIBS slamr_session)
 
 # Writes the protocol fuzzers' binary seeds from the encoders (run by hand; not a test).
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE slamr_protocol slamr_warnings)
+target_link_libraries(fuzz_make_seeds PRIVATE slamr_protocol slamr_session slamr_warnings)

@@ -34,15 +34,13 @@ slamr::LaserScan toScan(const slamr::CarmenLaserLine& laser) {
   return scan;
 }
 
-// The writer prints 6 decimals, so a resolution or maximum range that rounds to zero cannot survive.
-// It also derives the fov from resolution x (n - 1), which the reader refuses beyond 2 pi; the reader does
-// not check that span itself (docs/hardening.md, finding F2), so such lines are not round-tripped. A one-beam
-// scan gets fov 0, which the reader refuses (finding F3).
+// The writer prints 6 decimals, so a resolution or maximum range that rounds to zero cannot survive, and a
+// span just under 2 pi may round above it. The reader refuses beams spanning more than 2 pi (finding F2, fixed)
+// and the writer gives a one-beam scan a non-zero fov (finding F3, fixed).
 bool writable(const slamr::CarmenLaserLine& laser) {
-  if (laser.ranges_m.size() < 2) return false;
+  if (laser.ranges_m.empty()) return false;
   const double span_rad = laser.angle_increment_rad * static_cast<double>(laser.ranges_m.size() - 1);
-  return laser.angle_increment_rad >= 1e-4 && laser.max_range_m >= 1e-3 && !laser.ranges_m.empty() &&
-         span_rad <= 2.0 * std::numbers::pi - 1e-3;
+  return laser.angle_increment_rad >= 1e-4 && laser.max_range_m >= 1e-3 && span_rad <= 2.0 * std::numbers::pi - 1e-3;
 }
 
 void checkLaser(const slamr::CarmenLaserLine& laser) {
@@ -70,7 +68,11 @@ void parseLine(std::string_view line) {
       if (auto laser = slamr::parseFlaserFields(fields, kMaxBeams)) checkLaser(*laser);
       break;
     case slamr::CarmenLineKind::RobotLaser:
-      if (auto laser = slamr::parseRobotLaserFields(fields, kMaxBeams)) checkLaser(*laser);
+      if (auto laser = slamr::parseRobotLaserFields(fields, kMaxBeams)) {
+        const double span_rad = laser->angle_increment_rad * static_cast<double>(laser->ranges_m.size() - 1);
+        SLAMR_FUZZ_CHECK(laser->ranges_m.empty() || span_rad <= 2.0 * std::numbers::pi + 1e-6);
+        checkLaser(*laser);
+      }
       break;
     case slamr::CarmenLineKind::Odom:
       if (auto odom = slamr::parseOdomFields(fields)) {

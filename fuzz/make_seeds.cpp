@@ -12,6 +12,8 @@
 #include "core/devices/protocol/p2os.h"
 #include "core/devices/protocol/scip2_device.h"
 #include "core/devices/protocol/scip2_host.h"
+#include "core/io/session/measurement_blob.h"
+#include "core/io/session/session_writer.h"
 
 namespace {
 
@@ -82,6 +84,58 @@ void p2osSeeds(const fs::path& root) {
   writeSeed(root, "p2os", "sip", asString(p2os::encodeSip(sip)));
 }
 
+slamr::LaserScan seedScan() {
+  slamr::LaserScan scan;
+  scan.time_s = 12.5;
+  scan.sensor_time_s = 3.25;
+  scan.angle_min_rad = -2.0;
+  scan.angle_increment_rad = 0.0061;
+  scan.range_min_m = 0.02f;
+  scan.range_max_m = 5.6f;
+  scan.ranges_m = {1.0f, 2.5f, 0.0f, 5.6f, 3.0f, 0.5f};
+  scan.laser_offset = {0.16, 0.0, 0.0};
+  scan.has_odometry = true;
+  scan.odometry_pose = {1.0, -2.0, 0.5};
+  return scan;
+}
+
+std::string withType(slamr::MeasurementType type, const std::vector<std::uint8_t>& blob) {
+  return std::string(1, static_cast<char>(type)) + asString(blob);
+}
+
+void sessionSeeds(const fs::path& root) {
+  using slamr::MeasurementType;
+  const slamr::OdometryReading odometry{12.6, {1.1, -2.0, 0.52}, 0.3, 0.1};
+  const slamr::TagRead tag{12.7, "0C000621A5", true};
+  writeSeed(root, "measurement_blob", "laser", withType(MeasurementType::Laser, slamr::encodeMeasurement(seedScan())));
+  writeSeed(root, "measurement_blob", "odometry", withType(MeasurementType::Odometry, slamr::encodeMeasurement(odometry)));
+  writeSeed(root, "measurement_blob", "tag", withType(MeasurementType::Tag, slamr::encodeMeasurement(tag)));
+
+  // A small but complete session; shrink it afterwards (docs/hardening.md): sqlite3 FILE
+  // "PRAGMA journal_mode=DELETE; PRAGMA page_size=512; VACUUM;".
+  const fs::path path = root / "session_file" / "seed-small";
+  fs::create_directories(path.parent_path());
+  fs::remove(path);
+  auto writer = slamr::SessionWriter::create(path.string());
+  if (!writer) {
+    std::fprintf(stderr, "%s\n", writer.error().message.c_str());
+    return;
+  }
+  (void)(*writer)->append(seedScan());
+  (void)(*writer)->append(odometry);
+  (void)(*writer)->append(tag);
+  (void)(*writer)->setTags({{"0C000621A5", "planta", true, 1.0, 2.0, 3, 12.7}});
+  (void)(*writer)->setTrajectory({{12.5, {1.0, -2.0, 0.5}}});
+  slamr::GridSnapshot map;
+  map.width_cells = 4;
+  map.height_cells = 3;
+  map.cells.assign(12, slamr::GridSnapshot::kUnknown);
+  map.cells[5] = slamr::GridSnapshot::kOccupied;
+  (void)(*writer)->setMap(map);
+  (void)(*writer)->setOptions({});
+  (void)(*writer)->close();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,5 +147,6 @@ int main(int argc, char** argv) {
   scip2Seeds(root);
   id12Seeds(root);
   p2osSeeds(root);
+  sessionSeeds(root);
   return 0;
 }

@@ -10,13 +10,15 @@ shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(scip2_host scip2_device id12 p2os carmen_lines carmen_reader tag_csv trajectory map_yaml pgm
-           relations world drive_script)
+           relations world drive_script measurement_blob session_file)
 fi
 status=0
 for t in "${targets[@]}"; do
   mkdir -p "$build/run/$t" "$build/artifacts/$t"
   log="$build/run/$t.log"
-  "$build/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
+  max_len=8192
+  [ "$t" = session_file ] && max_len=32768  # a session seed is a whole SQLite file (10 kB)
+  "$build/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 \
       -artifact_prefix="$build/artifacts/$t/" "$build/run/$t" "$here/corpus/$t" > "$log" 2>&1
   rc=$?
   runs=$(grep -m1 'stat::number_of_executed_units' "$log" | awk '{print $2}')

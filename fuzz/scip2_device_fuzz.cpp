@@ -38,9 +38,9 @@ void checkScanRoundTrip(const Command& command, const slamr::scip2::SensorParame
   using slamr::scip2::ScanCommand;
   if (command.type != CommandType::Scan || !command.ok()) return;
   SLAMR_FUZZ_CHECK(slamr::scip2::validateScanRange(command.scan, params).empty());
-  // Known gap (docs/hardening.md, finding F1): the emulator accepts and echoes a tag with bytes outside
-  // 0x20..0x7E, which the host parser then refuses as an echo. Only printable echoes are round-tripped.
-  if (!printable(command.echo)) return;
+  // An accepted command has a tag the host can read back (finding F1, fixed); a non-printable body is
+  // never an accepted scan command.
+  SLAMR_FUZZ_CHECK(printable(command.echo));
   if (command.scan.command != ScanCommand::GD && command.scan.command != ScanCommand::GS) return;
   const int count = command.scan.valueCount();
   SLAMR_FUZZ_CHECK(count > 0 && count <= params.ares);

@@ -70,6 +70,10 @@ int runMapCommand(const Args& words) {
     std::fprintf(stderr, "%zu scans, %.1f s of data in %.2f s (%.0fx real time); map %dx%d cells; %s\n",
                  result->trajectory.size(), result->data_duration_s, result->wall_s, rtf, result->map.width_cells,
                  result->map.height_cells, describeCarmenStats(result->read_stats).c_str());
+    if (result->closures) {
+      std::fprintf(stderr, "loop closures: %d accepted, %d consistent with the optimised graph (within 0.10 m, 2 deg)\n",
+                   result->closures->accepted, result->closures->consistent);
+    }
   }
   return 0;
 }

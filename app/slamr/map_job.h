@@ -2,6 +2,7 @@
 // Replays a CARMEN log through the estimator and collects what `slamr map` writes. Qt-free so that the
 // workstation's replay and the benchmarks can run the very same job.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "core/common/result.h"
 #include "core/io/carmen_reader.h"
 #include "core/io/trajectory_io.h"
+#include "core/slam/closure_report.h"
 #include "core/slam/grid_snapshot.h"
 #include "core/slam/landmark.h"
 #include "core/slam/slam_options.h"
@@ -23,6 +25,7 @@ struct MapJobResult {
   CarmenReadStats read_stats;
   double data_duration_s = 0.0;  // last scan time − first scan time
   double wall_s = 0.0;
+  std::optional<ClosureReport> closures;  // when the estimator has a pose graph
 };
 
 // fraction of the file read, scans processed; return false to cancel.

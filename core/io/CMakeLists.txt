@@ -28,6 +28,7 @@ slamr_add_gtest(io_test
     carmen_writer_test.cpp
     file_sink_test.cpp
     map_export_test.cpp
+    map_yaml_test.cpp
     pgm_test.cpp
     trajectory_io_test.cpp
     tag_csv_test.cpp

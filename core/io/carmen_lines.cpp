@@ -144,6 +144,10 @@ Result<CarmenLaserLine> parseRobotLaserFields(Fields fields, std::size_t max_bea
   auto n = beamCount(cursor, "ROBOTLASER1", max_beams);
   if (!n) return std::unexpected(n.error());
   if (fields.size() < *n + 24) return makeError(countError("ROBOTLASER1", *n + 24, fields.size()));
+  // The bearings come from the resolution, so it must fit the beams into one turn whatever the fov says.
+  if (*n > 1 && line.angle_increment_rad * static_cast<double>(*n - 1) > 2.0 * kPi + 1e-6)
+    return makeError("ROBOTLASER1: " + std::to_string(*n) + " beams at a resolution of " +
+                     std::to_string(line.angle_increment_rad) + " rad span more than a full turn");
   line.ranges_m = readRanges(cursor, *n);
   const long long remissions = cursor.integer();
   if (!cursor.ok()) return makeError("ROBOTLASER1: " + cursor.error());

@@ -86,6 +86,19 @@ TEST(CarmenLines, RobotLaserWithRemissions) {
   EXPECT_FALSE(parseRobotLaserFields(splitFields(zero_res), 20000));
 }
 
+// Fuzz finding F2 (docs/hardening.md): the bearings come from the resolution, so a fov that looks fine
+// does not make 4 beams 15 rad apart plausible.
+TEST(CarmenLines, RobotLaserRefusesBeamsSpanningMoreThanATurn) {
+  const std::string line = "ROBOTLASER1 0 -1.5 3.14 15.05 81.9 0.01 0 4 1 1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 "
+                           "12.5 host 12.6";
+  const auto parsed = parseRobotLaserFields(splitFields(line), 20000);
+  ASSERT_FALSE(parsed);
+  EXPECT_NE(parsed.error().message.find("full turn"), std::string::npos) << parsed.error().message;
+  std::string fine = line;
+  fine.replace(fine.find("15.05"), 5, "1.0");
+  EXPECT_TRUE(parseRobotLaserFields(splitFields(fine), 20000)) << "3 rad of beams is a real scanner";
+}
+
 TEST(CarmenLines, OdomRfidParam) {
   auto odom = parseOdomFields(splitFields("ODOM 1.0 2.0 -0.5 0.3 0.1 0.0 12.5 host 0.5"));
   ASSERT_TRUE(odom);

@@ -53,7 +53,8 @@ std::string formatFlaserLine(const LaserScan& scan, const std::string& host, dou
 
 std::string formatRobotLaserLine(const LaserScan& scan, const std::string& host, double logger_time_s) {
   const std::size_t n = scan.ranges_m.size();
-  const double fov_rad = scan.angle_increment_rad * static_cast<double>(n > 0 ? n - 1 : 0);
+  // One beam spans nothing, but readers refuse a zero field of view: give it one resolution step.
+  const double fov_rad = n > 1 ? scan.angle_increment_rad * static_cast<double>(n - 1) : scan.angle_increment_rad;
   return "ROBOTLASER1 0 " + num(scan.angle_min_rad) + " " + num(fov_rad) + " " + num(scan.angle_increment_rad) + " " +
          num(scan.range_max_m) + " 0.010000 0 " + std::to_string(n) + " " + rangeFields(scan) + "0 " +
          poseFields(laserPose(scan)) + " " + poseFields(scan.odometry_pose) +

@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "core/io/carmen_lines.h"
 #include "core/io/carmen_reader.h"
 #include "core/io/test_files.h"
 #include "core/io/text_parse.h"
@@ -48,6 +49,18 @@ TEST(CarmenWriter, LineFormats) {
   EXPECT_EQ(splitFields(flaser).size(), 191u);
   EXPECT_TRUE(flaser.starts_with("FLASER 180 0.500 0.510 "));
   EXPECT_EQ(splitFields(formatRobotLaserLine(hokuyoScan(1.0, {}), "h", 0.0)).size(), 4u + 24u);
+}
+
+// Fuzz finding F3 (docs/hardening.md): a one-beam scan was written with fov 0, which no reader accepts.
+TEST(CarmenWriter, OneBeamScanReadsBack) {
+  LaserScan scan = hokuyoScan(1.0, {});
+  scan.ranges_m = {2.5f};
+  std::string line = formatRobotLaserLine(scan, "h", 0.0);
+  line.pop_back();  // the newline
+  const auto parsed = parseRobotLaserFields(splitFields(line), 20000);
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  ASSERT_EQ(parsed->ranges_m.size(), 1u);
+  EXPECT_FLOAT_EQ(parsed->ranges_m[0], 2.5f);
 }
 
 TEST(CarmenWriter, AutoPicksFlaserOnlyWhenAnglesSurvive) {

@@ -11,10 +11,34 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string_view unquote(std::string_view s) {
-  if (s.size() >= 2 && (s.front() == '"' || s.front() == '\'') && s.back() == s.front()) return s.substr(1, s.size() - 2);
-  return s;
+// YAML single quotes escape a quote by doubling it; double quotes are taken as they are (map_server's
+// own files never escape anything in them).
+std::string unquote(std::string_view s) {
+  if (s.size() < 2 || (s.front() != '"' && s.front() != '\'') || s.back() != s.front()) return std::string(s);
+  const std::string_view inner = s.substr(1, s.size() - 2);
+  if (s.front() == '"') return std::string(inner);
+  std::string out;
+  for (std::size_t i = 0; i < inner.size(); ++i) {
+    out += inner[i];
+    if (inner[i] == '\'' && i + 1 < inner.size() && inner[i + 1] == '\'') ++i;
+  }
+  return out;
 }
+
+// A name that a bare value would lose (surrounding blanks are trimmed, a leading quote is taken as
+// quoting) is written in single quotes, so what was read comes back the same (docs/hardening.md F6).
+std::string quotedImage(const std::string& name) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  const bool needs_quotes =
+      name.empty() || blank(name.front()) || blank(name.back()) || name.front() == '"' || name.front() == '\'';
+  if (!needs_quotes) return name;
+  std::string out = "'";
+  for (const char c : name) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// Below a micrometre per cell no map is real, and the writer's 6 decimals would print it as 0.
+constexpr double kMinResolutionM = 1e-6;
 
 // "[x, y, yaw]"
 bool parseOrigin(std::string_view value, MapYaml& yaml) {
@@ -36,7 +60,7 @@ bool parseOrigin(std::string_view value, MapYaml& yaml) {
 
 std::string formatMapYaml(const MapYaml& yaml) {
   return "# slamr map v" + std::to_string(kMapYamlVersion) + " (ROS map_server format)\n" +
-         "image: " + yaml.image + "\n" +
+         "image: " + quotedImage(yaml.image) + "\n" +
          "resolution: " + formatFixed(yaml.resolution_m, 6) + "\n" +
          "origin: [" + formatFixed(yaml.origin_x_m, 6) + ", " + formatFixed(yaml.origin_y_m, 6) + ", " +
          formatFixed(yaml.origin_yaw_rad, 6) + "]\n" +
@@ -64,15 +88,15 @@ Result<MapYaml> parseMapYaml(std::string_view text, const std::string& source) {
     const std::size_t colon = line.find(':');
     if (colon == std::string_view::npos) return makeError(placeOf(source, number) + ": expected 'key: value'");
     const std::string_view key = trim(line.substr(0, colon));
-    const std::string_view value = unquote(trim(line.substr(colon + 1)));
+    const std::string value = unquote(trim(line.substr(colon + 1)));
     const auto bad = [&] { return makeError(placeOf(source, number) + ": bad value for " + std::string(key)); };
     if (key == "image") {
       if (value.empty()) return bad();
-      yaml.image = std::string(value);
+      yaml.image = value;
       have_image = true;
     } else if (key == "resolution") {
       const auto r = parseFiniteDouble(value);
-      if (!r || *r <= 0.0) return bad();
+      if (!r || *r < kMinResolutionM) return bad();
       yaml.resolution_m = *r;
       have_resolution = true;
     } else if (key == "origin") {

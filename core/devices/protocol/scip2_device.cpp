@@ -92,7 +92,10 @@ Command parseCommandLine(std::string_view line, const SensorParameters& params) 
   const std::string_view body = line.substr(0, semi);
   if (semi != std::string_view::npos) c.tag = std::string(line.substr(semi + 1));
   parseBody(body, params, c);
-  if (c.ok() && c.tag.size() > kMaxTagLength) c.error = "0G";
+  // A tag the host could not read back in the echo (outside printable ASCII) is refused like an overlong
+  // one, rather than echoed into a reply the host then drops (fuzz finding F1, docs/hardening.md).
+  const bool printable = std::ranges::all_of(c.tag, [](char ch) { return ch >= 0x20 && ch < 0x7F; });
+  if (c.ok() && (c.tag.size() > kMaxTagLength || !printable)) c.error = "0G";
   return c;
 }
 

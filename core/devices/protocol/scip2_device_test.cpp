@@ -72,6 +72,8 @@ TEST(Scip2DeviceParser, ErrorStatuses) {
   EXPECT_EQ(parse("SS12").error, "0C");
   EXPECT_EQ(parse("TM3").error, "01");
   EXPECT_EQ(parse("BM;0123456789abcdefg").error, "0G");
+  EXPECT_EQ(parse("GS0100020002;ab\xE3").error, "0G") << "a tag the host cannot read back (fuzz finding F1)";
+  EXPECT_TRUE(parse("GS0100020002;a b").ok()) << "a blank is printable";
   EXPECT_EQ(parse("x").type, CommandType::Unknown);
 }
 

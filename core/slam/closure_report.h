@@ -1,0 +1,35 @@
+#pragma once
+// How many loop closures the back end accepted, and how many of them hold up: against the optimised graph
+// (a closure the robust kernel had to override is not consistent with the map) and, where a ground-truth
+// trajectory exists (the simulator), against the true relative pose of the two keyframes.
+#include <functional>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "core/common/pose2d.h"
+#include "core/slam/keyframe.h"
+#include "core/slam/pose_graph.h"
+
+namespace slamr {
+
+struct ClosureTolerance {
+  double translation_m = 0.10;
+  double rotation_rad = 2.0 * std::numbers::pi / 180.0;
+};
+
+struct ClosureReport {
+  int accepted = 0;      // loop-closure edges in the graph
+  int consistent = 0;    // of those, residual within tolerance at the optimised node poses
+  int truth_checked = 0; // of those, both keyframes had a ground-truth pose
+  int truth_correct = 0; // of those, the edge matches the true relative pose within tolerance
+};
+
+// Ground-truth robot pose at a time, when known.
+using TruthAt = std::function<std::optional<Pose2D>(double time_s)>;
+
+// `keyframes[i].node` maps keyframes to graph nodes; edges join nodes.
+ClosureReport reportClosures(const PoseGraph& graph, const std::vector<Keyframe>& keyframes,
+                             const ClosureTolerance& tolerance = {}, const TruthAt& truth = {});
+
+}  // namespace slamr

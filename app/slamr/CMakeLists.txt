@@ -7,6 +7,7 @@ add_library(slamr_cli STATIC
   map_job.cpp
   tag_outputs.cpp
   closure_job.cpp
+  closure_input.cpp
   map_command.cpp
   eval_command.cpp
   sim_command.cpp

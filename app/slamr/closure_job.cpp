@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "app/slamr/estimator_feed.h"
+#include "core/io/path_plot.h"
 #include "core/slam/slam_estimator.h"
 
 namespace slamr::cli {
@@ -17,11 +19,21 @@ struct Run {
   GridSnapshot map;
 };
 
+constexpr std::size_t kProgressEvery = 256;  // measurements between progress reports
+
+// Reports `offset + share * done / total`; false once the caller cancelled.
 template <typename It>
-Run runThrough(It begin, It end, const SlamOptions& options) {
+std::optional<Run> runThrough(It begin, It end, const SlamOptions& options, const ProgressFn& progress,
+                              double offset, double share) {
   auto estimator = createSlamEstimator(options);
   Run run;
-  for (It it = begin; it != end; ++it) feedEstimator(*estimator, *it, run.poses);
+  const auto total = static_cast<double>(std::max<std::ptrdiff_t>(std::distance(begin, end), 1));
+  std::size_t done = 0;
+  for (It it = begin; it != end; ++it, ++done) {
+    if (done % kProgressEvery == 0 && !reportProgress(progress, offset + share * static_cast<double>(done) / total))
+      return std::nullopt;
+    feedEstimator(*estimator, *it, run.poses);
+  }
   adoptCorrectedTrajectory(*estimator, run.poses);
   run.landmarks = estimator->landmarks();
   run.map = estimator->mapSnapshot();
@@ -51,10 +63,15 @@ std::vector<TagError> scoreTags(const std::vector<Landmark>& landmarks, const st
 
 }  // namespace
 
-Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& options) {
-  const Run fwd = runThrough(input.measurements.begin(), input.measurements.end(), options);
+Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& options, const ProgressFn& progress) {
+  const auto& m = input.measurements;
+  const std::optional<Run> fwd_run = runThrough(m.begin(), m.end(), options, progress, 0.0, 0.5);
+  if (!fwd_run) return makeError("the cycle-closure test was cancelled");
+  const Run& fwd = *fwd_run;
   if (fwd.poses.size() < 2) return makeError("the log needs at least two laser scans");
-  Run bwd = runThrough(input.measurements.rbegin(), input.measurements.rend(), options);
+  std::optional<Run> bwd_run = runThrough(m.rbegin(), m.rend(), options, progress, 0.5, 0.5);
+  if (!bwd_run) return makeError("the cycle-closure test was cancelled");
+  Run& bwd = *bwd_run;
   std::reverse(bwd.poses.begin(), bwd.poses.end());  // now in forward order, index i = scan i
 
   ClosureResult r;
@@ -73,7 +90,16 @@ Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& o
   }
   r.landmarks = fwd.landmarks;
   r.map = fwd.map;
+  reportProgress(progress, 1.0);
   return r;
+}
+
+Result<std::string> plotClosurePng(const ClosureResult& r, const std::string& title, int size_px) {
+  char heading[160];
+  std::snprintf(heading, sizeof heading, "%s: cycle closure %.2f mm over %zu readings", title.c_str(),
+                1000.0 * r.closure_error_m, r.readings);
+  return plotPathsPng(posesOf(r.forward), posesOf(r.backward),
+                      PathPlotOptions{size_px, 50, heading, "forward", "backward (reversed replay)"});
 }
 
 std::string describeClosure(const ClosureResult& r) {

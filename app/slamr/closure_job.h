@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/progress.h"
 #include "core/common/result.h"
 #include "core/eval/trajectory_error.h"
 #include "core/io/trajectory_io.h"
@@ -49,7 +50,12 @@ struct ClosureResult {
   GridSnapshot map;                     // from the forward run
 };
 
-Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& options);
+// progress goes from 0 to 1 over both replays (forward first); returning false cancels with an error.
+Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& options,
+                                 const ProgressFn& progress = {});
+
+// The paper's Figure 9 as PNG bytes: forward solid, backward dotted, the closure error in the heading.
+Result<std::string> plotClosurePng(const ClosureResult& result, const std::string& title, int size_px = 800);
 
 // A multi-line human summary (mm, as the paper reports).
 std::string describeClosure(const ClosureResult& result);

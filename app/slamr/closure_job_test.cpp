@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "core/sim/sim_recording.h"
 #include "core/sim/world_catalog.h"
 
@@ -34,6 +37,31 @@ TEST(Closure, ReversedReplayComesBackToTheStart) {
   EXPECT_LT(r->closure_error_m, 0.10);
   ASSERT_TRUE(r->forward_ate);
   EXPECT_LT(r->forward_ate->mean_m, 0.10);
+}
+
+TEST(Closure, ReportsProgressOverBothRunsAndDrawsThePlot) {
+  const ClosureInput input = simulated("empty_square", "empty_square");
+  std::vector<double> seen;
+  auto r = runClosure(input, SlamOptions{}, [&](double f) { seen.push_back(f); return true; });
+  ASSERT_TRUE(r);
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_EQ(seen.front(), 0.0);
+  EXPECT_EQ(seen.back(), 1.0);
+  // The backward replay reports the second half.
+  EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [](double f) { return f > 0.5 && f < 1.0; }));
+  auto png = plotClosurePng(*r, "empty_square", 400);
+  ASSERT_TRUE(png);
+  EXPECT_EQ(png->substr(1, 3), "PNG");
+}
+
+TEST(Closure, CancelledThroughProgressIsAnError) {
+  const ClosureInput input = simulated("empty_square", "empty_square");
+  int calls = 0;
+  auto r = runClosure(input, SlamOptions{}, [&](double f) { ++calls; return f < 0.5; });
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("cancelled"), std::string::npos);
+  EXPECT_GT(calls, 1);
 }
 
 TEST(Closure, TooFewScansIsAnError) {

@@ -6,9 +6,16 @@ add_library(slamr_workstation_ui STATIC
   device_controller.cpp
   sim_launcher.cpp
   world_tags.cpp
-  language.cpp)
+  language.cpp
+  export_jobs.cpp
+  export_controller.cpp
+  closure_source.cpp
+  closure_result_dialog.cpp
+  evaluate_controller.cpp)
 set_target_properties(slamr_workstation_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_slam slamr_io slamr_devices slamr_sim_world PRIVATE slamr_warnings)
+# Evaluate ▸ Cycle-closure test reuses `slamr closure`'s job; a recorded session is read with the session reader.
+target_link_libraries(slamr_workstation_ui PUBLIC slamr_cli slamr_session)
 
 add_executable(slamr-workstation main.cpp)
 target_link_libraries(slamr-workstation PRIVATE slamr_workstation_ui slamr_warnings)
@@ -26,6 +33,8 @@ qt_add_translations(slamr-workstation
 
 slamr_add_qtest(language_test SOURCES language_test.cpp language.cpp LIBS Qt6::Core)
 slamr_add_qtest(main_window_test SOURCES main_window_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(export_controller_test SOURCES export_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(evaluate_controller_test SOURCES evaluate_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 
 # End to end against `slamr sim` (found beside this folder as ../slamr/slamr, like the application does).
 slamr_add_qtest(device_controller_test SOURCES device_controller_test.cpp LIBS slamr_workstation_ui)

@@ -22,6 +22,8 @@
 #include <QVBoxLayout>
 
 #include "app/workstation/device_controller.h"
+#include "app/workstation/evaluate_controller.h"
+#include "app/workstation/export_controller.h"
 #include "app/workstation/language.h"
 #include "app/workstation/replay_controller.h"
 #include "app/workstation/status_bar_controller.h"
@@ -58,6 +60,8 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
   m_replay = new ReplayController(*m_host, m_log->sink(), this);
   m_tag_canvas = new TagCanvasController(*m_tags, *m_tag_panel->view()->selectionModel(), *m_canvas,
                                          m_tag_panel->view(), this);
+  m_export = new ExportController(*m_tags, m_settings, this);
+  m_evaluate = new EvaluateController([this] { return m_options; }, m_log->sink(), this);
   connectWorker();
   connectDevices();
   createMenus();
@@ -121,6 +125,7 @@ void MainWindow::createMenus() {
   file->addSeparator();
   file->addAction(tr("&Import tags…"), m_tag_panel, &TagPanel::importWithDialog);
   file->addAction(tr("&Export tags…"), m_tag_panel, &TagPanel::exportWithDialog);
+  m_export->addMenu(*file);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -136,6 +141,7 @@ void MainWindow::createMenus() {
   QAction* simulate = devices->addAction(tr("&Simulate…"), this, &MainWindow::startSimulationWithDialog);
   simulate->setObjectName(QStringLiteral("simulateAction"));
   devices->addAction(tr("&Disconnect all"), this, &MainWindow::stopDevices);
+  m_evaluate->addMenu(*menuBar());
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Fit to content"), QKeySequence(Qt::Key_F), m_canvas, &MapCanvas::fitToContent);
@@ -205,6 +211,11 @@ void MainWindow::connectWorker() {
     m_reported_drops = stats.dropped;
   }, queued);
   connect(m_canvas, &MapCanvas::cursorWorldPositionChanged, m_status, &StatusBarController::onCursor);
+  m_export->connectWorker(*worker);
+  connect(m_export, &ExportController::message, m_log, &LogConsole::appendLine);
+  connect(m_evaluate, &EvaluateController::message, m_log, &LogConsole::appendLine);
+  connect(m_replay, &ReplayController::started, m_evaluate,
+          [this](const QString& path) { m_evaluate->setSource(ClosureSource::carmenLog(path.toStdString())); });
 
   connect(m_replay, &ReplayController::started, this, [this](const QString& path) {
     m_canvas->clear();
@@ -235,6 +246,7 @@ void MainWindow::connectDevices() {
     m_status->resetRun();
     m_reported_drops = 0;
     m_status->setSessionState(description);
+    if (!m_devices->isSimulating()) m_evaluate->setSource({});  // a live run without a recording to replay
   });
   // A simulated room is a few metres wide in a 20 m grid: once its first map is drawn, follow the
   // robot at a closer zoom. Connected after the canvas' own setMap so the fit happens first.
@@ -260,6 +272,9 @@ void MainWindow::startSimulation(const SimulationRequest& request) {
     return;
   }
   if (named > 0) log(int(LogLevel::Info), tr("%1 tag name(s) suggested by world %2").arg(named).arg(request.world));
+  m_evaluate->setSource(request.drive.isEmpty() ? ClosureSource{}
+                                                : ClosureSource::simulation(request.world.toStdString(),
+                                                                            request.drive.toStdString()));
   m_devices->startSimulation(request);
 }
 

@@ -15,6 +15,8 @@ namespace slamr {
 
 class DeviceController;
 class DevicePanel;
+class EvaluateController;
+class ExportController;
 class TeleopPad;
 class LogConsole;
 class MapCanvas;
@@ -44,6 +46,8 @@ class MainWindow : public QMainWindow {
  public:
   DeviceController* devices() const { return m_devices; }
   TagTableModel* tags() const { return m_tags; }
+  ExportController* exporter() const { return m_export; }
+  EvaluateController* evaluator() const { return m_evaluate; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -71,6 +75,8 @@ class MainWindow : public QMainWindow {
   DevicePanel* m_device_panels[3] = {nullptr, nullptr, nullptr};
   TeleopPad* m_teleop = nullptr;
   ReplayController* m_replay = nullptr;
+  ExportController* m_export = nullptr;      // File ▸ Export
+  EvaluateController* m_evaluate = nullptr;  // Evaluate ▸ Cycle-closure test
   double m_replay_speed = 0.0;
   quint64 m_reported_drops = 0;
   bool m_zoom_on_next_map = false;  // the first map of a simulation: zoom in on the room

@@ -1,0 +1,35 @@
+#pragma once
+// What Evaluate ▸ Cycle-closure test replays: the measurement source of the current run. A CARMEN log the
+// workstation replayed, a recorded session file, or a simulated run with a drive script (re-simulated
+// in-process, which also gives the ground truth). Qt-free so the loading can run on a worker thread.
+#include <string>
+
+#include "app/slamr/closure_job.h"
+#include "core/common/log_sink.h"
+#include "core/common/result.h"
+
+namespace slamr {
+
+struct ClosureSource {
+  enum class Kind { None, CarmenLog, Session, Simulation };
+  Kind kind = Kind::None;
+  std::string path;   // CarmenLog, Session
+  std::string world;  // Simulation: a shipped name or a world file
+  std::string drive;  // Simulation: its drive script (name or file)
+
+  static ClosureSource carmenLog(std::string log_path) { return {Kind::CarmenLog, std::move(log_path), {}, {}}; }
+  static ClosureSource session(std::string session_path) { return {Kind::Session, std::move(session_path), {}, {}}; }
+  static ClosureSource simulation(std::string world_name, std::string drive_name) {
+    return {Kind::Simulation, {}, std::move(world_name), std::move(drive_name)};
+  }
+  bool isSet() const { return kind != Kind::None; }
+  // The file name or world, for titles.
+  std::string title() const;
+};
+
+// The one place that reads a recorded session (.slamr) for the test: its measurements in recording order.
+Result<cli::ClosureInput> loadSessionClosureInput(const std::string& session_path, const LogSink& log);
+
+Result<cli::ClosureInput> loadClosureInput(const ClosureSource& source, const LogSink& log);
+
+}  // namespace slamr

@@ -47,7 +47,7 @@ Result<MapJobResult> runMapJob(const std::string& log_path, const MapJobOptions&
   result.map = estimator->mapSnapshot();
   result.landmarks = estimator->landmarks();
   if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(estimator.get()); slam_r && !options.odometry_only)
-    result.closures = reportClosures(slam_r->poseGraph(), slam_r->keyframes());
+    result.closures = reportLoopClosures(slam_r->poseGraph(), slam_r->keyframes());
   result.read_stats = reader->stats();
   result.data_duration_s = std::max(0.0, last_s - first_s);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

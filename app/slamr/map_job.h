@@ -10,7 +10,7 @@
 #include "core/common/result.h"
 #include "core/io/carmen_reader.h"
 #include "core/io/trajectory_io.h"
-#include "core/slam/closure_report.h"
+#include "core/slam/loop_closure_report.h"
 #include "core/slam/grid_snapshot.h"
 #include "core/slam/landmark.h"
 #include "core/slam/slam_options.h"
@@ -25,7 +25,7 @@ struct MapJobResult {
   CarmenReadStats read_stats;
   double data_duration_s = 0.0;  // last scan time − first scan time
   double wall_s = 0.0;
-  std::optional<ClosureReport> closures;  // when the estimator has a pose graph
+  std::optional<LoopClosureReport> closures;  // when the estimator has a pose graph
 };
 
 // fraction of the file read, scans processed; return false to cancel.

@@ -1,6 +1,6 @@
 add_library(slamr_slam
   branch_and_bound_matcher.cpp
-  closure_report.cpp
+  loop_closure_report.cpp
   likelihood_field.cpp
   loop_closure.cpp
   map_update.cpp
@@ -16,7 +16,7 @@ target_link_libraries(slamr_slam PUBLIC slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(slam_test
   SOURCES
-    closure_report_test.cpp
+    loop_closure_report_test.cpp
     loop_closure_test.cpp
     map_update_test.cpp
     object_centre_test.cpp

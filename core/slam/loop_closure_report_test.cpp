@@ -1,4 +1,4 @@
-#include "core/slam/closure_report.h"
+#include "core/slam/loop_closure_report.h"
 
 #include <gtest/gtest.h>
 
@@ -38,33 +38,33 @@ struct Square {
   }
 };
 
-TEST(ClosureReport, CountsOnlyLoopClosureEdges) {
+TEST(LoopClosureReport, CountsOnlyLoopClosureEdges) {
   Square s;
-  const ClosureReport none = reportClosures(s.graph, s.keyframes);
+  const LoopClosureReport none = reportLoopClosures(s.graph, s.keyframes);
   EXPECT_EQ(none.accepted, 0);
   s.add(0, 3, relativePose(s.truth[0], s.truth[3]), EdgeKind::kLoopClosure);
-  const ClosureReport one = reportClosures(s.graph, s.keyframes, {}, s.truthAt());
+  const LoopClosureReport one = reportLoopClosures(s.graph, s.keyframes, {}, s.truthAt());
   EXPECT_EQ(one.accepted, 1);
   EXPECT_EQ(one.consistent, 1);
   EXPECT_EQ(one.truth_checked, 1);
   EXPECT_EQ(one.truth_correct, 1);
 }
 
-TEST(ClosureReport, AWrongClosureIsNeitherConsistentNorCorrect) {
+TEST(LoopClosureReport, AWrongClosureIsNeitherConsistentNorCorrect) {
   Square s;
   s.add(0, 3, relativePose(s.truth[0], s.truth[3]), EdgeKind::kLoopClosure);
   s.add(0, 2, Pose2D{3.0, -2.0, 1.0}, EdgeKind::kLoopClosure);  // far from where node 2 really is
   s.graph.optimize({});
-  const ClosureReport report = reportClosures(s.graph, s.keyframes, {}, s.truthAt());
+  const LoopClosureReport report = reportLoopClosures(s.graph, s.keyframes, {}, s.truthAt());
   EXPECT_EQ(report.accepted, 2);
   EXPECT_EQ(report.truth_correct, 1);
   EXPECT_EQ(report.consistent, 1) << "the robust kernel keeps the square, so the wrong edge keeps its residual";
 }
 
-TEST(ClosureReport, WithoutTruthNothingIsChecked) {
+TEST(LoopClosureReport, WithoutTruthNothingIsChecked) {
   Square s;
   s.add(0, 3, relativePose(s.truth[0], s.truth[3]), EdgeKind::kLoopClosure);
-  const ClosureReport report = reportClosures(s.graph, s.keyframes, {}, [](double) { return std::nullopt; });
+  const LoopClosureReport report = reportLoopClosures(s.graph, s.keyframes, {}, [](double) { return std::nullopt; });
   EXPECT_EQ(report.truth_checked, 0);
   EXPECT_EQ(report.truth_correct, 0);
 }

@@ -1,4 +1,4 @@
-#include "core/slam/closure_report.h"
+#include "core/slam/loop_closure_report.h"
 
 #include <cmath>
 #include <unordered_map>
@@ -6,14 +6,14 @@
 namespace slamr {
 namespace {
 
-bool within(double dx_m, double dy_m, double dheading_rad, const ClosureTolerance& tolerance) {
+bool within(double dx_m, double dy_m, double dheading_rad, const LoopClosureTolerance& tolerance) {
   return std::hypot(dx_m, dy_m) <= tolerance.translation_m &&
          std::abs(normalizeAngle(dheading_rad)) <= tolerance.rotation_rad;
 }
 
 // Whether the edge's measured relative pose matches the truth, both expressed in the `from` frame.
 bool matchesTruth(const PoseGraphEdge& edge, const Pose2D& truth_from, const Pose2D& truth_to,
-                  const ClosureTolerance& tolerance) {
+                  const LoopClosureTolerance& tolerance) {
   const Pose2D truth_relative = truth_from.inverse() * truth_to;
   return within(edge.measurement.x_m - truth_relative.x_m, edge.measurement.y_m - truth_relative.y_m,
                 edge.measurement.heading_rad - truth_relative.heading_rad, tolerance);
@@ -21,11 +21,11 @@ bool matchesTruth(const PoseGraphEdge& edge, const Pose2D& truth_from, const Pos
 
 }  // namespace
 
-ClosureReport reportClosures(const PoseGraph& graph, const std::vector<Keyframe>& keyframes,
-                             const ClosureTolerance& tolerance, const TruthAt& truth) {
+LoopClosureReport reportLoopClosures(const PoseGraph& graph, const std::vector<Keyframe>& keyframes,
+                             const LoopClosureTolerance& tolerance, const TruthAt& truth) {
   std::unordered_map<int, double> node_time_s;
   for (const Keyframe& k : keyframes) node_time_s[k.node] = k.time_s;
-  ClosureReport report;
+  LoopClosureReport report;
   for (const PoseGraphEdge& edge : graph.edges()) {
     if (edge.kind != EdgeKind::kLoopClosure) continue;
     ++report.accepted;

@@ -13,12 +13,12 @@
 
 namespace slamr {
 
-struct ClosureTolerance {
+struct LoopClosureTolerance {
   double translation_m = 0.10;
   double rotation_rad = 2.0 * std::numbers::pi / 180.0;
 };
 
-struct ClosureReport {
+struct LoopClosureReport {
   int accepted = 0;      // loop-closure edges in the graph
   int consistent = 0;    // of those, residual within tolerance at the optimised node poses
   int truth_checked = 0; // of those, both keyframes had a ground-truth pose
@@ -29,7 +29,7 @@ struct ClosureReport {
 using TruthAt = std::function<std::optional<Pose2D>(double time_s)>;
 
 // `keyframes[i].node` maps keyframes to graph nodes; edges join nodes.
-ClosureReport reportClosures(const PoseGraph& graph, const std::vector<Keyframe>& keyframes,
-                             const ClosureTolerance& tolerance = {}, const TruthAt& truth = {});
+LoopClosureReport reportLoopClosures(const PoseGraph& graph, const std::vector<Keyframe>& keyframes,
+                             const LoopClosureTolerance& tolerance = {}, const TruthAt& truth = {});
 
 }  // namespace slamr

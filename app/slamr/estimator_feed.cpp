@@ -4,7 +4,9 @@ namespace slamr::cli {
 
 bool feedEstimator(SlamEstimator& estimator, const Measurement& m, std::vector<TimedPose>& trajectory) {
   if (const auto* scan = std::get_if<LaserScan>(&m)) {
-    trajectory.push_back({scan->time_s, estimator.addScan(*scan).pose});
+    const ScanUpdate update = estimator.addScan(*scan);
+    if (update.rejected) return false;  // not in the estimator's trajectory either
+    trajectory.push_back({update.time_s, update.pose});
     return true;
   }
   if (const auto* odo = std::get_if<OdometryReading>(&m)) estimator.addOdometry(*odo);

@@ -28,6 +28,7 @@ Result<MapJobResult> runMapJob(const std::string& log_path, const MapJobOptions&
   if (!reader) return std::unexpected(reader.error());
   const auto start = std::chrono::steady_clock::now();
   auto estimator = createSlamEstimator(options.slam);
+  estimator->setLogSink(log);  // NaN, odometry jumps, time going back: warned, counted, never in the map
   MapJobResult result;
   std::size_t scans = 0;
   double first_s = 0.0, last_s = 0.0;

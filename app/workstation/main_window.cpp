@@ -204,6 +204,9 @@ void MainWindow::connectWorker() {
     log(int(LogLevel::Warning), tr("SLAM input queue full: %1 measurement(s) dropped so far").arg(stats.dropped));
     m_reported_drops = stats.dropped;
   }, queued);
+  // Bad SLAM input (NaN, odometry jumps, time going back): the estimator words and rate-limits it.
+  connect(worker, &SlamWorker::warning, this, [this](const QString& message) { log(int(LogLevel::Warning), message); },
+          queued);
   connect(m_canvas, &MapCanvas::cursorWorldPositionChanged, m_status, &StatusBarController::onCursor);
 
   connect(m_replay, &ReplayController::started, this, [this](const QString& path) {

@@ -1,5 +1,6 @@
 // The real drivers against the simulator's device server (core/sim/emulators) on pseudo-terminals, and
 // `slamr record` + `slamr map` on a shipped world compared with the simulator's ground truth.
+#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QSignalSpy>
@@ -7,12 +8,16 @@
 #include <QTest>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <set>
 
 #include "core/devices/device_hub.h"
+#include "core/devices/protocol/id12.h"
+#include "core/devices/protocol/p2os.h"
+#include "core/devices/protocol/scip2_host.h"
 #include "tests/support/qt_core_test_main.h"
 #include "core/eval/trajectory_error.h"
 #include "core/io/trajectory_io.h"
@@ -44,7 +49,13 @@ struct Rig {
   std::unique_ptr<PioneerDriver> base;
 };
 
-Rig startRig(const sim::World& world, sim::SimServerOptions options, const QTemporaryDir& dir) {
+struct RigOptions {
+  int laser_cluster = 1;           // MD cluster count
+  double silence_timeout_s = 2.0;  // laser and base watchdogs
+};
+
+Rig startRig(const sim::World& world, sim::SimServerOptions options, const QTemporaryDir& dir,
+             const RigOptions& rig_options = {}) {
   Rig rig;
   options.time_scale = kTimeScale;
   options.symlink_dir = dir.path().toStdString();
@@ -53,13 +64,14 @@ Rig startRig(const sim::World& world, sim::SimServerOptions options, const QTemp
   rig.server = std::move(*server);
   const DeviceClock clock(kTimeScale);
   HokuyoOptions laser;
-  laser.link = link(rig.server->symlinkPath(sim::SimDevice::Laser), 2.0);
+  laser.link = link(rig.server->symlinkPath(sim::SimDevice::Laser), rig_options.silence_timeout_s);
+  laser.cluster = rig_options.laser_cluster;
   rig.laser = std::make_unique<HokuyoDriver>(laser);
   Id12Options rfid;
   rfid.link = link(rig.server->symlinkPath(sim::SimDevice::Rfid), 0.0);
   rig.rfid = std::make_unique<Id12Driver>(rfid);
   PioneerOptions base;
-  base.link = link(rig.server->symlinkPath(sim::SimDevice::Base), 2.0);
+  base.link = link(rig.server->symlinkPath(sim::SimDevice::Base), rig_options.silence_timeout_s);
   rig.base = std::make_unique<PioneerDriver>(base);
   for (DeviceDriver* d : {static_cast<DeviceDriver*>(rig.laser.get()), static_cast<DeviceDriver*>(rig.rfid.get()),
                           static_cast<DeviceDriver*>(rig.base.get())}) {
@@ -72,6 +84,72 @@ Rig startRig(const sim::World& world, sim::SimServerOptions options, const QTemp
 bool allStreaming(const Rig& rig) {
   return rig.laser->state() == DeviceState::Streaming && rig.rfid->state() == DeviceState::Streaming &&
          rig.base->state() == DeviceState::Streaming;
+}
+
+constexpr std::array<sim::SimDevice, 3> kAllDevices{sim::SimDevice::Laser, sim::SimDevice::Rfid, sim::SimDevice::Base};
+
+const DeviceDriver& driverOf(const Rig& rig, sim::SimDevice device) {
+  switch (device) {
+    case sim::SimDevice::Laser: return *rig.laser;
+    case sim::SimDevice::Rfid: return *rig.rfid;
+    case sim::SimDevice::Base: break;
+  }
+  return *rig.base;
+}
+
+// Waits until no driver has decoded or dropped anything for a while (the simulator paused): what was
+// sent has then been read. False if that does not happen within `timeout_ms`.
+bool drained(const Rig& rig, int timeout_ms) {
+  const auto activity = [&] {
+    std::uint64_t sum = 0;
+    for (sim::SimDevice d : kAllDevices) {
+      const DeviceStatistics s = driverOf(rig, d).statistics();
+      sum += s.frames_good + s.frames_bad + s.skipped_bytes + s.measurements;
+    }
+    return sum;
+  };
+  QElapsedTimer clock;
+  clock.start();
+  std::uint64_t last = activity();
+  int quiet_ms = 0;
+  while (clock.elapsed() < timeout_ms) {
+    QTest::qWait(50);
+    const std::uint64_t now = activity();
+    quiet_ms = now == last ? quiet_ms + 50 : 0;
+    last = now;
+    if (quiet_ms >= 300) return true;
+  }
+  return false;
+}
+
+// How many measurements the driver would emit for this one frame (garbage in front included), fed
+// alone to a fresh host decoder with the checks the driver applies: an MD "99" reply that parses as a
+// scan, an ID-12 frame with a good checksum, a standard SIP that decodes. The reference for what a
+// corrupted frame may still yield: a change the checksums cannot see leaves a frame valid.
+std::uint64_t measurementsIn(sim::SimDevice device, const std::string& bytes) {
+  std::uint64_t n = 0;
+  switch (device) {
+    case sim::SimDevice::Laser: {
+      scip2::HostParser parser;
+      for (const auto& reply : parser.feed(bytes))
+        n += reply.command() == "MD" && reply.status == "99" && scip2::parseScan(reply).has_value();
+      break;
+    }
+    case sim::SimDevice::Rfid: {
+      id12::Decoder decoder;
+      for (const auto& frame : decoder.feed(std::string_view(bytes))) n += frame.ok;
+      break;
+    }
+    case sim::SimDevice::Base: {
+      p2os::PacketDecoder decoder;
+      const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+      for (const auto& payload : decoder.feed(std::span<const std::uint8_t>(data, bytes.size())))
+        n += p2os::classifyRobotPacket(payload) == p2os::RobotPacketType::StandardSip &&
+             p2os::decodeSip(payload).has_value();
+      break;
+    }
+  }
+  return n;
 }
 
 // The truth's pose at `time_s`, linearly interpolated (samples sorted by time).
@@ -181,13 +259,12 @@ class SimEndToEndTest : public QObject {
     QVERIFY(!seen.contains("0C000621AC"));  // tag 8 faces the wall
   }
 
-  void reconnectsAfterUnplugAndSurvivesFaults() {
+  void reconnectsAfterUnplug() {
     QTemporaryDir dir;
     auto world = sim::loadWorldByName("square_8_objects");
     QVERIFY(world.has_value());
     Rig rig = startRig(*world, {}, dir);
     QSignalSpy scans(rig.laser.get(), &HokuyoDriver::scanReceived);
-    QSignalSpy odometry(rig.base.get(), &PioneerDriver::odometryReceived);
     QTRY_VERIFY_WITH_TIMEOUT(allStreaming(rig), 15000);
 
     QVERIFY(rig.server->unplug(sim::SimDevice::Laser).has_value());
@@ -199,21 +276,95 @@ class SimEndToEndTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(allStreaming(rig), 15000);
     const auto before = scans.count();
     QTRY_VERIFY_WITH_TIMEOUT(scans.count() > before + 5, 10000);
+  }
 
+  // Issue 3: 1 % of the bytes corrupted on all three links, plus bursts of 1..16 garbage bytes before
+  // 10 % of the frames. The server records the fate of every streamed frame; each driver must decode
+  // exactly the frames that still decode on their own: every intact one (garbage in front or not), plus
+  // a corrupted one only where the damage left its checksum right (SCIP's 6-bit line sum cannot see a
+  // byte changed by a multiple of 64: with this seed two laser scans get through that way). The rest
+  // are counted as bad, no link is dropped. A full 682-step scan (~2.2 kB) would almost never survive
+  // 1 %, so the laser streams with MD cluster count 32 (a real SCIP option: 22 values, ~98 bytes a scan,
+  // ~40 % intact). The autopilot drives the lap; the reader's range is widened and it repeats a tag that
+  // stays in the field, so that ~25 tag frames go out in the 3 s run. Counters are compared at quiet
+  // moments (sim paused, ptys drained), so no frame is in flight at either end of the window.
+  void decodesEveryIntactFrameUnderOnePercentFaults() {
+    QTemporaryDir dir;
+    auto world = sim::loadWorldByName("square_8_objects");
+    auto drive = sim::loadDriveByName("square_8_objects");
+    QVERIFY(world && drive);
+    sim::SimServerOptions options;
+    options.drive = *drive;
+    options.seed = 2;  // its damage pattern includes laser scans whose SCIP sums still match (see below)
+    options.rfid_read_range_m = 2.0;  // always some tag in the field ...
+    options.rfid_repeat_while_in_field = true;  // ... and reported every 0.5 s
+    Rig rig = startRig(*world, options, dir, RigOptions{.laser_cluster = 32, .silence_timeout_s = 5.0});
+    QTRY_VERIFY_WITH_TIMEOUT(allStreaming(rig), 15000);
+
+    rig.server->setPaused(true);
+    QVERIFY(drained(rig, 5000));
+    std::array<DeviceStatistics, 3> before;
+    for (sim::SimDevice d : kAllDevices) before[static_cast<std::size_t>(d)] = driverOf(rig, d).statistics();
     sim::FaultOptions faults;
     faults.corrupt_fraction = 0.01;
-    faults.garbage_probability = 0.1;
-    rig.server->setFaults(sim::SimDevice::Rfid, faults);
-    rig.server->setFaults(sim::SimDevice::Base, faults);
-    // A scan is ~2.2 kB: at 1 % per byte none would survive, so the laser gets 0.02 % (2 in 3 intact).
-    faults.corrupt_fraction = 0.0002;
-    rig.server->setFaults(sim::SimDevice::Laser, faults);
-    const auto scans0 = scans.count(), odometry0 = odometry.count();
+    faults.garbage_probability = 0.1;  // bursts of 1..16 bytes: ~0.8 byte a frame
+    for (sim::SimDevice d : kAllDevices) {
+      rig.server->setFaults(d, faults);
+      rig.server->setFrameRecording(d, 100'000);
+    }
+    const auto stats0 = [&] {
+      std::array<sim::SimDeviceStats, 3> s;
+      for (sim::SimDevice d : kAllDevices) s[static_cast<std::size_t>(d)] = rig.server->stats(d);
+      return s;
+    }();
+    rig.server->setPaused(false);
     QTest::qWait(3000);
-    QVERIFY(rig.laser->statistics().frames_bad + rig.laser->statistics().skipped_bytes > 0);
-    QVERIFY(rig.base->statistics().frames_bad + rig.base->statistics().skipped_bytes > 0);
-    QVERIFY(scans.count() > scans0 + 10);  // most scans still arrive
-    QVERIFY(odometry.count() > odometry0 + 10);
+    rig.server->setPaused(true);
+    for (sim::SimDevice d : kAllDevices) rig.server->setFaults(d, {});
+    QVERIFY(drained(rig, 5000));
+
+    for (sim::SimDevice d : kAllDevices) {
+      const auto i = static_cast<std::size_t>(d);
+      const DeviceStatistics after = driverOf(rig, d).statistics();
+      const sim::SimDeviceStats sent = rig.server->stats(d);
+      const std::vector<sim::SentFrame> frames = rig.server->takeSentFrames(d);
+      std::uint64_t intact = 0, after_garbage = 0, corrupted = 0, expected = 0, corrupted_still_valid = 0;
+      for (const sim::SentFrame& frame : frames) {
+        const std::uint64_t n = measurementsIn(d, frame.bytes);
+        if (frame.fate == sim::FrameFate::Corrupted) {
+          ++corrupted;
+          corrupted_still_valid += n;
+        } else {
+          ++intact;
+          after_garbage += frame.fate == sim::FrameFate::AfterGarbage;
+          QCOMPARE(n, std::uint64_t{1});  // an undamaged frame, garbage in front or not, is one measurement
+        }
+        expected += n;
+      }
+      QCOMPARE(static_cast<std::uint64_t>(frames.size()), sent.frames_streamed - stats0[i].frames_streamed);
+      QCOMPARE(corrupted, sent.frames_corrupted - stats0[i].frames_corrupted);
+      const std::uint64_t decoded = after.measurements - before[i].measurements;
+      const std::uint64_t bad = after.frames_bad - before[i].frames_bad;
+      const std::uint64_t skipped = after.skipped_bytes - before[i].skipped_bytes;
+      const std::uint64_t bytes = sent.bytes_out - stats0[i].bytes_out;
+      const std::uint64_t damaged = sent.bytes_corrupted - stats0[i].bytes_corrupted +
+                                    sent.garbage_bytes - stats0[i].garbage_bytes;
+      qInfo("%s: %zu frames, %llu intact (%llu after garbage), %llu corrupted (%llu still valid); %llu of %llu bytes damaged; "
+            "driver: %llu decoded, %llu bad, %llu bytes skipped",
+            std::string(sim::deviceName(d)).c_str(), frames.size(), static_cast<unsigned long long>(intact),
+            static_cast<unsigned long long>(after_garbage),
+            static_cast<unsigned long long>(corrupted), static_cast<unsigned long long>(corrupted_still_valid),
+            static_cast<unsigned long long>(damaged), static_cast<unsigned long long>(bytes),
+            static_cast<unsigned long long>(decoded), static_cast<unsigned long long>(bad),
+            static_cast<unsigned long long>(skipped));
+      QVERIFY2(intact >= 10, sim::deviceName(d).data());
+      QVERIFY2(corrupted >= 1, sim::deviceName(d).data());
+      QCOMPARE(decoded, expected);
+      QVERIFY2(bad > 0, sim::deviceName(d).data());  // the damage was seen and counted
+      QCOMPARE(after.reconnects, before[i].reconnects);  // no link was dropped
+    }
+    rig.server->setPaused(false);
+    QVERIFY(allStreaming(rig));
   }
 
 #ifdef SLAMR_BINARY

@@ -9,16 +9,19 @@ namespace {
 constexpr std::size_t kMaxTrajectoryBytes = std::size_t{1} << 30;
 constexpr std::string_view kHeader = "# slamr trajectory v";
 
-void noteHeader(std::string_view line, const std::string& source, std::size_t number, const LogSink& log,
-                TrajectoryReadStats& stats) {
-  if (!line.starts_with(kHeader)) return;
+// Our header names the format version. A newer one may mean something else by the same four numbers, so
+// it is refused rather than guessed at; files without our header (other tools, Kuemmerle's) are version 0.
+Result<void> noteHeader(std::string_view line, const std::string& source, std::size_t number,
+                        TrajectoryReadStats& stats) {
+  if (!line.starts_with(kHeader)) return {};
   const auto rest = splitFields(line.substr(kHeader.size()));
   const auto version = rest.empty() ? std::nullopt : parseInteger(rest.front());
-  if (!version) return;
+  if (!version) return {};
   stats.version = static_cast<int>(*version);
   if (*version > kTrajectoryVersion)
-    logTo(log, LogLevel::Warning, placeOf(source, number) + ": trajectory format v" + std::to_string(*version) +
-                                      " is newer than this program's v" + std::to_string(kTrajectoryVersion));
+    return makeError(placeOf(source, number) + ": trajectory format v" + std::to_string(*version) +
+                     " is newer than this program reads (v" + std::to_string(kTrajectoryVersion) + "); not read");
+  return {};
 }
 
 }  // namespace
@@ -48,7 +51,7 @@ Result<std::vector<TimedPose>> parseTrajectory(std::string_view text, const std:
     const auto fields = splitFields(line);
     if (fields.empty() || fields[0].front() == '#') {
       ++stats.comments;
-      noteHeader(line, source, stats.lines, log, stats);
+      if (auto header = noteHeader(line, source, stats.lines, stats); !header) return std::unexpected(header.error());
       continue;
     }
     std::optional<double> v[4];

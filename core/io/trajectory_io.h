@@ -1,6 +1,7 @@
 #pragma once
 // Trajectory text files: a "# slamr trajectory v1" header, then one "timestamp x y theta" line per scan
-// (%.6f: microseconds and micrometres, enough to match relation timestamps exactly).
+// (%.6f: microseconds and micrometres, enough to match relation timestamps exactly). A file whose header
+// names a newer version is refused with its place; files without our header are read as version 0.
 #include <string>
 #include <string_view>
 #include <vector>

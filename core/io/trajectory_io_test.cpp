@@ -31,6 +31,19 @@ TEST(TrajectoryIo, RoundTrip) {
   EXPECT_TRUE(messages.all.empty());
 }
 
+TEST(TrajectoryIo, NewerVersionIsRefusedWithItsPlace) {
+  const std::string text = "# slamr trajectory v2\n# timestamp x y theta\n1.0 0 0 0\n";
+  testing::CollectedLog messages;
+  auto out = parseTrajectory(text, "future.txt", messages.sink(), nullptr);
+  ASSERT_FALSE(out);
+  EXPECT_NE(out.error().message.find("future.txt:1: trajectory format v2 is newer than this program reads (v1)"),
+            std::string::npos)
+      << out.error().message;
+  // Our own version and foreign files without the header still read.
+  EXPECT_TRUE(parseTrajectory("# slamr trajectory v1\n1.0 0 0 0\n", "now.txt", messages.sink(), nullptr));
+  EXPECT_TRUE(parseTrajectory("1.0 0 0 0\n", "foreign.txt", messages.sink(), nullptr));
+}
+
 TEST(TrajectoryIo, CommentsToleratedMalformedLinesReported) {
   const std::string text = "# some other header\n\n1.0 0 0 0\n1.5 0 0\n2.0 0 zero 0\n  # indented comment\n3.0 1 2 3\n";
   testing::CollectedLog messages;

@@ -18,7 +18,7 @@ class CountingEstimator final : public SlamEstimator {
   void addOdometry(const OdometryReading&) override {}
   ScanUpdate addScan(const LaserScan& scan) override {
     ++m_scans;
-    return {scan.time_s, {}, false, false, 0.0};
+    return {scan.time_s, {}, false, false, 0.0, false};
   }
   void addTagRead(const TagRead&) override {}
   Pose2D pose() const override { return {}; }

@@ -34,6 +34,7 @@ struct WorkerStats {
   std::uint64_t integrated_scans = 0;
   std::uint64_t odometry = 0;
   std::uint64_t tag_reads = 0;
+  std::uint64_t bad_inputs = 0;    // measurements the estimator refused or repaired (see BadInputStats)
   double last_time_s = 0.0;        // time of the newest processed measurement
 };
 

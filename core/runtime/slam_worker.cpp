@@ -8,10 +8,10 @@ SlamWorker::SlamWorker(EstimatorFactory factory, const SlamOptions& options,
                        const SlamWorkerConfig& config, QObject* parent)
     : QObject(parent),
       m_factory(std::move(factory)),
-      m_estimator(m_factory(options)),
       m_config(config),
       m_queue(config.queue_capacity) {
   registerRuntimeMetaTypes();
+  adoptEstimator(m_factory(options));
   // Children move with the worker to its thread; they are started there by start().
   m_map_timer = new QTimer(this);
   m_view_timer = new QTimer(this);
@@ -22,6 +22,15 @@ SlamWorker::SlamWorker(EstimatorFactory factory, const SlamOptions& options,
 }
 
 SlamWorker::~SlamWorker() = default;
+
+void SlamWorker::adoptEstimator(std::unique_ptr<SlamEstimator> estimator) {
+  m_estimator = std::move(estimator);
+  if (!m_estimator) return;
+  // Called on the worker thread while it processes; the signal queues the text to whoever listens.
+  m_estimator->setLogSink([this](LogLevel, const std::string& message) {
+    emit warning(QString::fromStdString(message));
+  });
+}
 
 void SlamWorker::submit(Measurement measurement) {
   m_queue.push(std::move(measurement));
@@ -39,6 +48,7 @@ WorkerStats SlamWorker::stats() const {
   s.integrated_scans = m_integrated;
   s.odometry = m_odometry;
   s.tag_reads = m_tag_reads;
+  s.bad_inputs = m_bad_inputs;
   s.last_time_s = m_last_time_s;
   return s;
 }
@@ -57,10 +67,10 @@ void SlamWorker::stop() {
 
 void SlamWorker::reset(const SlamOptions& options) {
   m_queue.clear();
-  m_estimator = m_factory(options);
+  adoptEstimator(m_factory(options));
   m_trajectory.clear();
   m_last_scan.reset();
-  m_scans = m_integrated = m_odometry = m_tag_reads = 0;
+  m_scans = m_integrated = m_odometry = m_tag_reads = m_bad_inputs = 0;
   m_map_dirty = m_view_dirty = m_landmarks_dirty = true;
   flush();
 }
@@ -113,11 +123,13 @@ void SlamWorker::process(const Measurement& measurement) {
     ++m_tag_reads;
     m_landmarks_dirty = true;
   }
+  m_bad_inputs = m_estimator->badInputs().total();
 }
 
 void SlamWorker::processScan(const LaserScan& scan) {
   const ScanUpdate update = m_estimator->addScan(scan);
   ++m_scans;
+  if (update.rejected) return;  // nothing changed; the warning went out through the estimator's sink
   if (update.integrated) {
     ++m_integrated;
     m_map_dirty = true;

@@ -61,6 +61,8 @@ class SlamWorker : public QObject {
   void landmarksUpdated(slamr::LandmarksPtr landmarks);
   void trajectoryUpdated(slamr::TrajectoryPtr trajectory);
   void statsUpdated(slamr::WorkerStats stats);
+  // Bad input the estimator refused or repaired (NaN, odometry jumps, ...), already rate-limited by it.
+  void warning(const QString& message);
 
  private:
   void drain();
@@ -70,6 +72,7 @@ class SlamWorker : public QObject {
   void publishView();
   void publishStats();
   void publishAll();
+  void adoptEstimator(std::unique_ptr<SlamEstimator> estimator);
 
   EstimatorFactory m_factory;
   std::unique_ptr<SlamEstimator> m_estimator;
@@ -94,6 +97,7 @@ class SlamWorker : public QObject {
   std::atomic<std::uint64_t> m_integrated{0};
   std::atomic<std::uint64_t> m_odometry{0};
   std::atomic<std::uint64_t> m_tag_reads{0};
+  std::atomic<std::uint64_t> m_bad_inputs{0};
   std::atomic<double> m_last_time_s{0.0};
 };
 

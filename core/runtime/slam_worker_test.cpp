@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <numbers>
 
@@ -33,7 +34,7 @@ class FakeEstimator final : public SlamEstimator {
     std::lock_guard lock(m_shared.mutex);
     m_shared.scan_times_s.push_back(scan.time_s);
     m_pose.x_m = scan.time_s;
-    return {scan.time_s, m_pose, true, true, 0.0};
+    return {scan.time_s, m_pose, true, true, 0.0, false};
   }
   void addTagRead(const TagRead&) override {}
   Pose2D pose() const override { return m_pose; }
@@ -189,6 +190,44 @@ class SlamWorkerTest : public QObject {
     int darkest = 65535;
     for (double x = 1.9; x <= 2.1; x += map.resolution_m / 2) darkest = std::min<int>(darkest, cellValue(x, 0.0));
     QVERIFY(darkest < GridSnapshot::kUnknown);
+    host.stop();
+#endif
+  }
+
+  // Issue 7: a scan with non-finite geometry and a NaN odometry reading reach the worker. The estimator
+  // refuses both, the worker passes its warning on (a signal, once) and counts it; the map equals the map
+  // of the same run without them.
+  void badInputIsWarnedCountedAndKeptOutOfTheMap() {
+#ifndef SLAMR_HAVE_SLAM
+    QSKIP("slamr_slam is not built yet");
+#else
+    SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
+    Collector collector;
+    collector.connectTo(host.worker());
+    QStringList warnings;
+    connect(host.worker(), &SlamWorker::warning, this, [&](const QString& m) { warnings << m; }, Qt::QueuedConnection);
+    host.start();
+    auto reference = createSlamEstimator(SlamOptions{});
+    for (int i = 0; i < 12; ++i) {
+      const LaserScan scan = roomScan(0.1 * i, 0.02 * i);
+      host.worker()->addScan(scan);
+      reference->addScan(scan);
+      if (i == 5) {
+        LaserScan broken = roomScan(0.1 * i + 0.05, 0.02 * i);
+        broken.angle_min_rad = std::numeric_limits<double>::quiet_NaN();
+        host.worker()->addScan(broken);
+        host.worker()->addOdometry({0.56, {std::numeric_limits<double>::infinity(), 0.0, 0.0}, 0.0, 0.0});
+      }
+    }
+    QMetaObject::invokeMethod(host.worker(), &SlamWorker::flush, Qt::QueuedConnection);
+    QTRY_COMPARE_WITH_TIMEOUT(collector.pose_times_s.size(), std::size_t{12}, 20000);  // none for the refused scan
+    // The last snapshot (published by flush) is the reference map; earlier ones are partial.
+    const std::vector<std::uint16_t> expected = reference->mapSnapshot().cells;
+    QTRY_VERIFY_WITH_TIMEOUT(!collector.maps.empty() && collector.maps.back()->cells == expected, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(warnings.size(), 2, 10000);
+    QVERIFY2(warnings[0].contains("dropped"), qPrintable(warnings[0]));
+    QVERIFY2(warnings[1].contains("odometry"), qPrintable(warnings[1]));
+    QCOMPARE(host.worker()->stats().bad_inputs, std::uint64_t{2});
     host.stop();
 #endif
   }

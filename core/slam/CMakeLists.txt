@@ -1,5 +1,6 @@
 add_library(slamr_slam
   branch_and_bound_matcher.cpp
+  input_guard.cpp
   likelihood_field.cpp
   loop_closure.cpp
   map_update.cpp
@@ -15,6 +16,7 @@ target_link_libraries(slamr_slam PUBLIC slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(slam_test
   SOURCES
+    input_guard_test.cpp
     loop_closure_test.cpp
     map_update_test.cpp
     object_centre_test.cpp
@@ -22,6 +24,7 @@ slamr_add_gtest(slam_test
     pose_graph_test.cpp
     rfid_landmarks_test.cpp
     scan_matcher_test.cpp
+    slam_r_estimator_bad_input_test.cpp
     slam_r_estimator_loop_test.cpp
     slam_r_estimator_test.cpp
   LIBS slamr_slam)

@@ -5,7 +5,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/log_sink.h"
 #include "core/slam/grid_snapshot.h"
+#include "core/slam/input_guard.h"
 #include "core/slam/landmark.h"
 #include "core/slam/measurements.h"
 #include "core/slam/slam_options.h"
@@ -19,6 +21,7 @@ struct ScanUpdate {
   bool integrated = false;   // the scan was written into the map (enough motion since the last one)
   bool matched = false;      // the pose came from scan matching, not odometry alone
   double match_score = 0.0;  // mean map value under the hits, lower is better (tinySLAM's distance)
+  bool rejected = false;     // unusable (non-finite values): nothing changed, no pose to record
 };
 
 class SlamEstimator {
@@ -36,6 +39,10 @@ class SlamEstimator {
   // The corrected pose of every scan so far, (time_s, pose) in order; a back end may revise earlier poses.
   // Empty when the estimator keeps no history (callers then use each ScanUpdate's pose).
   virtual std::vector<std::pair<double, Pose2D>> trajectory() const { return {}; }
+  // Bad input (NaN, empty scans, odometry jumps, time running backwards): where the warnings go, and how
+  // many of each were seen. Estimators without input checks ignore the sink and report none.
+  virtual void setLogSink(LogSink /*sink*/) {}
+  virtual BadInputStats badInputs() const { return {}; }
 };
 
 std::unique_ptr<SlamEstimator> createSlamEstimator(const SlamOptions& options);

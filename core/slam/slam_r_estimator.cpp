@@ -66,7 +66,9 @@ SlamREstimator::SlamREstimator(const SlamOptions& options)
   m_match_point_options.min_point_spacing_m = options.match_point_spacing_m;
 }
 
-void SlamREstimator::addOdometry(const OdometryReading& odometry) { m_latest_odometry = odometry.pose; }
+void SlamREstimator::addOdometry(const OdometryReading& odometry) {
+  if (m_guard.acceptOdometry(odometry)) m_latest_odometry = odometry.pose;
+}
 
 void SlamREstimator::addTagRead(const TagRead& read) {
   // A tag is placed even with use_tags off (so it can be labelled); only the pose correction depends on it.
@@ -74,11 +76,15 @@ void SlamREstimator::addTagRead(const TagRead& read) {
   if (seen.corrected) m_pose = seen.pose;
 }
 
-Pose2D SlamREstimator::predict(const Pose2D& odometry_now) {
+Pose2D SlamREstimator::predict(const Pose2D& odometry_now, double time_s) {
   if (!m_last_scan_odometry) return m_pose;
   Pose2D delta = relativePose(*m_last_scan_odometry, odometry_now);
-  // A jump no robot can make between two scans is a broken odometry source, not motion.
-  if (delta.translationNorm_m() > m_options.max_odometry_jump_m) delta = Pose2D{};
+  // A jump no robot can make between two scans is a broken odometry source, not motion: the pose stays and
+  // the caller re-anchors odometry at the new reading.
+  if (!(delta.translationNorm_m() <= m_options.max_odometry_jump_m)) {
+    m_guard.noteOdometryJump(delta.translationNorm_m(), m_options.max_odometry_jump_m, time_s);
+    delta = Pose2D{};
+  }
   return m_pose * delta;
 }
 
@@ -90,6 +96,13 @@ bool SlamREstimator::movedEnoughToIntegrate(const Pose2D& pose) const {
 }
 
 ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
+  if (!m_guard.acceptScan(scan)) {
+    ScanUpdate rejected;
+    rejected.time_s = scan.time_s;
+    rejected.pose = m_pose;
+    rejected.rejected = true;
+    return rejected;
+  }
   const std::optional<Pose2D> odometry = scan.has_odometry ? std::optional<Pose2D>(scan.odometry_pose)
                                                            : m_latest_odometry;
   const bool first = !m_last_scan_odometry && m_scans_integrated == 0;
@@ -100,12 +113,13 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
     m_grid_centre = {m_pose.x_m, m_pose.y_m, 0.0};
     m_grid = OccupancyGrid(m_options.resolution_m, m_options.initial_size_m, m_pose.x_m, m_pose.y_m);
   }
-  const Pose2D predicted = odometry ? predict(*odometry) : m_pose;
+  const Pose2D predicted = odometry ? predict(*odometry, scan.time_s) : m_pose;
   if (odometry) m_last_scan_odometry = odometry;
 
   ScanUpdate update;
   update.time_s = scan.time_s;
   const ScanPoints points = makeScanPoints(scan, m_point_options);
+  if (points.rays.empty()) m_guard.noteEmptyScan(scan.time_s);
   const ScanPoints match_points =
       m_options.match_point_spacing_m > 0.0 ? makeScanPoints(scan, m_match_point_options) : points;
   m_pose = predicted;

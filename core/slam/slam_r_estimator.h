@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/slam/input_guard.h"
 #include "core/slam/keyframe.h"
 #include "core/slam/loop_closure.h"
 #include "core/slam/map_update.h"
@@ -42,6 +43,8 @@ class SlamREstimator final : public SlamEstimator {
   std::vector<Landmark> landmarks() const override { return m_tags.landmarks(&m_grid); }
   const SlamOptions& options() const override { return m_options; }
   std::vector<std::pair<double, Pose2D>> trajectory() const override { return m_history.trajectory(m_graph); }
+  void setLogSink(LogSink sink) override { m_guard.setLogSink(std::move(sink)); }
+  BadInputStats badInputs() const override { return m_guard.stats(); }
 
   const OccupancyGrid& grid() const { return m_grid; }
   const PoseGraph& poseGraph() const { return m_graph; }
@@ -55,13 +58,14 @@ class SlamREstimator final : public SlamEstimator {
 
  private:
   // p(S_t | S_t-1, U_t): the odometry increment since the last scan applied to the last pose.
-  Pose2D predict(const Pose2D& odometry_now);
+  Pose2D predict(const Pose2D& odometry_now, double time_s);
   bool movedEnoughToIntegrate(const Pose2D& pose) const;
   bool needsKeyframe(const Pose2D& pose) const;
   void addKeyframe(double time_s, const ScanPoints& points);
   void searchLoopClosure();
 
   SlamOptions m_options;
+  InputGuard m_guard;  // validates every measurement at the entry points
   OccupancyGrid m_grid;
   ScanMatcher m_matcher;
   MapUpdateOptions m_map_update;

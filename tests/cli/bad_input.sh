@@ -34,6 +34,24 @@ expect_fail "bad number" map "$work/text.txt" -o "$work/o" --resolution fine
 expect_fail "unknown option" map "$work/text.txt" -o "$work/o" --resolutoin 0.1
 expect_fail "eval without relations" eval "$work/text.txt"
 expect_fail "eval on garbage" eval --relations "$work/random.bin" "$work/text.txt"
+printf '1.0 2.0 0 0 0 0 0 0\n' > "$work/ok.relations"
+printf '# slamr trajectory v9\n1.0 0 0 0\n2.0 0 0 0\n' > "$work/future.txt"
+expect_fail "trajectory from a newer version" eval --relations "$work/ok.relations" "$work/future.txt"
+
+# A log whose odometry jumps 2 km halfway (issue 7): mapped, warned about, the map no bigger than without it.
+for jump in 0 2000; do
+  awk -v jump="$jump" 'BEGIN {
+    for (k = 0; k < 12; ++k) {
+      x = 0.05 * k; ox = x + (k >= 6 ? jump : 0); line = "FLASER 181";
+      for (i = 0; i <= 180; ++i) line = line " 2.000";
+      printf "%s %.3f 0 0 %.3f 0 0 %.3f host %.3f\n", line, x, ox, 0.1 * k, 0.1 * k;
+    } }' > "$work/jump$jump.clf"
+  "$slamr" map "$work/jump$jump.clf" -o "$work/jump$jump" -q 2> "$work/jump$jump.err" ||
+    { echo "FAIL: map with an odometry jump of $jump m"; cat "$work/jump$jump.err"; failures=$((failures + 1)); }
+done
+grep -q "odometry jumps 2000.0 m" "$work/jump2000.err" || { echo "FAIL: no odometry jump warning"; cat "$work/jump2000.err"; failures=$((failures + 1)); }
+cmp -s <(head -n 3 "$work/jump0/map.pgm") <(head -n 3 "$work/jump2000/map.pgm") ||  # P5, comment, width height
+  { echo "FAIL: the odometry jump changed the map size"; failures=$((failures + 1)); }
 
 "$slamr" --help | grep -q "usage: slamr" || { echo "FAIL: --help"; failures=$((failures + 1)); }
 "$slamr" --version | grep -Eq "^slamr [0-9]+\.[0-9]+" || { echo "FAIL: --version"; failures=$((failures + 1)); }

@@ -7,6 +7,7 @@ namespace slamr::sim {
 FaultInjector::FaultInjector(const FaultOptions& options, std::uint64_t seed) : m_options(options), m_rng(seed) {}
 
 std::string FaultInjector::apply(std::string_view bytes) {
+  m_last_fate = FrameFate::Intact;
   if (!active() || bytes.empty()) return std::string(bytes);
   std::uniform_real_distribution<double> chance(0.0, 1.0);
   std::uniform_int_distribution<int> byte_value(0, 255);
@@ -18,6 +19,7 @@ std::string FaultInjector::apply(std::string_view bytes) {
     const std::size_t n = burst(m_rng);
     for (std::size_t i = 0; i < n; ++i) out.push_back(static_cast<char>(byte_value(m_rng)));
     m_garbage += n;
+    m_last_fate = FrameFate::AfterGarbage;
   }
   out.append(bytes);
   if (m_options.corrupt_fraction > 0.0) {
@@ -26,6 +28,7 @@ std::string FaultInjector::apply(std::string_view bytes) {
       // XOR with a non-zero value: the byte always changes, so every corruption counts.
       out[i] = static_cast<char>(static_cast<unsigned char>(out[i]) ^ nonzero(m_rng));
       ++m_corrupted;
+      m_last_fate = FrameFate::Corrupted;
     }
   }
   return out;

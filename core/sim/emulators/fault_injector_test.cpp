@@ -34,6 +34,37 @@ TEST(FaultInjector, GarbageGoesInFrontAndIsCounted) {
   EXPECT_GE(faults.garbageBytes(), 1u);
 }
 
+TEST(FaultInjector, TellsWhatItDidToEachFrame) {
+  FaultInjector faults(FaultOptions{.corrupt_fraction = 0.05, .garbage_probability = 0.3}, 5);
+  const std::string frame(20, 'A');
+  int intact = 0, after_garbage = 0, corrupted = 0;
+  for (int i = 0; i < 400; ++i) {
+    const std::uint64_t garbage0 = faults.garbageBytes();
+    const std::string out = faults.apply(frame);
+    const bool garbage = faults.garbageBytes() > garbage0;
+    const bool changed = !out.ends_with(frame);
+    switch (faults.lastFate()) {
+      case FrameFate::Intact:
+        EXPECT_EQ(out, frame);
+        ++intact;
+        break;
+      case FrameFate::AfterGarbage:
+        EXPECT_TRUE(garbage && !changed);
+        ++after_garbage;
+        break;
+      case FrameFate::Corrupted:
+        EXPECT_TRUE(changed);
+        ++corrupted;
+        break;
+    }
+  }
+  EXPECT_GT(intact, 0);
+  EXPECT_GT(after_garbage, 0);
+  EXPECT_GT(corrupted, 0);
+  EXPECT_EQ(faults.apply(std::string_view{}), "");
+  EXPECT_EQ(faults.lastFate(), FrameFate::Intact);
+}
+
 TEST(FaultInjector, HostCodecSeesTheDamageButKeepsMostScans) {
   FaultInjector faults(FaultOptions{.corrupt_fraction = 0.0002}, 11);
   scip2::HostParser host;

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <system_error>
 #include <thread>
+#include <utility>
 
 #include "core/sim/emulators/fault_injector.h"
 #include "core/sim/emulators/ground_truth_log.h"
@@ -32,6 +33,7 @@ SimRunnerOptions runnerOptions(const SimServerOptions& options) {
   SimRunnerOptions r;
   r.robot = robotDriveOptions(options.robot);
   r.rfid.read_range_m = options.rfid_read_range_m;
+  r.rfid.repeat_while_in_field = options.rfid_repeat_while_in_field;
   r.seed = options.seed;
   return r;
 }
@@ -80,6 +82,8 @@ class SimDeviceServer::Impl {
     bool connected = false;
     FaultInjector faults{FaultOptions{}, 0};
     SimDeviceStats stats;
+    std::size_t record_max = 0;  // streamed frames to keep as sent (tests)
+    std::vector<SentFrame> recorded;
   };
 
   mutable std::mutex m_mutex;  // guards everything below; the loop holds it except while it polls
@@ -92,6 +96,7 @@ class SimDeviceServer::Impl {
   std::vector<GroundTruthSample> m_truth;
   GroundTruthLog m_truth_log;
   bool m_running = false;
+  bool m_paused = false;
 
   Result<void> plug(SimDevice device);
   void unplugLocked(SimDevice device);
@@ -108,6 +113,7 @@ class SimDeviceServer::Impl {
   void onConnectionChange(SimDevice device, bool connected);
   void resetEmulator(SimDevice device);
   void send(SimDevice device, std::string_view bytes);
+  void sendStreamed(SimDevice device, std::string_view frame);
   void log(LogLevel level, const std::string& message) const { logTo(m_options.log, level, message); }
 
   std::atomic<bool> m_stop{false};
@@ -259,6 +265,7 @@ void SimDeviceServer::Impl::run() {
 void SimDeviceServer::Impl::advanceTo(std::chrono::steady_clock::time_point now) {
   const double wall_s = std::chrono::duration<double>(now - m_wall_last).count();
   m_wall_last = now;
+  if (m_paused) return;  // paused wall time is skipped, not owed
   // Sim time only ever moves by the scaled wall interval; outputs carry the runner's own clock.
   m_sim_debt_s += std::min(wall_s, 1.0) * m_options.time_scale;  // a stalled host does not cause a burst
   const std::vector<SimOutput> outputs = m_runner.advance(m_sim_debt_s);
@@ -268,13 +275,13 @@ void SimDeviceServer::Impl::advanceTo(std::chrono::steady_clock::time_point now)
 
 void SimDeviceServer::Impl::dispatch(const SimOutput& output) {
   if (const auto* scan = std::get_if<SimScanOutput>(&output)) {
-    send(SimDevice::Laser, m_urg.onScan(scan->raw));
+    sendStreamed(SimDevice::Laser, m_urg.onScan(scan->raw));
   } else if (const auto* odometry = std::get_if<SimOdometryOutput>(&output)) {
     m_truth.push_back({odometry->time_s, odometry->true_pose});
     m_truth_log.append(odometry->time_s, odometry->true_pose);
-    send(SimDevice::Base, std::string(asText(m_pioneer.onSipCycle(*odometry))));
+    sendStreamed(SimDevice::Base, asText(m_pioneer.onSipCycle(*odometry)));
   } else if (const auto* tag = std::get_if<SimTagOutput>(&output)) {
-    send(SimDevice::Rfid, m_id12.onTagRead(tag->read));
+    sendStreamed(SimDevice::Rfid, m_id12.onTagRead(tag->read));
   }
 }
 
@@ -317,6 +324,28 @@ void SimDeviceServer::Impl::send(SimDevice device, std::string_view bytes) {
     return;
   }
   const std::string out = port.faults.apply(bytes);
+  const std::size_t written = port.pty.write(out);
+  port.stats.bytes_out += written;
+  port.stats.bytes_dropped += out.size() - written;
+}
+
+// A streamed frame is also tallied by its fate, so tests can compare with what the driver decoded.
+void SimDeviceServer::Impl::sendStreamed(SimDevice device, std::string_view frame) {
+  Port& port = m_ports[index(device)];
+  if (frame.empty()) return;
+  if (!port.plugged || !port.connected) {
+    port.stats.bytes_dropped += frame.size();
+    return;
+  }
+  const std::string out = port.faults.apply(frame);
+  const FrameFate fate = port.faults.lastFate();
+  ++port.stats.frames_streamed;
+  switch (fate) {
+    case FrameFate::Intact: ++port.stats.frames_intact; break;
+    case FrameFate::AfterGarbage: ++port.stats.frames_after_garbage; break;
+    case FrameFate::Corrupted: ++port.stats.frames_corrupted; break;
+  }
+  if (port.recorded.size() < port.record_max) port.recorded.push_back({fate, out});
   const std::size_t written = port.pty.write(out);
   port.stats.bytes_out += written;
   port.stats.bytes_dropped += out.size() - written;
@@ -406,6 +435,21 @@ Result<void> SimDeviceServer::replug(SimDevice device) {
   }
   m_impl->wake();
   return {};
+}
+
+void SimDeviceServer::setPaused(bool paused) {
+  std::lock_guard lock(m_impl->m_mutex);
+  m_impl->m_paused = paused;
+}
+
+void SimDeviceServer::setFrameRecording(SimDevice device, std::size_t max_frames) {
+  std::lock_guard lock(m_impl->m_mutex);
+  m_impl->m_ports[index(device)].record_max = max_frames;
+}
+
+std::vector<SentFrame> SimDeviceServer::takeSentFrames(SimDevice device) {
+  std::lock_guard lock(m_impl->m_mutex);
+  return std::exchange(m_impl->m_ports[index(device)].recorded, {});
 }
 
 bool SimDeviceServer::plugged(SimDevice device) const {

@@ -15,6 +15,7 @@
 #include "core/common/pose2d.h"
 #include "core/common/result.h"
 #include "core/sim/drive_script.h"
+#include "core/sim/emulators/frame_fate.h"
 #include "core/sim/emulators/robot_model.h"
 #include "core/sim/world.h"
 
@@ -35,6 +36,7 @@ struct SimServerOptions {
   std::uint64_t seed = 1;
   RobotModel robot = RobotModel::P3AT;
   double rfid_read_range_m = 0.12;         // ID-12LA with an ISO card
+  bool rfid_repeat_while_in_field = false;  // firmware that re-sends a tag every 0.5 s while it stays in the field
   std::filesystem::path symlink_dir;       // non-empty: stable links <dir>/laser, <dir>/rfid, <dir>/base
   std::filesystem::path ground_truth_path; // non-empty: true pose at every SIP, "time_s x y theta" text
   std::optional<DriveScript> drive;        // an autopilot that drives the robot (host motion commands lose)
@@ -54,6 +56,17 @@ struct SimDeviceStats {
   std::uint64_t connects = 0;         // times a client opened the port
   std::uint64_t disconnects = 0;      // times the last client closed it
   std::uint64_t replugs = 0;          // unplug + replug cycles
+  // Streamed frames (scans, SIPs, tag frames; not handshake replies) by what fault injection did to them.
+  std::uint64_t frames_streamed = 0;
+  std::uint64_t frames_intact = 0;         // unchanged, nothing in front
+  std::uint64_t frames_after_garbage = 0;  // unchanged, garbage just before
+  std::uint64_t frames_corrupted = 0;      // one byte or more changed
+};
+
+// One streamed frame as it went out (garbage included), kept while frame recording is on.
+struct SentFrame {
+  FrameFate fate = FrameFate::Intact;
+  std::string bytes;
 };
 
 struct GroundTruthSample {
@@ -95,6 +108,13 @@ class SimDeviceServer {
   // emulator starts from power-up.
   Result<void> replug(SimDevice device);
   bool plugged(SimDevice device) const;
+  // Freezes sim time: no scans, SIPs or tag reads are produced (host commands are still answered), so a
+  // test can let the drivers drain the ptys and compare counters at a quiet moment.
+  void setPaused(bool paused);
+  // Keeps every streamed frame of the device as sent (up to `max_frames`), for tests that decode each
+  // one on its own; takeSentFrames() hands them over and empties the record.
+  void setFrameRecording(SimDevice device, std::size_t max_frames);
+  std::vector<SentFrame> takeSentFrames(SimDevice device);
 
   class Impl;  // the loop and its state (sim_device_server.cpp)
 

@@ -329,6 +329,48 @@ TEST_F(ServerFixture, ADriveScriptMovesTheRobotWithoutAnyClient) {
   }));
 }
 
+TEST_F(ServerFixture, PauseFreezesSimTime) {
+  auto drive = loadDriveByName("empty_square");
+  ASSERT_TRUE(drive.has_value());
+  SimServerOptions options;
+  options.drive = *drive;
+  startServer(options);
+  ASSERT_TRUE(eventually([&] { return server->simTime_s() > 0.2; }));
+  server->setPaused(true);
+  const double frozen_s = server->simTime_s();
+  const Pose2D frozen = server->truePose();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // 1 s of sim time at this scale
+  EXPECT_EQ(server->simTime_s(), frozen_s);
+  EXPECT_EQ(server->truePose().x_m, frozen.x_m);
+  server->setPaused(false);
+  EXPECT_TRUE(eventually([&] { return server->simTime_s() > frozen_s + 0.2; }));
+}
+
+TEST_F(ServerFixture, StreamedFramesAreTalliedAndRecordedAsSent) {
+  startServer();
+  PtyClient laser(server->laserPath());
+  server->setFrameRecording(SimDevice::Laser, 3);
+  scip2::HostParser host;
+  laser.write("MD0044072501000\n");
+  const auto replies = laserReplies(laser, host, 6);  // the acknowledgement (a reply, not streamed) + 5 scans
+  ASSERT_EQ(replies.size(), 6u);
+  server->setFrameRecording(SimDevice::Laser, 0);  // stop recording; what was kept stays until taken
+  const auto frames = server->takeSentFrames(SimDevice::Laser);
+  ASSERT_EQ(frames.size(), 3u);  // the bound
+  for (const auto& frame : frames) {
+    EXPECT_EQ(frame.fate, FrameFate::Intact);
+    scip2::HostParser alone;
+    const auto parsed = alone.feed(frame.bytes);
+    ASSERT_EQ(parsed.size(), 1u);
+    EXPECT_TRUE(scip2::parseScan(parsed[0]).has_value());
+  }
+  const SimDeviceStats stats = server->stats(SimDevice::Laser);
+  EXPECT_GE(stats.frames_streamed, 5u);
+  EXPECT_EQ(stats.frames_intact, stats.frames_streamed);
+  EXPECT_EQ(stats.frames_corrupted + stats.frames_after_garbage, 0u);
+  EXPECT_TRUE(server->takeSentFrames(SimDevice::Laser).empty());  // handed over
+}
+
 TEST(SimDeviceServer, RejectsANonPositiveTimeScale) {
   World world;
   SimServerOptions options;

@@ -1,8 +1,9 @@
 add_library(slamr_slam
   branch_and_bound_matcher.cpp
-  loop_closure_report.cpp
+  input_guard.cpp
   likelihood_field.cpp
   loop_closure.cpp
+  loop_closure_report.cpp
   map_update.cpp
   object_centre.cpp
   occupancy_grid.cpp
@@ -16,6 +17,7 @@ target_link_libraries(slamr_slam PUBLIC slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(slam_test
   SOURCES
+    input_guard_test.cpp
     loop_closure_report_test.cpp
     loop_closure_test.cpp
     map_update_test.cpp
@@ -24,6 +26,7 @@ slamr_add_gtest(slam_test
     pose_graph_test.cpp
     rfid_landmarks_test.cpp
     scan_matcher_test.cpp
+    slam_r_estimator_bad_input_test.cpp
     slam_r_estimator_loop_test.cpp
     slam_r_estimator_test.cpp
   LIBS slamr_slam)

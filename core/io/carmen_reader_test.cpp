@@ -223,11 +223,18 @@ TEST(CarmenReader, OptionsCanDropOdometryAndTags) {
 
 TEST(CarmenReader, ReadsOurVersionLine) {
   TempDir dir;
-  CollectedLog messages;
-  auto result = readCarmenLog(dir.write("v.clf", "# SLAMR-CARMEN 7\n" + flaserLine(180, 1.0, {}, {})), {}, messages.sink());
-  ASSERT_TRUE(result);
-  EXPECT_EQ(result->stats.slamr_format_version, 7);
-  EXPECT_TRUE(messages.anyContains("newer"));
+  auto result = readCarmenLog(dir.write("v.clf", "# SLAMR-CARMEN 1\n" + flaserLine(180, 1.0, {}, {})), {}, {});
+  ASSERT_TRUE(result) << result.error().message;
+  EXPECT_EQ(result->stats.slamr_format_version, 1);
+}
+
+// A newer format may hold lines this reader would misread: refused, not guessed at (issue 7).
+TEST(CarmenReader, RefusesALogFromANewerVersion) {
+  TempDir dir;
+  auto result = readCarmenLog(dir.write("v.clf", "# SLAMR-CARMEN 7\n" + flaserLine(180, 1.0, {}, {})), {}, {});
+  ASSERT_FALSE(result);
+  EXPECT_NE(result.error().message.find("v.clf:1: written by a newer SLAM-R (log format version 7"), std::string::npos)
+      << result.error().message;
 }
 
 }  // namespace

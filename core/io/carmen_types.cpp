@@ -5,6 +5,7 @@
 #include <fstream>
 #include <vector>
 
+#include "core/io/carmen_version.h"
 #include "core/io/line_reader.h"
 #include "core/io/text_parse.h"
 
@@ -46,6 +47,18 @@ Result<void> checkText(const std::string& path) {
   return {};
 }
 
+// Our own logs say which format version wrote them; a newer one may mean lines this reader would misread,
+// so it is refused rather than guessed at.
+Result<void> refuseNewerVersion(const std::string& path, std::size_t line_number,
+                                const std::vector<std::string_view>& fields) {
+  if (fields.size() < 3 || fields[0] != "#" || fields[1] != kCarmenVersionTag) return {};
+  const auto version = parseInteger(fields[2]);
+  if (!version || *version <= kCarmenFormatVersion) return {};
+  return makeError(placeOf(path, line_number) + ": written by a newer SLAM-R (log format version " +
+                   std::to_string(*version) + "; this build reads up to " + std::to_string(kCarmenFormatVersion) +
+                   "): not read, update SLAM-R");
+}
+
 }  // namespace
 
 CarmenLineKind classifyCarmenType(std::string_view name) {
@@ -68,6 +81,7 @@ Result<void> sniffCarmenFile(const std::string& path, std::size_t sniff_lines, s
     const auto line = lines->next();
     if (!line) break;
     const auto fields = splitFields(line->text);
+    if (auto newer = refuseNewerVersion(path, line->number, fields); !newer) return newer;
     if (fields.empty() || fields[0].front() == '#') continue;
     ++looked;
     const auto kind = classifyCarmenType(fields[0]);

@@ -82,6 +82,9 @@ Result<MapYaml> parseMapYaml(std::string_view text, const std::string& source) {
     if (line.starts_with("# slamr map v")) {
       const std::string_view rest = line.substr(13);
       if (const auto v = parseInteger(rest.substr(0, rest.find(' ')))) yaml.slamr_version = static_cast<int>(*v);
+      if (yaml.slamr_version > kMapYamlVersion)
+        return makeError(placeOf(source, number) + ": map YAML format v" + std::to_string(yaml.slamr_version) +
+                         " is newer than this program reads (v" + std::to_string(kMapYamlVersion) + ")");
       continue;
     }
     if (line.empty() || line.front() == '#') continue;

@@ -43,5 +43,13 @@ TEST(MapYaml, RefusesAResolutionTooSmallToWrite) {
   EXPECT_TRUE(parseMapYaml("image: m.pgm\nresolution: 0.000001\norigin: [0, 0, 0]\n", "ok.yaml").has_value());
 }
 
+TEST(MapYaml, RefusesANewerVersion) {
+  const auto newer = parseMapYaml("# slamr map v9 (ROS map_server format)\nimage: m.pgm\nresolution: 0.05\n"
+                                  "origin: [0, 0, 0]\n", "new.yaml");
+  ASSERT_FALSE(newer.has_value());
+  EXPECT_NE(newer.error().message.find("new.yaml:1: map YAML format v9 is newer"), std::string::npos)
+      << newer.error().message;
+}
+
 }  // namespace
 }  // namespace slamr

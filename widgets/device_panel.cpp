@@ -77,6 +77,10 @@ void DevicePanel::refreshPorts() {
 
 void DevicePanel::setPort(const QString& port_path) { m_port->setCurrentText(port_path); }
 
+void DevicePanel::setBaudRate(int baud_rate) {
+  if (const int index = m_baud->findData(baud_rate); index >= 0) m_baud->setCurrentIndex(index);
+}
+
 void DevicePanel::onButton() {
   const bool active = m_status.state == DeviceState::Connected || m_status.state == DeviceState::Connecting;
   if (active) {

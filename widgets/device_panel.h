@@ -30,6 +30,7 @@ class DevicePanel : public QGroupBox {
   void setAvailablePorts(const QStringList& ports);  // keeps a typed path that is not among them
   void refreshPorts();                               // from QSerialPortInfo
   void setPort(const QString& port);
+  void setBaudRate(int baud_rate);  // ignored when the panel does not offer it
 
  signals:
   void connectRequested(const QString& device_name, const QString& port, int baud_rate);

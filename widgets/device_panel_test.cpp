@@ -61,6 +61,14 @@ class DevicePanelTest : public QObject {
     panel.findChild<QPushButton*>()->click();
     QCOMPARE(spy.count(), 0);
   }
+
+  void setBaudRateTakesOnlyAnOfferedRate() {
+    DevicePanel panel("Base", {9600, 19200, 38400}, 9600);
+    panel.setBaudRate(38400);
+    QCOMPARE(panel.baudRate(), 38400);
+    panel.setBaudRate(12345);  // not offered: the choice stays
+    QCOMPARE(panel.baudRate(), 38400);
+  }
 };
 
 }  // namespace slamr

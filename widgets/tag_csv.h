@@ -1,10 +1,6 @@
 #pragma once
-// The tag table as CSV, version 1:
-//   # slamr tags v1
-//   id,name,x_m,y_m,reads,last_seen_s
-//   0415A3B2C1,Kitchen door,1.25,-3.40,12,845.2
-// x_m / y_m are empty for a tag never read. Names are quoted when they hold a comma or a quote.
-// A bad line is reported with its number and skipped; the good ones are all kept.
+// The tag table's CSV as the widgets see it: TagEntry (QString) rows over the Qt-free reader and
+// writer in core/io/tag_csv.h, which owns the format (version, quoting, bad-row rules).
 #include <QString>
 #include <QStringList>
 
@@ -14,12 +10,9 @@
 
 namespace slamr {
 
-inline constexpr auto kTagCsvMagic = "# slamr tags v";
-inline constexpr int kTagCsvVersion = 1;
-
 struct TagCsvParse {
   std::vector<TagEntry> entries;
-  QStringList errors;  // "source:line: what is wrong"
+  QStringList errors;  // "source:line: what is wrong", or why the whole file was refused
 };
 
 QString writeTagCsv(const std::vector<TagEntry>& entries);

@@ -43,7 +43,7 @@ class TagPanelTest : public QObject {
     const QString path = dir.filePath("broken.csv");
     QFile file(path);
     QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("# slamr tags v1\nid,name,x_m,y_m,reads,last_seen_s\nAA,Door,1,2,3,4\nBB,oops\nCC,Desk,,,0,0\n");
+    file.write("# slamr tags v1\nid,name,x_m,y_m,reads,last_seen_s\nAA,Door,1,2,3,4\nBB,oops,1\nCC,Desk,,,0,0\n");
     file.close();
     TagTableModel model;
     TagPanel panel(model);

@@ -5,12 +5,25 @@
 
 #include "widgets/tag_commands.h"
 #include "widgets/tag_csv.h"
+#include "widgets/time_text.h"
 
 namespace slamr {
 namespace {
 
 // Names are one line: a newline would break the CSV and the map label.
 QString cleanName(const QString& name) { return name.simplified(); }
+
+QVariant sortValue(const TagEntry& e, int column) {
+  switch (column) {
+    case TagTableModel::IdColumn: return e.tag_id;
+    case TagTableModel::NameColumn: return e.label();
+    case TagTableModel::XColumn: return e.has_position ? QVariant(e.x_m) : QVariant();
+    case TagTableModel::YColumn: return e.has_position ? QVariant(e.y_m) : QVariant();
+    case TagTableModel::ReadsColumn: return e.reads;
+    case TagTableModel::LastSeenColumn: return e.reads > 0 ? QVariant(e.last_seen_s) : QVariant();
+    default: return {};
+  }
+}
 
 }  // namespace
 
@@ -25,6 +38,11 @@ int TagTableModel::columnCount(const QModelIndex& parent) const { return parent.
 QVariant TagTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
   const TagEntry& e = m_entries[static_cast<std::size_t>(index.row())];
+  if (role == SortRole) return sortValue(e, index.column());
+  if (role == Qt::ToolTipRole && index.column() == LastSeenColumn && e.reads > 0) {
+    const QString detail = timeStampDetail(e.last_seen_s);
+    return detail.isEmpty() ? tr("%1 s after the run began").arg(e.last_seen_s, 0, 'f', 3) : detail;
+  }
   const bool unnamed = e.name.isEmpty();
   if (role == Qt::EditRole && index.column() == NameColumn) return e.name;
   if (role == Qt::ForegroundRole && index.column() == NameColumn && unnamed) return QColor(Qt::gray);
@@ -43,7 +61,7 @@ QVariant TagTableModel::data(const QModelIndex& index, int role) const {
     case XColumn: return e.has_position ? QString::number(e.x_m, 'f', 2) : QStringLiteral("—");
     case YColumn: return e.has_position ? QString::number(e.y_m, 'f', 2) : QStringLiteral("—");
     case ReadsColumn: return e.reads;
-    case LastSeenColumn: return e.reads > 0 ? tr("%1 s").arg(e.last_seen_s, 0, 'f', 1) : QStringLiteral("—");
+    case LastSeenColumn: return e.reads > 0 ? timeStampText(e.last_seen_s) : QStringLiteral("—");
     default: return {};
   }
 }

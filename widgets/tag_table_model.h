@@ -17,6 +17,8 @@ class TagTableModel : public QAbstractTableModel {
 
  public:
   enum Column { IdColumn, NameColumn, XColumn, YColumn, ReadsColumn, LastSeenColumn, ColumnCount };
+  // The raw value behind a cell (numbers as numbers, last seen in seconds) for sorting.
+  static constexpr int SortRole = Qt::UserRole;
 
   explicit TagTableModel(QObject* parent = nullptr);
 

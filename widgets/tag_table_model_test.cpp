@@ -1,6 +1,7 @@
 // The tag table: rename reaches the canvas, undo/redo of rename/add/delete, landmark merge,
 // CSV round trip through the model, and selection shared between table and canvas.
 #include <QItemSelectionModel>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -140,6 +141,23 @@ class TagTableModelTest : public QObject {
     QCOMPARE(canvas.selectedTag(), QStringLiteral("X2"));
     selection.setCurrentIndex(model.index(0, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     QCOMPARE(canvas.selectedTag(), QStringLiteral("X1"));
+  }
+
+  void lastSeenReadsAsRunTimeOrClockAndSortsRaw() {
+    TagTableModel model;
+    Landmark epoch = landmark("0E", 0.0, 0.0, 1);
+    epoch.last_seen_s = 1196412800.5;  // a CARMEN ipc timestamp
+    model.mergeLandmarks({landmark("04AB", 1.0, 2.0, 3), epoch});
+    const QModelIndex run_time = model.index(0, TagTableModel::LastSeenColumn);
+    const QModelIndex clock = model.index(1, TagTableModel::LastSeenColumn);
+    QCOMPARE(model.data(run_time).toString(), QStringLiteral("30.0 s"));
+    QVERIFY2(!model.data(clock).toString().contains(QLatin1String("1196412800")), qPrintable(model.data(clock).toString()));
+    QVERIFY(QRegularExpression(QStringLiteral("^\\d\\d:\\d\\d:20$")).match(model.data(clock).toString()).hasMatch());
+    QVERIFY(model.data(clock, Qt::ToolTipRole).toString().contains(QLatin1String("2007-11-")));
+    QCOMPARE(model.data(run_time, TagTableModel::SortRole).toDouble(), 30.0);
+    QCOMPARE(model.data(clock, TagTableModel::SortRole).toDouble(), 1196412800.5);
+    QCOMPARE(model.data(model.index(0, TagTableModel::XColumn), TagTableModel::SortRole).toDouble(), 1.0);
+    QVERIFY(model.exportCsv().contains(QLatin1String("1196412800.500")));  // the CSV keeps the raw seconds
   }
 };
 

@@ -3,6 +3,8 @@ add_library(slamr_workstation_ui STATIC
   main_window.cpp
   status_bar_controller.cpp
   replay_controller.cpp
+  preferences.cpp
+  preferences_dialog.cpp
   device_controller.cpp
   sim_launcher.cpp
   world_tags.cpp
@@ -26,6 +28,9 @@ qt_add_translations(slamr-workstation
 
 slamr_add_qtest(language_test SOURCES language_test.cpp language.cpp LIBS Qt6::Core)
 slamr_add_qtest(main_window_test SOURCES main_window_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(preferences_test SOURCES preferences_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(preferences_dialog_test SOURCES preferences_dialog_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(replay_controller_test SOURCES replay_controller_test.cpp LIBS slamr_workstation_ui)
 
 # End to end against `slamr sim` (found beside this folder as ../slamr/slamr, like the application does).
 slamr_add_qtest(device_controller_test SOURCES device_controller_test.cpp LIBS slamr_workstation_ui)

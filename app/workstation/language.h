@@ -1,6 +1,6 @@
 #pragma once
 // The interface language: the system locale unless the user chose English or Spanish in
-// Settings → Language (stored as "ui/language"; applied at the next start).
+// Edit ▸ Preferences ▸ General (stored as "ui/language"; applied at the next start).
 #include <QSettings>
 #include <QString>
 

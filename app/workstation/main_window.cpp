@@ -1,6 +1,5 @@
 #include "app/workstation/main_window.h"
 
-#include <QActionGroup>
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -13,7 +12,6 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -22,15 +20,15 @@
 #include <QVBoxLayout>
 
 #include "app/workstation/device_controller.h"
-#include "app/workstation/language.h"
+#include "app/workstation/preferences_dialog.h"
 #include "app/workstation/replay_controller.h"
 #include "app/workstation/status_bar_controller.h"
 #include "app/workstation/world_tags.h"
-#include "core/runtime/settings_adapter.h"
 #include "core/runtime/slam_worker_host.h"
 #include "widgets/device_panel.h"
 #include "widgets/log_console.h"
 #include "widgets/map_canvas.h"
+#include "widgets/replay_bar.h"
 #include "widgets/tag_canvas_controller.h"
 #include "widgets/tag_panel.h"
 #include "widgets/tag_table_model.h"
@@ -41,14 +39,13 @@ namespace slamr {
 MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(parent), m_settings(settings) {
   setWindowTitle(tr("SLAM-R Workstation"));
   QStringList problems;
-  m_options = slamOptionsFromSettings(m_settings, &problems);
-  m_replay_speed = m_settings.value(QStringLiteral("replay/speed"), 0.0).toDouble();
 
   m_canvas = new MapCanvas(this);
   setCentralWidget(m_canvas);
   m_tags = new TagTableModel(this);
   m_status = new StatusBarController(*statusBar(), this);
   createDocks();
+  applyPreferences(loadPreferences(m_settings, deviceChoices(), &problems));
   m_host = std::make_unique<SlamWorkerHost>(&createSlamEstimator, m_options);
   m_devices = new DeviceController(*m_host->worker(), m_log->sink(), this);
   m_devices->addPanel(*m_device_panels[0], DeviceRole::Laser);
@@ -60,6 +57,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
                                          m_tag_panel->view(), this);
   connectWorker();
   connectDevices();
+  connectReplayBar();
   createMenus();
   restoreLayout();
   m_host->start();
@@ -84,9 +82,10 @@ void MainWindow::createDocks() {
   simulate->setToolTip(tr("Run the built-in simulator (slamr sim) and connect every device to it"));
   connect(simulate, &QPushButton::clicked, this, &MainWindow::startSimulationWithDialog);
   device_layout->addWidget(simulate);
-  m_device_panels[0] = new DevicePanel(tr("Laser (URG, SCIP 2.0)"), {19200, 57600, 115200, 250000, 500000, 750000}, 115200);
-  m_device_panels[1] = new DevicePanel(tr("RFID reader (ID-12)"), {9600}, 9600);
-  m_device_panels[2] = new DevicePanel(tr("Base (P2OS)"), {9600, 19200, 38400, 57600, 115200}, 9600);
+  const std::vector<DeviceChoice> choices = deviceChoices();
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    m_device_panels[i] = new DevicePanel(choices[i].name, choices[i].baud_rates, choices[i].default_baud_rate);
+  }
   for (DevicePanel* panel : m_device_panels) device_layout->addWidget(panel);
   device_layout->addStretch();
   auto* scroll = new QScrollArea;
@@ -131,6 +130,10 @@ void MainWindow::createMenus() {
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
+  edit->addSeparator();
+  QAction* preferences = edit->addAction(tr("&Preferences…"), QKeySequence::Preferences, this, &MainWindow::editPreferences);
+  preferences->setObjectName(QStringLiteral("preferencesAction"));
+  preferences->setMenuRole(QAction::PreferencesRole);
 
   QMenu* devices = menuBar()->addMenu(tr("&Devices"));
   QAction* simulate = devices->addAction(tr("&Simulate…"), this, &MainWindow::startSimulationWithDialog);
@@ -148,44 +151,66 @@ void MainWindow::createMenus() {
   connect(m_canvas, &MapCanvas::followRobotChanged, follow, &QAction::setChecked);
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
-
-  QMenu* settings = menuBar()->addMenu(tr("&Settings"));
-  createLanguageMenu(*settings->addMenu(tr("&Language")));
-  createSpeedMenu(*settings->addMenu(tr("Replay &speed")));
+  view->addAction(m_replay_bar->toggleViewAction());
 }
 
-void MainWindow::createLanguageMenu(QMenu& menu) {
-  auto* group = new QActionGroup(this);
-  const QString stored = m_settings.value(QLatin1String(kLanguageKey)).toString();
-  const std::pair<QString, QString> choices[] = {
-      {QString(), tr("System default")}, {QStringLiteral("en"), QStringLiteral("English")},
-      {QStringLiteral("es"), QStringLiteral("Español")}};
-  for (const auto& [code, name] : choices) {
-    QAction* action = menu.addAction(name);
-    action->setCheckable(true);
-    action->setChecked(code == stored);
-    group->addAction(action);
-    connect(action, &QAction::triggered, this, [this, code] {
-      m_settings.setValue(QLatin1String(kLanguageKey), code);
-      QMessageBox::information(this, windowTitle(), tr("The language changes the next time the workstation starts."));
-    });
+// The laser, the RFID reader and the base: the panels offer these rates, the preferences their defaults.
+std::vector<DeviceChoice> MainWindow::deviceChoices() const {
+  return {{QStringLiteral("laser"), tr("Laser (URG, SCIP 2.0)"), {19200, 57600, 115200, 250000, 500000, 750000}, 115200},
+          {QStringLiteral("rfid"), tr("RFID reader (ID-12)"), {9600}, 9600},
+          {QStringLiteral("base"), tr("Base (P2OS)"), {9600, 19200, 38400, 57600, 115200}, 9600}};
+}
+
+void MainWindow::editPreferences() {
+  PreferencesDialog dialog(m_settings, deviceChoices(), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  applyPreferences(dialog.preferences());
+  log(int(LogLevel::Info), tr("Preferences saved; SLAM options apply from the next replay or session."));
+}
+
+// The worker keeps the options it runs with: new ones reach it at the next replay or device session (a seek
+// keeps the options of the run it seeks in, so its map stays comparable).
+void MainWindow::applyPreferences(const Preferences& preferences) {
+  m_options = preferences.slam;
+  m_replay_speed = preferences.replay_speed;
+  for (std::size_t i = 0; i < preferences.devices.size() && i < std::size(m_device_panels); ++i) {
+    DevicePanel* panel = m_device_panels[i];
+    if (panel->state() == DeviceState::Connected || panel->state() == DeviceState::Connecting) continue;
+    if (!preferences.devices[i].port.isEmpty()) panel->setPort(preferences.devices[i].port);
+    panel->setBaudRate(preferences.devices[i].baud_rate);
   }
 }
 
-void MainWindow::createSpeedMenu(QMenu& menu) {
-  auto* group = new QActionGroup(this);
-  const std::pair<double, QString> choices[] = {
-      {0.0, tr("As fast as SLAM keeps up")}, {1.0, tr("Real time")}, {5.0, tr("5× real time")}, {20.0, tr("20× real time")}};
-  for (const auto& [speed, name] : choices) {
-    QAction* action = menu.addAction(name);
-    action->setCheckable(true);
-    action->setChecked(speed == m_replay_speed);
-    group->addAction(action);
-    connect(action, &QAction::triggered, this, [this, speed] {
-      m_replay_speed = speed;
-      m_settings.setValue(QStringLiteral("replay/speed"), speed);
-    });
-  }
+void MainWindow::connectReplayBar() {
+  m_replay_bar = new ReplayBar(this);
+  addToolBar(Qt::BottomToolBarArea, m_replay_bar);
+  m_replay_bar->hide();
+  connect(m_replay_bar, &ReplayBar::pauseToggled, this, [this](bool paused) {
+    // Play after the end replays from the start, as a media player does.
+    if (!paused && !m_replay->isRunning() && m_replay->hasSource()) m_replay->seek(0.0);
+    else m_replay->setPaused(paused);
+  });
+  connect(m_replay, &ReplayController::finished, m_replay_bar, [this](const QString&, quint64, bool) {
+    if (!m_replay->isRunning()) m_replay_bar->setPaused(true);  // shows Play
+  });
+  connect(m_replay_bar, &ReplayBar::speedChosen, m_replay, &ReplayController::setSpeed);
+  connect(m_replay_bar, &ReplayBar::seekRequested, m_replay, &ReplayController::seek);
+  connect(m_replay, &ReplayController::pausedChanged, m_replay_bar, &ReplayBar::setPaused);
+  connect(m_replay, &ReplayController::positionChanged, m_replay_bar, &ReplayBar::setPosition);
+  connect(m_replay, &ReplayController::durationKnown, m_replay_bar, &ReplayBar::setDuration);
+  connect(m_replay, &ReplayController::started, m_replay_bar, [this] {
+    m_replay_bar->reset();
+    m_replay_bar->setSpeed(m_replay->speed());
+    m_replay_bar->setPaused(m_replay->isPaused());
+    m_replay_bar->show();
+  });
+  connect(m_replay, &ReplayController::seekStarted, this, [this](double target_s) {
+    m_replay_bar->setPaused(m_replay->isPaused());
+    m_canvas->clear();  // the map is rebuilt from the start of the log
+    m_status->resetRun();
+    m_reported_drops = 0;
+    m_status->setSessionState(tr("seeking to %1 s").arg(target_s, 0, 'f', 1));
+  });
 }
 
 void MainWindow::connectWorker() {
@@ -227,6 +252,7 @@ void MainWindow::connectDevices() {
   connect(m_devices, &DeviceController::sessionStarting, this, [this](const QString& description) {
     m_replay->cancel();
     while (m_replay->isRunning()) QThread::msleep(1);
+    m_replay_bar->hide();  // its seek would reset the worker under the live session
     // Reset before the first live measurement is queued, or the reset would throw it away.
     SlamWorker* worker = m_host->worker();
     const SlamOptions options = m_options;
@@ -331,6 +357,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::restoreLayout() {
   if (!restoreGeometry(m_settings.value(QStringLiteral("ui/geometry")).toByteArray())) resize(1360, 860);
   restoreState(m_settings.value(QStringLiteral("ui/state")).toByteArray());
+  m_replay_bar->hide();  // its place is remembered; it shows again with the next replay
 }
 
 void MainWindow::log(int level, const QString& message) { m_log->appendLine(level, message); }

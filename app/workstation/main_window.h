@@ -5,10 +5,10 @@
 
 #include <memory>
 
+#include "app/workstation/preferences.h"
 #include "app/workstation/sim_launcher.h"
 #include "core/slam/slam_options.h"
 
-class QActionGroup;
 class QSettings;
 
 namespace slamr {
@@ -18,6 +18,7 @@ class DevicePanel;
 class TeleopPad;
 class LogConsole;
 class MapCanvas;
+class ReplayBar;
 class ReplayController;
 class SlamWorkerHost;
 class StatusBarController;
@@ -40,6 +41,8 @@ class MainWindow : public QMainWindow {
   void startSimulation(const slamr::SimulationRequest& request);
   void startSimulationWithDialog();
   void stopDevices();
+  // Edit ▸ Preferences: SLAM options (used from the next run), device defaults, language, replay speed.
+  void editPreferences();
 
  public:
   DeviceController* devices() const { return m_devices; }
@@ -51,8 +54,9 @@ class MainWindow : public QMainWindow {
  private:
   void createDocks();
   void createMenus();
-  void createLanguageMenu(QMenu& menu);
-  void createSpeedMenu(QMenu& menu);
+  void connectReplayBar();
+  void applyPreferences(const Preferences& preferences);
+  std::vector<DeviceChoice> deviceChoices() const;
   void connectWorker();
   void connectDevices();
   void restoreLayout();
@@ -71,6 +75,7 @@ class MainWindow : public QMainWindow {
   DevicePanel* m_device_panels[3] = {nullptr, nullptr, nullptr};
   TeleopPad* m_teleop = nullptr;
   ReplayController* m_replay = nullptr;
+  ReplayBar* m_replay_bar = nullptr;
   double m_replay_speed = 0.0;
   quint64 m_reported_drops = 0;
   bool m_zoom_on_next_map = false;  // the first map of a simulation: zoom in on the room

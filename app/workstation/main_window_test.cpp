@@ -1,8 +1,10 @@
 // The assembled window: File → Open CARMEN log replays through the worker and the map appears;
 // the dock layout is remembered across windows.
+#include <QAction>
 #include <QDockWidget>
 #include <QFile>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -11,7 +13,10 @@
 #include <numbers>
 
 #include "app/workstation/main_window.h"
+#include "app/workstation/replay_controller.h"
+#include "widgets/device_panel.h"
 #include "widgets/map_canvas.h"
+#include "widgets/replay_bar.h"
 #include "widgets/tag_table_model.h"
 
 namespace slamr {
@@ -97,6 +102,45 @@ class MainWindowTest : public QObject {
     window.show();
     QVERIFY(!window.findChild<QDockWidget*>("tagsDock")->isVisibleTo(&window));
     QVERIFY(window.findChild<QDockWidget*>("logDock")->isVisibleTo(&window));
+  }
+
+  void preferencesAndReplayBarAreWired() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    settings.setValue("devices/laser/port", "/dev/pts/42");  // a stored device default reaches the panel
+    settings.setValue("devices/base/baud", 38400);
+    QFile file(dir.filePath("room.clf"));
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(roomLog(40));
+    file.close();
+    MainWindow window(settings);
+    window.show();
+    auto* preferences = window.findChild<QAction*>("preferencesAction");
+    QVERIFY(preferences);
+    QCOMPARE(preferences->shortcut(), QKeySequence(QKeySequence::Preferences));
+    const auto panels = window.findChildren<DevicePanel*>();
+    QCOMPARE(panels.size(), 3);
+    QCOMPARE(panels[0]->port(), QStringLiteral("/dev/pts/42"));
+    QCOMPARE(panels[2]->baudRate(), 38400);
+
+    auto* bar = window.findChild<ReplayBar*>("replayBar");
+    QVERIFY(bar);
+    QVERIFY(!bar->isVisibleTo(&window));  // only while replaying
+    window.openLog(file.fileName());
+    QVERIFY(bar->isVisibleTo(&window));
+    // 40 scans 0.1 s apart; played to the end.
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(bar->duration_s() - 3.9) < 1e-6, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(bar->position_s() - 3.9) < 1e-6, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(bar->isPaused(), 20000);  // at the end the bar offers Play...
+    auto* replay = window.findChild<ReplayController*>();
+    QVERIFY(replay);
+    QSignalSpy seek(replay, &ReplayController::seekStarted);
+    QSignalSpy finished(replay, &ReplayController::finished);
+    bar->findChild<QAction*>("replayPlayPause")->trigger();  // ...which replays from the start
+    QCOMPARE(seek.count(), 1);
+    QCOMPARE(seek.at(0).at(0).toDouble(), 0.0);
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+    QCOMPARE(finished.at(0).at(1).toULongLong(), quint64(40));
   }
 };
 

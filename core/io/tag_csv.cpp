@@ -49,6 +49,9 @@ std::string trimmed(std::string_view s) {
   return std::string(s.substr(b, s.find_last_not_of(" \t\r") - b + 1));
 }
 
+// The column line, or its first columns of a hand-written table ("id,name"): not a tag called "id".
+bool isColumnLine(std::string_view t) { return t.starts_with("id,name") && kColumns.starts_with(t); }
+
 // Fills `r` from a row, or says what is wrong with it.
 std::optional<std::string> parseRow(const std::vector<std::string>& f, TagRecord& r) {
   if (f.size() < 2 || f.size() > 6) return "expected 2 to 6 fields, found " + std::to_string(f.size());
@@ -110,7 +113,7 @@ Result<std::vector<TagRecord>> parseTagCsv(std::string_view text, const std::str
       }
       continue;
     }
-    if (t.empty() || t[0] == '#' || t == kColumns) continue;
+    if (t.empty() || t[0] == '#' || isColumnLine(t)) continue;
     ++st.rows;
     TagRecord r;
     const auto fields = splitCsv(line);

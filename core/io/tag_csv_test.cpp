@@ -37,6 +37,15 @@ TEST(TagCsv, NewerVersionIsRefused) {
   EXPECT_FALSE(parseTagCsv("# slamr tags v9\nAA,uno\n", "t.csv", kLog));
 }
 
+TEST(TagCsv, ShortColumnLineOfAHandWrittenTableIsNotATag) {
+  TagCsvStats stats;
+  auto t = parseTagCsv("id,name\nAA,uno\n", "t.csv", kLog, &stats);
+  ASSERT_TRUE(t);
+  ASSERT_EQ(t->size(), 1u);
+  EXPECT_EQ((*t)[0].tag_id, "AA");
+  EXPECT_EQ(stats.rows, 1u);
+}
+
 TEST(TagCsv, HostileBytesNeverCrash) {
   std::string junk;
   for (int i = 0; i < 5000; ++i) junk += static_cast<char>((i * 7919) % 256);

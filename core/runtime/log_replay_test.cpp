@@ -1,4 +1,5 @@
-// A replay delivers every measurement to the worker even through a tiny queue, and can be cancelled.
+// A replay delivers every measurement to the worker even through a tiny queue, can be cancelled,
+// paused and resumed, sped up while running, and catches up to a point before pacing.
 #include <QTest>
 #include <QThread>
 
@@ -91,6 +92,91 @@ class LogReplayTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(done, 30000);
     QVERIFY(was_cancelled);
     QVERIFY(produced.load() < 10000);
+    host.stop();
+  }
+
+  void pauseHoldsMeasurementsBackAndResumeFinishes() {
+    std::atomic<int> scans{0}, produced{0};
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<CountingEstimator>(scans); }, SlamOptions{});
+    host.start();
+    ReplayOptions options;
+    options.speed = 1.0;  // 100 scans a second: still running when paused
+    LogReplay replay(*host.worker(), options);
+    bool done = false;
+    quint64 finished_count = 0;
+    connect(&replay, &LogReplay::finished, this, [&](quint64 n, bool) {
+      finished_count = n;
+      done = true;
+    });
+    constexpr int kTotal = 20000;
+    QVERIFY(replay.start(countingSource(kTotal, produced)));
+    QTRY_VERIFY_WITH_TIMEOUT(scans.load() > 10, 30000);
+    replay.setPaused(true);
+    QVERIFY(replay.isPaused());
+    // Paused, the replay thread holds the one measurement it has read: produced = delivered + 1.
+    QTRY_VERIFY_WITH_TIMEOUT(host.worker()->stats().queued == 0 && produced.load() == scans.load() + 1, 30000);
+    QVERIFY(!done);
+    const int held_at = scans.load();
+    for (int turn = 0; turn < 10; ++turn) {
+      QTest::qWait(20);
+      QCOMPARE(scans.load(), held_at);
+      QCOMPARE(produced.load(), held_at + 1);
+    }
+    QVERIFY(held_at < kTotal);
+    replay.setSpeed(0.0);  // the rest as fast as the worker goes
+    replay.setPaused(false);
+    QTRY_VERIFY_WITH_TIMEOUT(done, 60000);
+    QCOMPARE(finished_count, quint64(kTotal));
+    QTRY_COMPARE_WITH_TIMEOUT(scans.load(), kTotal, 30000);
+    host.stop();
+  }
+
+  void catchUpIgnoresThePauseThenHolds() {
+    std::atomic<int> scans{0}, produced{0};
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<CountingEstimator>(scans); }, SlamOptions{});
+    host.start();
+    ReplayOptions options;
+    options.speed = 1.0;
+    options.catch_up_to_s = 4.995;  // scans are 0.01 s apart: the first 500 come at once
+    LogReplay replay(*host.worker(), options);
+    double last_position_s = -1.0;
+    connect(&replay, &LogReplay::positionChanged, this, [&](double s) { last_position_s = s; });
+    bool done = false;
+    connect(&replay, &LogReplay::finished, this, [&](quint64, bool) { done = true; });
+    replay.setPaused(true);
+    QVERIFY(replay.start(countingSource(1000, produced)));
+    QTRY_COMPARE_WITH_TIMEOUT(scans.load(), 500, 30000);
+    QTRY_COMPARE_WITH_TIMEOUT(produced.load(), 501, 30000);
+    QTest::qWait(50);
+    QCOMPARE(scans.load(), 500);  // the pause holds once caught up
+    replay.setSpeed(0.0);         // the rest as fast as possible (real time would be another 5 s)
+    replay.setPaused(false);
+    QTRY_VERIFY_WITH_TIMEOUT(done, 30000);
+    QTRY_COMPARE_WITH_TIMEOUT(scans.load(), 1000, 30000);
+    QCOMPARE(last_position_s, 9.99);
+    host.stop();
+  }
+
+  void speedChangeWhileRunningTakesEffect() {
+    std::atomic<int> scans{0}, produced{0};
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<CountingEstimator>(scans); }, SlamOptions{});
+    host.start();
+    ReplayOptions options;
+    options.speed = 1.0;  // 10 000 scans at 100 Hz: 100 s in real time
+    LogReplay replay(*host.worker(), options);
+    bool done = false, was_cancelled = true;
+    connect(&replay, &LogReplay::finished, this, [&](quint64, bool cancelled) {
+      was_cancelled = cancelled;
+      done = true;
+    });
+    QVERIFY(replay.start(countingSource(10000, produced)));
+    QTRY_VERIFY_WITH_TIMEOUT(scans.load() > 0, 30000);
+    QCOMPARE(replay.speed(), 1.0);
+    replay.setSpeed(0.0);
+    QCOMPARE(replay.speed(), 0.0);
+    QTRY_VERIFY_WITH_TIMEOUT(done, 30000);  // far sooner than the 100 s the old speed needed
+    QVERIFY(!was_cancelled);
+    QTRY_COMPARE_WITH_TIMEOUT(scans.load(), 10000, 30000);
     host.stop();
   }
 };

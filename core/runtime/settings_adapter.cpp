@@ -1,83 +1,68 @@
 #include "core/runtime/settings_adapter.h"
 
 #include <array>
+#include <cmath>
 
 namespace slamr {
 namespace {
 
-struct DoubleField {
-  const char* key;
-  double SlamOptions::*member;
-};
-struct IntField {
-  const char* key;
-  int SlamOptions::*member;
-};
-struct BoolField {
-  const char* key;
-  bool SlamOptions::*member;
-};
-
-constexpr std::array kDoubleFields{
-    DoubleField{"slam/resolution_m", &SlamOptions::resolution_m},
-    DoubleField{"slam/initial_size_m", &SlamOptions::initial_size_m},
-    DoubleField{"slam/hole_width_m", &SlamOptions::hole_width_m},
-    DoubleField{"slam/no_return_clip_m", &SlamOptions::no_return_clip_m},
-    DoubleField{"slam/max_range_m", &SlamOptions::max_range_m},
-    DoubleField{"slam/min_travel_m", &SlamOptions::min_travel_m},
-    DoubleField{"slam/min_rotation_rad", &SlamOptions::min_rotation_rad},
-    DoubleField{"slam/search_sigma_xy_m", &SlamOptions::search_sigma_xy_m},
-    DoubleField{"slam/search_sigma_heading_rad", &SlamOptions::search_sigma_heading_rad},
-    DoubleField{"slam/match_point_spacing_m", &SlamOptions::match_point_spacing_m},
-    DoubleField{"slam/max_match_correction_m", &SlamOptions::max_match_correction_m},
-    DoubleField{"slam/max_match_correction_rad", &SlamOptions::max_match_correction_rad},
-    DoubleField{"slam/max_match_distance", &SlamOptions::max_match_distance},
-    DoubleField{"slam/max_odometry_jump_m", &SlamOptions::max_odometry_jump_m},
-    DoubleField{"slam/keyframe_travel_m", &SlamOptions::keyframe_travel_m},
-    DoubleField{"slam/keyframe_rotation_rad", &SlamOptions::keyframe_rotation_rad},
-    DoubleField{"slam/sequential_sigma_xy_m", &SlamOptions::sequential_sigma_xy_m},
-    DoubleField{"slam/sequential_sigma_heading_rad", &SlamOptions::sequential_sigma_heading_rad},
-    DoubleField{"slam/loop_search_radius_m", &SlamOptions::loop_search_radius_m},
-    DoubleField{"slam/loop_min_travel_gap_m", &SlamOptions::loop_min_travel_gap_m},
-    DoubleField{"slam/loop_window_xy_m", &SlamOptions::loop_window_xy_m},
-    DoubleField{"slam/loop_window_heading_rad", &SlamOptions::loop_window_heading_rad},
-    DoubleField{"slam/loop_recent_window_xy_m", &SlamOptions::loop_recent_window_xy_m},
-    DoubleField{"slam/loop_recent_window_heading_rad", &SlamOptions::loop_recent_window_heading_rad},
-    DoubleField{"slam/loop_max_range_m", &SlamOptions::loop_max_range_m},
-    DoubleField{"slam/loop_min_score", &SlamOptions::loop_min_score},
-    DoubleField{"slam/loop_rival_ratio", &SlamOptions::loop_rival_ratio},
-    DoubleField{"slam/loop_sigma_xy_m", &SlamOptions::loop_sigma_xy_m},
-    DoubleField{"slam/loop_sigma_heading_rad", &SlamOptions::loop_sigma_heading_rad},
-    DoubleField{"slam/robust_kernel_width", &SlamOptions::robust_kernel_width},
-    DoubleField{"slam/optimize_min_correction_m", &SlamOptions::optimize_min_correction_m},
-    DoubleField{"slam/optimize_min_correction_rad", &SlamOptions::optimize_min_correction_rad},
-    DoubleField{"slam/rebuild_min_shift_m", &SlamOptions::rebuild_min_shift_m},
-    DoubleField{"slam/rfid_read_range_m", &SlamOptions::rfid_read_range_m},
-    DoubleField{"slam/rfid_mean_read_range_m", &SlamOptions::rfid_mean_read_range_m},
-    DoubleField{"slam/rfid_mount_x_m", &SlamOptions::rfid_mount_x_m},
-    DoubleField{"slam/rfid_mount_y_m", &SlamOptions::rfid_mount_y_m},
-    DoubleField{"slam/rfid_mount_heading_rad", &SlamOptions::rfid_mount_heading_rad},
-    DoubleField{"slam/rfid_read_sigma_m", &SlamOptions::rfid_read_sigma_m},
-    DoubleField{"slam/rfid_max_object_radius_m", &SlamOptions::rfid_max_object_radius_m},
-};
-constexpr std::array kIntFields{
-    IntField{"slam/hit_quality", &SlamOptions::hit_quality},
-    IntField{"slam/no_return_quality", &SlamOptions::no_return_quality},
-    IntField{"slam/search_max_failures", &SlamOptions::search_max_failures},
-    IntField{"slam/search_halve_after", &SlamOptions::search_halve_after},
-    IntField{"slam/search_max_halvings", &SlamOptions::search_max_halvings},
-    IntField{"slam/refine_iterations", &SlamOptions::refine_iterations},
-    IntField{"slam/min_match_points", &SlamOptions::min_match_points},
-    IntField{"slam/loop_search_every", &SlamOptions::loop_search_every},
-    IntField{"slam/loop_recent_keyframes", &SlamOptions::loop_recent_keyframes},
-    IntField{"slam/optimize_iterations", &SlamOptions::optimize_iterations},
-    IntField{"slam/optimize_max_pending", &SlamOptions::optimize_max_pending},
-};
-constexpr std::array kBoolFields{
-    BoolField{"slam/refine_first", &SlamOptions::refine_first},
-    BoolField{"slam/robust_sequential_edges", &SlamOptions::robust_sequential_edges},
-    BoolField{"slam/use_loop_closure", &SlamOptions::use_loop_closure},
-    BoolField{"slam/use_tags", &SlamOptions::use_tags},
+// Ranges are what the estimator can run with, wide enough for any robot we know; 3.1416 rad is π.
+constexpr std::array kFields{
+    SlamOptionField{"slam/resolution_m", &SlamOptions::resolution_m, 0.005, 1.0, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
+    SlamOptionField{"slam/initial_size_m", &SlamOptions::initial_size_m, 1, 2000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
+    SlamOptionField{"slam/hole_width_m", &SlamOptions::hole_width_m, 0.01, 5, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
+    SlamOptionField{"slam/hit_quality", &SlamOptions::hit_quality, 1, 256, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
+    SlamOptionField{"slam/no_return_quality", &SlamOptions::no_return_quality, 0, 256, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
+    SlamOptionField{"slam/no_return_clip_m", &SlamOptions::no_return_clip_m, 0, 100, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
+    SlamOptionField{"slam/max_range_m", &SlamOptions::max_range_m, 0.5, 200, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
+    SlamOptionField{"slam/min_travel_m", &SlamOptions::min_travel_m, 0, 10, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Scan integration")},
+    SlamOptionField{"slam/min_rotation_rad", &SlamOptions::min_rotation_rad, 0, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Scan integration")},
+    SlamOptionField{"slam/search_sigma_xy_m", &SlamOptions::search_sigma_xy_m, 0.001, 2, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/search_sigma_heading_rad", &SlamOptions::search_sigma_heading_rad, 0.001, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/search_max_failures", &SlamOptions::search_max_failures, 0, 100000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/search_halve_after", &SlamOptions::search_halve_after, 1, 10000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/search_max_halvings", &SlamOptions::search_max_halvings, 0, 30, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/refine_iterations", &SlamOptions::refine_iterations, 0, 100, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/refine_first", &SlamOptions::refine_first, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/match_point_spacing_m", &SlamOptions::match_point_spacing_m, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/max_match_correction_m", &SlamOptions::max_match_correction_m, 0.01, 20, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/max_match_correction_rad", &SlamOptions::max_match_correction_rad, 0.01, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/max_match_distance", &SlamOptions::max_match_distance, 0, 65535, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/min_match_points", &SlamOptions::min_match_points, 0, 100000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/max_odometry_jump_m", &SlamOptions::max_odometry_jump_m, 0.1, 1000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/use_loop_closure", &SlamOptions::use_loop_closure, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/keyframe_travel_m", &SlamOptions::keyframe_travel_m, 0.01, 20, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/keyframe_rotation_rad", &SlamOptions::keyframe_rotation_rad, 0.01, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/sequential_sigma_xy_m", &SlamOptions::sequential_sigma_xy_m, 0.0001, 10, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/sequential_sigma_heading_rad", &SlamOptions::sequential_sigma_heading_rad, 0.0001, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_search_every", &SlamOptions::loop_search_every, 1, 1000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_search_radius_m", &SlamOptions::loop_search_radius_m, 0.1, 100, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_min_travel_gap_m", &SlamOptions::loop_min_travel_gap_m, 0, 10000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_window_xy_m", &SlamOptions::loop_window_xy_m, 0.01, 20, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_window_heading_rad", &SlamOptions::loop_window_heading_rad, 0.01, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_recent_window_xy_m", &SlamOptions::loop_recent_window_xy_m, 0.01, 20, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_recent_window_heading_rad", &SlamOptions::loop_recent_window_heading_rad, 0.01, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_recent_keyframes", &SlamOptions::loop_recent_keyframes, 0, 100000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_max_range_m", &SlamOptions::loop_max_range_m, 0.5, 200, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_min_score", &SlamOptions::loop_min_score, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_rival_ratio", &SlamOptions::loop_rival_ratio, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_sigma_xy_m", &SlamOptions::loop_sigma_xy_m, 0.0001, 10, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_sigma_heading_rad", &SlamOptions::loop_sigma_heading_rad, 0.0001, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/robust_kernel_width", &SlamOptions::robust_kernel_width, 0.1, 100, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/robust_sequential_edges", &SlamOptions::robust_sequential_edges, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/optimize_iterations", &SlamOptions::optimize_iterations, 0, 1000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/optimize_min_correction_m", &SlamOptions::optimize_min_correction_m, 0, 10, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/optimize_min_correction_rad", &SlamOptions::optimize_min_correction_rad, 0, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/optimize_max_pending", &SlamOptions::optimize_max_pending, 1, 10000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/rebuild_min_shift_m", &SlamOptions::rebuild_min_shift_m, 0, 10, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/use_tags", &SlamOptions::use_tags, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
+    SlamOptionField{"slam/rfid_read_range_m", &SlamOptions::rfid_read_range_m, 0.01, 10, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
+    SlamOptionField{"slam/rfid_mean_read_range_m", &SlamOptions::rfid_mean_read_range_m, 0, 10, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
+    SlamOptionField{"slam/rfid_mount_x_m", &SlamOptions::rfid_mount_x_m, -5, 5, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
+    SlamOptionField{"slam/rfid_mount_y_m", &SlamOptions::rfid_mount_y_m, -5, 5, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
+    SlamOptionField{"slam/rfid_mount_heading_rad", &SlamOptions::rfid_mount_heading_rad, -3.1416, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
+    SlamOptionField{"slam/rfid_read_sigma_m", &SlamOptions::rfid_read_sigma_m, 0.0001, 5, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
+    SlamOptionField{"slam/rfid_max_object_radius_m", &SlamOptions::rfid_max_object_radius_m, 0.01, 10, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
 };
 
 // Counts an aggregate's fields: the most initialisers `T{...}` accepts.
@@ -94,52 +79,97 @@ constexpr std::size_t fieldCount() {
   }
 }
 
-// Every option is in one table above, plus the seed. A new field stops the build here until it is added.
-static_assert(fieldCount<SlamOptions>() == kDoubleFields.size() + kIntFields.size() + kBoolFields.size() + 1,
-              "SlamOptions changed: add the new field to a table in settings_adapter.cpp");
+// Every option is in the table above, plus the seed. A new field stops the build here until it is added.
+static_assert(fieldCount<SlamOptions>() == kFields.size() + 1,
+              "SlamOptions changed: add the new field to the table in settings_adapter.cpp");
 
-void noteProblem(QStringList* problems, const char* key, const QVariant& value) {
-  if (problems) {
-    problems->append(QStringLiteral("%1: not a number (\"%2\")").arg(QLatin1String(key), value.toString()));
+void note(QStringList* problems, const QString& problem) {
+  if (problems) problems->append(problem);
+}
+
+QString rangeProblem(const SlamOptionField& field, double value) {
+  if (value >= field.min && value <= field.max) return {};
+  return QStringLiteral("%1: %2 is outside [%3, %4]")
+      .arg(QLatin1String(field.key))
+      .arg(value)
+      .arg(field.min)
+      .arg(field.max);
+}
+
+// Reads one field into `options`; a problem (and the default kept) when it is not a usable value.
+void readField(const QSettings& settings, const SlamOptionField& field, SlamOptions& options, QStringList* problems) {
+  const QVariant value = settings.value(QLatin1String(field.key));
+  if (!value.isValid()) return;
+  if (const auto* flag = std::get_if<bool SlamOptions::*>(&field.member)) {
+    options.*(*flag) = value.toBool();
+    return;
   }
+  bool ok = false;
+  const double parsed = value.toDouble(&ok);
+  const auto* integer = std::get_if<int SlamOptions::*>(&field.member);
+  if (!ok || (integer && parsed != std::floor(parsed))) {
+    note(problems, QStringLiteral("%1: not a number (\"%2\")").arg(QLatin1String(field.key), value.toString()));
+    return;
+  }
+  if (const QString problem = rangeProblem(field, parsed); !problem.isEmpty()) {
+    note(problems, problem);
+    return;
+  }
+  if (integer) options.*(*integer) = static_cast<int>(parsed);
+  else options.*std::get<double SlamOptions::*>(field.member) = parsed;
 }
 
 }  // namespace
 
+std::span<const SlamOptionField> slamOptionFields() { return kFields; }
+
+QString slamOptionUnit(const SlamOptionField& field) {
+  const QString key = QLatin1String(field.key);
+  for (const char* unit : {"_m", "_rad", "_s"}) {
+    if (key.endsWith(QLatin1String(unit))) return QLatin1String(unit + 1);
+  }
+  return {};
+}
+
 SlamOptions slamOptionsFromSettings(const QSettings& settings, QStringList* problems) {
   SlamOptions options;
-  for (const auto& field : kDoubleFields) {
-    const QVariant value = settings.value(QLatin1String(field.key));
-    if (!value.isValid()) continue;
-    bool ok = false;
-    const double parsed = value.toDouble(&ok);
-    if (ok) options.*field.member = parsed; else noteProblem(problems, field.key, value);
-  }
-  for (const auto& field : kIntFields) {
-    const QVariant value = settings.value(QLatin1String(field.key));
-    if (!value.isValid()) continue;
-    bool ok = false;
-    const int parsed = value.toInt(&ok);
-    if (ok) options.*field.member = parsed; else noteProblem(problems, field.key, value);
-  }
-  if (const QVariant seed = settings.value(QStringLiteral("slam/seed")); seed.isValid()) {
+  for (const SlamOptionField& field : kFields) readField(settings, field, options, problems);
+  if (const QVariant seed = settings.value(QLatin1String(kSlamSeedKey)); seed.isValid()) {
     bool ok = false;
     const qulonglong parsed = seed.toULongLong(&ok);
-    if (ok) options.seed = parsed; else noteProblem(problems, "slam/seed", seed);
-  }
-  for (const auto& field : kBoolFields) {
-    const QVariant value = settings.value(QLatin1String(field.key));
-    if (value.isValid()) options.*field.member = value.toBool();
+    if (ok) options.seed = parsed;
+    else note(problems, QStringLiteral("%1: not a number (\"%2\")").arg(QLatin1String(kSlamSeedKey), seed.toString()));
   }
   return options;
 }
 
 void writeSlamOptions(QSettings& settings, const SlamOptions& options) {
   settings.setValue(QStringLiteral("slam/version"), kSlamSettingsVersion);
-  for (const auto& field : kDoubleFields) settings.setValue(QLatin1String(field.key), options.*field.member);
-  for (const auto& field : kIntFields) settings.setValue(QLatin1String(field.key), options.*field.member);
-  settings.setValue(QStringLiteral("slam/seed"), static_cast<qulonglong>(options.seed));
-  for (const auto& field : kBoolFields) settings.setValue(QLatin1String(field.key), options.*field.member);
+  for (const SlamOptionField& field : kFields) {
+    std::visit([&](auto member) { settings.setValue(QLatin1String(field.key), options.*member); }, field.member);
+  }
+  settings.setValue(QLatin1String(kSlamSeedKey), static_cast<qulonglong>(options.seed));
+}
+
+QStringList slamOptionProblems(const SlamOptions& options) {
+  QStringList problems;
+  for (const SlamOptionField& field : kFields) {
+    if (std::holds_alternative<bool SlamOptions::*>(field.member)) continue;
+    const double value = std::visit([&](auto member) { return static_cast<double>(options.*member); }, field.member);
+    if (const QString problem = rangeProblem(field, value); !problem.isEmpty()) problems.append(problem);
+  }
+  // Pairs that only make sense one way round: the typical first-read distance lies inside the read
+  // range, and the window used while closures keep coming is the narrower one.
+  if (options.rfid_mean_read_range_m > options.rfid_read_range_m) {
+    problems.append(QStringLiteral("slam/rfid_mean_read_range_m: larger than slam/rfid_read_range_m"));
+  }
+  if (options.loop_recent_window_xy_m > options.loop_window_xy_m) {
+    problems.append(QStringLiteral("slam/loop_recent_window_xy_m: larger than slam/loop_window_xy_m"));
+  }
+  if (options.loop_recent_window_heading_rad > options.loop_window_heading_rad) {
+    problems.append(QStringLiteral("slam/loop_recent_window_heading_rad: larger than slam/loop_window_heading_rad"));
+  }
+  return problems;
 }
 
 }  // namespace slamr

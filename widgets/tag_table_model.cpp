@@ -160,6 +160,14 @@ void TagTableModel::mergeLandmarks(const std::vector<Landmark>& landmarks) {
   if (moved) emit markersChanged();
 }
 
+void TagTableModel::resetEntries(std::vector<TagEntry> entries) {
+  m_undo.clear();  // its commands name rows of the table being replaced
+  beginResetModel();
+  m_entries = std::move(entries);
+  endResetModel();
+  emit markersChanged();
+}
+
 void TagTableModel::applyName(const QString& tag_id, const QString& name) {
   const int row = rowOf(tag_id);
   if (row < 0) return;

@@ -43,6 +43,8 @@ class TagTableModel : public QAbstractTableModel {
 
   // Positions and read counts from the estimator; new ids get a row without a name.
   void mergeLandmarks(const std::vector<Landmark>& landmarks);
+  // Replaces the whole table (a session opened, or a new one) and forgets the undo history.
+  void resetEntries(std::vector<TagEntry> entries);
 
   // The primitive edits the undo commands replay (not for other callers).
   void applyName(const QString& tag_id, const QString& name);

@@ -128,6 +128,18 @@ class TagTableModelTest : public QObject {
     QCOMPARE(target.entries()[0].name, QString());
   }
 
+  void resetReplacesTheTableAndForgetsUndo() {
+    TagTableModel model;
+    QVERIFY(model.addNamedTag("A1", "Old"));
+    QSignalSpy markers(&model, &TagTableModel::markersChanged);
+    model.resetEntries({TagEntry{"B1", "Door", true, 1.0, 2.0, 3, 4.0}, TagEntry{"B2", {}, false, 0, 0, 0, 0}});
+    QCOMPARE(model.rowCount(), 2);
+    QCOMPARE(model.rowOf("A1"), -1);
+    QCOMPARE(model.data(model.index(0, TagTableModel::NameColumn)).toString(), QStringLiteral("Door"));
+    QVERIFY(!model.undoStack()->canUndo());  // the old table's edits cannot be replayed on the new one
+    QCOMPARE(markers.count(), 1);
+  }
+
   void selectionIsSharedBetweenTableAndCanvas() {
     TagTableModel model;
     QItemSelectionModel selection(&model);

@@ -6,9 +6,14 @@ add_library(slamr_workstation_ui STATIC
   device_controller.cpp
   sim_launcher.cpp
   world_tags.cpp
-  language.cpp)
+  language.cpp
+  session_recorder.cpp
+  session_prompts.cpp
+  session_controller.cpp
+  recent_files.cpp
+  session_menu.cpp)
 set_target_properties(slamr_workstation_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_slam slamr_io slamr_devices slamr_sim_world PRIVATE slamr_warnings)
+target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_slam slamr_io slamr_session slamr_devices slamr_sim_world PRIVATE slamr_warnings)
 
 add_executable(slamr-workstation main.cpp)
 target_link_libraries(slamr-workstation PRIVATE slamr_workstation_ui slamr_warnings)
@@ -32,3 +37,13 @@ slamr_add_qtest(device_controller_test SOURCES device_controller_test.cpp LIBS s
 if(TARGET slamr)
   add_dependencies(device_controller_test slamr)
 endif()
+
+# Sessions: save → reopen identical, unsaved-changes prompts, and recovery of a helper process killed
+# with SIGKILL while it records (the helper is the controller as the window assembles it).
+add_library(slamr_session_test_support STATIC session_test_support.cpp ${PROJECT_SOURCE_DIR}/core/io/session/session_test_util.cpp)
+target_link_libraries(slamr_session_test_support PUBLIC slamr_workstation_ui PRIVATE slamr_warnings)
+add_executable(session_record_helper session_record_helper.cpp)
+target_link_libraries(session_record_helper PRIVATE slamr_session_test_support slamr_warnings)
+slamr_add_qtest(session_controller_test SOURCES session_controller_test.cpp LIBS slamr_session_test_support)
+target_compile_definitions(session_controller_test PRIVATE SLAMR_SESSION_HELPER="$<TARGET_FILE:session_record_helper>")
+add_dependencies(session_controller_test session_record_helper)

@@ -97,6 +97,7 @@ void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
   // Measurements go from the device thread straight into the worker's thread-safe queue: the GUI
   // thread never carries them, and the estimator runs on the worker's thread.
   SlamWorker* worker = &m_worker;
+  if (m_tap) wireTap(hub);
   if (auto* laser = hub.laser())
     connect(laser, &devices::HokuyoDriver::scanReceived, worker, &SlamWorker::addScan, Qt::DirectConnection);
   if (auto* rfid = hub.rfid())
@@ -124,6 +125,18 @@ void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
   });
   connect(&hub, &devices::DeviceHub::logMessage, this,
           [this](const QString& message) { logTo(m_log, LogLevel::Info, message.toStdString()); });
+}
+
+// Connected before the worker, so the raw stream is recorded even when SLAM's queue drops a measurement.
+void DeviceController::wireTap(devices::DeviceHub& hub) {
+  const MeasurementTap tap = m_tap;
+  constexpr auto direct = Qt::DirectConnection;
+  if (auto* laser = hub.laser())
+    connect(laser, &devices::HokuyoDriver::scanReceived, laser, [tap](const LaserScan& scan) { tap(scan); }, direct);
+  if (auto* rfid = hub.rfid())
+    connect(rfid, &devices::Id12Driver::tagRead, rfid, [tap](const TagRead& read) { tap(read); }, direct);
+  if (auto* base = hub.base())
+    connect(base, &devices::PioneerDriver::odometryReceived, base, [tap](const OdometryReading& o) { tap(o); }, direct);
 }
 
 void DeviceController::disconnectDevice(DeviceRole role) {

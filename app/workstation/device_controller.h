@@ -7,11 +7,13 @@
 #include <QPointer>
 
 #include <array>
+#include <functional>
 #include <memory>
 
 #include "app/workstation/sim_launcher.h"
 #include "core/common/log_sink.h"
 #include "core/devices/device_types.h"
+#include "core/slam/measurements.h"
 #include "widgets/device_status.h"
 
 namespace slamr {
@@ -30,6 +32,9 @@ inline constexpr int kDeviceRoleCount = 3;
 DeviceState panelState(devices::DeviceState state);
 DeviceStatus panelStatus(const devices::DeviceStatistics& statistics, DeviceStatus status);
 
+// Sees every measurement a device delivers, on the device's thread, before SLAM queues it.
+using MeasurementTap = std::function<void(const Measurement&)>;
+
 class DeviceController : public QObject {
   Q_OBJECT
 
@@ -39,6 +44,8 @@ class DeviceController : public QObject {
 
   void addPanel(DevicePanel& panel, DeviceRole role);
   void attachTeleop(TeleopPad& pad);
+  // The session recorder: set before connecting; it must be thread-safe and outlive the devices.
+  void setMeasurementTap(MeasurementTap tap) { m_tap = std::move(tap); }
 
   // Connects one device (replacing its previous link); time_scale as DeviceHubOptions::time_scale.
   void connectDevice(DeviceRole role, const QString& port, int baud_rate, double time_scale = 1.0);
@@ -68,10 +75,12 @@ class DeviceController : public QObject {
   static int index(DeviceRole role) { return static_cast<int>(role); }
   bool anyConnected() const;
   void wireHub(DeviceRole role, devices::DeviceHub& hub);
+  void wireTap(devices::DeviceHub& hub);
   void setStatus(DeviceRole role, const DeviceStatus& status);
   void onSimulatorReady(const SimulatorPorts& ports);
 
   SlamWorker& m_worker;
+  MeasurementTap m_tap;
   LogSink m_log;
   SimLauncher m_sim;
   SimulationRequest m_sim_request;

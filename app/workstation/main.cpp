@@ -1,6 +1,6 @@
 // slamr-workstation: builds the application, picks the language, shows the main window.
 // Usage: slamr-workstation [--tags table.csv] [--simulate [WORLD] [--drive NAME] [--sim-speed X]]
-//                          [CARMEN log to replay at start]
+//                          [CARMEN log to replay at start | session.slamr to open]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLocale>
@@ -8,6 +8,7 @@
 
 #include "app/workstation/language.h"
 #include "app/workstation/main_window.h"
+#include "app/workstation/session_controller.h"
 #include "app/workstation/sim_launcher.h"
 #include "app/workstation/world_tags.h"
 #include "core/runtime/runtime_types.h"
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription(QCoreApplication::translate("main", "SLAM-R mapping workstation"));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("log"), QCoreApplication::translate("main", "CARMEN log to replay"));
+  parser.addPositionalArgument(QStringLiteral("log"), QCoreApplication::translate("main", "CARMEN log to replay, or a session (.slamr) to open"));
   const QCommandLineOption tags(QStringLiteral("tags"), QCoreApplication::translate("main", "Tag table (CSV) to load"),
                                 QStringLiteral("csv"));
   parser.addOption(tags);
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
 
   slamr::MainWindow window(settings);
   window.show();
+  window.offerSessionRecovery();  // before anything starts recording into the new session
   if (parser.isSet(simulate)) {
     slamr::SimulationRequest request;
     request.world = parser.value(simulate);
@@ -56,6 +58,10 @@ int main(int argc, char** argv) {
   }
   // After the world's suggested names, so the user's table wins.
   if (parser.isSet(tags)) window.importTags(parser.value(tags));
-  if (!parser.positionalArguments().isEmpty()) window.openLog(parser.positionalArguments().front());
+  if (!parser.positionalArguments().isEmpty()) {
+    const QString path = parser.positionalArguments().front();
+    if (path.endsWith(QStringLiteral(".slamr"))) window.sessions()->open(path);
+    else window.openLog(path);
+  }
   return app.exec();
 }

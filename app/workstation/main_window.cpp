@@ -24,6 +24,8 @@
 #include "app/workstation/device_controller.h"
 #include "app/workstation/language.h"
 #include "app/workstation/replay_controller.h"
+#include "app/workstation/session_controller.h"
+#include "app/workstation/session_menu.h"
 #include "app/workstation/status_bar_controller.h"
 #include "app/workstation/world_tags.h"
 #include "core/runtime/settings_adapter.h"
@@ -56,13 +58,19 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
   m_devices->addPanel(*m_device_panels[2], DeviceRole::Base);
   m_devices->attachTeleop(*m_teleop);
   m_replay = new ReplayController(*m_host, m_log->sink(), this);
+  m_session = new SessionController(*m_host->worker(), *m_tags, dialogSessionPrompts(*this, m_settings), m_log->sink(),
+                                    {}, this);
+  m_session->setSlamOptions(m_options);
+  m_devices->setMeasurementTap(m_session->measurementTap());
   m_tag_canvas = new TagCanvasController(*m_tags, *m_tag_panel->view()->selectionModel(), *m_canvas,
                                          m_tag_panel->view(), this);
   connectWorker();
   connectDevices();
+  connectSession();
   createMenus();
   restoreLayout();
   m_host->start();
+  m_session->start();
   for (const QString& problem : problems) log(int(LogLevel::Warning), tr("settings: %1").arg(problem));
   log(int(LogLevel::Info), tr("Ready. File → Open CARMEN log… replays a log through the SLAM worker."));
 }
@@ -116,6 +124,8 @@ void MainWindow::createDocks() {
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  new SessionMenu(*file, *this, *m_session, m_settings, this);
+  file->addSeparator();
   file->addAction(tr("&Open CARMEN log…"), QKeySequence::Open, this, &MainWindow::openLogWithDialog);
   file->addAction(tr("&Stop replay"), this, [this] { m_replay->cancel(); });
   file->addSeparator();
@@ -191,9 +201,14 @@ void MainWindow::createSpeedMenu(QMenu& menu) {
 void MainWindow::connectWorker() {
   SlamWorker* worker = m_host->worker();
   constexpr auto queued = Qt::QueuedConnection;  // the worker lives on its own thread
-  connect(worker, &SlamWorker::mapUpdated, m_canvas, &MapCanvas::setMap, queued);
+  // While a session's stored map is shown (its measurements being replayed), the worker's partial maps wait.
+  connect(worker, &SlamWorker::mapUpdated, m_canvas, [this](GridSnapshotPtr map) {
+    if (!m_session->holdsStoredView()) m_canvas->setMap(std::move(map));
+  }, queued);
   connect(worker, &SlamWorker::poseUpdated, m_canvas, &MapCanvas::setRobotPose, queued);
-  connect(worker, &SlamWorker::trajectoryUpdated, m_canvas, &MapCanvas::setTrajectory, queued);
+  connect(worker, &SlamWorker::trajectoryUpdated, m_canvas, [this](TrajectoryPtr trajectory) {
+    if (!m_session->holdsStoredView()) m_canvas->setTrajectory(std::move(trajectory));
+  }, queued);
   connect(worker, &SlamWorker::laserScanUpdated, m_canvas, &MapCanvas::setLaserScan, queued);
   connect(worker, &SlamWorker::landmarksUpdated, m_tags, [this](LandmarksPtr l) { if (l) m_tags->mergeLandmarks(*l); }, queued);
   connect(worker, &SlamWorker::poseUpdated, m_status, &StatusBarController::onPose, queued);
@@ -227,6 +242,13 @@ void MainWindow::connectDevices() {
   connect(m_devices, &DeviceController::sessionStarting, this, [this](const QString& description) {
     m_replay->cancel();
     while (m_replay->isRunning()) QThread::msleep(1);
+    m_status->setSessionState(description);
+    // A session with measurements (opened, recovered or recorded) keeps its map: mapping continues.
+    if (m_session->continueMapping()) {
+      log(int(LogLevel::Info), tr("Mapping continues in session %1 (File → New session starts a fresh map)")
+                                   .arg(m_session->displayName()));
+      return;
+    }
     // Reset before the first live measurement is queued, or the reset would throw it away.
     SlamWorker* worker = m_host->worker();
     const SlamOptions options = m_options;
@@ -234,7 +256,6 @@ void MainWindow::connectDevices() {
     m_canvas->clear();
     m_status->resetRun();
     m_reported_drops = 0;
-    m_status->setSessionState(description);
   });
   // A simulated room is a few metres wide in a 20 m grid: once its first map is drawn, follow the
   // robot at a closer zoom. Connected after the canvas' own setMap so the fit happens first.
@@ -252,7 +273,46 @@ void MainWindow::connectDevices() {
   });
 }
 
+void MainWindow::connectSession() {
+  connect(m_session, &SessionController::aboutToReplace, this, [this] {
+    m_replay->cancel();
+    while (m_replay->isRunning()) QThread::msleep(1);
+    m_devices->disconnectAll();
+  });
+  connect(m_session, &SessionController::openStarted, this, [this](const QString& path) {
+    m_status->setSessionState(tr("opening %1…").arg(QFileInfo(path).fileName()));
+  });
+  connect(m_session, &SessionController::openFinished, this, [this](const QString& path, bool ok) {
+    if (!ok) m_status->setSessionState(tr("could not open %1").arg(QFileInfo(path).fileName()));
+  });
+  connect(m_session, &SessionController::cleared, this, [this] {
+    m_canvas->clear();
+    m_status->resetRun();
+    m_status->setSessionState(tr("new session"));
+  });
+  connect(m_session, &SessionController::restored, this, [this](GridSnapshotPtr map, TrajectoryPtr trajectory) {
+    m_canvas->clear();
+    m_status->resetRun();
+    if (map) m_canvas->setMap(map);
+    m_canvas->setTrajectory(trajectory);
+    if (!trajectory->empty()) m_canvas->setRobotPose(trajectory->back().time_s, trajectory->back().pose);
+    m_canvas->fitToContent();
+    m_status->setSessionState(tr("session %1").arg(m_session->displayName()));
+  });
+  connect(m_session, &SessionController::rebuildProgress, this, [this](double fraction) {
+    m_status->setSessionState(tr("rebuilding the session %1%").arg(qRound(fraction * 100.0)));
+  });
+  connect(m_session, &SessionController::rebuildFinished, this, [this](quint64 n, bool cancelled) {
+    m_status->setSessionState(tr("session %1").arg(m_session->displayName()));
+    log(int(LogLevel::Info), tr("Session rebuilt from %1 measurement(s)%2").arg(n).arg(cancelled ? tr(" (stopped)") : QString()));
+  });
+}
+
+void MainWindow::offerSessionRecovery() { m_session->offerRecovery(); }
+
 void MainWindow::startSimulation(const SimulationRequest& request) {
+  // A simulated robot starts over at the world's start pose: that is a new session, not a continuation.
+  if (m_session->hasMeasurements() && !m_session->newSession()) return;
   QString error;
   const int named = preloadWorldTagNames(*m_tags, request.world, &error);
   if (named < 0) {
@@ -304,6 +364,7 @@ void MainWindow::stopDevices() {
 }
 
 void MainWindow::openLog(const QString& path) {
+  m_session->yieldWorker();
   if (!m_replay->open(path, m_options, m_replay_speed)) {
     statusBar()->showMessage(tr("Could not open %1 (see the log)").arg(path), 5000);
   }
@@ -321,6 +382,10 @@ void MainWindow::openLogWithDialog() {
 void MainWindow::importTags(const QString& path) { m_tag_panel->importFile(path); }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!m_session->closeSession()) {
+    event->ignore();
+    return;
+  }
   m_replay->cancel();
   m_devices->disconnectAll();
   m_settings.setValue(QStringLiteral("ui/geometry"), saveGeometry());

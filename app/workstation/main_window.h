@@ -19,6 +19,7 @@ class TeleopPad;
 class LogConsole;
 class MapCanvas;
 class ReplayController;
+class SessionController;
 class SlamWorkerHost;
 class StatusBarController;
 class TagCanvasController;
@@ -40,10 +41,13 @@ class MainWindow : public QMainWindow {
   void startSimulation(const slamr::SimulationRequest& request);
   void startSimulationWithDialog();
   void stopDevices();
+  // At start-up: offers to recover a session a crash left unclosed.
+  void offerSessionRecovery();
 
  public:
   DeviceController* devices() const { return m_devices; }
   TagTableModel* tags() const { return m_tags; }
+  SessionController* sessions() const { return m_session; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -55,6 +59,7 @@ class MainWindow : public QMainWindow {
   void createSpeedMenu(QMenu& menu);
   void connectWorker();
   void connectDevices();
+  void connectSession();
   void restoreLayout();
   void log(int level, const QString& message);
 
@@ -71,6 +76,7 @@ class MainWindow : public QMainWindow {
   DevicePanel* m_device_panels[3] = {nullptr, nullptr, nullptr};
   TeleopPad* m_teleop = nullptr;
   ReplayController* m_replay = nullptr;
+  SessionController* m_session = nullptr;
   double m_replay_speed = 0.0;
   quint64 m_reported_drops = 0;
   bool m_zoom_on_next_map = false;  // the first map of a simulation: zoom in on the room

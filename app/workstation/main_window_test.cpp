@@ -1,5 +1,5 @@
 // The assembled window: File → Open CARMEN log replays through the worker and the map appears;
-// the dock layout is remembered across windows.
+// the dock layout is remembered across windows; the title follows the session.
 #include <QDockWidget>
 #include <QFile>
 #include <QSettings>
@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "app/workstation/main_window.h"
+#include "app/workstation/session_controller.h"
 #include "widgets/map_canvas.h"
 #include "widgets/tag_table_model.h"
 
@@ -77,6 +78,20 @@ class MainWindowTest : public QObject {
     window.openLog(dir.filePath("missing.clf"));
     QTest::qWait(50);
     QVERIFY(!window.findChild<MapCanvas*>()->contentBounds());
+  }
+
+  void titleShowsTheSessionAndItsUnsavedMark() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    MainWindow window(settings);
+    QVERIFY(window.windowTitle().contains(window.sessions()->displayName()));
+    QVERIFY(!window.isWindowModified());
+    QVERIFY(window.tags()->addNamedTag("TAG1", "Kitchen door"));
+    QVERIFY(window.isWindowModified());
+    QVERIFY(window.sessions()->saveAs(dir.filePath("kitchen.slamr")));
+    QVERIFY(!window.isWindowModified());
+    QVERIFY(window.windowTitle().contains("kitchen.slamr"));
+    QVERIFY(window.sessions()->closeSession());
   }
 
   void dockLayoutIsRemembered() {

@@ -1,0 +1,519 @@
+#include "app/workstation/session_controller.h"
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QLockFile>
+#include <QStandardPaths>
+#include <QThread>
+#include <QTimer>
+
+#include <algorithm>
+
+#include "app/workstation/session_recorder.h"
+#include "core/io/session/session_reader.h"
+#include "core/io/session/session_save_as.h"
+#include "core/runtime/log_replay.h"
+#include "core/runtime/slam_worker.h"
+#include "widgets/tag_table_model.h"
+
+namespace slamr {
+namespace {
+
+// The user's file a live recording belongs to, so a recovered recording keeps its name.
+constexpr char kDocumentParam[] = "session.document_path";
+const QString kLivePattern = QStringLiteral("recording-*.slamr");
+
+std::string utf8(const QString& s) { return s.toStdString(); }
+
+std::vector<TagRecord> tagRecords(const std::vector<TagEntry>& entries) {
+  std::vector<TagRecord> records;
+  records.reserve(entries.size());
+  for (const TagEntry& e : entries) {
+    records.push_back({utf8(e.tag_id), utf8(e.name), e.has_position, e.x_m, e.y_m, e.reads, e.last_seen_s});
+  }
+  return records;
+}
+
+std::vector<TagEntry> tagEntries(const std::vector<TagRecord>& records) {
+  std::vector<TagEntry> entries;
+  entries.reserve(records.size());
+  for (const TagRecord& r : records) {
+    entries.push_back({QString::fromStdString(r.tag_id), QString::fromStdString(r.name), r.has_position, r.x_m,
+                       r.y_m, r.reads, r.last_seen_s});
+  }
+  return entries;
+}
+
+std::vector<TimedPose> timedPoses(const std::vector<TrajectoryPoint>& points) {
+  std::vector<TimedPose> poses;
+  poses.reserve(points.size());
+  for (const TrajectoryPoint& p : points) poses.push_back({p.time_s, p.pose});
+  return poses;
+}
+
+TrajectoryPtr trajectoryPoints(const std::vector<TimedPose>& poses) {
+  auto points = std::make_shared<std::vector<TrajectoryPoint>>();
+  points->reserve(poses.size());
+  for (const TimedPose& p : poses) points->push_back({p.time_s, p.pose});
+  return points;
+}
+
+// SQLite's WAL files go with the database.
+void removeSessionFiles(const QString& path) {
+  for (const QString& suffix : {QString(), QStringLiteral("-wal"), QStringLiteral("-shm")}) QFile::remove(path + suffix);
+}
+
+std::string paramValue(const KeyValues& params, const char* key) {
+  for (const auto& [k, v] : params)
+    if (k == key) return v;
+  return {};
+}
+
+}  // namespace
+
+// The autosave file being recorded into, and the lock that tells other instances it is in use.
+struct SessionController::Live {
+  QString path;
+  std::shared_ptr<SessionWriter> writer;
+  std::unique_ptr<QLockFile> lock;
+};
+
+SessionController::SessionController(SlamWorker& worker, TagTableModel& tags, SessionPrompts prompts, LogSink log,
+                                     SessionControllerOptions options, QObject* parent)
+    : QObject(parent),
+      m_worker(worker),
+      m_tags(tags),
+      m_prompts(std::move(prompts)),
+      m_log(std::move(log)),
+      m_options(std::move(options)),
+      m_rebuild(std::make_unique<LogReplay>(worker, ReplayOptions{})) {
+  // The first measurement after a save arrives on a device thread: the modified flag is set on ours.
+  m_recorder = std::make_shared<SessionRecorder>(m_log, [this] {
+    QMetaObject::invokeMethod(this, [this] { setModified(true); }, Qt::QueuedConnection);
+  });
+  m_snapshot_timer = new QTimer(this);
+  connect(m_snapshot_timer, &QTimer::timeout, this, &SessionController::writeSnapshots);
+  m_snapshot_timer->start(m_options.snapshot_interval_ms);
+  constexpr auto queued = Qt::QueuedConnection;
+  connect(&worker, &SlamWorker::mapUpdated, this, [this](GridSnapshotPtr map) {
+    m_map = std::move(map);
+    m_map_dirty = true;
+  }, queued);
+  connect(&worker, &SlamWorker::trajectoryUpdated, this, [this](TrajectoryPtr trajectory) {
+    m_trajectory = std::move(trajectory);
+    m_trajectory_dirty = true;
+  }, queued);
+  connect(m_tags.undoStack(), &QUndoStack::indexChanged, this, [this] { onTagsChanged(true); });
+  connect(&m_tags, &QAbstractItemModel::dataChanged, this, [this] { onTagsChanged(false); });
+  connect(&m_tags, &QAbstractItemModel::rowsInserted, this, [this] { onTagsChanged(false); });
+  connect(&m_tags, &QAbstractItemModel::rowsRemoved, this, [this] { onTagsChanged(false); });
+  connect(m_rebuild.get(), &LogReplay::progressChanged, this, &SessionController::rebuildProgress);
+  connect(m_rebuild.get(), &LogReplay::finished, this, &SessionController::onRebuildFinished);
+}
+
+SessionController::~SessionController() {
+  if (m_loader) m_loader->wait();
+  m_rebuild.reset();  // joins the rebuild thread
+  if (!m_live) return;
+  m_recorder->setWriter(nullptr);
+  if (m_modified) writeSnapshots();
+  (void)m_live->writer->close();
+  // Unsaved work stays on disk (closed cleanly); the next start offers it like a crashed recording.
+  if (!m_modified) removeSessionFiles(m_live->path);
+}
+
+std::function<void(const Measurement&)> SessionController::measurementTap() const {
+  return [recorder = m_recorder](const Measurement& m) { recorder->record(m); };
+}
+
+QString SessionController::autosaveDir() const {
+  if (!m_options.autosave_dir.isEmpty()) return m_options.autosave_dir;
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/sessions");
+}
+
+QString SessionController::livePath() const { return m_live ? m_live->path : QString(); }
+
+QString SessionController::displayName() const {
+  return m_document_path.isEmpty() ? tr("Untitled") : QFileInfo(m_document_path).fileName();
+}
+
+bool SessionController::isRebuilding() const { return m_rebuilding; }
+
+Result<QString> SessionController::newLivePath() const {
+  const QString dir = autosaveDir();
+  if (!QDir().mkpath(dir)) return std::unexpected(Error{utf8(tr("cannot create the folder %1").arg(dir))});
+  const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
+  return QStringLiteral("%1/recording-%2-%3.slamr").arg(dir, stamp).arg(QCoreApplication::applicationPid());
+}
+
+Result<std::unique_ptr<SessionController::Live>> SessionController::createLive() {
+  auto path = newLivePath();
+  if (!path) return std::unexpected(path.error());
+  return liveWriter(*path, false);
+}
+
+// Locked first, so another instance looking for leftovers never takes the file for an abandoned one.
+Result<std::unique_ptr<SessionController::Live>> SessionController::liveWriter(const QString& path, bool existing) {
+  auto live = std::make_unique<Live>();
+  live->lock = std::make_unique<QLockFile>(path + QStringLiteral(".lock"));
+  live->lock->setStaleLockTime(0);
+  if (!live->lock->tryLock(0)) return std::unexpected(Error{utf8(tr("%1 is in use by another workstation").arg(path))});
+  auto writer = existing ? SessionWriter::openExisting(utf8(path), m_options.writer)
+                         : SessionWriter::create(utf8(path), m_options.writer);
+  if (!writer) return std::unexpected(writer.error());
+  live->path = path;
+  live->writer = std::move(*writer);
+  return live;
+}
+
+// Makes `live` the file recorded into; the previous live file is closed and removed.
+void SessionController::install(std::unique_ptr<Live> live) {
+  discardLive();
+  m_recorder->setWriter(live->writer);
+  m_live = std::move(live);
+}
+
+void SessionController::discardLive() {
+  if (!m_live) return;
+  m_recorder->setWriter(nullptr);
+  if (auto closed = m_live->writer->close(); !closed) logTo(m_log, LogLevel::Warning, closed.error().message);
+  m_live->writer.reset();
+  removeSessionFiles(m_live->path);
+  m_live.reset();  // unlocks
+}
+
+bool SessionController::start() {
+  auto live = createLive();
+  if (!live) {
+    fail(tr("Cannot record the session: %1").arg(QString::fromStdString(live.error().message)));
+    return false;
+  }
+  install(std::move(*live));
+  m_session_options = m_new_options;
+  (void)m_live->writer->setOptions(m_session_options);
+  emit stateChanged();
+  return true;
+}
+
+bool SessionController::offerRecovery() {
+  QFileInfoList leftovers;
+  for (const QFileInfo& info : QDir(autosaveDir()).entryInfoList({kLivePattern}, QDir::Files, QDir::Time)) {
+    if (info.absoluteFilePath() == QFileInfo(livePath()).absoluteFilePath()) continue;
+    QLockFile lock(info.absoluteFilePath() + QStringLiteral(".lock"));
+    lock.setStaleLockTime(0);  // only a dead owner makes a lock stale, however long a recording runs
+    if (!lock.tryLock(0)) continue;  // another workstation is recording into it
+    lock.unlock();
+    leftovers.append(info);
+  }
+  if (leftovers.isEmpty()) return false;
+  const QString path = leftovers.front().absoluteFilePath();  // the newest; older ones are offered next time
+  auto data = SessionReader::open(utf8(path), m_log);
+  if (!data) {
+    logTo(m_log, LogLevel::Warning, data.error().message);
+    return false;
+  }
+  if (data->measurements.empty() && data->tags.empty()) {  // nothing was recorded: nothing to offer
+    removeSessionFiles(path);
+    QFile::remove(path + QStringLiteral(".lock"));
+    return offerRecovery();
+  }
+  const QString document = QString::fromStdString(paramValue(data->params, kDocumentParam));
+  const QString name = document.isEmpty() ? tr("Untitled") : QFileInfo(document).fileName();
+  // The last commit went to the WAL beside the file (when there is one): that is when recording stopped.
+  QDateTime stopped_at = leftovers.front().lastModified();
+  if (const QFileInfo wal(path + QStringLiteral("-wal")); wal.exists()) stopped_at = std::max(stopped_at, wal.lastModified());
+  if (!m_prompts.recover || !m_prompts.recover(stopped_at, name)) {
+    removeSessionFiles(path);
+    QFile::remove(path + QStringLiteral(".lock"));
+    logTo(m_log, LogLevel::Info, utf8(tr("Discarded the unclosed recording %1").arg(path)));
+    return false;
+  }
+  auto live = liveWriter(path, true);
+  if (!live) {
+    fail(tr("Cannot recover %1: %2").arg(path, QString::fromStdString(live.error().message)));
+    return false;
+  }
+  emit aboutToReplace();
+  cancelRebuild();
+  install(std::move(*live));
+  m_document_path = document;
+  logTo(m_log, LogLevel::Info,
+        utf8(tr("Recovered %1 measurement(s) and %2 tag(s) from %3")
+                 .arg(data->measurements.size()).arg(data->tags.size()).arg(path)));
+  restore(std::move(*data));
+  setModified(true);  // recovered work is not in the user's file yet
+  return true;
+}
+
+bool SessionController::newSession() {
+  if (!confirmReplace()) return false;
+  auto live = createLive();
+  if (!live) {
+    fail(tr("Cannot start a new session: %1").arg(QString::fromStdString(live.error().message)));
+    return false;
+  }
+  emit aboutToReplace();
+  cancelRebuild();
+  install(std::move(*live));
+  m_document_path.clear();
+  m_session_options = m_new_options;
+  (void)m_live->writer->setOptions(m_session_options);
+  m_stored_measurements = 0;
+  m_holding_view = false;
+  m_restoring_tags = true;
+  m_tags.resetEntries({});
+  m_restoring_tags = false;
+  resetWorker(m_session_options);
+  m_map.reset();
+  m_trajectory.reset();
+  m_map_dirty = m_trajectory_dirty = false;
+  m_modified = false;
+  emit cleared();
+  emit stateChanged();
+  return true;
+}
+
+// The slow part of Open, done off the GUI thread: read the file and copy it to be the new live recording.
+struct SessionController::Loaded {
+  QString path;
+  QString live_path;
+  int generation = 0;
+  Result<SessionData> data = makeError({});
+  Result<void> copied = makeError({});
+};
+
+bool SessionController::open(const QString& path) {
+  if (m_loader && m_loader->isRunning()) return false;
+  if (!confirmReplace()) return false;
+  auto live_path = newLivePath();
+  if (!live_path) {
+    fail(tr("Cannot open the session %1: %2").arg(path, QString::fromStdString(live_path.error().message)));
+    return false;
+  }
+  auto loaded = std::make_shared<Loaded>();
+  loaded->path = path;
+  loaded->live_path = *live_path;
+  loaded->generation = ++m_load_generation;
+  m_loader.reset(QThread::create([loaded, log = m_log] {
+    loaded->data = SessionReader::open(utf8(loaded->path), log);
+    // Recording goes on in a copy: the user's file changes only when they save.
+    if (loaded->data) loaded->copied = saveSessionAs(utf8(loaded->path), utf8(loaded->live_path));
+  }));
+  connect(m_loader.get(), &QThread::finished, this, [this, loaded] { finishOpen(*loaded); });
+  emit openStarted(path);
+  m_loader->start();
+  return true;
+}
+
+void SessionController::finishOpen(Loaded& loaded) {
+  const QString& path = loaded.path;
+  if (loaded.generation != m_load_generation) {  // the session was closed meanwhile
+    removeSessionFiles(loaded.live_path);
+    return;
+  }
+  Result<std::unique_ptr<Live>> live = makeError({});
+  if (!loaded.data) live = std::unexpected(loaded.data.error());
+  else if (!loaded.copied) live = std::unexpected(loaded.copied.error());
+  else live = liveWriter(loaded.live_path, true);
+  if (!live) {
+    removeSessionFiles(loaded.live_path);
+    fail(tr("Cannot open the session: %1").arg(QString::fromStdString(live.error().message)));
+    emit openFinished(path, false);
+    return;
+  }
+  SessionData& data = *loaded.data;
+  emit aboutToReplace();
+  cancelRebuild();
+  install(std::move(*live));
+  m_document_path = QFileInfo(path).absoluteFilePath();
+  (void)m_live->writer->setParam(kDocumentParam, utf8(m_document_path));
+  logTo(m_log, LogLevel::Info,
+        utf8(tr("Opened %1: %2 measurement(s), %3 tag(s)").arg(path).arg(data.measurements.size()).arg(data.tags.size())));
+  restore(std::move(data));
+  m_modified = false;
+  m_recorder->markSaved();
+  emit stateChanged();
+  emit fileUsed(m_document_path);
+  emit openFinished(path, true);
+}
+
+bool SessionController::openWithDialog() {
+  const QString path = m_prompts.openPath ? m_prompts.openPath() : QString();
+  return !path.isEmpty() && open(path);
+}
+
+// Shows the stored view at once, then rebuilds the estimator from the stored measurements.
+void SessionController::restore(SessionData data) {
+  m_restoring_tags = true;
+  m_tags.resetEntries(tagEntries(data.tags));
+  m_restoring_tags = false;
+  m_session_options = data.options;
+  resetWorker(m_session_options);
+  GridSnapshotPtr map = data.map ? std::make_shared<const GridSnapshot>(std::move(*data.map)) : nullptr;
+  TrajectoryPtr trajectory = trajectoryPoints(data.trajectory);
+  m_map.reset();
+  m_trajectory.reset();
+  m_map_dirty = m_trajectory_dirty = false;
+  m_stored_measurements = data.measurements.size();
+  m_holding_view = map != nullptr || !data.trajectory.empty() || !data.measurements.empty();
+  emit restored(map, trajectory);
+  if (!data.measurements.empty()) startRebuild(std::move(data.measurements));
+}
+
+void SessionController::startRebuild(std::vector<Measurement> measurements) {
+  struct Stream {
+    std::vector<Measurement> items;
+    std::size_t next = 0;
+  };
+  auto stream = std::make_shared<Stream>(Stream{std::move(measurements), 0});
+  MeasurementSource source;
+  source.next = [stream]() -> std::optional<Measurement> {
+    if (stream->next >= stream->items.size()) return std::nullopt;
+    return stream->items[stream->next++];
+  };
+  source.fraction = [stream] { return static_cast<double>(stream->next) / static_cast<double>(stream->items.size()); };
+  m_rebuilding = true;
+  ++m_rebuilds_pending;
+  m_rebuild->start(std::move(source));
+}
+
+void SessionController::onRebuildFinished(quint64 measurements, bool cancelled) {
+  if (--m_rebuilds_pending > 0) return;  // a cancelled rebuild's late report
+  m_rebuilding = false;
+  emit rebuildFinished(measurements, cancelled);
+  if (!cancelled) releaseViewWhenIdle();
+}
+
+// The replay has handed everything over; the worker may still be working through its queue.
+void SessionController::releaseViewWhenIdle() {
+  if (m_rebuilding || !m_holding_view) return;
+  if (m_worker.stats().queued > 0) {
+    QTimer::singleShot(50, this, &SessionController::releaseViewWhenIdle);
+    return;
+  }
+  m_holding_view = false;
+  QMetaObject::invokeMethod(&m_worker, &SlamWorker::flush, Qt::QueuedConnection);  // publishes the rebuilt state
+}
+
+void SessionController::cancelRebuild() {
+  if (!m_rebuild->isRunning()) return;
+  m_rebuild->cancel();
+  while (m_rebuild->isRunning()) QThread::msleep(1);  // the replay thread notices within one step
+  m_rebuilding = false;
+}
+
+bool SessionController::continueMapping() {
+  if (m_rebuilding) {
+    logTo(m_log, LogLevel::Warning, utf8(tr("Devices started before the session was rebuilt: mapping goes on from "
+                                             "the part replayed so far")));
+  }
+  yieldWorker();
+  return hasMeasurements();
+}
+
+bool SessionController::hasMeasurements() const { return m_stored_measurements > 0 || m_recorder->recorded() > 0; }
+
+void SessionController::yieldWorker() {
+  cancelRebuild();
+  m_holding_view = false;
+}
+
+bool SessionController::confirmReplace() {
+  if (!m_modified || !m_prompts.unsaved) return true;
+  switch (m_prompts.unsaved(displayName())) {
+    case UnsavedChoice::Save: return save();
+    case UnsavedChoice::Discard: return true;
+    case UnsavedChoice::Cancel: return false;
+  }
+  return false;
+}
+
+bool SessionController::save() {
+  if (m_document_path.isEmpty()) return saveAsWithDialog();
+  return saveTo(m_document_path);
+}
+
+bool SessionController::saveAs(const QString& path) { return !path.isEmpty() && saveTo(QFileInfo(path).absoluteFilePath()); }
+
+bool SessionController::saveAsWithDialog() {
+  const QString suggested = m_document_path.isEmpty() ? tr("session.slamr") : QFileInfo(m_document_path).fileName();
+  const QString path = m_prompts.savePath ? m_prompts.savePath(suggested) : QString();
+  return saveAs(path);
+}
+
+bool SessionController::saveTo(const QString& path) {
+  if (!m_live) return false;
+  m_recorder->drain();  // everything recorded up to now goes into the copy
+  writeTags();
+  writeSnapshots();
+  (void)m_live->writer->setParam(kDocumentParam, utf8(path));
+  if (auto saved = m_live->writer->saveAs(utf8(path)); !saved) {
+    fail(tr("Cannot save the session: %1").arg(QString::fromStdString(saved.error().message)));
+    return false;
+  }
+  m_document_path = path;
+  m_recorder->markSaved();
+  m_modified = false;
+  logTo(m_log, LogLevel::Info, utf8(tr("Session saved to %1").arg(path)));
+  emit stateChanged();
+  emit fileUsed(path);
+  return true;
+}
+
+bool SessionController::closeSession() {
+  if (!confirmReplace()) return false;
+  if (m_loader) m_loader->wait();
+  ++m_load_generation;  // an Open still to be finished is dropped
+  cancelRebuild();
+  discardLive();
+  m_modified = false;
+  return true;
+}
+
+void SessionController::onTagsChanged(bool user_edit) {
+  if (m_restoring_tags || !m_live) return;
+  writeTags();
+  // Only the user's edits count: merged positions follow from measurements, which count themselves
+  // (and those replayed from the file are not a change at all).
+  if (user_edit) setModified(true);
+}
+
+void SessionController::writeTags() {
+  if (!m_live) return;
+  if (auto written = m_live->writer->setTags(tagRecords(m_tags.entries())); !written)
+    logTo(m_log, LogLevel::Error, "session: " + written.error().message);
+}
+
+// The stored map and trajectory stay until the rebuilt ones replace them.
+void SessionController::writeSnapshots() {
+  if (!m_live || m_holding_view) return;
+  if (m_map_dirty && m_map) {
+    if (auto written = m_live->writer->setMap(*m_map); !written) logTo(m_log, LogLevel::Error, written.error().message);
+    m_map_dirty = false;
+  }
+  if (m_trajectory_dirty && m_trajectory) {
+    if (auto written = m_live->writer->setTrajectory(timedPoses(*m_trajectory)); !written)
+      logTo(m_log, LogLevel::Error, written.error().message);
+    m_trajectory_dirty = false;
+  }
+}
+
+void SessionController::setModified(bool modified) {
+  if (m_modified == modified) return;
+  m_modified = modified;
+  emit stateChanged();
+}
+
+void SessionController::resetWorker(const SlamOptions& options) {
+  SlamWorker* worker = &m_worker;
+  QMetaObject::invokeMethod(worker, [worker, options] { worker->reset(options); }, Qt::BlockingQueuedConnection);
+}
+
+void SessionController::fail(const QString& message) {
+  logTo(m_log, LogLevel::Error, utf8(message));
+  if (m_prompts.error) m_prompts.error(message);
+}
+
+}  // namespace slamr

@@ -1,0 +1,141 @@
+#pragma once
+// File → New / Open / Save / Save As and crash recovery. The live session is always recorded into an
+// autosave file (crash-safe, see docs/session_format.md); Save and Save As copy it atomically to the
+// user's file, Open copies the user's file into a new autosave file and continues it there, so the
+// user's file changes only when they save. Opening shows the stored map, trajectory and tags at once and
+// replays the stored measurements through the worker to rebuild the estimator, so mapping can go on.
+#include <QObject>
+#include <QString>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "app/workstation/session_prompts.h"
+#include "core/common/log_sink.h"
+#include "core/io/session/session_writer.h"
+#include "core/runtime/runtime_types.h"
+#include "core/slam/slam_options.h"
+
+class QLockFile;
+class QThread;
+class QTimer;
+
+namespace slamr {
+
+class LogReplay;
+class SessionRecorder;
+class SlamWorker;
+class TagTableModel;
+struct SessionData;
+
+struct SessionControllerOptions {
+  QString autosave_dir;             // live recordings; empty: <AppDataLocation>/sessions
+  int snapshot_interval_ms = 5000;  // trajectory and map are written this often; tags on every change
+  SessionWriterOptions writer;      // its commit interval is the most a crash can lose
+};
+
+class SessionController : public QObject {
+  Q_OBJECT
+
+ public:
+  // `worker` must live on its own thread (it is reset with a blocking queued call).
+  SessionController(SlamWorker& worker, TagTableModel& tags, SessionPrompts prompts, LogSink log,
+                    SessionControllerOptions options = {}, QObject* parent = nullptr);
+  ~SessionController() override;  // closes the live file; an unmodified one is removed
+
+  // For DeviceController::setMeasurementTap: thread-safe, and keeps the recorder alive while held.
+  std::function<void(const Measurement&)> measurementTap() const;
+
+  // The options a new session records (and the worker is reset with).
+  void setSlamOptions(const SlamOptions& options) { m_new_options = options; }
+  const SlamOptions& sessionOptions() const { return m_session_options; }
+
+  bool start();          // the first, empty live session; call once
+  bool offerRecovery();  // a recording another run left behind: ask, then recover or discard it
+  bool newSession();     // false when the user cancels or the file cannot be created
+  // Reads and copies the file off the GUI thread: true when that started; openFinished() tells the outcome.
+  bool open(const QString& path);
+  bool openWithDialog();
+  bool save();
+  bool saveAs(const QString& path);
+  bool saveAsWithDialog();
+  bool closeSession();   // on quit: asks about unsaved changes; true = close (the live file is removed)
+
+  QString documentPath() const { return m_document_path; }  // empty until saved or opened
+  QString displayName() const;
+  QString livePath() const;
+  bool isModified() const { return m_modified; }
+  // The view shows a stored map (being rebuilt, or a session without measurements): keep the worker's
+  // maps and trajectories off the canvas until this is false.
+  bool holdsStoredView() const { return m_holding_view; }
+  bool isRebuilding() const;
+  // Devices are starting: true when the worker's state belongs to this session and must be kept
+  // (mapping continues); stops a rebuild still running and releases the stored view.
+  bool continueMapping();
+  bool hasMeasurements() const;  // stored in the opened file or recorded since
+  // Another feed (a CARMEN replay) takes over the worker: stop the rebuild and release the stored view.
+  void yieldWorker();
+  void cancelRebuild();
+
+ signals:
+  void openStarted(const QString& path);
+  void openFinished(const QString& path, bool ok);  // ok: the session is shown and being rebuilt
+  void aboutToReplace();  // stop devices and replays now: the worker is about to be reset
+  void cleared();         // a new, empty session
+  void restored(slamr::GridSnapshotPtr map, slamr::TrajectoryPtr trajectory);  // show at once
+  void rebuildProgress(double fraction);
+  void rebuildFinished(quint64 measurements, bool cancelled);
+  void stateChanged();    // name or modified flag
+  void fileUsed(const QString& path);  // opened or saved: for the recent files
+
+ private:
+  struct Live;
+  struct Loaded;
+  Result<QString> newLivePath() const;
+  Result<std::unique_ptr<Live>> createLive();
+  Result<std::unique_ptr<Live>> liveWriter(const QString& path, bool existing);
+  void install(std::unique_ptr<Live> live);
+  void discardLive();
+  void finishOpen(Loaded& loaded);
+  void restore(SessionData data);
+  void startRebuild(std::vector<Measurement> measurements);
+  void onRebuildFinished(quint64 measurements, bool cancelled);
+  void releaseViewWhenIdle();
+  bool confirmReplace();
+  bool saveTo(const QString& path);
+  void writeTags();
+  void writeSnapshots();
+  void onTagsChanged(bool user_edit);
+  void setModified(bool modified);
+  void resetWorker(const SlamOptions& options);
+  void fail(const QString& message);
+  QString autosaveDir() const;
+
+  SlamWorker& m_worker;
+  TagTableModel& m_tags;
+  SessionPrompts m_prompts;
+  LogSink m_log;
+  SessionControllerOptions m_options;
+  std::shared_ptr<SessionRecorder> m_recorder;
+  std::unique_ptr<Live> m_live;
+  std::unique_ptr<LogReplay> m_rebuild;
+  std::unique_ptr<QThread> m_loader;  // Open's read and copy
+  int m_load_generation = 0;
+  QTimer* m_snapshot_timer = nullptr;
+  SlamOptions m_new_options;
+  SlamOptions m_session_options;
+  QString m_document_path;
+  GridSnapshotPtr m_map;
+  TrajectoryPtr m_trajectory;
+  bool m_map_dirty = false;
+  bool m_trajectory_dirty = false;
+  bool m_modified = false;
+  bool m_holding_view = false;
+  bool m_rebuilding = false;
+  bool m_restoring_tags = false;
+  std::uint64_t m_stored_measurements = 0;  // replayed from the opened file
+  int m_rebuilds_pending = 0;
+};
+
+}  // namespace slamr

@@ -1,0 +1,33 @@
+#pragma once
+// Shared by the session tests and their recording helper: the measurement stream a session records, and
+// a controller assembled the way the window assembles it (worker thread, tag table, landmark merges).
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+#include "app/workstation/session_controller.h"
+#include "core/runtime/slam_worker_host.h"
+#include "core/slam/measurements.h"
+#include "widgets/tag_table_model.h"
+
+namespace slamr::testing {
+
+// A robot creeping through tests/support/synthetic_room.h: odometry, a scan, and every fifth step a tag read
+// (tags "TAG0" … "TAG3"). Element i is the same on every call.
+Measurement roomMeasurement(int i);
+std::vector<Measurement> roomStream(int count);
+
+struct SessionRig {
+  SessionRig(const QString& autosave_dir, SessionPrompts prompts, const SlamOptions& options = {});
+  ~SessionRig();
+  // Into the session (as the devices' tap does) and into the worker.
+  void feed(const Measurement& measurement);
+
+  std::unique_ptr<SlamWorkerHost> host;
+  std::unique_ptr<TagTableModel> tags;
+  std::unique_ptr<SessionController> sessions;
+  std::function<void(const Measurement&)> tap;
+};
+
+}  // namespace slamr::testing

@@ -24,6 +24,8 @@
 #include "app/workstation/export_controller.h"
 #include "app/workstation/preferences_dialog.h"
 #include "app/workstation/replay_controller.h"
+#include "app/workstation/session_controller.h"
+#include "app/workstation/session_menu.h"
 #include "app/workstation/status_bar_controller.h"
 #include "app/workstation/world_tags.h"
 #include "core/runtime/slam_worker_host.h"
@@ -55,6 +57,10 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
   m_devices->addPanel(*m_device_panels[2], DeviceRole::Base);
   m_devices->attachTeleop(*m_teleop);
   m_replay = new ReplayController(*m_host, m_log->sink(), this);
+  m_session = new SessionController(*m_host->worker(), *m_tags, dialogSessionPrompts(*this, m_settings), m_log->sink(),
+                                    {}, this);
+  m_session->setSlamOptions(m_options);
+  m_devices->setMeasurementTap(m_session->measurementTap());
   m_tag_canvas = new TagCanvasController(*m_tags, *m_tag_panel->view()->selectionModel(), *m_canvas,
                                          m_tag_panel->view(), this);
   m_export = new ExportController(*m_tags, m_settings, this);
@@ -62,9 +68,11 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
   connectWorker();
   connectDevices();
   connectReplayBar();
+  connectSession();
   createMenus();
   restoreLayout();
   m_host->start();
+  m_session->start();
   for (const QString& problem : problems) log(int(LogLevel::Warning), tr("settings: %1").arg(problem));
   log(int(LogLevel::Info), tr("Ready. File → Open CARMEN log… replays a log through the SLAM worker."));
 }
@@ -119,6 +127,8 @@ void MainWindow::createDocks() {
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  new SessionMenu(*file, *this, *m_session, m_settings, this);
+  file->addSeparator();
   file->addAction(tr("&Open CARMEN log…"), QKeySequence::Open, this, &MainWindow::openLogWithDialog);
   file->addAction(tr("&Stop replay"), this, [this] { m_replay->cancel(); });
   file->addSeparator();
@@ -178,6 +188,7 @@ void MainWindow::editPreferences() {
 // keeps the options of the run it seeks in, so its map stays comparable).
 void MainWindow::applyPreferences(const Preferences& preferences) {
   m_options = preferences.slam;
+  if (m_session) m_session->setSlamOptions(m_options);  // a session records the options its run used
   m_replay_speed = preferences.replay_speed;
   for (std::size_t i = 0; i < preferences.devices.size() && i < std::size(m_device_panels); ++i) {
     DevicePanel* panel = m_device_panels[i];
@@ -222,9 +233,14 @@ void MainWindow::connectReplayBar() {
 void MainWindow::connectWorker() {
   SlamWorker* worker = m_host->worker();
   constexpr auto queued = Qt::QueuedConnection;  // the worker lives on its own thread
-  connect(worker, &SlamWorker::mapUpdated, m_canvas, &MapCanvas::setMap, queued);
+  // While a session's stored map is shown (its measurements being replayed), the worker's partial maps wait.
+  connect(worker, &SlamWorker::mapUpdated, m_canvas, [this](GridSnapshotPtr map) {
+    if (!m_session->holdsStoredView()) m_canvas->setMap(std::move(map));
+  }, queued);
   connect(worker, &SlamWorker::poseUpdated, m_canvas, &MapCanvas::setRobotPose, queued);
-  connect(worker, &SlamWorker::trajectoryUpdated, m_canvas, &MapCanvas::setTrajectory, queued);
+  connect(worker, &SlamWorker::trajectoryUpdated, m_canvas, [this](TrajectoryPtr trajectory) {
+    if (!m_session->holdsStoredView()) m_canvas->setTrajectory(std::move(trajectory));
+  }, queued);
   connect(worker, &SlamWorker::laserScanUpdated, m_canvas, &MapCanvas::setLaserScan, queued);
   connect(worker, &SlamWorker::landmarksUpdated, m_tags, [this](LandmarksPtr l) { if (l) m_tags->mergeLandmarks(*l); }, queued);
   connect(worker, &SlamWorker::poseUpdated, m_status, &StatusBarController::onPose, queued);
@@ -267,6 +283,15 @@ void MainWindow::connectDevices() {
     m_replay->cancel();
     while (m_replay->isRunning()) QThread::msleep(1);
     m_replay_bar->hide();  // its seek would reset the worker under the live session
+    m_status->setSessionState(description);
+    // A live run is evaluated from its own recording (the session's autosave file); a simulation is re-run.
+    if (!m_devices->isSimulating()) m_evaluate->setSource(ClosureSource::session(m_session->livePath().toStdString()));
+    // A session with measurements (opened, recovered or recorded) keeps its map: mapping continues.
+    if (m_session->continueMapping()) {
+      log(int(LogLevel::Info), tr("Mapping continues in session %1 (File → New session starts a fresh map)")
+                                   .arg(m_session->displayName()));
+      return;
+    }
     // Reset before the first live measurement is queued, or the reset would throw it away.
     SlamWorker* worker = m_host->worker();
     const SlamOptions options = m_options;
@@ -274,8 +299,6 @@ void MainWindow::connectDevices() {
     m_canvas->clear();
     m_status->resetRun();
     m_reported_drops = 0;
-    m_status->setSessionState(description);
-    if (!m_devices->isSimulating()) m_evaluate->setSource({});  // a live run without a recording to replay
   });
   // A simulated room is a few metres wide in a 20 m grid: once its first map is drawn, follow the
   // robot at a closer zoom. Connected after the canvas' own setMap so the fit happens first.
@@ -293,7 +316,51 @@ void MainWindow::connectDevices() {
   });
 }
 
+void MainWindow::connectSession() {
+  connect(m_session, &SessionController::aboutToReplace, this, [this] {
+    m_replay->cancel();
+    while (m_replay->isRunning()) QThread::msleep(1);
+    m_devices->disconnectAll();
+  });
+  connect(m_session, &SessionController::openStarted, this, [this](const QString& path) {
+    m_status->setSessionState(tr("opening %1…").arg(QFileInfo(path).fileName()));
+  });
+  connect(m_session, &SessionController::openFinished, this, [this](const QString& path, bool ok) {
+    if (!ok) {
+      m_status->setSessionState(tr("could not open %1").arg(QFileInfo(path).fileName()));
+      return;
+    }
+    // Evaluate ▸ Cycle-closure test replays the opened session's own measurements.
+    m_evaluate->setSource(ClosureSource::session(m_session->livePath().toStdString()));
+  });
+  connect(m_session, &SessionController::cleared, this, [this] {
+    m_canvas->clear();
+    m_status->resetRun();
+    m_status->setSessionState(tr("new session"));
+  });
+  connect(m_session, &SessionController::restored, this, [this](GridSnapshotPtr map, TrajectoryPtr trajectory) {
+    m_canvas->clear();
+    m_status->resetRun();
+    if (map) m_canvas->setMap(map);
+    m_canvas->setTrajectory(trajectory);
+    if (!trajectory->empty()) m_canvas->setRobotPose(trajectory->back().time_s, trajectory->back().pose);
+    m_canvas->fitToContent();
+    m_status->setSessionState(tr("session %1").arg(m_session->displayName()));
+  });
+  connect(m_session, &SessionController::rebuildProgress, this, [this](double fraction) {
+    m_status->setSessionState(tr("rebuilding the session %1%").arg(qRound(fraction * 100.0)));
+  });
+  connect(m_session, &SessionController::rebuildFinished, this, [this](quint64 n, bool cancelled) {
+    m_status->setSessionState(tr("session %1").arg(m_session->displayName()));
+    log(int(LogLevel::Info), tr("Session rebuilt from %1 measurement(s)%2").arg(n).arg(cancelled ? tr(" (stopped)") : QString()));
+  });
+}
+
+void MainWindow::offerSessionRecovery() { m_session->offerRecovery(); }
+
 void MainWindow::startSimulation(const SimulationRequest& request) {
+  // A simulated robot starts over at the world's start pose: that is a new session, not a continuation.
+  if (m_session->hasMeasurements() && !m_session->newSession()) return;
   QString error;
   const int named = preloadWorldTagNames(*m_tags, request.world, &error);
   if (named < 0) {
@@ -348,6 +415,7 @@ void MainWindow::stopDevices() {
 }
 
 void MainWindow::openLog(const QString& path) {
+  m_session->yieldWorker();
   if (!m_replay->open(path, m_options, m_replay_speed)) {
     statusBar()->showMessage(tr("Could not open %1 (see the log)").arg(path), 5000);
   }
@@ -365,6 +433,10 @@ void MainWindow::openLogWithDialog() {
 void MainWindow::importTags(const QString& path) { m_tag_panel->importFile(path); }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!m_session->closeSession()) {
+    event->ignore();
+    return;
+  }
   m_replay->cancel();
   m_devices->disconnectAll();
   m_settings.setValue(QStringLiteral("ui/geometry"), saveGeometry());

@@ -22,6 +22,7 @@ class LogConsole;
 class MapCanvas;
 class ReplayBar;
 class ReplayController;
+class SessionController;
 class SlamWorkerHost;
 class StatusBarController;
 class TagCanvasController;
@@ -45,12 +46,15 @@ class MainWindow : public QMainWindow {
   void stopDevices();
   // Edit ▸ Preferences: SLAM options (used from the next run), device defaults, language, replay speed.
   void editPreferences();
+  // At start-up: offers to recover a session a crash left unclosed.
+  void offerSessionRecovery();
 
  public:
   DeviceController* devices() const { return m_devices; }
   TagTableModel* tags() const { return m_tags; }
   ExportController* exporter() const { return m_export; }
   EvaluateController* evaluator() const { return m_evaluate; }
+  SessionController* sessions() const { return m_session; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -63,6 +67,7 @@ class MainWindow : public QMainWindow {
   std::vector<DeviceChoice> deviceChoices() const;
   void connectWorker();
   void connectDevices();
+  void connectSession();
   void restoreLayout();
   void log(int level, const QString& message);
 
@@ -82,6 +87,7 @@ class MainWindow : public QMainWindow {
   ExportController* m_export = nullptr;      // File ▸ Export
   EvaluateController* m_evaluate = nullptr;  // Evaluate ▸ Cycle-closure test
   ReplayBar* m_replay_bar = nullptr;
+  SessionController* m_session = nullptr;
   double m_replay_speed = 0.0;
   quint64 m_reported_drops = 0;
   bool m_zoom_on_next_map = false;  // the first map of a simulation: zoom in on the room

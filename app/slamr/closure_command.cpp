@@ -25,7 +25,8 @@ const char* kClosureUsage =
     "The paper's cycle-closure test: the readings forward, then reversed, through the same algorithm; prints the\n"
     "distance (mm) between the forward start and the reversed end, and writes DIR/closure.txt, closure.png\n"
     "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml/.png and tags.csv.\n"
-    "With --world the run is simulated in-process and scored against ground truth (ATE, tag position error).\n"
+    "With --world the run is simulated in-process and scored against ground truth (ATE of the forward and backward\n"
+    "runs and of the raw odometry, tag position error).\n"
     "  --sim-seed N\tnoise seed of the simulated run (default 1)\n";
 
 int fail(const std::string& reason) {

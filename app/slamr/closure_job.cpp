@@ -35,6 +35,15 @@ std::vector<Pose2D> posesOf(const std::vector<TimedPose>& t) {
   return out;
 }
 
+// The raw odometry pose of every laser scan that carries one (simulated runs all do).
+std::vector<Pose2D> scanOdometry(const std::vector<Measurement>& measurements) {
+  std::vector<Pose2D> out;
+  for (const Measurement& m : measurements) {
+    if (const auto* scan = std::get_if<LaserScan>(&m); scan && scan->has_odometry) out.push_back(scan->odometry_pose);
+  }
+  return out;
+}
+
 double distance(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
 std::vector<TagError> scoreTags(const std::vector<Landmark>& landmarks, const std::vector<TrueTag>& truth,
@@ -69,6 +78,8 @@ Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& o
   if (input.true_path.size() == r.readings) {
     r.forward_ate = absoluteTrajectoryError(posesOf(r.forward), input.true_path);
     r.backward_ate = absoluteTrajectoryError(posesOf(r.backward), input.true_path);
+    const std::vector<Pose2D> odometry = scanOdometry(input.measurements);
+    if (odometry.size() == r.readings) r.odometry_ate = absoluteTrajectoryError(odometry, input.true_path);
     r.tag_errors = scoreTags(fwd.landmarks, input.true_tags, r.forward_ate->alignment);
   }
   r.landmarks = fwd.landmarks;
@@ -90,6 +101,7 @@ std::string describeClosure(const ClosureResult& r) {
   };
   ate("forward", r.forward_ate);
   ate("backward", r.backward_ate);
+  ate("odometry", r.odometry_ate);
   for (const TagError& t : r.tag_errors) {
     std::snprintf(buf, sizeof buf, "tag %s (%s) error %.1f mm reads %d\n", t.tag_id.c_str(), t.label.c_str(),
                   1000.0 * t.error_m, t.reads);

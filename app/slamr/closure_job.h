@@ -44,6 +44,7 @@ struct ClosureResult {
   double forward_loop_gap_m = 0.0;      // forward end vs forward start (a closed circuit returns to its start)
   std::optional<AbsoluteTrajectoryError> forward_ate;
   std::optional<AbsoluteTrajectoryError> backward_ate;
+  std::optional<AbsoluteTrajectoryError> odometry_ate;  // the scans' raw odometry: the floor SLAM must beat
   std::vector<TagError> tag_errors;
   std::vector<Landmark> landmarks;      // from the forward run
   GridSnapshot map;                     // from the forward run

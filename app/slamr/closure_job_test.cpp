@@ -34,6 +34,11 @@ TEST(Closure, ReversedReplayComesBackToTheStart) {
   EXPECT_LT(r->closure_error_m, 0.10);
   ASSERT_TRUE(r->forward_ate);
   EXPECT_LT(r->forward_ate->mean_m, 0.10);
+  // The simulated odometry is scored too (the floor SLAM must beat): noisy, so not zero, but not lost either.
+  ASSERT_TRUE(r->odometry_ate);
+  EXPECT_GT(r->odometry_ate->max_m, 0.0);
+  EXPECT_LT(r->odometry_ate->mean_m, 0.5);
+  EXPECT_NE(describeClosure(*r).find("odometry ATE"), std::string::npos);
 }
 
 TEST(Closure, TooFewScansIsAnError) {

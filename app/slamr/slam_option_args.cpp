@@ -31,6 +31,10 @@ const std::vector<NumericOption>& numericOptions() {
        [](SlamOptions& o) -> double& { return o.min_rotation_rad; }},
       {"--sigma-xy", "first search step, m", [](SlamOptions& o) -> double& { return o.search_sigma_xy_m; }},
       {"--sigma-heading", "first search step, rad", [](SlamOptions& o) -> double& { return o.search_sigma_heading_rad; }},
+      {"--match-weak-ratio", "keep odometry along match directions weaker than this fraction of the strongest",
+       [](SlamOptions& o) -> double& { return o.match_weak_ratio; }},
+      {"--match-weak-max-range", "...for sensors whose maximum range is at most this, m",
+       [](SlamOptions& o) -> double& { return o.match_weak_max_range_m; }},
   };
   return options;
 }

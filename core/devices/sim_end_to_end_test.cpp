@@ -281,13 +281,11 @@ class SimEndToEndTest : public QObject {
     qInfo("odometry only: ATE mean %.3f m, rms %.3f m, max %.3f m", odometry_error.mean_m, odometry_error.rms_m,
           odometry_error.max_m);
     // Generous: the recorded times are arrival times, so host load adds its jitter to the comparison.
-    // Known defect, kept visible rather than dropped: on the office loop the estimator drifts (measured rms 0.19 m,
-    // max 0.94 m, against 0.04 m for raw odometry). The max check is marked as an expected failure, so a fix shows
-    // up as an unexpected pass; the rms sits too close to its bound there to be a stable marker.
-    const bool known_drift = world_name == QLatin1String("office_loop");
-    if (!known_drift) QVERIFY(error.rms_m < 0.15);
-    QEXPECT_FAIL("office_loop", "SLAM drifts on office_loop (see BENCHMARKS.md, section 3)", Continue);
+    // The office loop's 90 m of corridors once drifted to rms 0.19-0.34 m against 0.04 m for raw odometry (a match
+    // slid along the corridors' weak axis); SLAM must not be worse than its own odometry beyond that jitter.
+    QVERIFY(error.rms_m < 0.15);
     QVERIFY(error.max_m < 0.40);
+    QVERIFY2(error.rms_m < odometry_error.rms_m + 0.03, "SLAM is worse than the raw odometry");
     // The recording has tag reads (RFID lines) for the objects the loop passes.
     QFile file(log);
     QVERIFY(file.open(QIODevice::ReadOnly));

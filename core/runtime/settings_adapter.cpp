@@ -32,6 +32,8 @@ constexpr std::array kDoubleFields{
     DoubleField{"slam/max_match_correction_m", &SlamOptions::max_match_correction_m},
     DoubleField{"slam/max_match_correction_rad", &SlamOptions::max_match_correction_rad},
     DoubleField{"slam/max_match_distance", &SlamOptions::max_match_distance},
+    DoubleField{"slam/match_weak_ratio", &SlamOptions::match_weak_ratio},
+    DoubleField{"slam/match_weak_max_range_m", &SlamOptions::match_weak_max_range_m},
     DoubleField{"slam/max_odometry_jump_m", &SlamOptions::max_odometry_jump_m},
     DoubleField{"slam/keyframe_travel_m", &SlamOptions::keyframe_travel_m},
     DoubleField{"slam/keyframe_rotation_rad", &SlamOptions::keyframe_rotation_rad},

@@ -1,6 +1,7 @@
 #include "core/slam/scan_matcher.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 namespace slamr {
@@ -17,6 +18,53 @@ double scanDistance(const OccupancyGrid& grid, const std::vector<Point2f>& hits_
     sum += grid.sample(ox + cr * p.x_m - sr * p.y_m, oy + sr * p.x_m + cr * p.y_m);
   }
   return sum / static_cast<double>(hits_robot.size());
+}
+
+namespace {
+
+// The residual's Jacobian for one hit: the map gradient at its world position (per metre, value over kFree),
+// chained through the pose's rotation for the heading column.
+Eigen::Vector3d hitJacobian(const OccupancyGrid& grid, const Point2f& q, const Pose2D& p, double c, double s,
+                            double& residual) {
+  const double inv_res = 1.0 / grid.resolution_m();
+  const double scale = 1.0 / OccupancyGrid::kFree;
+  const double wx = p.x_m + c * q.x_m - s * q.y_m, wy = p.y_m + s * q.x_m + c * q.y_m;
+  double gx = 0.0, gy = 0.0;
+  residual = grid.sampleWithGradient(grid.cellX(wx), grid.cellY(wy), gx, gy) * scale;
+  gx *= inv_res * scale;
+  gy *= inv_res * scale;
+  return {gx, gy, gx * (-s * q.x_m - c * q.y_m) + gy * (c * q.x_m - s * q.y_m)};
+}
+
+}  // namespace
+
+Eigen::Matrix3d scanCurvature(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot,
+                              const Pose2D& robot_pose) {
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  if (hits_robot.empty()) return H;
+  const double c = std::cos(robot_pose.heading_rad), s = std::sin(robot_pose.heading_rad);
+  double residual = 0.0;
+  for (const Point2f& q : hits_robot) {
+    const Eigen::Vector3d J = hitJacobian(grid, q, robot_pose, c, s, residual);
+    H.noalias() += J * J.transpose();
+  }
+  return H / static_cast<double>(hits_robot.size());
+}
+
+Pose2D keepPredictionAlongWeakDirections(const Pose2D& predicted, const Pose2D& matched,
+                                         const Eigen::Matrix3d& curvature, double weak_ratio) {
+  if (weak_ratio <= 0.0) return matched;
+  // Relative to the strongest direction, so the test does not depend on the hit count or the map's contrast.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(curvature.topLeftCorner<2, 2>());
+  const double strongest = eigen.eigenvalues().maxCoeff();
+  Eigen::Vector2d shift(matched.x_m - predicted.x_m, matched.y_m - predicted.y_m);
+  for (int k = 0; k < 2; ++k) {
+    if (eigen.eigenvalues()(k) >= weak_ratio * strongest) continue;
+    const Eigen::Vector2d axis = eigen.eigenvectors().col(k);
+    shift -= axis * axis.dot(shift);
+  }
+  if (!shift.allFinite()) return matched;
+  return {predicted.x_m + shift.x(), predicted.y_m + shift.y(), matched.heading_rad};
 }
 
 ScanMatcher::ScanMatcher(const ScanMatchOptions& options, std::uint64_t seed) : m_options(options), m_rng(seed) {}
@@ -71,20 +119,14 @@ MatchResult ScanMatcher::randomSearch(const OccupancyGrid& grid, const std::vect
 MatchResult ScanMatcher::refine(const OccupancyGrid& grid, const std::vector<Point2f>& hits,
                                 const MatchResult& start) const {
   MatchResult best = start;
-  const double inv_res = 1.0 / grid.resolution_m();
-  const double scale = 1.0 / OccupancyGrid::kFree;
   for (int iter = 0; iter < m_options.refine_iterations; ++iter) {
     const Pose2D& p = best.pose;
     const double c = std::cos(p.heading_rad), s = std::sin(p.heading_rad);
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     for (const Point2f& q : hits) {
-      const double wx = p.x_m + c * q.x_m - s * q.y_m, wy = p.y_m + s * q.x_m + c * q.y_m;
-      double gx = 0.0, gy = 0.0;
-      const double r = grid.sampleWithGradient(grid.cellX(wx), grid.cellY(wy), gx, gy) * scale;
-      gx *= inv_res * scale;
-      gy *= inv_res * scale;
-      const Eigen::Vector3d J(gx, gy, gx * (-s * q.x_m - c * q.y_m) + gy * (c * q.x_m - s * q.y_m));
+      double r = 0.0;
+      const Eigen::Vector3d J = hitJacobian(grid, q, p, c, s, r);
       H.noalias() += J * J.transpose();
       g.noalias() += J * r;
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Scan-to-map matching: tinySLAM's random-mutation hill climbing around the odometry prediction, followed by a
 // Gauss-Newton refinement on the bilinearly interpolated map (the smoother likelihood; see docs/algorithm.md).
+#include <Eigen/Core>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -29,6 +30,20 @@ struct MatchResult {
 
 // Mean map value under the hits placed at robot_pose. Lower is better.
 double scanDistance(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot, const Pose2D& robot_pose);
+
+// The mean Gauss-Newton curvature J·Jᵀ per hit of the scan distance at robot_pose (x, y in 1/m², heading in
+// 1/rad²; the residual is the map value over kFree). A direction with little curvature is one the scan does not
+// pin down: a corridor's axis.
+Eigen::Matrix3d scanCurvature(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot,
+                              const Pose2D& robot_pose);
+
+// A scan in a featureless corridor pins the robot across the corridor but hardly along it: there the match's
+// cost is nearly flat, so any small bias in it moves the pose by a lot (office_loop's corridors came out about
+// 5 % short while the odometry was within 0.3 m). This keeps the prediction's position along every translation
+// direction whose curvature (an eigenvalue of scanCurvature at the match) is below weak_ratio times the strongest,
+// and the match's along the others; the heading is the match's. weak_ratio <= 0 returns the match as it is.
+Pose2D keepPredictionAlongWeakDirections(const Pose2D& predicted, const Pose2D& matched,
+                                         const Eigen::Matrix3d& curvature, double weak_ratio);
 
 class ScanMatcher {
  public:

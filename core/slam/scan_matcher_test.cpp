@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
 #include "core/slam/map_update.h"
 #include "tests/support/synthetic_room.h"
 
@@ -50,6 +53,59 @@ TEST_F(MatcherOnSyntheticRoom, SameSeedSameAnswer) {
   ScanMatcher a(ScanMatchOptions{}, 99), b(ScanMatchOptions{}, 99);
   const Pose2D guess{0.15, -0.25, 0.45};
   EXPECT_EQ(a.match(grid, scan.hits_robot, guess).pose, b.match(grid, scan.hits_robot, guess).pose);
+}
+
+// The smaller translational curvature over the larger one: ~0 when one direction is not pinned down.
+double weakOverStrong(const Eigen::Matrix3d& curvature) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(curvature.topLeftCorner<2, 2>());
+  return eigen.eigenvalues()(0) / eigen.eigenvalues()(1);
+}
+
+TEST_F(MatcherOnSyntheticRoom, CurvatureIsStrongInBothDirectionsInARoom) {
+  const Pose2D truth{0.2, -0.1, 0.3};
+  const auto scan = makeScanPoints(testing::scanFrom(testing::syntheticRoom(), truth, 0, truth), {});
+  const Eigen::Matrix3d curvature = scanCurvature(grid, scan.hits_robot, truth);
+  EXPECT_GT(curvature(0, 0), 0.0);
+  EXPECT_GT(weakOverStrong(curvature), 0.3);
+  EXPECT_GT(curvature(2, 2), 0.0);
+}
+
+Eigen::Matrix3d curvatureOf(const Eigen::Matrix2d& translational) {
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  c.topLeftCorner<2, 2>() = translational;
+  c(2, 2) = 50.0;
+  return c;
+}
+
+TEST(KeepPredictionAlongWeakDirections, KeepsThePredictionAlongACorridorAndTheMatchAcrossIt) {
+  const Pose2D predicted{1.0, 2.0, 0.1};
+  // A corridor along x: 100 times less curvature along it than across.
+  const Pose2D kept = keepPredictionAlongWeakDirections(predicted, {0.9, 2.05, 0.12},
+                                                        curvatureOf(Eigen::Vector2d(0.1, 10.0).asDiagonal()), 0.2);
+  EXPECT_NEAR(kept.x_m, 1.0, 1e-12);   // along: the prediction
+  EXPECT_NEAR(kept.y_m, 2.05, 1e-12);  // across: the match
+  EXPECT_NEAR(kept.heading_rad, 0.12, 1e-12);
+}
+
+TEST(KeepPredictionAlongWeakDirections, FollowsADiagonalCorridor) {
+  const Eigen::Vector2d along(std::sqrt(0.5), std::sqrt(0.5)), across(-std::sqrt(0.5), std::sqrt(0.5));
+  const Eigen::Matrix2d curvature = 0.1 * along * along.transpose() + 10.0 * across * across.transpose();
+  const Pose2D predicted{0.0, 0.0, 0.0};
+  const Eigen::Vector2d shift = 0.3 * along + 0.04 * across;
+  const Pose2D kept =
+      keepPredictionAlongWeakDirections(predicted, {shift.x(), shift.y(), 0.0}, curvatureOf(curvature), 0.2);
+  const Eigen::Vector2d got(kept.x_m, kept.y_m);
+  EXPECT_NEAR(got.dot(along), 0.0, 1e-12);
+  EXPECT_NEAR(got.dot(across), 0.04, 1e-12);
+}
+
+TEST(KeepPredictionAlongWeakDirections, TakesTheMatchWhenBothDirectionsArePinnedOrWhenOff) {
+  const Pose2D predicted{0.0, 0.0, 0.0}, matched{0.05, -0.03, 0.01};
+  const Eigen::Matrix3d room = curvatureOf(Eigen::Vector2d(6.0, 10.0).asDiagonal());
+  EXPECT_EQ(keepPredictionAlongWeakDirections(predicted, matched, room, 0.2), matched);
+  const Eigen::Matrix3d corridor = curvatureOf(Eigen::Vector2d(0.1, 10.0).asDiagonal());
+  EXPECT_EQ(keepPredictionAlongWeakDirections(predicted, matched, corridor, 0.0), matched);
+  EXPECT_EQ(keepPredictionAlongWeakDirections(predicted, matched, Eigen::Matrix3d::Zero(), 0.2), matched);
 }
 
 }  // namespace

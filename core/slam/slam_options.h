@@ -32,6 +32,9 @@ struct SlamOptions {
   double max_match_correction_rad = 0.35;  // (kept as odometry) — see slam_r_estimator.cpp
   double max_match_distance = 30000.0;     // a match whose mean map value is worse than this is refused too
                                            // (unknown = 32768: the scan does not fit the map, trust odometry)
+  double match_weak_ratio = 0.2;      // a match keeps odometry along a direction whose curvature is below this
+                                      // fraction of the strongest (a corridor's axis); 0 = take the match as is
+  double match_weak_max_range_m = 10.0;  // ...for sensors whose maximum range is at most this (URG: 5.6 m)
   int min_match_points = 20;          // fewer hits than this: trust odometry for that scan
   double max_odometry_jump_m = 5.0;   // an odometry step longer than this between scans is ignored as broken
   std::uint64_t seed = 1;             // the search is deterministic for a fixed seed

@@ -117,7 +117,14 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
     if (correction.translationNorm_m() <= m_options.max_match_correction_m &&
         std::abs(correction.heading_rad) <= m_options.max_match_correction_rad &&
         match.distance <= m_options.max_match_distance) {
+      // Only a short-range sensor leaves a corridor's axis to a few nearby features; a long-range one sees the
+      // corridor's ends, so its weak axis still carries real information (fr079 needs it: its odometry is poor).
+      const bool short_range = scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m;
       m_pose = match.pose;
+      if (short_range && m_options.match_weak_ratio > 0.0) {
+        const Eigen::Matrix3d curvature = scanCurvature(m_grid, match_points.hits_robot, match.pose);
+        m_pose = keepPredictionAlongWeakDirections(predicted, match.pose, curvature, m_options.match_weak_ratio);
+      }
       update.matched = true;
       update.match_score = match.distance;
     }

@@ -29,6 +29,8 @@ constexpr std::array kFields{
     SlamOptionField{"slam/max_match_correction_rad", &SlamOptions::max_match_correction_rad, 0.01, 3.1416, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
     SlamOptionField{"slam/max_match_distance", &SlamOptions::max_match_distance, 0, 65535, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
     SlamOptionField{"slam/min_match_points", &SlamOptions::min_match_points, 0, 100000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/match_weak_ratio", &SlamOptions::match_weak_ratio, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
+    SlamOptionField{"slam/match_weak_max_range_m", &SlamOptions::match_weak_max_range_m, 0, 200, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
     SlamOptionField{"slam/max_odometry_jump_m", &SlamOptions::max_odometry_jump_m, 0.1, 1000, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Pose search")},
     SlamOptionField{"slam/use_loop_closure", &SlamOptions::use_loop_closure, 0, 1, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
     SlamOptionField{"slam/keyframe_travel_m", &SlamOptions::keyframe_travel_m, 0.01, 20, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},

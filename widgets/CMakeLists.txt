@@ -16,6 +16,7 @@ set_target_properties(slamr_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(slamr_widgets PUBLIC Qt6::Widgets Qt6::SerialPort slamr_runtime PRIVATE slamr_warnings)
 
 slamr_add_qtest(view_transform_test SOURCES view_transform_test.cpp LIBS slamr_widgets)
+slamr_add_qtest(grid_tile_cache_test SOURCES grid_tile_cache_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(map_canvas_test SOURCES map_canvas_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(tag_table_model_test SOURCES tag_table_model_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(tag_csv_test SOURCES tag_csv_test.cpp LIBS slamr_widgets)

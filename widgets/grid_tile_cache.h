@@ -1,6 +1,9 @@
 #pragma once
 // The occupancy grid as square QImage tiles. A new snapshot re-converts only the tiles whose cells
-// changed since the previous one, so a 4000×4000 map is never rebuilt for every frame.
+// changed since the previous one, so a 4000×4000 map is never rebuilt for every frame. Tiles are kept
+// in the screen's own pixel format (RGB32, so painting is a plain blit, not a per-frame conversion)
+// with a chain of half-size levels, so a zoomed-out view reads a few pixels per screen pixel instead
+// of the whole map (bench/canvas_frame: 56 ms a frame at fit before, 0.3 ms after; BENCHMARKS.md).
 #include <QImage>
 #include <QRectF>
 
@@ -21,7 +24,12 @@ class GridTileCache {
     int cols = 0;
     int rows = 0;
     bool has_known_cells = false;  // any cell not at kUnknown
-    QImage image;                  // image row 0 is the tile's highest grid row (y up on screen)
+    // levels[0] has one pixel per cell, image row 0 being the tile's highest grid row (y up on
+    // screen); each next level halves both sides, a pixel taking the darkest of its 2×2 (walls win).
+    std::vector<QImage> levels;
+    // The level to draw when one cell covers `px_per_cell` screen pixels: the largest one drawn at no
+    // less than one screen pixel per image pixel, so plain (unsmoothed) scaling skips no wall.
+    const QImage& imageFor(double px_per_cell) const;
   };
 
   // Returns how many tiles were converted (all of them when the geometry changed).
@@ -40,6 +48,7 @@ class GridTileCache {
   void rebuildLayout(const GridSnapshot& grid);
   static bool tileChanged(const GridSnapshot& a, const GridSnapshot& b, const Tile& tile);
   static void convert(const GridSnapshot& grid, Tile& tile);
+  static void buildLevels(Tile& tile);
 
   std::shared_ptr<const GridSnapshot> m_grid;
   std::vector<Tile> m_tiles;

@@ -3,6 +3,7 @@
 // the cursor, drag pans, a click on a marker selects the tag. Overlay text is drawn in screen space
 // so it stays legible at every zoom.
 #include <QHash>
+#include <QPixmap>
 #include <QPolygonF>
 #include <QWidget>
 
@@ -85,6 +86,7 @@ class MapCanvas : public QWidget {
   Pose2D m_robot_pose;
   QPolygonF m_trajectory_m;
   std::vector<QPointF> m_scan_points_m;
+  mutable QPixmap m_scan_dot;  // one antialiased dot, drawn on first use and blitted per beam
   std::vector<TagMarker> m_tags;
   QHash<QString, std::size_t> m_tag_index;
   QString m_selected_tag;

@@ -2,6 +2,7 @@
 // so pens, markers and text keep their pixel size at every zoom.
 #include <QPainter>
 #include <QPainterPath>
+#include <QPixmap>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,29 @@ const QColor kScan(230, 40, 40);
 const QColor kRobot(20, 160, 60);
 const QColor kTag(240, 150, 0);
 const QColor kTagSelected(200, 0, 200);
+
+constexpr double kScanDotRadius_px = 1.8;
+constexpr double kTrajectoryStep_px = 1.5;  // trajectory points closer than this to the last drawn one are skipped
+
+// One antialiased scan dot, drawn once and blitted per beam: 682 antialiased ellipses a frame cost
+// milliseconds (bench/canvas_frame), a blit each is a fraction of that.
+void drawScanDot(QPixmap& dot, qreal device_pixel_ratio) {
+  const int side_px = static_cast<int>(std::ceil(2.0 * kScanDotRadius_px)) + 2;
+  dot = QPixmap(QSize(side_px, side_px) * device_pixel_ratio);
+  dot.setDevicePixelRatio(device_pixel_ratio);
+  dot.fill(Qt::transparent);
+  QPainter p(&dot);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setPen(Qt::NoPen);
+  p.setBrush(kScan);
+  p.drawEllipse(QPointF(side_px / 2.0, side_px / 2.0), kScanDotRadius_px, kScanDotRadius_px);
+}
+
+// Whether the segment a–b can touch `r` (its bounding box meets r; zero-width boxes included).
+bool mayCross(QPointF a, QPointF b, const QRectF& r) {
+  return std::max(a.x(), b.x()) >= r.left() && std::min(a.x(), b.x()) <= r.right() &&
+         std::max(a.y(), b.y()) >= r.top() && std::min(a.y(), b.y()) <= r.bottom();
+}
 
 // Rounds each edge on its own so neighbouring tiles share edges exactly (no seams, no overlap).
 QRect snapped(const QRectF& r) {
@@ -38,29 +62,59 @@ void MapCanvas::paintEvent(QPaintEvent* /*event*/) {
 void MapCanvas::paintMap(QPainter& painter) const {
   const GridSnapshot* grid = m_tiles.grid();
   if (!grid) return;
-  // Smooth only when several cells share a pixel; zoomed in, cells stay crisp squares.
-  painter.setRenderHint(QPainter::SmoothPixmapTransform, m_view.scale_px_per_m() * grid->resolution_m < 1.0);
+  // Zoomed out, a reduced level of each tile (walls kept) is drawn at one screen pixel or more per
+  // image pixel: never smoothed, so each frame is a plain scaled blit (smoothing a full-size tile
+  // cost 20 ms a frame at 0.7 px per cell in bench/canvas_frame). Zoomed in, cells are crisp squares.
+  const double px_per_cell = m_view.scale_px_per_m() * grid->resolution_m;
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
   const QRect viewport = rect();
   for (const GridTileCache::Tile& tile : m_tiles.tiles()) {
     const QRect target = snapped(m_view.worldToScreen(m_tiles.worldRect(tile)));
     if (!target.intersects(viewport)) continue;
-    painter.drawImage(target, tile.image);
+    painter.drawImage(target, tile.imageFor(px_per_cell));
   }
 }
 
+// Stroking a wide polyline costs per segment: a long session's thousands of poses are thinned to one
+// every kTrajectoryStep_px on screen, runs off screen are not drawn, and the line is not antialiased
+// (antialiased, 6000 poses took 10 ms a frame zoomed in, aliased 2 ms: bench/canvas_frame).
 void MapCanvas::paintTrajectory(QPainter& painter) const {
   if (m_trajectory_m.size() < 2) return;
-  QPolygonF screen;
-  screen.reserve(m_trajectory_m.size());
-  for (const QPointF& p : m_trajectory_m) screen.append(m_view.worldToScreen(p));
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, false);
   painter.setPen(QPen(kTrajectory, 2.0));
-  painter.drawPolyline(screen);
+  const QRectF visible = QRectF(rect()).adjusted(-4.0, -4.0, 4.0, 4.0);
+  QPolygonF run;
+  const auto flush = [&] {
+    if (run.size() >= 2) painter.drawPolyline(run);
+    run.clear();
+  };
+  QPointF last = m_view.worldToScreen(m_trajectory_m.front());
+  for (qsizetype i = 1; i < m_trajectory_m.size(); ++i) {
+    const QPointF p = m_view.worldToScreen(m_trajectory_m[i]);
+    if ((p - last).manhattanLength() < kTrajectoryStep_px && i + 1 < m_trajectory_m.size()) continue;
+    if (mayCross(last, p, visible)) {
+      if (run.isEmpty()) run.append(last);
+      run.append(p);
+    } else {
+      flush();
+    }
+    last = p;
+  }
+  flush();
+  painter.restore();
 }
 
 void MapCanvas::paintScan(QPainter& painter) const {
-  painter.setPen(Qt::NoPen);
-  painter.setBrush(kScan);
-  for (const QPointF& p : m_scan_points_m) painter.drawEllipse(m_view.worldToScreen(p), 1.8, 1.8);
+  const qreal dpr = devicePixelRatioF();
+  if (m_scan_dot.isNull() || m_scan_dot.devicePixelRatio() != dpr) drawScanDot(m_scan_dot, dpr);
+  const QPixmap& dot = m_scan_dot;
+  const QPointF half = QPointF(dot.width(), dot.height()) / (2.0 * dot.devicePixelRatio());
+  const QRectF visible = QRectF(rect()).adjusted(-half.x(), -half.y(), half.x(), half.y());
+  for (const QPointF& p : m_scan_points_m) {
+    const QPointF screen = m_view.worldToScreen(p);
+    if (visible.contains(screen)) painter.drawPixmap(screen - half, dot);
+  }
 }
 
 void MapCanvas::paintRobot(QPainter& painter) const {

@@ -162,6 +162,62 @@ class MapCanvasTest : public QObject {
     QVERIFY(qGray(shot.pixel(mirror.toPoint())) > 200);
   }
 
+  void aOneCellWallStaysVisibleZoomedOut() {
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    auto grid = makeGrid(1024, 1024);
+    for (int row = 0; row < 1024; ++row) grid->cells[static_cast<std::size_t>(row) * 1024 + 500] = GridSnapshot::kOccupied;
+    canvas.setMap(grid);  // fitted: about 0.25 screen pixels per cell, so a reduced level is drawn
+    QVERIFY(canvas.view().scale_px_per_m() * grid->resolution_m < 0.5);
+    const QImage shot = canvas.grab().toImage();
+    const QPointF wall = canvas.view().worldToScreen({grid->origin_x_m + 500.5 * grid->resolution_m, 0.0});
+    int darkest = 255;
+    for (int dx = -1; dx <= 1; ++dx) darkest = std::min(darkest, qGray(shot.pixel(wall.toPoint() + QPoint(dx, 0))));
+    QVERIFY2(darkest < 40, qPrintable(QStringLiteral("wall grey %1").arg(darkest)));
+    QVERIFY(qGray(shot.pixel(wall.toPoint() + QPoint(20, 0))) > 200);  // free floor beside it
+  }
+
+  void aLongTrajectoryCrossingTheViewIsDrawn() {
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    canvas.zoomIn();  // the user's view: new content does not refit it
+    // Thousands of poses on a line whose both ends lie far off screen: thinned and clipped, the part
+    // inside must still be drawn.
+    const QPointF from = canvas.worldAt({-600.0, 150.0}), to = canvas.worldAt({1000.0, 150.0});
+    auto trajectory = std::make_shared<std::vector<TrajectoryPoint>>();
+    for (int i = 0; i <= 4000; ++i) {
+      const QPointF p = from + (to - from) * (i / 4000.0);
+      trajectory->push_back({0.1 * i, Pose2D{p.x(), p.y(), 0.0}});
+    }
+    canvas.setTrajectory(trajectory);
+    const QImage shot = canvas.grab().toImage();
+    for (int x : {5, 200, 395}) {
+      const QRgb c = shot.pixel(x, 150);
+      QVERIFY2(qBlue(c) > qRed(c) + 80, qPrintable(QStringLiteral("x %1").arg(x)));
+    }
+    const QRgb above = shot.pixel(200, 140);
+    QVERIFY(qBlue(above) < qRed(above) + 40);  // a line, not a band
+  }
+
+  void scanHitsArePaintedWhereTheyLand() {
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    canvas.setTrajectory(std::make_shared<std::vector<TrajectoryPoint>>(
+        std::vector<TrajectoryPoint>{{0.0, Pose2D{-5.0, -5.0, 0.0}}, {1.0, Pose2D{5.0, 5.0, 0.0}}}));
+    auto scan = std::make_shared<LaserScan>();
+    scan->angle_min_rad = 0.0;
+    scan->angle_increment_rad = 0.01;
+    scan->range_min_m = 0.02f;
+    scan->range_max_m = 5.6f;
+    scan->ranges_m = {2.0f, 6.0f};  // a hit 2 m ahead, then a no-return
+    canvas.setLaserScan(scan, Pose2D{0.0, -1.0, 1.5707963267948966});  // facing +y
+    const QImage shot = canvas.grab().toImage();
+    const QRgb hit = shot.pixel(canvas.view().worldToScreen({0.0, 1.0}).toPoint());
+    QVERIFY2(qRed(hit) > 200 && qGreen(hit) < 100, qPrintable(QString::number(hit, 16)));
+    const QRgb none = shot.pixel(canvas.view().worldToScreen({0.06, 5.0}).toPoint());
+    QVERIFY(!(qRed(none) > 200 && qGreen(none) < 100));
+  }
+
   void clickingAMarkerEmitsItsId() {
     MapCanvas canvas;
     canvas.resize(400, 300);

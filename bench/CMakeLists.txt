@@ -1,6 +1,23 @@
-# Benchmarks: built with the project so they never rot, but never run by ctest (timings live here and in
-# BENCHMARKS.md, not in tests). The shell scripts beside them build and run them.
-if(TARGET slamr_workstation_ui)
-  add_executable(pipeline_load pipeline_load.cpp)
-  target_link_libraries(pipeline_load PRIVATE slamr_workstation_ui slamr_warnings)
-endif()
+# Benchmarks: executables built with the project so they never rot, but never registered with ctest (timings
+# are measured here and written up in BENCHMARKS.md, never asserted). The shell scripts beside them build and run
+# them: gui.sh (gui_stall, canvas_frame), load.sh (pipeline_load).
+add_library(slamr_bench_support STATIC sample_stats.cpp gui_thread_probe.cpp stall_watchdog.cpp)
+set_target_properties(slamr_bench_support PROPERTIES AUTOMOC ON)
+target_link_libraries(slamr_bench_support PUBLIC Qt6::Widgets PRIVATE slamr_warnings)
+
+add_executable(gui_stall gui_stall.cpp)
+target_link_libraries(gui_stall PRIVATE slamr_bench_support slamr_workstation_ui slamr_warnings)
+# The simulator `slamr sim` comes from this build.
+target_compile_definitions(gui_stall PRIVATE SLAMR_CLI_DIR="$<TARGET_FILE_DIR:slamr>")
+add_dependencies(gui_stall slamr)
+
+add_executable(canvas_frame canvas_frame.cpp synthetic_grid.cpp synthetic_overlays.cpp)
+target_link_libraries(canvas_frame PRIVATE slamr_bench_support slamr_widgets slamr_warnings)
+
+# Issue 7's load run: the simulator at k x real time into the live pipeline.
+add_executable(pipeline_load pipeline_load.cpp)
+target_link_libraries(pipeline_load PRIVATE slamr_workstation_ui slamr_warnings)
+
+# File → Save / Open on long sessions.
+add_executable(session_io_bench session_io_bench.cpp)
+target_link_libraries(session_io_bench PRIVATE slamr_session slamr_warnings)

@@ -1,9 +1,8 @@
 // How long the workstation's File → Save and File → Open take on a session of a given length: Save copies the
 // live file (SessionWriter::saveAs, on the GUI thread), Open reads it back (SessionReader::open, on a loader
 // thread). A URG-04LX at 10 Hz (682 beams) plus odometry per scan, and a 2000 × 2000 map. Build and run:
-//   g++ -std=c++23 -O2 -I. bench/session_io_bench.cpp build/core/io/session/libslamr_session.a
-//       build/core/io/libslamr_io.a -lsqlite3 -o build/session_io_bench      (one line)
-//   build/session_io_bench 6000 /tmp        # 6000 scans = 10 minutes; prints medians of 5 runs
+//   cmake --build build --target session_io_bench
+//   build/bench/session_io_bench 6000 /tmp        # 6000 scans = 10 minutes; prints medians of 5 runs
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

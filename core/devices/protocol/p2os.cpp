@@ -241,8 +241,8 @@ Bytes encodeSip(const StandardSip& s) {
   putI16(p, s.control);
   putU16(p, s.flags);
   p.push_back(s.compass);
-  // 24 header bytes + 3 per sonar + 13 trailing must stay within one packet.
-  const std::size_t sonars = std::min<std::size_t>(s.sonars.size(), 50);
+  // No robot has more than kMaxSonars, and 20 header bytes + 3 per sonar + 12 trailing then fit one packet.
+  const std::size_t sonars = std::min(s.sonars.size(), kMaxSonars);
   p.push_back(static_cast<std::uint8_t>(sonars));
   for (std::size_t i = 0; i < sonars; ++i) {
     p.push_back(s.sonars[i].number);
@@ -275,6 +275,12 @@ Result<StandardSip> decodeSip(std::span<const std::uint8_t> payload) {
   const std::uint8_t sonar_count = r.u8();
   if (!r.ok()) return makeError("P2OS SIP: truncated before the sonar count (" +
                                 std::to_string(payload.size()) + " bytes)");
+  // More sonars than any robot has is corruption; accepting it would also give a SIP that cannot be re-encoded
+  // in one packet with its tail (fuzz finding F9, docs/hardening.md).
+  if (sonar_count > kMaxSonars) {
+    return makeError("P2OS SIP: " + std::to_string(sonar_count) + " sonar readings announced, at most " +
+                     std::to_string(kMaxSonars) + " exist");
+  }
   if (!r.has(3u * sonar_count)) {
     return makeError("P2OS SIP: " + std::to_string(sonar_count) + " sonar readings announced, only " +
                      std::to_string(r.remaining()) + " bytes left");

@@ -23,6 +23,7 @@ inline constexpr std::uint8_t kHeader0 = 0xFA;
 inline constexpr std::uint8_t kHeader1 = 0xFB;
 inline constexpr std::size_t kMaxCount = 200;               // largest count byte
 inline constexpr std::size_t kMaxPayload = kMaxCount - 2;   // 198
+inline constexpr std::size_t kMaxSonars = 32;  // ARCOS drives at most four banks of eight sonars
 
 // Client command numbers. Several share a number; the robot tells them apart by its state
 // (handshake or open): SYNC0/PULSE, SYNC1/OPEN, SYNC2/CLOSE.

@@ -152,6 +152,27 @@ TEST(P2osSip, RoundTripAndAccessors) {
   EXPECT_DOUBLE_EQ(batteryVolts(d->battery_dv), 12.8);
 }
 
+// Fuzz finding F9 (docs/hardening.md): a SIP announcing more sonars than a robot has decoded, but could not be
+// re-encoded with its tail in one packet.
+TEST(P2osSip, MoreSonarsThanARobotHasIsRefusedAndTheMostRoundTrip) {
+  StandardSip s = sampleSip();
+  s.sonars.clear();
+  for (std::uint8_t i = 0; i < kMaxSonars; ++i) s.sonars.push_back({i, static_cast<std::uint16_t>(300 + i)});
+  PacketDecoder decoder;
+  auto payloads = decoder.feed(encodeSip(s));
+  ASSERT_EQ(payloads.size(), 1u);
+  const auto d = decodeSip(payloads[0]);
+  ASSERT_TRUE(d) << d.error().message;
+  EXPECT_EQ(*d, s);
+
+  Bytes payload = payloads[0];
+  payload[19] = static_cast<std::uint8_t>(kMaxSonars + 1);  // the sonar count byte
+  payload.resize(20 + 3 * (kMaxSonars + 1), 0);
+  const auto refused = decodeSip(payload);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("at most 32"), std::string::npos) << refused.error().message;
+}
+
 TEST(P2osSip, KnownLayoutOfTheFirstBytes) {
   StandardSip s;
   s.x_raw = 0x0102;
@@ -176,7 +197,7 @@ TEST(P2osSip, OlderFirmwareWithoutTheTailAndNewerWithMore) {
   EXPECT_EQ(s->battery_x10, 0);
   payload.insert(payload.end(), 40, 0x55);  // unknown newer fields are ignored
   EXPECT_TRUE(decodeSip(payload));
-  payload[19] = 60;  // more sonars announced than bytes present
+  payload[19] = 20;  // more sonars announced than bytes present
   payload.resize(30);
   EXPECT_FALSE(decodeSip(payload));
   EXPECT_FALSE(decodeSip(Bytes{0x32, 1, 2}));

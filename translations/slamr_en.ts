@@ -2,28 +2,150 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>Export map as PNG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With tag labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With the trajectory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> px per cell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>SessionPrompts</name>
+    <message>
+        <source>SLAM-R sessions (*.slamr);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recover session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session &quot;%1&quot; was not closed: the workstation stopped while it was recording.
+Recover the session from %2?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the changes to the session &quot;%1&quot;?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save session as</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>SLAM-R mapping workstation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>CARMEN log to replay</source>
+        <source>Tag table (CSV) to load</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tag table (CSV) to load</source>
+        <source>CARMEN log to replay, or a session (.slamr) to open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start the built-in simulator on a shipped world (default %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --simulate: drive script the robot follows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --simulate: simulator speed (default 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::ClosureResultDialog</name>
+    <message>
+        <source>Save plot…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save plot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>slamr::DeviceController</name>
     <message>
-        <source>%1: connect to %2 at %3 Bd requested, but no driver is wired in yet</source>
+        <source>Simulator: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>driver not available</source>
+        <source>Simulator stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>live from %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connecting to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Starting the simulator: world %1%2 at %3× speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, drive %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulating %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Emergency stop sent to the base</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Emergency stop: no base connected</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -79,6 +201,182 @@
     </message>
 </context>
 <context>
+    <name>slamr::EvaluateController</name>
+    <message>
+        <source>E&amp;valuate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Cycle-closure test…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay the current run forward, then reversed, and compare where they end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: one is already running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: no measurement source (replay a log, open a session or simulate with a drive script first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test on %1: forward, then reversed replay…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: forward, then reversed replay…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Evaluate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The test failed:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test on %1: %2 mm over %3 readings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: choose the measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CARMEN logs and sessions (*.clf *.log *.carmen *.slamr);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A test is already running.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::ExportController</name>
+    <message>
+        <source>E&amp;xport</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Map as &amp;PNG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Map as P&amp;GM + YAML…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Trajectory…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tags as &amp;CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export: there is no map yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>map PNG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>map PGM + YAML</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export: there is no trajectory yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>trajectory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tag table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export: another export is still being written</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing %1 to %2…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export of %1 failed: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not export the %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export map as PNG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export map as PGM + YAML</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PGM images (*.pgm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export trajectory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trajectories (*.txt);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export tags as CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tag tables (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>slamr::LogConsole</name>
     <message>
         <source>Log</source>
@@ -117,10 +415,6 @@
     </message>
     <message>
         <source>Teleop</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Emergency stop (no base driver connected)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -184,42 +478,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Replay &amp;speed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>System default</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The language changes the next time the workstation starts.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>As fast as SLAM keeps up</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Real time</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>5× real time</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>20× real time</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>SLAM input queue full: %1 measurement(s) dropped so far</source>
         <translation type="unfinished"></translation>
     </message>
@@ -263,6 +521,106 @@
         <source>CARMEN logs (*.clf *.log *.carmen);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Simulate…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run the built-in simulator (slamr sim) and connect every device to it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Devices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Simulate…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect all</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preferences saved; SLAM options apply from the next replay or session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>seeking to %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mapping continues in session %1 (File → New session starts a fresh map)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulating %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulator running: world %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>opening %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>could not open %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>new session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rebuilding the session %1%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session rebuilt from %1 measurement(s)%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 tag name(s) suggested by world %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot follows the world&apos;s drive script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>World</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>World %1 ships no drive script: drive it with the teleop pad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>devices disconnected</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>slamr::MapCanvas</name>
@@ -272,6 +630,249 @@
     </message>
     <message>
         <source>%1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::PreferencesDialog</name>
+    <message>
+        <source>As fast as possible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SLAM</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The pose search is repeatable for a fixed seed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Put every SLAM option back to the value docs/algorithm.md measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Changes apply from the next replay, simulation or device session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the device panels start with; you can still change them there before connecting.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. /dev/ttyACM0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The language changes the next time the workstation starts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The speed a new replay starts at; the replay bar changes it while replaying.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed: a whole number from 0 to 18446744073709551615</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::ReplayBar</name>
+    <message>
+        <source>Replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay speed, in multiples of the log&apos;s own time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>As fast as possible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag to seek: the map is rebuilt from the start of the log up to there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go on replaying</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold the replay where it is</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::SessionController</name>
+    <message>
+        <source>Untitled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is in use by another workstation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot record the session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discarded the unclosed recording %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot recover %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recovered %1 measurement(s) and %2 tag(s) from %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot start a new session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the session %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened %1: %2 measurement(s), %3 tag(s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Devices started before the session was rebuilt: mapping goes on from the part replayed so far</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session.slamr</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session saved to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::SessionMenu</name>
+    <message>
+        <source>&amp;New session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;session…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;ave session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save session &amp;as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1[*] — SLAM-R Workstation</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::SimLauncher</name>
+    <message>
+        <source>cannot start %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the slamr binary was found neither beside the workstation nor in PATH</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the simulator exited (code %1) before it was ready: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the simulator crashed</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -398,10 +999,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>ID</source>
         <translation type="unfinished"></translation>
     </message>
@@ -427,6 +1024,10 @@
     </message>
     <message>
         <source>Import tags from %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s after the run began</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -458,6 +1059,13 @@
     </message>
     <message>
         <source>commanded: %1 m/s, %2 rad/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::TimeText</name>
+    <message>
+        <source>%1 s</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2,29 +2,152 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es" sourcelanguage="en">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>Export map as PNG</source>
+        <translation>Exportar mapa como PNG</translation>
+    </message>
+    <message>
+        <source>With tag labels</source>
+        <translation>Con los nombres de las etiquetas</translation>
+    </message>
+    <message>
+        <source>With the trajectory</source>
+        <translation>Con la trayectoria</translation>
+    </message>
+    <message>
+        <source> px per cell</source>
+        <translation> px por celda</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Escala</translation>
+    </message>
+</context>
+<context>
+    <name>SessionPrompts</name>
+    <message>
+        <source>SLAM-R sessions (*.slamr);;All files (*)</source>
+        <translation>Sesiones SLAM-R (*.slamr);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Recover session</source>
+        <translation>Recuperar sesión</translation>
+    </message>
+    <message>
+        <source>The session &quot;%1&quot; was not closed: the workstation stopped while it was recording.
+Recover the session from %2?</source>
+        <translation>La sesión &quot;%1&quot; no se cerró: la estación se detuvo mientras grababa.
+¿Recuperar la sesión desde %2?</translation>
+    </message>
+    <message>
+        <source>Unsaved session</source>
+        <translation>Sesión sin guardar</translation>
+    </message>
+    <message>
+        <source>Save the changes to the session &quot;%1&quot;?</source>
+        <translation>¿Guardar los cambios de la sesión &quot;%1&quot;?</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Abrir sesión</translation>
+    </message>
+    <message>
+        <source>Save session as</source>
+        <translation>Guardar sesión como</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sesión</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>SLAM-R mapping workstation</source>
         <translation>Estación de mapeo SLAM-R</translation>
     </message>
     <message>
-        <source>CARMEN log to replay</source>
-        <translation>Registro CARMEN a reproducir</translation>
-    </message>
-    <message>
         <source>Tag table (CSV) to load</source>
         <translation>Tabla de etiquetas (CSV) a cargar</translation>
+    </message>
+    <message>
+        <source>CARMEN log to replay, or a session (.slamr) to open</source>
+        <translation>Registro CARMEN a reproducir, o sesión (.slamr) a abrir</translation>
+    </message>
+    <message>
+        <source>Start the built-in simulator on a shipped world (default %1)</source>
+        <translation>Iniciar el simulador integrado en uno de los mundos incluidos (predeterminado: %1)</translation>
+    </message>
+    <message>
+        <source>With --simulate: drive script the robot follows</source>
+        <translation>Con --simulate: guion de conducción que sigue el robot</translation>
+    </message>
+    <message>
+        <source>With --simulate: simulator speed (default 1)</source>
+        <translation>Con --simulate: velocidad del simulador (predeterminada: 1)</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::ClosureResultDialog</name>
+    <message>
+        <source>Save plot…</source>
+        <translation>Guardar gráfica…</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: %1</source>
+        <translation>Prueba de cierre de ciclo: %1</translation>
+    </message>
+    <message>
+        <source>Save plot</source>
+        <translation>Guardar gráfica</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imágenes PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>No se pudo escribir %1: %2</translation>
     </message>
 </context>
 <context>
     <name>slamr::DeviceController</name>
     <message>
-        <source>%1: connect to %2 at %3 Bd requested, but no driver is wired in yet</source>
-        <translation>%1: se pidió conectar a %2 a %3 Bd, pero aún no hay controlador</translation>
+        <source>Simulator: %1</source>
+        <translation>Simulador: %1</translation>
     </message>
     <message>
-        <source>driver not available</source>
-        <translation>controlador no disponible</translation>
+        <source>Simulator stopped</source>
+        <translation>Simulador detenido</translation>
+    </message>
+    <message>
+        <source>live from %1</source>
+        <translation>en directo desde %1</translation>
+    </message>
+    <message>
+        <source>Connecting to %1</source>
+        <translation>Conectando a %1</translation>
+    </message>
+    <message>
+        <source>Starting the simulator: world %1%2 at %3× speed</source>
+        <translation>Iniciando el simulador: mundo %1%2 a velocidad %3×</translation>
+    </message>
+    <message>
+        <source>, drive %1</source>
+        <translation>, guion de conducción %1</translation>
+    </message>
+    <message>
+        <source>simulating %1</source>
+        <translation>simulando %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop sent to the base</source>
+        <translation>Parada de emergencia enviada a la base</translation>
+    </message>
+    <message>
+        <source>Emergency stop: no base connected</source>
+        <translation>Parada de emergencia: no hay ninguna base conectada</translation>
     </message>
 </context>
 <context>
@@ -79,6 +202,184 @@
     </message>
 </context>
 <context>
+    <name>slamr::EvaluateController</name>
+    <message>
+        <source>E&amp;valuate</source>
+        <translation>Eval&amp;uar</translation>
+    </message>
+    <message>
+        <source>&amp;Cycle-closure test…</source>
+        <translation>&amp;Prueba de cierre de ciclo…</translation>
+    </message>
+    <message>
+        <source>Replay the current run forward, then reversed, and compare where they end</source>
+        <translation>Reproducir el recorrido actual hacia delante y luego en sentido inverso, y comparar dónde termina cada uno</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: one is already running</source>
+        <translation>Prueba de cierre de ciclo: ya hay una en curso</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: no measurement source (replay a log, open a session or simulate with a drive script first)</source>
+        <translation>Prueba de cierre de ciclo: no hay fuente de medidas (primero reproduzca un registro, abra una sesión o simule con un guion de conducción)</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test on %1: forward, then reversed replay…</source>
+        <translation>Prueba de cierre de ciclo sobre %1: reproducción hacia delante y luego inversa…</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: forward, then reversed replay…</source>
+        <translation>Prueba de cierre de ciclo: reproducción hacia delante y luego inversa…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Evaluate</source>
+        <translation>Evaluar</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: %1</source>
+        <translation>Prueba de cierre de ciclo: %1</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test</source>
+        <translation>Prueba de cierre de ciclo</translation>
+    </message>
+    <message>
+        <source>The test failed:
+%1</source>
+        <translation>La prueba falló:
+%1</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test on %1: %2 mm over %3 readings</source>
+        <translation>Prueba de cierre de ciclo sobre %1: %2 mm en %3 lecturas</translation>
+    </message>
+    <message>
+        <source>Cycle-closure test: choose the measurements</source>
+        <translation>Prueba de cierre de ciclo: elija las medidas</translation>
+    </message>
+    <message>
+        <source>CARMEN logs and sessions (*.clf *.log *.carmen *.slamr);;All files (*)</source>
+        <translation>Registros CARMEN y sesiones (*.clf *.log *.carmen *.slamr);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>A test is already running.</source>
+        <translation>Ya hay una prueba en curso.</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::ExportController</name>
+    <message>
+        <source>E&amp;xport</source>
+        <translation>E&amp;xportar</translation>
+    </message>
+    <message>
+        <source>Map as &amp;PNG…</source>
+        <translation>Mapa como &amp;PNG…</translation>
+    </message>
+    <message>
+        <source>Map as P&amp;GM + YAML…</source>
+        <translation>Mapa como P&amp;GM + YAML…</translation>
+    </message>
+    <message>
+        <source>&amp;Trajectory…</source>
+        <translation>&amp;Trayectoria…</translation>
+    </message>
+    <message>
+        <source>Tags as &amp;CSV…</source>
+        <translation>Etiquetas como &amp;CSV…</translation>
+    </message>
+    <message>
+        <source>Export: there is no map yet</source>
+        <translation>Exportar: todavía no hay ningún mapa</translation>
+    </message>
+    <message>
+        <source>map PNG</source>
+        <translation>el mapa PNG</translation>
+    </message>
+    <message>
+        <source>map PGM + YAML</source>
+        <translation>el mapa PGM + YAML</translation>
+    </message>
+    <message>
+        <source>Export: there is no trajectory yet</source>
+        <translation>Exportar: todavía no hay ninguna trayectoria</translation>
+    </message>
+    <message>
+        <source>trajectory</source>
+        <translation>la trayectoria</translation>
+    </message>
+    <message>
+        <source>tag table</source>
+        <translation>la tabla de etiquetas</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportar</translation>
+    </message>
+    <message>
+        <source>Export: another export is still being written</source>
+        <translation>Exportar: todavía se está escribiendo otra exportación</translation>
+    </message>
+    <message>
+        <source>Writing %1 to %2…</source>
+        <translation>Escribiendo %1 en %2…</translation>
+    </message>
+    <message>
+        <source>Exported %1 to %2</source>
+        <translation>Se exportó %1 a %2</translation>
+    </message>
+    <message>
+        <source>Export of %1 failed: %2</source>
+        <translation>Error al exportar %1: %2</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Error de exportación</translation>
+    </message>
+    <message>
+        <source>Could not export the %1:
+%2</source>
+        <translation>No se pudo exportar %1:
+%2</translation>
+    </message>
+    <message>
+        <source>Export map as PNG</source>
+        <translation>Exportar mapa como PNG</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imágenes PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Export map as PGM + YAML</source>
+        <translation>Exportar mapa como PGM + YAML</translation>
+    </message>
+    <message>
+        <source>PGM images (*.pgm)</source>
+        <translation>Imágenes PGM (*.pgm)</translation>
+    </message>
+    <message>
+        <source>Export trajectory</source>
+        <translation>Exportar trayectoria</translation>
+    </message>
+    <message>
+        <source>Trajectories (*.txt);;All files (*)</source>
+        <translation>Trayectorias (*.txt);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Export tags as CSV</source>
+        <translation>Exportar etiquetas como CSV</translation>
+    </message>
+    <message>
+        <source>Tag tables (*.csv)</source>
+        <translation>Tablas de etiquetas (*.csv)</translation>
+    </message>
+</context>
+<context>
     <name>slamr::LogConsole</name>
     <message>
         <source>Log</source>
@@ -118,10 +419,6 @@
     <message>
         <source>Teleop</source>
         <translation>Teleoperación</translation>
-    </message>
-    <message>
-        <source>Emergency stop (no base driver connected)</source>
-        <translation>Parada de emergencia (sin controlador de base conectado)</translation>
     </message>
     <message>
         <source>Tags</source>
@@ -184,42 +481,6 @@
         <translation>Seguir al &amp;robot</translation>
     </message>
     <message>
-        <source>&amp;Settings</source>
-        <translation>&amp;Preferencias</translation>
-    </message>
-    <message>
-        <source>&amp;Language</source>
-        <translation>&amp;Idioma</translation>
-    </message>
-    <message>
-        <source>Replay &amp;speed</source>
-        <translation>&amp;Velocidad de reproducción</translation>
-    </message>
-    <message>
-        <source>System default</source>
-        <translation>Predeterminado del sistema</translation>
-    </message>
-    <message>
-        <source>The language changes the next time the workstation starts.</source>
-        <translation>El idioma cambiará la próxima vez que se inicie la estación.</translation>
-    </message>
-    <message>
-        <source>As fast as SLAM keeps up</source>
-        <translation>Tan rápido como lo permita el SLAM</translation>
-    </message>
-    <message>
-        <source>Real time</source>
-        <translation>Tiempo real</translation>
-    </message>
-    <message>
-        <source>5× real time</source>
-        <translation>5× tiempo real</translation>
-    </message>
-    <message>
-        <source>20× real time</source>
-        <translation>20× tiempo real</translation>
-    </message>
-    <message>
         <source>SLAM input queue full: %1 measurement(s) dropped so far</source>
         <translation>Cola de entrada del SLAM llena: %1 medida(s) descartada(s) hasta ahora</translation>
     </message>
@@ -263,6 +524,106 @@
         <source>CARMEN logs (*.clf *.log *.carmen);;All files (*)</source>
         <translation>Registros CARMEN (*.clf *.log *.carmen);;Todos los archivos (*)</translation>
     </message>
+    <message>
+        <source>Simulate…</source>
+        <translation>Simular…</translation>
+    </message>
+    <message>
+        <source>Run the built-in simulator (slamr sim) and connect every device to it</source>
+        <translation>Ejecutar el simulador integrado (slamr sim) y conectar a él todos los dispositivos</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Preferencias…</translation>
+    </message>
+    <message>
+        <source>&amp;Devices</source>
+        <translation>&amp;Dispositivos</translation>
+    </message>
+    <message>
+        <source>&amp;Simulate…</source>
+        <translation>&amp;Simular…</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect all</source>
+        <translation>&amp;Desconectar todo</translation>
+    </message>
+    <message>
+        <source>Preferences saved; SLAM options apply from the next replay or session.</source>
+        <translation>Preferencias guardadas; las opciones del SLAM se aplican a partir de la próxima reproducción o sesión.</translation>
+    </message>
+    <message>
+        <source>seeking to %1 s</source>
+        <translation>saltando a %1 s</translation>
+    </message>
+    <message>
+        <source>Mapping continues in session %1 (File → New session starts a fresh map)</source>
+        <translation>El mapeo continúa en la sesión %1 (Archivo → Nueva sesión empieza un mapa nuevo)</translation>
+    </message>
+    <message>
+        <source>simulating %1</source>
+        <translation>simulando %1</translation>
+    </message>
+    <message>
+        <source>Simulator running: world %1</source>
+        <translation>Simulador en marcha: mundo %1</translation>
+    </message>
+    <message>
+        <source>opening %1…</source>
+        <translation>abriendo %1…</translation>
+    </message>
+    <message>
+        <source>could not open %1</source>
+        <translation>no se pudo abrir %1</translation>
+    </message>
+    <message>
+        <source>new session</source>
+        <translation>nueva sesión</translation>
+    </message>
+    <message>
+        <source>session %1</source>
+        <translation>sesión %1</translation>
+    </message>
+    <message>
+        <source>rebuilding the session %1%</source>
+        <translation>reconstruyendo la sesión %1%</translation>
+    </message>
+    <message>
+        <source>Session rebuilt from %1 measurement(s)%2</source>
+        <translation>Sesión reconstruida a partir de %1 medida(s)%2</translation>
+    </message>
+    <message>
+        <source>Simulate: %1</source>
+        <translation>Simular: %1</translation>
+    </message>
+    <message>
+        <source>%1 tag name(s) suggested by world %2</source>
+        <translation>%1 nombre(s) de etiqueta sugerido(s) por el mundo %2</translation>
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation>Simular</translation>
+    </message>
+    <message>
+        <source>The robot follows the world&apos;s drive script</source>
+        <translation>El robot sigue el guion de conducción del mundo</translation>
+    </message>
+    <message>
+        <source>World</source>
+        <translation>Mundo</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Velocidad</translation>
+    </message>
+    <message>
+        <source>World %1 ships no drive script: drive it with the teleop pad</source>
+        <translation>El mundo %1 no incluye guion de conducción: conduzca con el panel de teleoperación</translation>
+    </message>
+    <message>
+        <source>devices disconnected</source>
+        <translation>dispositivos desconectados</translation>
+    </message>
 </context>
 <context>
     <name>slamr::MapCanvas</name>
@@ -273,6 +634,249 @@
     <message>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::PreferencesDialog</name>
+    <message>
+        <source>As fast as possible</source>
+        <translation>Lo más rápido posible</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation>Preferencias</translation>
+    </message>
+    <message>
+        <source>SLAM</source>
+        <translation>SLAM</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Dispositivos</translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation>General</translation>
+    </message>
+    <message>
+        <source>The pose search is repeatable for a fixed seed</source>
+        <translation>La búsqueda de pose es reproducible con una semilla fija</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <source>Restore defaults</source>
+        <translation>Restaurar valores predeterminados</translation>
+    </message>
+    <message>
+        <source>Put every SLAM option back to the value docs/algorithm.md measured</source>
+        <translation>Devolver cada opción del SLAM al valor medido en docs/algorithm.md</translation>
+    </message>
+    <message>
+        <source>Changes apply from the next replay, simulation or device session.</source>
+        <translation>Los cambios se aplican a partir de la próxima reproducción, simulación o sesión con dispositivos.</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>de %1 a %2</translation>
+    </message>
+    <message>
+        <source>What the device panels start with; you can still change them there before connecting.</source>
+        <translation>Valores con los que empiezan los paneles de dispositivos; aún puede cambiarlos allí antes de conectar.</translation>
+    </message>
+    <message>
+        <source>e.g. /dev/ttyACM0</source>
+        <translation>p. ej. /dev/ttyACM0</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Puerto</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baudios</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Predeterminado del sistema</translation>
+    </message>
+    <message>
+        <source>The language changes the next time the workstation starts.</source>
+        <translation>El idioma cambiará la próxima vez que se inicie la estación.</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Idioma</translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation>Velocidad de reproducción</translation>
+    </message>
+    <message>
+        <source>The speed a new replay starts at; the replay bar changes it while replaying.</source>
+        <translation>Velocidad con la que empieza una nueva reproducción; la barra de reproducción la cambia durante la reproducción.</translation>
+    </message>
+    <message>
+        <source>Seed: a whole number from 0 to 18446744073709551615</source>
+        <translation>Semilla: un número entero de 0 a 18446744073709551615</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::ReplayBar</name>
+    <message>
+        <source>Replay</source>
+        <translation>Reproducción</translation>
+    </message>
+    <message>
+        <source>Replay speed, in multiples of the log&apos;s own time</source>
+        <translation>Velocidad de reproducción, en múltiplos del tiempo propio del registro</translation>
+    </message>
+    <message>
+        <source>As fast as possible</source>
+        <translation>Lo más rápido posible</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Drag to seek: the map is rebuilt from the start of the log up to there</source>
+        <translation>Arrastre para desplazarse: el mapa se reconstruye desde el inicio del registro hasta ese punto</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Reproducir</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Go on replaying</source>
+        <translation>Continuar la reproducción</translation>
+    </message>
+    <message>
+        <source>Hold the replay where it is</source>
+        <translation>Pausar la reproducción en el punto actual</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::SessionController</name>
+    <message>
+        <source>Untitled</source>
+        <translation>Sin título</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>no se puede crear la carpeta %1</translation>
+    </message>
+    <message>
+        <source>%1 is in use by another workstation</source>
+        <translation>%1 está en uso por otra estación</translation>
+    </message>
+    <message>
+        <source>Cannot record the session: %1</source>
+        <translation>No se puede grabar la sesión: %1</translation>
+    </message>
+    <message>
+        <source>Discarded the unclosed recording %1</source>
+        <translation>Se descartó la grabación sin cerrar %1</translation>
+    </message>
+    <message>
+        <source>Cannot recover %1: %2</source>
+        <translation>No se puede recuperar %1: %2</translation>
+    </message>
+    <message>
+        <source>Recovered %1 measurement(s) and %2 tag(s) from %3</source>
+        <translation>Se recuperaron %1 medida(s) y %2 etiqueta(s) de %3</translation>
+    </message>
+    <message>
+        <source>Cannot start a new session: %1</source>
+        <translation>No se puede iniciar una nueva sesión: %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the session %1: %2</source>
+        <translation>No se puede abrir la sesión %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot open the session: %1</source>
+        <translation>No se puede abrir la sesión: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2 measurement(s), %3 tag(s)</source>
+        <translation>Abierto %1: %2 medida(s), %3 etiqueta(s)</translation>
+    </message>
+    <message>
+        <source>Devices started before the session was rebuilt: mapping goes on from the part replayed so far</source>
+        <translation>Los dispositivos se iniciaron antes de reconstruir la sesión: el mapeo continúa desde la parte reproducida hasta ahora</translation>
+    </message>
+    <message>
+        <source>session.slamr</source>
+        <translation>sesion.slamr</translation>
+    </message>
+    <message>
+        <source>Cannot save the session: %1</source>
+        <translation>No se puede guardar la sesión: %1</translation>
+    </message>
+    <message>
+        <source>Session saved to %1</source>
+        <translation>Sesión guardada en %1</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::SessionMenu</name>
+    <message>
+        <source>&amp;New session</source>
+        <translation>&amp;Nueva sesión</translation>
+    </message>
+    <message>
+        <source>Open &amp;session…</source>
+        <translation>A&amp;brir sesión…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Abrir &amp;recientes</translation>
+    </message>
+    <message>
+        <source>S&amp;ave session</source>
+        <translation>&amp;Guardar sesión</translation>
+    </message>
+    <message>
+        <source>Save session &amp;as…</source>
+        <translation>Guardar sesión &amp;como…</translation>
+    </message>
+    <message>
+        <source>%1[*] — SLAM-R Workstation</source>
+        <translation>%1[*] — Estación SLAM-R</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::SimLauncher</name>
+    <message>
+        <source>cannot start %1: %2</source>
+        <translation>no se puede iniciar %1: %2</translation>
+    </message>
+    <message>
+        <source>the slamr binary was found neither beside the workstation nor in PATH</source>
+        <translation>no se encontró el binario slamr ni junto a la estación ni en el PATH</translation>
+    </message>
+    <message>
+        <source>the simulator exited (code %1) before it was ready: %2</source>
+        <translation>el simulador terminó (código %1) antes de estar listo: %2</translation>
+    </message>
+    <message>
+        <source>the simulator crashed</source>
+        <translation>el simulador se cerró inesperadamente</translation>
     </message>
 </context>
 <context>
@@ -398,10 +1002,6 @@
         <translation>Eliminar etiqueta %1</translation>
     </message>
     <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
         <source>ID</source>
         <translation>ID</translation>
     </message>
@@ -428,6 +1028,10 @@
     <message>
         <source>Import tags from %1</source>
         <translation>Importar etiquetas de %1</translation>
+    </message>
+    <message>
+        <source>%1 s after the run began</source>
+        <translation>%1 s después del inicio del recorrido</translation>
     </message>
 </context>
 <context>
@@ -459,6 +1063,13 @@
     <message>
         <source>commanded: %1 m/s, %2 rad/s</source>
         <translation>ordenado: %1 m/s, %2 rad/s</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::TimeText</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
     </message>
 </context>
 </TS>

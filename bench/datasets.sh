@@ -27,6 +27,8 @@ run_one() {  # run_one NAME LOG RELATIONS|- [extra slamr map args]
   wall=$(echo "$summary" | sed -E 's/.* in ([0-9.]+) s .*/\1/')
   rtf=$(echo "$summary" | sed -E 's/.*\(([0-9]+)x real time\).*/\1/')
   rss=$(awk '/Maximum resident set size/ { printf "%.0f", $NF / 1024 }' "$dir/stderr.txt")
+  local closures
+  closures=$(sed -nE 's/^loop closures: ([0-9]+) accepted, ([0-9]+) consistent.*/\1 \/ \2/p' "$dir/stderr.txt")
   local trans="—" rot="—" strans="—" srot="—"
   if [ "$relations" != "-" ]; then
     "$slamr" eval --relations "$data/$relations" "$dir/trajectory.txt" > "$dir/metric.txt"
@@ -35,11 +37,11 @@ run_one() {  # run_one NAME LOG RELATIONS|- [extra slamr map args]
     strans=$(metric "$dir/metric.txt" "Sqr translational")
     srot=$(metric "$dir/metric.txt" "Sqr rotational")
   fi
-  echo "| $name | $trans | $rot | $strans | $srot | $wall | ${rtf}× | $rss |"
+  echo "| $name | $trans | $rot | $strans | $srot | $wall | ${rtf}× | $rss | ${closures:-—} |"
 }
 
-echo "| run | abs trans. error (m) | abs rot. error (deg) | sqr trans. (m²) | sqr rot. (deg²) | wall (s) | real-time factor | peak RSS (MB) |"
-echo "|---|---|---|---|---|---|---|---|"
+echo "| run | abs trans. error (m) | abs rot. error (deg) | sqr trans. (m²) | sqr rot. (deg²) | wall (s) | real-time factor | peak RSS (MB) | loop closures accepted / consistent |"
+echo "|---|---|---|---|---|---|---|---|---|"
 run_one intel intel.clf intel.relations
 run_one intel-odometry intel.clf intel.relations --odometry-only
 run_one fr079 fr079.clf fr079.relations

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <map>
+#include <memory>
 
 #include "app/slamr/estimator_feed.h"
 #include "core/io/path_plot.h"
 #include "core/slam/slam_estimator.h"
+#include "core/slam/slam_r_estimator.h"
 
 namespace slamr::cli {
 
@@ -17,6 +20,7 @@ struct Run {
   std::vector<TimedPose> poses;  // in processing order
   std::vector<Landmark> landmarks;
   GridSnapshot map;
+  std::optional<LoopClosureReport> closures;
 };
 
 constexpr std::size_t kProgressEvery = 256;  // measurements between progress reports
@@ -24,7 +28,7 @@ constexpr std::size_t kProgressEvery = 256;  // measurements between progress re
 // Reports `offset + share * done / total`; false once the caller cancelled.
 template <typename It>
 std::optional<Run> runThrough(It begin, It end, const SlamOptions& options, const ProgressFn& progress,
-                              double offset, double share) {
+                              double offset, double share, const TruthAt& truth = {}) {
   auto estimator = createSlamEstimator(options);
   Run run;
   const auto total = static_cast<double>(std::max<std::ptrdiff_t>(std::distance(begin, end), 1));
@@ -37,7 +41,27 @@ std::optional<Run> runThrough(It begin, It end, const SlamOptions& options, cons
   adoptCorrectedTrajectory(*estimator, run.poses);
   run.landmarks = estimator->landmarks();
   run.map = estimator->mapSnapshot();
+  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(estimator.get()))
+    run.closures = reportLoopClosures(slam_r->poseGraph(), slam_r->keyframes(), {}, truth);
   return run;
+}
+
+// The true pose at each scan's time, when the input carries one per scan (simulated runs).
+TruthAt truthByScanTime(const ClosureInput& input) {
+  auto by_time = std::make_shared<std::map<double, Pose2D>>();
+  std::size_t i = 0;
+  for (const Measurement& m : input.measurements) {
+    const auto* scan = std::get_if<LaserScan>(&m);
+    if (!scan) continue;
+    if (i >= input.true_path.size()) return {};
+    (*by_time)[scan->time_s] = input.true_path[i++];
+  }
+  if (i != input.true_path.size()) return {};
+  return [by_time](double time_s) -> std::optional<Pose2D> {
+    const auto it = by_time->find(time_s);
+    if (it == by_time->end()) return std::nullopt;
+    return it->second;
+  };
 }
 
 std::vector<Pose2D> posesOf(const std::vector<TimedPose>& t) {
@@ -74,7 +98,7 @@ std::vector<TagError> scoreTags(const std::vector<Landmark>& landmarks, const st
 
 Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& options, const ProgressFn& progress) {
   const auto& m = input.measurements;
-  const std::optional<Run> fwd_run = runThrough(m.begin(), m.end(), options, progress, 0.0, 0.5);
+  const std::optional<Run> fwd_run = runThrough(m.begin(), m.end(), options, progress, 0.0, 0.5, truthByScanTime(input));
   if (!fwd_run) return makeError("the cycle-closure test was cancelled");
   const Run& fwd = *fwd_run;
   if (fwd.poses.size() < 2) return makeError("the log needs at least two laser scans");
@@ -101,6 +125,7 @@ Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& o
   }
   r.landmarks = fwd.landmarks;
   r.map = fwd.map;
+  r.forward_closures = fwd.closures;
   reportProgress(progress, 1.0);
   return r;
 }
@@ -128,6 +153,17 @@ std::string describeClosure(const ClosureResult& r) {
   ate("forward", r.forward_ate);
   ate("backward", r.backward_ate);
   ate("odometry", r.odometry_ate);
+  if (const auto& c = r.forward_closures) {
+    std::snprintf(buf, sizeof buf, "loop closures (forward run): %d accepted, %d consistent with the optimised graph",
+                  c->accepted, c->consistent);
+    out += buf;
+    if (c->truth_checked > 0) {
+      std::snprintf(buf, sizeof buf, ", %d of %d correct against ground truth (within 0.10 m, 2 deg)", c->truth_correct,
+                    c->truth_checked);
+      out += buf;
+    }
+    out += "\n";
+  }
   for (const TagError& t : r.tag_errors) {
     std::snprintf(buf, sizeof buf, "tag %s (%s) error %.1f mm reads %d\n", t.tag_id.c_str(), t.label.c_str(),
                   1000.0 * t.error_m, t.reads);

@@ -10,6 +10,7 @@
 #include "core/common/result.h"
 #include "core/eval/trajectory_error.h"
 #include "core/io/trajectory_io.h"
+#include "core/slam/loop_closure_report.h"
 #include "core/slam/grid_snapshot.h"
 #include "core/slam/landmark.h"
 #include "core/slam/measurements.h"
@@ -49,6 +50,7 @@ struct ClosureResult {
   std::vector<TagError> tag_errors;
   std::vector<Landmark> landmarks;      // from the forward run
   GridSnapshot map;                     // from the forward run
+  std::optional<LoopClosureReport> forward_closures;  // the forward run's pose graph (checked against truth if known)
 };
 
 // progress goes from 0 to 1 over both replays (forward first); returning false cancels with an error.

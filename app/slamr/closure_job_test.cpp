@@ -42,6 +42,11 @@ TEST(Closure, ReversedReplayComesBackToTheStart) {
   EXPECT_GT(r->odometry_ate->max_m, 0.0);
   EXPECT_LT(r->odometry_ate->mean_m, 0.5);
   EXPECT_NE(describeClosure(*r).find("odometry ATE"), std::string::npos);
+  // The forward run's loop closures are reported, each one checked against the simulator's truth.
+  ASSERT_TRUE(r->forward_closures);
+  EXPECT_EQ(r->forward_closures->truth_checked, r->forward_closures->accepted);
+  EXPECT_LE(r->forward_closures->truth_correct, r->forward_closures->accepted);
+  EXPECT_NE(describeClosure(*r).find("loop closures (forward run)"), std::string::npos);
 }
 
 TEST(Closure, ReportsProgressOverBothRunsAndDrawsThePlot) {

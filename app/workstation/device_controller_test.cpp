@@ -1,12 +1,17 @@
 // DeviceController end to end: `slamr sim` on square_8_objects with its drive script, the real drivers,
 // the SLAM worker and the tag table, as the workstation wires them (without the window).
+#include <QFile>
+#include <QImage>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <algorithm>
 #include <cmath>
 
 #include "app/workstation/device_controller.h"
+#include "app/workstation/export_controller.h"
 #include "app/workstation/sim_launcher.h"
 #include "app/workstation/world_tags.h"
 #include "core/runtime/runtime_types.h"
@@ -29,6 +34,34 @@ QStringList placedNamedTags(const TagTableModel& model) {
   for (const TagEntry& entry : model.entries())
     if (!entry.name.isEmpty() && entry.has_position) names << entry.name;
   return names;
+}
+
+// Exports of a live map read back: the PGM has the map's cells, the YAML sits beside it, the labelled PNG
+// loads, and the tag CSV carries a named tag the drive placed.
+void exportWhatWasMapped(ExportController& exporter, const QTemporaryDir& out, const QString& named_tag) {
+  QTRY_VERIFY_WITH_TIMEOUT(exporter.hasMap(), 10000);
+  QSignalSpy finished(&exporter, &ExportController::exportFinished);
+  const QString pgm = out.filePath(QStringLiteral("map.pgm"));
+  QVERIFY(exporter.exportMapPgmYaml(pgm));
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+  QVERIFY2(finished.at(0).at(1).toBool(), qPrintable(finished.at(0).at(2).toString()));
+  const QString png = out.filePath(QStringLiteral("map.png"));
+  QVERIFY(exporter.exportMapPng(png, MapPngOptions{}));
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 20000);
+  QVERIFY2(finished.at(1).at(1).toBool(), qPrintable(finished.at(1).at(2).toString()));
+  const QString csv = out.filePath(QStringLiteral("tags.csv"));
+  QVERIFY(exporter.exportTags(csv));
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 3, 20000);
+  QVERIFY2(finished.at(2).at(1).toBool(), qPrintable(finished.at(2).at(2).toString()));
+
+  const QImage pgm_image(pgm);
+  QVERIFY(!pgm_image.isNull());
+  QVERIFY(pgm_image.width() > 10 && pgm_image.height() > 10);
+  QVERIFY(QFile::exists(out.filePath(QStringLiteral("map.yaml"))));
+  QVERIFY(!QImage(png).isNull());
+  QFile tags_file(csv);
+  QVERIFY(tags_file.open(QIODevice::ReadOnly));
+  QVERIFY2(QString::fromUtf8(tags_file.readAll()).contains(named_tag), qPrintable(named_tag));
 }
 
 }  // namespace
@@ -93,6 +126,8 @@ class DeviceControllerTest : public QObject {
     QCOMPARE(after.port, before.port);
   }
 
+  // The operator's whole loop: simulate, connect, drive the script, watch the map grow and named tags appear,
+  // then export the map and the tag table.
   void simulatedDriveGrowsTheMapAndPlacesNamedTags() {
     if (findSlamrBinary().isEmpty()) QSKIP("the slamr binary is not built beside this test");
     SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
@@ -101,6 +136,10 @@ class DeviceControllerTest : public QObject {
     std::size_t known = 0;
     std::size_t first_known = 0;
     double last_odometry_speed = 0.0;
+    QTemporaryDir out;
+    QSettings settings(out.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    ExportController exporter(tags, settings, nullptr);
+    exporter.connectWorker(*host.worker());
     {
       DeviceController devices(*host.worker(), {});
       connect(host.worker(), &SlamWorker::landmarksUpdated, &tags,
@@ -131,6 +170,8 @@ class DeviceControllerTest : public QObject {
       QTRY_VERIFY_WITH_TIMEOUT(first_known > 0 && known > first_known + 500, 30000);
       QVERIFY(last_odometry_speed > 0.05);  // the drive script moved the base and the pad would show it
       QTRY_VERIFY_WITH_TIMEOUT(devices.status(DeviceRole::Laser).messages > 0, 10000);
+      exportWhatWasMapped(exporter, out, placedNamedTags(tags).front());
+      if (QTest::currentTestFailed()) return;
       devices.disconnectAll();
       QVERIFY(!devices.isSimulating());
       QVERIFY(!devices.isConnected(DeviceRole::Base));

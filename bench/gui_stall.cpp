@@ -15,6 +15,8 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QAbstractButton>
+#include <QMessageBox>
 #include <QTimer>
 
 #include <algorithm>
@@ -149,6 +151,13 @@ int main(int argc, char** argv) {
                          app.stopRecording();
                          report(app, window, options);
                          window.stopDevices();
+                         // Closing asks whether to keep the recorded session: a benchmark keeps nothing.
+                         auto* discard = new QTimer(&app);
+                         QObject::connect(discard, &QTimer::timeout, &app, [] {
+                           if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+                             if (QAbstractButton* button = box->button(QMessageBox::Discard)) button->click();
+                         });
+                         discard->start(50);
                          app.quit();
                        });
                      });

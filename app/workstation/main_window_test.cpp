@@ -8,14 +8,14 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
-
 #include <cmath>
-#include <numbers>
+
 
 #include "app/workstation/main_window.h"
 #include "app/workstation/replay_controller.h"
 #include "widgets/device_panel.h"
 #include "app/workstation/session_controller.h"
+#include "app/workstation/synthetic_log_test_util.h"
 #include "widgets/map_canvas.h"
 #include "widgets/replay_bar.h"
 #include "widgets/tag_table_model.h"
@@ -23,26 +23,10 @@
 namespace slamr {
 namespace {
 
-// FLASER lines of a robot creeping along x inside the square room [-2, 2]², 181 beams over 180°.
+// FLASER lines of a robot creeping 3 cm per scan along x inside the square room [-2, 2]².
 QByteArray roomLog(int scans) {
   QByteArray log = "# a tiny synthetic CARMEN log\n";
-  for (int k = 0; k < scans; ++k) {
-    const double x = 0.03 * k, t = 100.0 + 0.1 * k;
-    QByteArray line = "FLASER 181";
-    for (int i = 0; i <= 180; ++i) {
-      const double b = -std::numbers::pi / 2 + i * std::numbers::pi / 180;
-      const double dx = std::cos(b), dy = std::sin(b);
-      double r = 1e9;
-      if (dx > 1e-9) r = std::min(r, (2.0 - x) / dx);
-      if (dx < -1e-9) r = std::min(r, (-2.0 - x) / dx);
-      if (dy > 1e-9) r = std::min(r, 2.0 / dy);
-      if (dy < -1e-9) r = std::min(r, -2.0 / dy);
-      line += ' ' + QByteArray::number(r, 'f', 3);
-    }
-    const QByteArray pose = QByteArray::number(x, 'f', 3) + " 0 0";
-    line += ' ' + pose + ' ' + pose + ' ' + QByteArray::number(t, 'f', 3) + " synth " + QByteArray::number(t, 'f', 3);
-    log += line + '\n';
-  }
+  for (int k = 0; k < scans; ++k) log += roomFlaserLine(0.03 * k, 100.0 + 0.1 * k);
   return log;
 }
 

@@ -38,4 +38,11 @@ inline std::vector<std::string_view> pieces(std::string_view bytes) {
   return out;
 }
 
+// One piece per byte: the most fragmented delivery a serial port can make.
+inline std::vector<std::string_view> singleBytes(std::string_view bytes) {
+  std::vector<std::string_view> out;
+  for (std::size_t i = 0; i < bytes.size(); ++i) out.push_back(bytes.substr(i, 1));
+  return out;
+}
+
 }  // namespace slamr::fuzz

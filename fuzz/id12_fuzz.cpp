@@ -46,8 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   SLAMR_FUZZ_CHECK(whole.counters().good == good);
   SLAMR_FUZZ_CHECK(whole.counters().bad_checksum == bad);
 
-  std::vector<std::string_view> singles;
-  for (std::size_t i = 0; i < bytes.size(); ++i) singles.push_back(bytes.substr(i, 1));
+  const auto singles = slamr::fuzz::singleBytes(bytes);
   Decoder by_byte;
   const auto frames_by_byte = feedAll(by_byte, singles);
   Decoder by_piece;

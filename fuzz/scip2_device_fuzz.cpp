@@ -72,8 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto commands = feedAll(whole, {bytes});
   for (const auto& command : commands) checkScanRoundTrip(command, params);
 
-  std::vector<std::string_view> singles;
-  for (std::size_t i = 0; i < bytes.size(); ++i) singles.push_back(bytes.substr(i, 1));
+  const auto singles = slamr::fuzz::singleBytes(bytes);
   DeviceParser by_byte(params);
   const auto commands_by_byte = feedAll(by_byte, singles);
   DeviceParser by_piece(params);

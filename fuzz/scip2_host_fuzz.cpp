@@ -51,8 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto replies = feedAll(whole, {bytes});
   for (const auto& reply : replies) interpret(reply);
 
-  std::vector<std::string_view> singles;
-  for (std::size_t i = 0; i < bytes.size(); ++i) singles.push_back(bytes.substr(i, 1));
+  const auto singles = slamr::fuzz::singleBytes(bytes);
   HostParser by_byte;
   const auto replies_by_byte = feedAll(by_byte, singles);
   HostParser by_piece;

@@ -110,14 +110,15 @@ int main(int argc, char** argv) {
   QObject::connect(&sampler, &QTimer::timeout, &app, [&] {
     const double wall_s = wall.elapsed() / 1000.0;
     const double sim_min = first_time_s < 0.0 ? 0.0 : (latest.last_time_s - first_time_s) / 60.0;
-    max_rss_mb = std::max(max_rss_mb, residentMb());
-    std::printf("%7.1f %7.1f %8.1f %3zu/%-3zu %8llu %8llu %9llu %8llu\n", wall_s, sim_min, residentMb(), latest.queued,
+    const double rss_mb = residentMb();  // one sample for the table, the CSV and the maximum
+    max_rss_mb = std::max(max_rss_mb, rss_mb);
+    std::printf("%7.1f %7.1f %8.1f %3zu/%-3zu %8llu %8llu %9llu %8llu\n", wall_s, sim_min, rss_mb, latest.queued,
                 latest.queue_capacity, static_cast<unsigned long long>(latest.dropped),
                 static_cast<unsigned long long>(latest.scans), static_cast<unsigned long long>(latest.integrated_scans),
                 static_cast<unsigned long long>(latest.tag_reads));
     std::fflush(stdout);
     if (csv)
-      std::fprintf(csv, "%.1f,%.2f,%.1f,%zu,%zu,%llu,%llu,%llu,%llu,%llu\n", wall_s, sim_min, residentMb(),
+      std::fprintf(csv, "%.1f,%.2f,%.1f,%zu,%zu,%llu,%llu,%llu,%llu,%llu\n", wall_s, sim_min, rss_mb,
                    latest.queued, latest.queue_capacity, static_cast<unsigned long long>(latest.dropped),
                    static_cast<unsigned long long>(latest.scans),
                    static_cast<unsigned long long>(latest.integrated_scans),

@@ -13,6 +13,7 @@
 #include <QWheelEvent>
 #include <QWindow>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -124,6 +125,18 @@ void waitExposed(QWidget& w) {
   QApplication::processEvents();
 }
 
+// `grid` with `cells` columns of unknown added on its left, its cells keeping their world positions.
+std::shared_ptr<const slamr::GridSnapshot> grownOnTheLeft(const slamr::GridSnapshot& grid, int cells) {
+  auto grown = std::make_shared<slamr::GridSnapshot>(grid);
+  grown->width_cells = grid.width_cells + cells;
+  grown->origin_x_m = grid.origin_x_m - cells * grid.resolution_m;
+  grown->cells.assign(std::size_t(grown->width_cells) * std::size_t(grid.height_cells), slamr::GridSnapshot::kUnknown);
+  for (int row = 0; row < grid.height_cells; ++row)
+    std::copy_n(grid.cells.begin() + std::ptrdiff_t(row) * grid.width_cells, grid.width_cells,
+                grown->cells.begin() + std::ptrdiff_t(row) * grown->width_cells + cells);
+  return grown;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -218,8 +231,10 @@ int main(int argc, char** argv) {
               "incremental_frame_median_ms=%.3f\n",
               update.median_ms, update.max_ms, update_cpu.median_ms, after.median_ms);
 
-  // The grid grows (the robot left it): every tile is converted again, on the GUI thread.
-  const auto grown = slamr::bench::makeSyntheticGrid(side_cells + slamr::GridTileCache::kTileCells, kResolution_m);
+  // The grid grows as the SLAM grid does (OccupancyGrid::ensureContains): the robot left it on the left,
+  // so 10 m of margin plus the overshoot (213 cells, off the tile lattice) are added there, the old cells
+  // copied in place.
+  const auto grown = grownOnTheLeft(*current, 213);
   cpu_begin_ms = threadCpu_ms();
   begin = Clock::now();
   canvas.setMap(grown);
@@ -227,6 +242,6 @@ int main(int argc, char** argv) {
   const double grown_cpu_ms = threadCpu_ms() - cpu_begin_ms;
   std::printf("grown to %d cells: setMap %.2f ms (CPU %.2f ms, %d tiles converted)\n", grown->width_cells, grown_ms,
               grown_cpu_ms, canvas.lastConvertedTiles());
-  std::printf("RESULT grown_ms=%.3f grown_cpu_ms=%.3f\n", grown_ms, grown_cpu_ms);
+  std::printf("RESULT grown_ms=%.3f grown_cpu_ms=%.3f grown_tiles=%d\n", grown_ms, grown_cpu_ms, canvas.lastConvertedTiles());
   return 0;
 }

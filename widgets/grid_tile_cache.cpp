@@ -42,13 +42,22 @@ int GridTileCache::update(std::shared_ptr<const GridSnapshot> snapshot) {
     return 0;  // malformed snapshots are ignored rather than read out of bounds
   }
   int converted = 0;
+  if (m_grid && !sameGeometry(*snapshot)) {
+    if (const std::optional<Offset> offset = growthOffset(*snapshot)) {
+      converted = regrow(*snapshot, *offset);
+      m_grid = std::move(snapshot);
+      return converted;
+    }
+  }
   if (!m_grid || !sameGeometry(*snapshot)) {
+    m_world_col0 = std::llround(snapshot->origin_x_m / snapshot->resolution_m);
+    m_world_row0 = std::llround(snapshot->origin_y_m / snapshot->resolution_m);
     rebuildLayout(*snapshot);
     for (Tile& tile : m_tiles) convert(*snapshot, tile);
     converted = static_cast<int>(m_tiles.size());
   } else {
     for (Tile& tile : m_tiles) {
-      if (tileChanged(*m_grid, *snapshot, tile)) {
+      if (tileChanged(*m_grid, *snapshot, tile, Offset{0, 0})) {
         convert(*snapshot, tile);
         ++converted;
       }
@@ -84,44 +93,113 @@ bool GridTileCache::sameGeometry(const GridSnapshot& next) const {
          next.origin_y_m == m_grid->origin_y_m;
 }
 
-void GridTileCache::rebuildLayout(const GridSnapshot& grid) {
-  // A grown grid has mostly full-size tiles again: their images are reused, since fresh 256 KB
-  // buffers cost page faults, a large part of re-converting a big map on the GUI thread.
-  std::vector<std::vector<QImage>> spare;
-  for (Tile& old : m_tiles)
-    if (old.cols == kTileCells && old.rows == kTileCells) spare.push_back(std::move(old.levels));
-  m_tiles.clear();
-  for (int row0 = 0; row0 < grid.height_cells; row0 += kTileCells) {
-    for (int col0 = 0; col0 < grid.width_cells; col0 += kTileCells) {
+// The grid grew when the resolution is the same, the origin moved by whole cells and the old grid lies inside.
+std::optional<GridTileCache::Offset> GridTileCache::growthOffset(const GridSnapshot& next) const {
+  if (next.resolution_m != m_grid->resolution_m || !(next.resolution_m > 0.0)) return std::nullopt;
+  const double cols = (m_grid->origin_x_m - next.origin_x_m) / next.resolution_m;
+  const double rows = (m_grid->origin_y_m - next.origin_y_m) / next.resolution_m;
+  constexpr double kTolerance_cells = 1e-6;
+  if (std::abs(cols - std::round(cols)) > kTolerance_cells || std::abs(rows - std::round(rows)) > kTolerance_cells)
+    return std::nullopt;
+  const Offset offset{static_cast<int>(std::lround(cols)), static_cast<int>(std::lround(rows))};
+  if (offset.cols < 0 || offset.rows < 0 || offset.cols + m_grid->width_cells > next.width_cells ||
+      offset.rows + m_grid->height_cells > next.height_cells)
+    return std::nullopt;
+  return offset;
+}
+
+// Old tiles that cover the same cells in the grown grid keep their images (converted again only when their
+// cells changed too); the rest are converted, in the old tiles' spare buffers where the size fits.
+int GridTileCache::regrow(const GridSnapshot& next, Offset offset) {
+  m_world_col0 -= offset.cols;
+  m_world_row0 -= offset.rows;
+  std::vector<Tile> old = std::move(m_tiles);
+  m_tiles = layoutTiles(next);
+  std::size_t o = 0;  // both layouts are row-major in the same lattice: walk them together
+  int converted = 0;
+  for (Tile& tile : m_tiles) {
+    while (o < old.size() && (old[o].row0 + offset.rows < tile.row0 ||
+                              (old[o].row0 + offset.rows == tile.row0 && old[o].col0 + offset.cols < tile.col0)))
+      ++o;
+    const bool same = o < old.size() && old[o].row0 + offset.rows == tile.row0 &&
+                      old[o].col0 + offset.cols == tile.col0 && old[o].cols == tile.cols && old[o].rows == tile.rows;
+    if (same) {
+      tile.levels = std::move(old[o].levels);
+      tile.has_known_cells = old[o].has_known_cells;
+      const Tile& before = old[o];
+      if (!tileChanged(*m_grid, next, before, offset)) continue;
+    }
+    if (tile.levels.empty()) tile.levels.assign(1, QImage());
+    convert(next, tile);
+    ++converted;
+  }
+  // Old tiles no longer used (grown edge tiles): their buffers are dropped here, off any paint.
+  return converted;
+}
+
+// Tile edges fall on world cells that are multiples of kTileCells, so a grid and the same grid grown by
+// whole cells cut their common cells into the same tiles.
+std::vector<GridTileCache::Tile> GridTileCache::layoutTiles(const GridSnapshot& grid) const {
+  const auto spans = [](long long world0, int count) {
+    std::vector<std::pair<int, int>> out;  // (first cell, cells)
+    for (int start = 0; start < count;) {
+      const long long phase = ((world0 + start) % kTileCells + kTileCells) % kTileCells;
+      const int length = std::min(kTileCells - static_cast<int>(phase), count - start);
+      out.emplace_back(start, length);
+      start += length;
+    }
+    return out;
+  };
+  std::vector<Tile> tiles;
+  const auto rows = spans(m_world_row0, grid.height_cells);
+  const auto cols = spans(m_world_col0, grid.width_cells);
+  tiles.reserve(rows.size() * cols.size());
+  for (const auto& [row0, row_count] : rows) {
+    for (const auto& [col0, col_count] : cols) {
       Tile tile;
       tile.col0 = col0;
       tile.row0 = row0;
-      tile.cols = std::min(kTileCells, grid.width_cells - col0);
-      tile.rows = std::min(kTileCells, grid.height_cells - row0);
-      if (tile.cols == kTileCells && tile.rows == kTileCells && !spare.empty()) {
-        tile.levels = std::move(spare.back());
-        spare.pop_back();
-      } else {
-        tile.levels.assign(1, QImage(tile.cols, tile.rows, QImage::Format_RGB32));
-      }
-      m_tiles.push_back(std::move(tile));
+      tile.cols = col_count;
+      tile.rows = row_count;
+      tiles.push_back(std::move(tile));
+    }
+  }
+  return tiles;
+}
+
+void GridTileCache::rebuildLayout(const GridSnapshot& grid) {
+  // A new grid of similar size has mostly full-size tiles again: their images are reused, since fresh
+  // 256 KB buffers cost page faults, a large part of converting a big map on the GUI thread.
+  std::vector<std::vector<QImage>> spare;
+  for (Tile& old : m_tiles)
+    if (old.cols == kTileCells && old.rows == kTileCells) spare.push_back(std::move(old.levels));
+  m_tiles = layoutTiles(grid);
+  for (Tile& tile : m_tiles) {
+    if (tile.cols == kTileCells && tile.rows == kTileCells && !spare.empty()) {
+      tile.levels = std::move(spare.back());
+      spare.pop_back();
+    } else {
+      tile.levels.assign(1, QImage());
     }
   }
 }
 
-bool GridTileCache::tileChanged(const GridSnapshot& a, const GridSnapshot& b, const Tile& tile) {
-  const std::size_t width = static_cast<std::size_t>(a.width_cells);
+bool GridTileCache::tileChanged(const GridSnapshot& a, const GridSnapshot& b, const Tile& tile, Offset offset) {
   for (int row = tile.row0; row < tile.row0 + tile.rows; ++row) {
-    const std::size_t offset = static_cast<std::size_t>(row) * width + static_cast<std::size_t>(tile.col0);
-    if (std::memcmp(a.cells.data() + offset, b.cells.data() + offset, sizeof(std::uint16_t) * tile.cols) != 0) {
-      return true;
-    }
+    const std::size_t in_a = static_cast<std::size_t>(row) * static_cast<std::size_t>(a.width_cells) +
+                             static_cast<std::size_t>(tile.col0);
+    const std::size_t in_b = static_cast<std::size_t>(row + offset.rows) * static_cast<std::size_t>(b.width_cells) +
+                             static_cast<std::size_t>(tile.col0 + offset.cols);
+    if (std::memcmp(a.cells.data() + in_a, b.cells.data() + in_b, sizeof(std::uint16_t) * tile.cols) != 0) return true;
   }
   return false;
 }
 
 // tinySLAM values map straight to grey: 0 (occupied) is black, 65535 (free) white, unknown mid-grey.
 void GridTileCache::convert(const GridSnapshot& grid, Tile& tile) {
+  QImage& full = tile.levels.front();
+  if (full.size() != QSize(tile.cols, tile.rows) || full.format() != QImage::Format_RGB32)
+    full = QImage(tile.cols, tile.rows, QImage::Format_RGB32);
   std::uint32_t known = 0;  // bitwise, not ||, so the loop stays branch-free
   for (int r = 0; r < tile.rows; ++r) {
     auto* line = reinterpret_cast<QRgb*>(tile.levels.front().scanLine(tile.rows - 1 - r));

@@ -4,10 +4,14 @@
 // in the screen's own pixel format (RGB32, so painting is a plain blit, not a per-frame conversion)
 // with a chain of half-size levels, so a zoomed-out view reads a few pixels per screen pixel instead
 // of the whole map (bench/canvas_frame: 56 ms a frame at fit before, 0.3 ms after; BENCHMARKS.md).
+// Tiles sit on a lattice fixed in the world (every kTileCells cells counted from world cell 0), so when
+// the grid grows by whole cells the old tiles keep their cells: they are moved, not converted again, and
+// only the new tiles and the edge tiles that grew are converted.
 #include <QImage>
 #include <QRectF>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/slam/grid_snapshot.h"
@@ -32,7 +36,7 @@ class GridTileCache {
     const QImage& imageFor(double px_per_cell) const;
   };
 
-  // Returns how many tiles were converted (all of them when the geometry changed).
+  // Returns how many tiles were converted (all of them when the geometry changed other than by growth).
   int update(std::shared_ptr<const GridSnapshot> snapshot);
   void clear();
 
@@ -44,14 +48,24 @@ class GridTileCache {
   QRectF knownWorldBounds() const;
 
  private:
+  struct Offset {
+    int cols = 0;  // where the previous grid's cell (0, 0) lies in the next one
+    int rows = 0;
+  };
   bool sameGeometry(const GridSnapshot& next) const;
+  std::optional<Offset> growthOffset(const GridSnapshot& next) const;
+  int regrow(const GridSnapshot& next, Offset offset);
+  std::vector<Tile> layoutTiles(const GridSnapshot& grid) const;
   void rebuildLayout(const GridSnapshot& grid);
-  static bool tileChanged(const GridSnapshot& a, const GridSnapshot& b, const Tile& tile);
+  // Whether `b`'s cells under `tile` differ from `a`'s, the tile being at `offset` in b from where it is in a.
+  static bool tileChanged(const GridSnapshot& a, const GridSnapshot& b, const Tile& tile, Offset offset);
   static void convert(const GridSnapshot& grid, Tile& tile);
   static void buildLevels(Tile& tile);
 
   std::shared_ptr<const GridSnapshot> m_grid;
   std::vector<Tile> m_tiles;
+  long long m_world_col0 = 0;  // the world cell index of the grid's cell (0, 0): the lattice's phase
+  long long m_world_row0 = 0;
 };
 
 }  // namespace slamr

@@ -70,14 +70,35 @@ class GridTileCacheTest : public QObject {
     QCOMPARE(qGray(smallest.pixel(20 >> 6, (255 - 10) >> 6)), 0);
   }
 
+  // Growth on the left and at the bottom moves the old cells in the grid: tiles stay on the world's
+  // lattice, so the old ones keep their cells and only the new and the grown edge tiles are converted.
+  void growthConvertsOnlyNewAndGrownTiles() {
+    GridTileCache cache;
+    auto before = freeGrid(512, 256);  // origin (0, 0): two full tiles
+    QCOMPARE(cache.update(before), 2);
+    auto grown = freeGrid(512 + 300, 256 + 20);
+    grown->origin_x_m = -300 * grown->resolution_m;  // 300 cells added on the left, 20 at the bottom
+    grown->origin_y_m = -20 * grown->resolution_m;
+    QCOMPARE(cache.update(grown), 4 * 2 - 2);  // columns of 44, 256 | 256, 256 cells; rows of 20 | 256
+    QCOMPARE(cache.tiles().size(), std::size_t(8));
+    int full = 0;
+    for (const GridTileCache::Tile& tile : cache.tiles()) full += tile.cols == 256 && tile.rows == 256;
+    QCOMPARE(full, 3);
+    // A later growth by an amount that is not whole cells is a new grid: everything is converted.
+    auto shifted = std::make_shared<GridSnapshot>(*grown);
+    shifted->origin_x_m += 0.5 * shifted->resolution_m;
+    QCOMPARE(cache.update(shifted), 8);
+  }
+
   void aGrownGridShowsItsOwnCellsInReusedTiles() {
     GridTileCache cache;
     auto before = freeGrid(512, 512);
     before->cells[static_cast<std::size_t>(5) * 512 + 7] = GridSnapshot::kOccupied;  // in tile (0, 0)
     cache.update(before);
-    auto grown = freeGrid(768, 512);  // the grid grew: 3 × 2 tiles, the old buffers taken again
+    auto grown = freeGrid(768, 512);  // the grid grew to the right: 3 × 2 tiles
     grown->cells[static_cast<std::size_t>(300) * 768 + 600] = GridSnapshot::kOccupied;  // in tile (2, 1)
-    QCOMPARE(cache.update(grown), 6);
+    // Converted: the two new tiles, and tile (0, 0), whose wall is gone; the other three only moved.
+    QCOMPARE(cache.update(grown), 3);
     QCOMPARE(cache.tiles().size(), std::size_t(6));
     for (const GridTileCache::Tile& tile : cache.tiles()) {
       const bool holds_wall = tile.col0 == 512 && tile.row0 == 256;

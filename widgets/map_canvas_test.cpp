@@ -132,18 +132,66 @@ class MapCanvasTest : public QObject {
 
   void onlyChangedTilesAreReconverted() {
     MapCanvas canvas;
-    auto grid = makeGrid(600, 300);  // 3 × 2 tiles of 256 cells
+    // Origin (-50, -20) cells: tile edges fall on world cells 0, 256, … so columns of 50, 256, 256, 38
+    // cells and rows of 20, 256, 24 cells.
+    auto grid = makeGrid(600, 300);
     canvas.setMap(grid);
-    QCOMPARE(canvas.lastConvertedTiles(), 6);
+    QCOMPARE(canvas.lastConvertedTiles(), 4 * 3);
     auto next = std::make_shared<GridSnapshot>(*grid);
     next->cells[static_cast<std::size_t>(290) * 600 + 590] = GridSnapshot::kOccupied;  // top-right tile
     canvas.setMap(next);
     QCOMPARE(canvas.lastConvertedTiles(), 1);
     canvas.setMap(std::make_shared<GridSnapshot>(*next));
     QCOMPARE(canvas.lastConvertedTiles(), 0);
-    auto bigger = makeGrid(700, 300);  // the grid grew: everything is redone
+    auto bigger = makeGrid(700, 300);  // grew to the right: the right-hand column of tiles, 38 → 138 cells
     canvas.setMap(bigger);
-    QCOMPARE(canvas.lastConvertedTiles(), 3 * 2);
+    QCOMPARE(canvas.lastConvertedTiles(), 3);
+  }
+
+  // Growing re-uses the tiles it can: what it paints must be what the same grid set afresh paints, zoomed
+  // out (reduced levels) and in (one pixel per cell and more).
+  void aGrownGridPaintsLikeTheSameGridSetAfresh() {
+    auto before = makeGrid(600, 300);
+    std::uint32_t state = 12345;  // a fixed pseudo-random room: walls and unknown patches
+    const auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+    for (std::uint16_t& cell : before->cells) {
+      const std::uint32_t r = next() >> 24;
+      cell = r < 20 ? GridSnapshot::kOccupied : r < 60 ? GridSnapshot::kUnknown : std::uint16_t(40000 + r * 90);
+    }
+    const int add_left = 210, add_bottom = 130, add_right = 77, add_top = 5;
+    auto grown = makeGrid(600 + add_left + add_right, 300 + add_bottom + add_top);
+    grown->origin_x_m = before->origin_x_m - add_left * grown->resolution_m;
+    grown->origin_y_m = before->origin_y_m - add_bottom * grown->resolution_m;
+    for (int row = 0; row < 300; ++row)
+      for (int col = 0; col < 600; ++col)
+        grown->cells[std::size_t(row + add_bottom) * std::size_t(grown->width_cells) + std::size_t(col + add_left)] =
+            before->at(col, row);
+    grown->cells[std::size_t(add_bottom + 150) * std::size_t(grown->width_cells) + std::size_t(add_left + 300)] =
+        GridSnapshot::kFree;  // and one old cell changed with the growth
+    for (int col = 0; col < 100; ++col) grown->cells[std::size_t(10) * std::size_t(grown->width_cells) + std::size_t(col)] =
+        GridSnapshot::kOccupied;  // a new wall in the added part
+
+    MapCanvas grown_canvas;
+    MapCanvas fresh_canvas;
+    for (MapCanvas* canvas : {&grown_canvas, &fresh_canvas}) canvas->resize(500, 320);
+    grown_canvas.setMap(before);
+    const int all_tiles = grown_canvas.lastConvertedTiles();
+    grown_canvas.setMap(grown);
+    QCOMPARE(all_tiles, 4 * 3);
+    // 5 × 3 tiles now (columns of 4, 256, 256, 256, 115 cells; rows of 150, 256, 29): two kept their cells,
+    // and one of those had a cell changed, so 14 were converted.
+    QCOMPARE(grown_canvas.lastConvertedTiles(), 14);
+    fresh_canvas.setMap(std::make_shared<GridSnapshot>(*grown));
+    QCOMPARE(fresh_canvas.lastConvertedTiles(), 5 * 3);
+    for (int zoom_steps : {0, 3, 8, 12}) {
+      for (MapCanvas* canvas : {&grown_canvas, &fresh_canvas}) {
+        canvas->fitToContent();
+        for (int i = 0; i < zoom_steps; ++i) canvas->zoomIn();
+      }
+      const QImage grown_shot = grown_canvas.grab().toImage();
+      const QImage fresh_shot = fresh_canvas.grab().toImage();
+      QVERIFY2(grown_shot == fresh_shot, qPrintable(QStringLiteral("zoom steps %1").arg(zoom_steps)));
+    }
   }
 
   void gridIsPaintedWithYUp() {

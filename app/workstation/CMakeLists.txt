@@ -39,6 +39,7 @@ qt_add_translations(slamr-workstation
   LUPDATE_OPTIONS -no-obsolete -locations none)
 
 slamr_add_qtest(language_test SOURCES language_test.cpp language.cpp LIBS Qt6::Core)
+slamr_add_qtest(status_bar_controller_test SOURCES status_bar_controller_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(main_window_test SOURCES main_window_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(export_controller_test SOURCES export_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(evaluate_controller_test SOURCES evaluate_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)

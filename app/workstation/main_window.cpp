@@ -347,6 +347,13 @@ void MainWindow::connectSession() {
     m_canvas->fitToContent();
     m_status->setSessionState(tr("session %1").arg(m_session->displayName()));
   });
+  connect(m_session, &SessionController::saveStarted, this, [this](const QString& path) {
+    m_status->setSessionState(tr("saving %1…").arg(QFileInfo(path).fileName()));
+  });
+  connect(m_session, &SessionController::saveFinished, this, [this](const QString& path, bool ok) {
+    const QString name = QFileInfo(path).fileName();
+    m_status->setSessionState(ok ? tr("saved %1").arg(name) : tr("could not save %1").arg(name));
+  });
   connect(m_session, &SessionController::rebuildProgress, this, [this](double fraction) {
     m_status->setSessionState(tr("rebuilding the session %1%").arg(qRound(fraction * 100.0)));
   });

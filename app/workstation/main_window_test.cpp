@@ -77,7 +77,10 @@ class MainWindowTest : public QObject {
     QVERIFY(!window.isWindowModified());
     QVERIFY(window.tags()->addNamedTag("TAG1", "Kitchen door"));
     QVERIFY(window.isWindowModified());
-    QVERIFY(window.sessions()->saveAs(dir.filePath("kitchen.slamr")));
+    QSignalSpy saved(window.sessions(), &SessionController::saveFinished);
+    QVERIFY(window.sessions()->saveAs(dir.filePath("kitchen.slamr")));  // written on the recorder's thread
+    QVERIFY(saved.wait(30000));
+    QVERIFY(saved.at(0).at(1).toBool());
     QVERIFY(!window.isWindowModified());
     QVERIFY(window.windowTitle().contains("kitchen.slamr"));
     QVERIFY(window.sessions()->closeSession());

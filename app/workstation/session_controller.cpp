@@ -10,6 +10,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <optional>
 
 #include "app/workstation/session_recorder.h"
 #include "core/io/session/session_reader.h"
@@ -117,8 +118,8 @@ SessionController::~SessionController() {
   if (m_loader) m_loader->wait();
   m_rebuild.reset();  // joins the rebuild thread
   if (!m_live) return;
-  m_recorder->setWriter(nullptr);
   if (m_modified) writeSnapshots();
+  m_recorder->setWriter(nullptr);  // also waits for the posted writes and a save under way
   (void)m_live->writer->close();
   // Unsaved work stays on disk (closed cleanly); the next start offers it like a crashed recording.
   if (!m_modified) removeSessionFiles(m_live->path);
@@ -198,6 +199,7 @@ bool SessionController::start() {
 }
 
 bool SessionController::offerRecovery() {
+  if (isSaving()) return false;  // offered at start-up, before any save; never over one
   QFileInfoList leftovers;
   for (const QFileInfo& info : QDir(autosaveDir()).entryInfoList({kLivePattern}, QDir::Files, QDir::Time)) {
     if (info.absoluteFilePath() == QFileInfo(livePath()).absoluteFilePath()) continue;
@@ -248,6 +250,7 @@ bool SessionController::offerRecovery() {
 }
 
 bool SessionController::newSession() {
+  if (refuseWhileSaving(tr("start a new session"))) return false;
   if (!confirmReplace()) return false;
   auto live = createLive();
   if (!live) {
@@ -286,6 +289,7 @@ struct SessionController::Loaded {
 
 bool SessionController::open(const QString& path) {
   if (m_loader && m_loader->isRunning()) return false;
+  if (refuseWhileSaving(tr("open %1").arg(path))) return false;
   if (!confirmReplace()) return false;
   auto live_path = newLivePath();
   if (!live_path) {
@@ -423,7 +427,7 @@ void SessionController::yieldWorker() {
 bool SessionController::confirmReplace() {
   if (!m_modified || !m_prompts.unsaved) return true;
   switch (m_prompts.unsaved(displayName())) {
-    case UnsavedChoice::Save: return save();
+    case UnsavedChoice::Save: return save() && waitForSave();
     case UnsavedChoice::Discard: return true;
     case UnsavedChoice::Cancel: return false;
   }
@@ -443,26 +447,78 @@ bool SessionController::saveAsWithDialog() {
   return saveAs(path);
 }
 
+// What a save under way writes and, once the recorder's thread has made the copy, its outcome.
+struct SessionController::PendingSave {
+  QString path;
+  std::uint64_t changes_at_start = 0;
+  std::optional<Result<void>> result;  // set on the recorder's thread; read after drain() or its report
+};
+
 bool SessionController::saveTo(const QString& path) {
   if (!m_live) return false;
-  m_recorder->drain();  // everything recorded up to now goes into the copy
-  writeTags();
-  writeSnapshots();
-  (void)m_live->writer->setParam(kDocumentParam, utf8(path));
-  if (auto saved = m_live->writer->saveAs(utf8(path)); !saved) {
-    fail(tr("Cannot save the session: %1").arg(QString::fromStdString(saved.error().message)));
+  if (isSaving()) {
+    logTo(m_log, LogLevel::Warning,
+          utf8(tr("A save to %1 is under way: %2 is not saved now").arg(m_pending_save->path, path)));
     return false;
   }
-  m_document_path = path;
+  auto pending = std::make_shared<PendingSave>();
+  pending->path = path;
+  pending->changes_at_start = m_changes;
+  m_pending_save = pending;
+  writeTags();
+  writeSnapshots();
+  // The copy holds every measurement recorded before this point; later ones make the session modified again.
   m_recorder->markSaved();
-  m_modified = false;
-  logTo(m_log, LogLevel::Info, utf8(tr("Session saved to %1").arg(path)));
+  auto copy = m_options.save_copy ? m_options.save_copy
+                                  : [](SessionWriter& live, const std::string& dest) { return live.saveAs(dest); };
+  m_recorder->post([this, pending, copy, writer = m_live->writer, dest = utf8(path)] {
+    Result<void> result = writer->setParam(kDocumentParam, dest);
+    if (result) result = copy(*writer, dest);
+    pending->result = std::move(result);
+    QMetaObject::invokeMethod(this, [this, pending] { finishSave(pending); }, Qt::QueuedConnection);
+  });
+  logTo(m_log, LogLevel::Info, utf8(tr("Saving the session to %1…").arg(path)));
+  emit saveStarted(path);
+  return true;
+}
+
+// On the GUI thread, once: from the recorder's report, or from waitForSave() (the report then finds it done).
+void SessionController::finishSave(const std::shared_ptr<PendingSave>& pending) {
+  if (m_pending_save != pending || !pending->result) return;
+  m_pending_save.reset();
+  if (!*pending->result) {
+    m_modified = true;  // not in the user's file
+    fail(tr("Cannot save the session: %1").arg(QString::fromStdString(pending->result->error().message)));
+    emit stateChanged();
+    emit saveFinished(pending->path, false);
+    return;
+  }
+  m_document_path = pending->path;
+  // Changed while the copy was made (an edit, or a measurement whose report is still queued): still unsaved.
+  m_modified = m_changes != pending->changes_at_start || m_recorder->hasNewSinceSave();
+  logTo(m_log, LogLevel::Info, utf8(tr("Session saved to %1").arg(pending->path)));
   emit stateChanged();
-  emit fileUsed(path);
+  emit fileUsed(pending->path);
+  emit saveFinished(pending->path, true);
+}
+
+bool SessionController::waitForSave() {
+  if (!m_pending_save) return true;
+  const std::shared_ptr<PendingSave> pending = m_pending_save;
+  m_recorder->drain();  // the copy is made on the recorder's thread
+  finishSave(pending);
+  return pending->result && *pending->result;
+}
+
+bool SessionController::refuseWhileSaving(const QString& action) {
+  if (!isSaving()) return false;
+  fail(tr("Cannot %1 while the session is being saved to %2: try again when the save has finished")
+           .arg(action, m_pending_save->path));
   return true;
 }
 
 bool SessionController::closeSession() {
+  waitForSave();  // quitting: the save under way finishes first (its outcome is reported as usual)
   if (!confirmReplace()) return false;
   if (m_loader) m_loader->wait();
   ++m_load_generation;  // an Open still to be finished is dropped
@@ -480,27 +536,33 @@ void SessionController::onTagsChanged(bool user_edit) {
   if (user_edit) setModified(true);
 }
 
+// Posted to the recorder's thread: the GUI thread only copies the table (the SQLite writes of a map and
+// a trajectory took up to 13 ms of the GUI thread every 5 s, bench/gui_stall).
 void SessionController::writeTags() {
   if (!m_live) return;
-  if (auto written = m_live->writer->setTags(tagRecords(m_tags.entries())); !written)
-    logTo(m_log, LogLevel::Error, "session: " + written.error().message);
+  m_recorder->post([writer = m_live->writer, tags = tagRecords(m_tags.entries()), log = m_log] {
+    if (auto written = writer->setTags(tags); !written) logTo(log, LogLevel::Error, "session: " + written.error().message);
+  });
 }
 
 // The stored map and trajectory stay until the rebuilt ones replace them.
 void SessionController::writeSnapshots() {
   if (!m_live || m_holding_view) return;
-  if (m_map_dirty && m_map) {
-    if (auto written = m_live->writer->setMap(*m_map); !written) logTo(m_log, LogLevel::Error, written.error().message);
-    m_map_dirty = false;
-  }
-  if (m_trajectory_dirty && m_trajectory) {
-    if (auto written = m_live->writer->setTrajectory(timedPoses(*m_trajectory)); !written)
-      logTo(m_log, LogLevel::Error, written.error().message);
-    m_trajectory_dirty = false;
-  }
+  GridSnapshotPtr map = m_map_dirty ? m_map : nullptr;
+  TrajectoryPtr trajectory = m_trajectory_dirty ? m_trajectory : nullptr;
+  m_map_dirty = m_trajectory_dirty = false;
+  if (!map && !trajectory) return;
+  m_recorder->post([writer = m_live->writer, map, trajectory, log = m_log] {
+    if (map)
+      if (auto written = writer->setMap(*map); !written) logTo(log, LogLevel::Error, written.error().message);
+    if (trajectory)
+      if (auto written = writer->setTrajectory(timedPoses(*trajectory)); !written)
+        logTo(log, LogLevel::Error, written.error().message);
+  });
 }
 
 void SessionController::setModified(bool modified) {
+  if (modified) ++m_changes;
   if (m_modified == modified) return;
   m_modified = modified;
   emit stateChanged();

@@ -4,6 +4,8 @@
 // user's file, Open copies the user's file into a new autosave file and continues it there, so the
 // user's file changes only when they save. Opening shows the stored map, trajectory and tags at once and
 // replays the stored measurements through the worker to rebuild the estimator, so mapping can go on.
+// Every write to the live file (tags, map, trajectory, Save's copy) runs on the recorder's thread, in
+// order with the measurements: Save returns at once and the window keeps working while the copy is made.
 #include <QObject>
 #include <QString>
 
@@ -33,6 +35,9 @@ struct SessionControllerOptions {
   QString autosave_dir;             // live recordings; empty: <AppDataLocation>/sessions
   int snapshot_interval_ms = 5000;  // trajectory and map are written this often; tags on every change
   SessionWriterOptions writer;      // its commit interval is the most a crash can lose
+  // How Save copies the live file to the user's (default: SessionWriter::saveAs). Runs on the
+  // recorder's thread; a test holds it there to watch the window while a save is under way.
+  std::function<Result<void>(SessionWriter& live, const std::string& dest_path)> save_copy;
 };
 
 class SessionController : public QObject {
@@ -57,9 +62,15 @@ class SessionController : public QObject {
   // Reads and copies the file off the GUI thread: true when that started; openFinished() tells the outcome.
   bool open(const QString& path);
   bool openWithDialog();
+  // Save and Save As start the copy on the recorder's thread and return whether it started (false when
+  // another save is under way, or there is no path); saveFinished() tells the outcome.
   bool save();
   bool saveAs(const QString& path);
   bool saveAsWithDialog();
+  bool isSaving() const { return m_pending_save != nullptr; }
+  // Blocks until the save under way is finished and reported; its outcome (true when none is under way).
+  // Only where the session is about to go anyway (quit, the unsaved-changes prompt).
+  bool waitForSave();
   bool closeSession();   // on quit: asks about unsaved changes; true = close (the live file is removed)
 
   QString documentPath() const { return m_document_path; }  // empty until saved or opened
@@ -88,10 +99,13 @@ class SessionController : public QObject {
   void rebuildFinished(quint64 measurements, bool cancelled);
   void stateChanged();    // name or modified flag
   void fileUsed(const QString& path);  // opened or saved: for the recent files
+  void saveStarted(const QString& path);
+  void saveFinished(const QString& path, bool ok);
 
  private:
   struct Live;
   struct Loaded;
+  struct PendingSave;
   Result<QString> newLivePath() const;
   Result<std::unique_ptr<Live>> createLive();
   Result<std::unique_ptr<Live>> liveWriter(const QString& path, bool existing);
@@ -104,6 +118,8 @@ class SessionController : public QObject {
   void releaseViewWhenIdle();
   bool confirmReplace();
   bool saveTo(const QString& path);
+  void finishSave(const std::shared_ptr<PendingSave>& pending);
+  bool refuseWhileSaving(const QString& action);
   void writeTags();
   void writeSnapshots();
   void onTagsChanged(bool user_edit);
@@ -121,6 +137,8 @@ class SessionController : public QObject {
   std::unique_ptr<Live> m_live;
   std::unique_ptr<LogReplay> m_rebuild;
   std::unique_ptr<QThread> m_loader;  // Open's read and copy
+  std::shared_ptr<PendingSave> m_pending_save;  // the save under way, if any
+  std::uint64_t m_changes = 0;  // counts setModified(true): a change during a save keeps the session modified
   int m_load_generation = 0;
   QTimer* m_snapshot_timer = nullptr;
   SlamOptions m_new_options;

@@ -7,8 +7,12 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 
 #include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 
 #include "app/workstation/recent_files.h"
 #include "app/workstation/session_recorder.h"
@@ -69,6 +73,13 @@ bool openAndWait(SessionController& sessions, const QString& path) {
   return finished.wait(30000) && finished.at(0).at(1).toBool();
 }
 
+// Save is asynchronous too: true when the save started and then succeeded. An empty path is File ▸ Save.
+bool saveAndWait(SessionController& sessions, const QString& path = {}) {
+  QSignalSpy finished(&sessions, &SessionController::saveFinished);
+  if (!(path.isEmpty() ? sessions.save() : sessions.saveAs(path))) return false;
+  return finished.wait(30000) && finished.count() == 1 && finished.at(0).at(1).toBool();
+}
+
 bool sameGrid(const GridSnapshot& a, const GridSnapshot& b) {
   return a.width_cells == b.width_cells && a.height_cells == b.height_cells && a.resolution_m == b.resolution_m &&
          a.origin_x_m == b.origin_x_m && a.origin_y_m == b.origin_y_m && a.cells == b.cells;
@@ -122,7 +133,7 @@ class SessionControllerTest : public QObject {
       QVERIFY(rig.tags->renameTag("TAG3", "Printer, \"room 2\""));
       QVERIFY(rig.sessions->isModified());
       QVERIFY(view.map && view.trajectory && !view.trajectory->empty());
-      QVERIFY(rig.sessions->saveAs(saved));
+      QVERIFY(saveAndWait(*rig.sessions, saved));
       QVERIFY(!rig.sessions->isModified());
       QCOMPARE(rig.sessions->documentPath(), saved);
       QVERIFY(rig.sessions->closeSession());
@@ -174,11 +185,98 @@ class SessionControllerTest : public QObject {
     const std::vector<Measurement> more = testing::roomStream(300);
     for (std::size_t i = stream.size(); i < more.size(); ++i) rig.feed(more[i]);
     QTRY_VERIFY(rig.sessions->isModified());
-    QVERIFY(rig.sessions->save());
+    QVERIFY(saveAndWait(*rig.sessions));
     auto grown = SessionReader::open(saved.toStdString());
     QVERIFY(grown.has_value());
     QCOMPARE(grown->measurements.size(), more.size());
     QVERIFY(testing::sameMeasurement(grown->measurements.back(), more.back()));
+  }
+
+  // Save runs on the recorder's thread: the copy below waits until the GUI thread has delivered an event
+  // posted after Save returned, which it could not do if Save blocked it (the copy then fails and says so).
+  // Measurements recorded meanwhile go into the live file after the copy: none lost, none in two places.
+  void saveRunsOffTheGuiThreadWhileRecordingGoesOn() {
+    QTemporaryDir dir;
+    ScriptedPrompts answers;
+    std::mutex mutex;
+    std::condition_variable released;
+    bool gui_delivered = false;
+    Qt::HANDLE copy_thread = nullptr;
+    auto held_copy = [&](SessionWriter& live, const std::string& dest) -> Result<void> {
+      copy_thread = QThread::currentThreadId();
+      std::unique_lock lock(mutex);
+      if (!released.wait_for(lock, std::chrono::seconds(60), [&] { return gui_delivered; }))
+        return makeError("the GUI thread delivered no event while the session was being saved");
+      lock.unlock();
+      return live.saveAs(dest);
+    };
+    SessionRig rig(dir.filePath("live"), answers.prompts(), {}, held_copy);
+    QVERIFY(rig.sessions->start());
+    const std::vector<Measurement> stream = testing::roomStream(300);
+    for (int i = 0; i < 200; ++i) rig.feed(stream[i]);
+    QVERIFY(rig.tags->addNamedTag("TAG1", "Kitchen door"));
+    QSignalSpy finished(rig.sessions.get(), &SessionController::saveFinished);
+    QSignalSpy started(rig.sessions.get(), &SessionController::saveStarted);
+    const QString saved = dir.filePath("held.slamr"), second = dir.filePath("second.slamr");
+    QVERIFY(rig.sessions->saveAs(saved));
+    QCOMPARE(started.count(), 1);
+    QVERIFY(rig.sessions->isSaving());
+    QVERIFY(!rig.sessions->saveAs(second));  // one save at a time
+    QVERIFY(!rig.sessions->newSession());    // nor is the session replaced under it
+    QCOMPARE(answers.errors.size(), 1);
+    for (int i = 200; i < 300; ++i) rig.feed(stream[i]);  // recording goes on
+    bool saving_when_delivered = false;
+    QMetaObject::invokeMethod(rig.sessions.get(), [&] {
+      saving_when_delivered = rig.sessions->isSaving();
+      std::lock_guard lock(mutex);
+      gui_delivered = true;
+      released.notify_all();
+    }, Qt::QueuedConnection);
+    QVERIFY(finished.wait(60000));
+    QVERIFY(saving_when_delivered);
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(finished.at(0).at(0).toString(), saved);
+    QVERIFY(finished.at(0).at(1).toBool());
+    QVERIFY(copy_thread != nullptr && copy_thread != QThread::currentThreadId());
+    QVERIFY(!rig.sessions->isSaving());
+    QCOMPARE(rig.sessions->documentPath(), saved);
+    QVERIFY(!QFile::exists(second));
+    QVERIFY(rig.sessions->isModified());  // the last 100 measurements are not in the file yet
+
+    // The copy holds exactly what was recorded before Save, and the tag table.
+    auto data = SessionReader::open(saved.toStdString());
+    QVERIFY2(data.has_value(), data ? "" : data.error().message.c_str());
+    QVERIFY(data->clean_shutdown);
+    QCOMPARE(data->measurements.size(), std::size_t{200});
+    for (std::size_t i = 0; i < 200; ++i) QVERIFY(testing::sameMeasurement(data->measurements[i], stream[i]));
+    QCOMPARE(data->tags.size(), std::size_t{1});
+    QCOMPARE(data->tags[0].name, std::string("Kitchen door"));
+
+    // Saved again, the file holds every measurement once, in order.
+    QVERIFY(saveAndWait(*rig.sessions));
+    QVERIFY(!rig.sessions->isModified());
+    auto all = SessionReader::open(saved.toStdString());
+    QVERIFY(all.has_value());
+    QCOMPARE(all->measurements.size(), stream.size());
+    for (std::size_t i = 0; i < stream.size(); ++i) QVERIFY(testing::sameMeasurement(all->measurements[i], stream[i]));
+    QVERIFY(rig.sessions->closeSession());
+  }
+
+  // A failed copy leaves the session unsaved and says why; the window's next save works.
+  void failedSaveIsReportedAndLeavesTheSessionModified() {
+    QTemporaryDir dir;
+    ScriptedPrompts answers;
+    SessionRig rig(dir.filePath("live"), answers.prompts());
+    QVERIFY(rig.sessions->start());
+    QVERIFY(rig.tags->addNamedTag("TAG1", "Kitchen door"));
+    QVERIFY(!saveAndWait(*rig.sessions, dir.filePath("no/such/folder/x.slamr")));
+    QVERIFY(!rig.sessions->isSaving());
+    QVERIFY(rig.sessions->isModified());
+    QVERIFY(rig.sessions->documentPath().isEmpty());
+    QCOMPARE(answers.errors.size(), 1);
+    QVERIFY2(answers.errors[0].contains("x.slamr"), qPrintable(answers.errors[0]));
+    QVERIFY(saveAndWait(*rig.sessions, dir.filePath("x.slamr")));
+    QVERIFY(!rig.sessions->isModified());
   }
 
   void killedRecordingIsRecovered() {
@@ -239,7 +337,7 @@ class SessionControllerTest : public QObject {
 
     // Saved, it is a clean file holding the same intact stream.
     const QString saved = dir.filePath("recovered.slamr");
-    QVERIFY(rig.sessions->saveAs(saved));
+    QVERIFY(saveAndWait(*rig.sessions, saved));
     auto data = SessionReader::open(saved.toStdString());
     QVERIFY(data.has_value());
     QVERIFY(!*needsRecovery(saved.toStdString()));

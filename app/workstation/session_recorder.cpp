@@ -17,19 +17,26 @@ SessionRecorder::~SessionRecorder() {
 void SessionRecorder::record(const Measurement& measurement) {
   std::lock_guard lock(m_mutex);
   if (!m_writer) return;
-  if (m_queue.size() >= m_capacity) {
+  if (m_queued_measurements >= m_capacity) {
     // One line per thousand, so a stalled disk does not also flood the log.
     if (m_dropped++ % 1000 == 0)
       logTo(m_log, LogLevel::Error, "session: the disk is not keeping up, " + std::to_string(m_dropped) +
                                         " measurement(s) not recorded");
     return;
   }
-  m_queue.push_back(measurement);
+  m_queue.emplace_back(measurement);
+  ++m_queued_measurements;
   ++m_recorded;
   if (!m_new_since_save) {
     m_new_since_save = true;
     if (m_on_new_data) m_on_new_data();
   }
+  m_wake.notify_one();
+}
+
+void SessionRecorder::post(Task task) {
+  std::lock_guard lock(m_mutex);
+  m_queue.emplace_back(std::move(task));
   m_wake.notify_one();
 }
 
@@ -52,6 +59,11 @@ void SessionRecorder::markSaved() {
   m_new_since_save = false;
 }
 
+bool SessionRecorder::hasNewSinceSave() const {
+  std::lock_guard lock(m_mutex);
+  return m_new_since_save;
+}
+
 std::uint64_t SessionRecorder::recorded() const {
   std::lock_guard lock(m_mutex);
   return m_recorded;
@@ -67,8 +79,9 @@ void SessionRecorder::run(std::stop_token stop) {
   for (;;) {
     m_wake.wait(lock, stop, [this] { return !m_queue.empty(); });
     if (m_queue.empty()) return;  // stopping, nothing left to write
-    std::deque<Measurement> batch;
+    std::deque<Item> batch;
     batch.swap(m_queue);
+    m_queued_measurements = 0;
     std::shared_ptr<SessionWriter> writer = m_writer;
     m_writing = true;
     lock.unlock();
@@ -79,10 +92,14 @@ void SessionRecorder::run(std::stop_token stop) {
   }
 }
 
-void SessionRecorder::writeBatch(std::deque<Measurement>& batch, const std::shared_ptr<SessionWriter>& writer) {
-  if (!writer) return;
-  for (const Measurement& measurement : batch) {
-    if (auto appended = writer->append(measurement); !appended) {
+void SessionRecorder::writeBatch(std::deque<Item>& batch, const std::shared_ptr<SessionWriter>& writer) {
+  for (Item& item : batch) {
+    if (Task* task = std::get_if<Task>(&item)) {
+      if (*task) (*task)();
+      continue;
+    }
+    if (!writer) continue;
+    if (auto appended = writer->append(std::get<Measurement>(item)); !appended) {
       // The first failure of a run of them (a full disk would otherwise flood the log).
       if (m_failures++ == 0) logTo(m_log, LogLevel::Error, "session: " + appended.error().message);
     } else {

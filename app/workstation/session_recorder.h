@@ -3,6 +3,9 @@
 // appends it to the current session file, so a device thread never waits for the disk (a Save, which
 // copies the whole file, would otherwise stall the serial ports). The queue is bounded: beyond it
 // measurements are dropped and counted rather than growing without limit.
+// The GUI thread posts its own writes (tags, map, trajectory, Save) into the same queue as tasks, so
+// they run on this thread in order with the measurements: a Save copies exactly what was recorded
+// before it was posted, and measurements arriving meanwhile wait in the queue for the live file.
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -11,6 +14,7 @@
 #include <mutex>
 #include <stop_token>
 #include <thread>
+#include <variant>
 
 #include "core/common/log_sink.h"
 #include "core/io/session/session_writer.h"
@@ -25,20 +29,27 @@ class SessionRecorder {
   explicit SessionRecorder(LogSink log = {}, std::function<void()> on_new_data = {}, std::size_t capacity = 20000);
   ~SessionRecorder();  // writes what is queued, then stops its thread
 
+  using Task = std::function<void()>;
+
   // Any thread; returns at once. Without a writer the measurement is not recorded.
   void record(const Measurement& measurement);
+  // Any thread; returns at once. Runs `task` on the recorder's thread after everything queued before it.
+  // Tasks are never dropped; they bring their own writer (the current one may have changed by then).
+  void post(Task task);
   // Writes what is queued to the current file, then swaps it; returns the previous one (the caller closes it).
   std::shared_ptr<SessionWriter> setWriter(std::shared_ptr<SessionWriter> writer);
-  // Waits until every measurement recorded so far is in the file (before a Save).
+  // Waits until every measurement recorded and every task posted so far is done.
   void drain();
 
   void markSaved();
+  bool hasNewSinceSave() const;  // a measurement was recorded since the last markSaved()
   std::uint64_t recorded() const;  // accepted for the current writer
   std::uint64_t dropped() const;   // the queue was full
 
  private:
   void run(std::stop_token stop);
-  void writeBatch(std::deque<Measurement>& batch, const std::shared_ptr<SessionWriter>& writer);
+  using Item = std::variant<Measurement, Task>;
+  void writeBatch(std::deque<Item>& batch, const std::shared_ptr<SessionWriter>& writer);
   bool idleLocked() const { return m_queue.empty() && !m_writing; }
 
   LogSink m_log;
@@ -47,7 +58,8 @@ class SessionRecorder {
   mutable std::mutex m_mutex;
   std::condition_variable_any m_wake;
   std::condition_variable_any m_idle;
-  std::deque<Measurement> m_queue;
+  std::deque<Item> m_queue;
+  std::size_t m_queued_measurements = 0;  // of m_queue: the capacity bounds these, not the tasks
   std::shared_ptr<SessionWriter> m_writer;
   bool m_writing = false;
   bool m_new_since_save = false;

@@ -23,7 +23,8 @@ std::vector<Measurement> roomStream(int count) {
   return stream;
 }
 
-SessionRig::SessionRig(const QString& autosave_dir, SessionPrompts prompts, const SlamOptions& options) {
+SessionRig::SessionRig(const QString& autosave_dir, SessionPrompts prompts, const SlamOptions& options,
+                       std::function<Result<void>(SessionWriter&, const std::string&)> save_copy) {
   registerRuntimeMetaTypes();
   SlamWorkerConfig config;
   config.map_interval_ms = 50;
@@ -33,6 +34,7 @@ SessionRig::SessionRig(const QString& autosave_dir, SessionPrompts prompts, cons
   SessionControllerOptions session_options;
   session_options.autosave_dir = autosave_dir;
   session_options.snapshot_interval_ms = 100;
+  session_options.save_copy = std::move(save_copy);
   sessions = std::make_unique<SessionController>(*host->worker(), *tags, std::move(prompts), LogSink{}, session_options);
   sessions->setSlamOptions(options);
   tap = sessions->measurementTap();

@@ -19,7 +19,9 @@ Measurement roomMeasurement(int i);
 std::vector<Measurement> roomStream(int count);
 
 struct SessionRig {
-  SessionRig(const QString& autosave_dir, SessionPrompts prompts, const SlamOptions& options = {});
+  // `save_copy`: how Save copies the live file (SessionControllerOptions::save_copy; empty: the real one).
+  SessionRig(const QString& autosave_dir, SessionPrompts prompts, const SlamOptions& options = {},
+             std::function<Result<void>(SessionWriter&, const std::string&)> save_copy = {});
   ~SessionRig();
   // Into the session (as the devices' tap does) and into the worker.
   void feed(const Measurement& measurement);

@@ -6,20 +6,37 @@
 #include <numbers>
 
 namespace slamr {
+namespace {
+
+// A field whose text changes at sensor rate gets a fixed size, wide enough for `widest`: a label of
+// fixed size does not ask its parent for a new layout when its text changes, so an update repaints
+// that label alone. Sized to its text, every pose relaid the status bar and the window out and
+// repainted the whole bar (about 11 times a second, bench/gui_stall).
+QLabel* addFixedField(QStatusBar& bar, const QString& widest) {
+  auto* label = new QLabel;
+  label->setMargin(2);
+  label->setText(widest);
+  label->setFixedSize(label->sizeHint());
+  label->clear();
+  bar.addPermanentWidget(label);
+  return label;
+}
+
+}  // namespace
 
 StatusBarController::StatusBarController(QStatusBar& bar, QObject* parent) : QObject(parent) {
-  auto add = [&bar](int stretch) {
-    auto* label = new QLabel;
-    label->setMargin(2);
-    bar.addPermanentWidget(label, stretch);
-    return label;
-  };
-  m_session = add(2);
-  m_pose = add(2);
-  m_rate = add(1);
-  m_map = add(2);
-  m_queue = add(1);
-  m_cursor = add(1);
+  // The session state changes with the user's actions only: it takes the free width.
+  m_session = new QLabel;
+  m_session->setMargin(2);
+  bar.addPermanentWidget(m_session, 1);
+  m_pose = addFixedField(bar, tr("t %1 s  x %2 m  y %3 m  θ %4°")
+                                  .arg(-88888.8, 0, 'f', 1).arg(-888.88, 0, 'f', 2).arg(-888.88, 0, 'f', 2)
+                                  .arg(-188.8, 0, 'f', 1));
+  m_rate = addFixedField(bar, tr("scans %1 Hz").arg(8888.8, 0, 'f', 1));
+  m_map = addFixedField(bar, tr("map %1×%2 cells (%3×%4 m)").arg(88888).arg(88888).arg(8888.8, 0, 'f', 1)
+                                 .arg(8888.8, 0, 'f', 1));
+  m_queue = addFixedField(bar, tr("queue %1/%2, dropped %3").arg(88888).arg(88888).arg(8888888));
+  m_cursor = addFixedField(bar, tr("cursor %1, %2 m").arg(-8888.88, 0, 'f', 2).arg(-8888.88, 0, 'f', 2));
   setSessionState(tr("idle, not recording"));
   onPose(0.0, {});
   m_first_time_s.reset();

@@ -22,6 +22,18 @@ ClosureInput simulated(const std::string& world_name, const std::string& drive_n
   return input;
 }
 
+// The paper's Table 2 on its tagged room: the reversed replay (which reads the first tag at its start and again
+// at its end) must come back to the forward start closer than the paper's 21.37 mm, and the forward path must beat
+// the simulated odometry. Deterministic (fixed simulator and search seeds), so this guards BENCHMARKS.md §2.
+TEST(Closure, TaggedRoomReversedReplayBeatsThePaper) {
+  const ClosureInput input = simulated("square_8_objects", "square_8_objects_cycle");
+  auto r = runClosure(input, SlamOptions{});
+  ASSERT_TRUE(r);
+  EXPECT_LT(r->closure_error_m, 0.02137);
+  ASSERT_TRUE(r->forward_ate && r->odometry_ate);
+  EXPECT_LT(r->forward_ate->rms_m, r->odometry_ate->rms_m);
+}
+
 TEST(Closure, ReversedReplayComesBackToTheStart) {
   const ClosureInput input = simulated("empty_square", "empty_square");
   auto r = runClosure(input, SlamOptions{});

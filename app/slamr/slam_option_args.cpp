@@ -25,6 +25,12 @@ const std::vector<NumericOption>& numericOptions() {
   static const std::vector<NumericOption> options = {
       {"--resolution", "map cell size, m", [](SlamOptions& o) -> double& { return o.resolution_m; }},
       {"--hole-width", "tinySLAM hole width, m", [](SlamOptions& o) -> double& { return o.hole_width_m; }},
+      {"--short-range-resolution", "cell size for a short-range laser (0 = --resolution), m",
+       [](SlamOptions& o) -> double& { return o.short_range_resolution_m; }},
+      {"--short-range-hole-width", "hole width for a short-range laser (0 = --hole-width), m",
+       [](SlamOptions& o) -> double& { return o.short_range_hole_width_m; }},
+      {"--rfid-read-sigma", "spread of a tag around the reader at one read, m",
+       [](SlamOptions& o) -> double& { return o.rfid_read_sigma_m; }},
       {"--max-range", "ignore hits beyond, m", [](SlamOptions& o) -> double& { return o.max_range_m; }},
       {"--min-travel", "motion before a scan is integrated, m", [](SlamOptions& o) -> double& { return o.min_travel_m; }},
       {"--min-rotation", "rotation before a scan is integrated, rad",

@@ -12,7 +12,8 @@ add_library(slamr_slam
   scan_history.cpp
   scan_matcher.cpp
   scan_points.cpp
-  slam_r_estimator.cpp)
+  slam_r_estimator.cpp
+  tag_edges.cpp)
 target_link_libraries(slamr_slam PUBLIC slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(slam_test
@@ -29,4 +30,5 @@ slamr_add_gtest(slam_test
     slam_r_estimator_bad_input_test.cpp
     slam_r_estimator_loop_test.cpp
     slam_r_estimator_test.cpp
+    tag_edges_test.cpp
   LIBS slamr_slam)

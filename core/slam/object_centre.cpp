@@ -116,13 +116,13 @@ Fit rectangleFit(const std::vector<Eigen::Vector2d>& pts) {
 
 // When only one face of a box was ever seen, its depth is unknown: assume a square footprint and move the centre
 // behind the face, away from the tag side the reader was on.
-Fit behindSingleFace(Fit f, double tag_x_m, double tag_y_m, const ObjectCentreOptions& options) {
+Fit behindSingleFace(Fit f, double side_x_m, double side_y_m, const ObjectCentreOptions& options) {
   const double thin = std::min(f.extent_u_m, f.extent_v_m), wide = std::max(f.extent_u_m, f.extent_v_m);
   if (thin > options.single_face_thickness_m) return f;
   // The face's normal is the rectangle's thin axis.
   const double a = f.extent_u_m < f.extent_v_m ? f.angle_rad : f.angle_rad + std::numbers::pi / 2.0;
   double nx = std::cos(a), ny = std::sin(a);
-  if (nx * (tag_x_m - f.x_m) + ny * (tag_y_m - f.y_m) > 0.0) nx = -nx, ny = -ny;
+  if (nx * (side_x_m - f.x_m) + ny * (side_y_m - f.y_m) > 0.0) nx = -nx, ny = -ny;
   const double shift = 0.5 * (wide - thin);
   f.x_m += shift * nx;
   f.y_m += shift * ny;
@@ -132,7 +132,7 @@ Fit behindSingleFace(Fit f, double tag_x_m, double tag_y_m, const ObjectCentreOp
 }  // namespace
 
 std::optional<ObjectCentre> findObjectCentre(const OccupancyGrid& grid, double tag_x_m, double tag_y_m,
-                                             const ObjectCentreOptions& options) {
+                                             const ObjectCentreOptions& options, const std::optional<Pose2D>& reader) {
   const double threshold = options.occupied_fraction * OccupancyGrid::kFree;
   const double res = grid.resolution_m();
   const auto seed = nearestObstacle(grid, grid.cellX(tag_x_m), grid.cellY(tag_y_m),
@@ -150,7 +150,7 @@ std::optional<ObjectCentre> findObjectCentre(const OccupancyGrid& grid, double t
   const bool round = circle.residual_m < rect.residual_m &&
                      std::hypot(circle.x_m - tag_x_m, circle.y_m - tag_y_m) <= options.max_object_radius_m + 0.2;
   Fit f = round ? circle : rect;
-  if (!round) f = behindSingleFace(f, tag_x_m, tag_y_m, options);
+  if (!round) f = behindSingleFace(f, reader ? reader->x_m : tag_x_m, reader ? reader->y_m : tag_y_m, options);
   return ObjectCentre{f.x_m, f.y_m, round, static_cast<int>(blob.size())};
 }
 

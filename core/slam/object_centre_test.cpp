@@ -58,5 +58,23 @@ TEST_F(ObjectCentreTest, NothingMappedNearTheTag) {
   EXPECT_FALSE(findObjectCentre(grid, -1.5, -1.5, ObjectCentreOptions{}));
 }
 
+// Only the face towards the robot was seen; the tag estimate falls 2 cm behind that face (inside the box), so the
+// tag alone would put the box on the robot's side. The reader's position says which side was seen.
+TEST_F(ObjectCentreTest, SingleFaceBoxGoesBehindTheFaceOnTheSideAwayFromTheReader) {
+  for (double y = 1.0; y <= 1.5; y += 0.005) {
+    mark(0.5, y);
+    mark(0.52, y);  // a face blurred by range noise: two cells thick
+  }
+  const ObjectCentreOptions options;
+  const auto from_reader = findObjectCentre(grid, 0.49, 1.25, options, Pose2D{0.6, 1.25, 0.0});
+  ASSERT_TRUE(from_reader);
+  EXPECT_FALSE(from_reader->circular);
+  EXPECT_LT(from_reader->x_m, 0.45);  // behind the face, away from the reader at x = 0.6
+  EXPECT_NEAR(from_reader->y_m, 1.25, 0.02);
+  const auto from_tag_only = findObjectCentre(grid, 0.49, 1.25, options);
+  ASSERT_TRUE(from_tag_only);
+  EXPECT_GT(from_tag_only->x_m, 0.55);  // the old rule: the wrong side
+}
+
 }  // namespace
 }  // namespace slamr

@@ -36,7 +36,8 @@ TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot
     lm.first_seen_s = lm.last_seen_s = read.time_s;
     m_index.emplace(read.tag_id, m_tracks.size());
     m_tracks.push_back(Track{std::move(lm), path_length_m,
-                             OccupancyGrid(m_options.hit_grid_resolution_m, side_m, seen.x_m, seen.y_m)});
+                             OccupancyGrid(m_options.hit_grid_resolution_m, side_m, seen.x_m, seen.y_m),
+                             robot_pose * m_options.reader_mount, -1, Pose2D{}, Pose2D{}});
     OccupancyGrid& hits = m_tracks.back().hits;  // used as a hit counter, starting from zero
     std::fill_n(&hits.at(0, 0), static_cast<std::size_t>(hits.width()) * hits.height(), 0);
     out.first_read = true;
@@ -45,7 +46,8 @@ TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot
   Track& t = m_tracks[it->second];
   ++t.landmark.reads;
   t.landmark.last_seen_s = read.time_s;
-  const double dx = t.landmark.x_m - seen.x_m, dy = t.landmark.y_m - seen.y_m;
+  const Pose2D stored = t.frame * Pose2D{t.landmark.x_m, t.landmark.y_m, 0.0};
+  const double dx = stored.x_m - seen.x_m, dy = stored.y_m - seen.y_m;
   out.innovation_m = std::hypot(dx, dy);
   // A tag still in the field tells nothing new; only a return after a journey carries drift to correct.
   if (read.reread || !m_options.correct_pose) return out;
@@ -57,22 +59,40 @@ TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot
   out.pose.x_m += gain * dx;
   out.pose.y_m += gain * dy;
   out.corrected = true;
-  // The landmark itself absorbs the rest, weighted the other way (information fusion of the two estimates).
+  // The landmark itself absorbs the rest, weighted the other way (information fusion of the two estimates);
+  // the shift is turned back into the frame the landmark is kept in.
   const double lm_gain = t.landmark.variance_m2 / (pose_var + read_var + t.landmark.variance_m2);
-  t.landmark.x_m -= lm_gain * dx;
-  t.landmark.y_m -= lm_gain * dy;
+  const double c = std::cos(t.frame.heading_rad), s = std::sin(t.frame.heading_rad);
+  t.landmark.x_m -= lm_gain * (c * dx + s * dy);
+  t.landmark.y_m -= lm_gain * (-s * dx + c * dy);
   t.landmark.variance_m2 *= (1.0 - lm_gain);
   t.path_at_fix_m = path_length_m;
   return out;
 }
 
+void LandmarkTracker::anchorTo(const std::string& tag_id, int node, const Pose2D& node_pose) {
+  const auto it = m_index.find(tag_id);
+  if (it == m_index.end()) return;
+  Track& t = m_tracks[it->second];
+  t.node = node;
+  t.node_at_anchor = t.frame.inverse() * node_pose;  // the node's pose in the track's own frame
+}
+
+void LandmarkTracker::followGraph(const PoseGraph& graph) {
+  for (Track& t : m_tracks) {
+    if (t.node >= 0 && t.node < graph.nodeCount()) t.frame = graph.node(t.node) * t.node_at_anchor.inverse();
+  }
+}
+
 void LandmarkTracker::addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) {
   for (Track& t : m_tracks) {
+    const Pose2D centre = t.frame * Pose2D{t.landmark.x_m, t.landmark.y_m, 0.0};
     const double reach = 0.5 * t.hits.width() * t.hits.resolution_m();
-    if (std::hypot(robot_pose.x_m - t.landmark.x_m, robot_pose.y_m - t.landmark.y_m) > reach + 6.0) continue;
+    if (std::hypot(robot_pose.x_m - centre.x_m, robot_pose.y_m - centre.y_m) > reach + 6.0) continue;
+    const Pose2D in_frame = t.frame.inverse() * robot_pose;  // hits go into the grid's own frame
     for (const Point2f& p : hits_robot) {
       double x = 0.0, y = 0.0;
-      robot_pose.transformPoint(p.x_m, p.y_m, x, y);
+      in_frame.transformPoint(p.x_m, p.y_m, x, y);
       const int col = static_cast<int>(std::floor(t.hits.cellX(x))), row = static_cast<int>(std::floor(t.hits.cellY(y)));
       if (t.hits.contains(col, row) && t.hits.at(col, row) < 65535) ++t.hits.at(col, row);
     }
@@ -91,7 +111,7 @@ std::optional<ObjectCentre> LandmarkTracker::centreFromHits(const Track& t) cons
     }
   }
   if (!any) return std::nullopt;
-  return findObjectCentre(obstacles, t.landmark.x_m, t.landmark.y_m, m_options.object);
+  return findObjectCentre(obstacles, t.landmark.x_m, t.landmark.y_m, m_options.object, t.reader);
 }
 
 std::vector<Landmark> LandmarkTracker::landmarks(const OccupancyGrid* grid) const {
@@ -99,12 +119,17 @@ std::vector<Landmark> LandmarkTracker::landmarks(const OccupancyGrid* grid) cons
   out.reserve(m_tracks.size());
   for (const Track& t : m_tracks) {
     Landmark l = t.landmark;
-    auto centre = centreFromHits(t);
-    if (!centre && grid) centre = findObjectCentre(*grid, l.x_m, l.y_m, m_options.object);
-    if (centre) {
-      l.x_m = centre->x_m;
-      l.y_m = centre->y_m;
+    const Pose2D tag = t.frame * Pose2D{l.x_m, l.y_m, 0.0};
+    Pose2D placed = tag;
+    if (const auto centre = centreFromHits(t)) {
+      placed = t.frame * Pose2D{centre->x_m, centre->y_m, 0.0};
+    } else if (grid) {
+      if (const auto in_map = findObjectCentre(*grid, tag.x_m, tag.y_m, m_options.object, t.frame * t.reader)) {
+        placed = {in_map->x_m, in_map->y_m, 0.0};
+      }
     }
+    l.x_m = placed.x_m;
+    l.y_m = placed.y_m;
     out.push_back(std::move(l));
   }
   return out;

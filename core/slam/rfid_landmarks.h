@@ -12,6 +12,7 @@
 #include "core/slam/measurements.h"
 #include "core/slam/object_centre.h"
 #include "core/slam/occupancy_grid.h"
+#include "core/slam/pose_graph.h"
 #include "core/slam/scan_points.h"
 #include "core/slam/slam_options.h"
 
@@ -57,11 +58,22 @@ class LandmarkTracker {
   // Where a read places the tag, in the world, for the robot at robot_pose.
   Pose2D tagPositionFor(const Pose2D& robot_pose) const;
 
+  // Ties a tag to a keyframe of the pose graph (node at node_pose now): when an optimisation moves that keyframe,
+  // followGraph moves the tag and its hit grid with it, so labels stay on their objects after a correction.
+  void anchorTo(const std::string& tag_id, int node, const Pose2D& node_pose);
+  void followGraph(const PoseGraph& graph);
+
  private:
   struct Track {
     Landmark landmark;           // x_m/y_m here: the fused tag position
     double path_at_fix_m = 0.0;  // path length when the landmark was last fixed
     OccupancyGrid hits;          // local laser-hit grid around the tag (obstacle where hits landed repeatedly)
+    Pose2D reader;               // the antenna at the first read: the side of the object that was seen
+    // The landmark and its hits are kept in the frame they were drawn in; `frame` maps it to the current map
+    // frame (identity until the anchor keyframe is moved by an optimisation).
+    int node = -1;
+    Pose2D node_at_anchor;
+    Pose2D frame;
   };
   std::optional<ObjectCentre> centreFromHits(const Track& track) const;
 

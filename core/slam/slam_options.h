@@ -14,6 +14,11 @@ struct SlamOptions {
   int no_return_quality = 12;         // weight for no-return rays (free space up to no_return_clip_m)
   double no_return_clip_m = 5.0;      // how far a no-return ray clears space
   double max_range_m = 30.0;          // hits beyond this are not integrated nor matched
+  // A short-range laser (maximum range at most match_weak_max_range_m, e.g. the URG-04LX) maps small rooms, where
+  // the 0.50 m valley and 5 cm cells blur the objects the matcher needs: it gets finer cells and a narrower hole
+  // (docs/algorithm.md, "Small rooms"). 0 = use resolution_m / hole_width_m for every sensor.
+  double short_range_resolution_m = 0.025;
+  double short_range_hole_width_m = 0.20;
 
   // Scan integration
   double min_travel_m = 0.20;         // motion needed before a scan is written into the map

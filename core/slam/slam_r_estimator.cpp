@@ -45,6 +45,21 @@ PoseGraphOptions graphOptionsFrom(const SlamOptions& o) {
   return g;
 }
 
+// With the pose graph, a return to a known tag is an edge (tag_edges.h) rather than a Kalman nudge of the pose.
+RfidOptions trackerOptionsFrom(const SlamOptions& o) {
+  RfidOptions r = rfidOptionsFrom(o);
+  r.correct_pose = o.use_tags && !o.use_loop_closure;
+  return r;
+}
+
+TagEdgeOptions tagEdgeOptionsFrom(const SlamOptions& o) {
+  TagEdgeOptions t;
+  t.read_sigma_m = o.rfid_read_sigma_m;
+  return t;
+}
+
+constexpr double kTagRebuildMinShift_m = 0.005;  // a tag edge redraws the map once any keyframe moved this much
+
 Eigen::Matrix3d diagonalInformation(double sigma_xy_m, double sigma_heading_rad) {
   const double ixy = 1.0 / (sigma_xy_m * sigma_xy_m);
   return Eigen::Vector3d(ixy, ixy, 1.0 / (sigma_heading_rad * sigma_heading_rad)).asDiagonal();
@@ -57,9 +72,11 @@ SlamREstimator::SlamREstimator(const SlamOptions& options)
       m_grid(options.resolution_m, options.initial_size_m, 0.0, 0.0),
       m_matcher(matchOptionsFrom(options), options.seed),
       m_map_update(mapUpdateFrom(options)),
+      m_resolution_m(options.resolution_m),
       m_loop_options(loopOptionsFrom(options)),
       m_graph_options(graphOptionsFrom(options)),
-      m_tags(rfidOptionsFrom(options)) {
+      m_tags(trackerOptionsFrom(options)),
+      m_tag_edges(tagEdgeOptionsFrom(options)) {
   m_point_options.max_range_m = options.max_range_m;
   m_point_options.no_return_clip_m = options.no_return_clip_m;
   m_match_point_options = m_point_options;
@@ -74,6 +91,17 @@ void SlamREstimator::addTagRead(const TagRead& read) {
   // A tag is placed even with use_tags off (so it can be labelled); only the pose correction depends on it.
   const TagObservation seen = m_tags.observe(read, m_pose, m_travel_m);
   if (seen.corrected) m_pose = seen.pose;
+  if (m_keyframes.empty()) return;
+  const int node = m_keyframes.back().node;
+  if (seen.first_read) m_tags.anchorTo(read.tag_id, node, m_graph.node(node));
+  const auto edge = m_tag_edges.observe(read, m_graph, node, m_tags.tagPositionFor(m_pose), m_travel_m);
+  if (edge && m_options.use_tags) {
+    ++m_stats.tag_edges;
+    m_graph.addEdge(*edge);
+    // A tag return is rare and its correction is small (centimetres): below rebuild_min_shift_m the map would keep
+    // the old poses and the next matches would drag the robot back onto them, so the map is always redrawn.
+    optimizeNow(kTagRebuildMinShift_m);
+  }
 }
 
 Pose2D SlamREstimator::predict(const Pose2D& odometry_now, double time_s) {
@@ -86,6 +114,13 @@ Pose2D SlamREstimator::predict(const Pose2D& odometry_now, double time_s) {
     delta = Pose2D{};
   }
   return m_pose * delta;
+}
+
+// In a small room seen by a short-range laser, 5 cm cells and a 0.5 m valley blur the objects the matcher relies
+// on, and the blur biases it (the lap comes out short and turned, worse than odometry): see docs/algorithm.md.
+void SlamREstimator::useShortRangeMap() {
+  if (m_options.short_range_resolution_m > 0.0) m_resolution_m = m_options.short_range_resolution_m;
+  if (m_options.short_range_hole_width_m > 0.0) m_map_update.hole_width_m = m_options.short_range_hole_width_m;
 }
 
 bool SlamREstimator::movedEnoughToIntegrate(const Pose2D& pose) const {
@@ -111,7 +146,8 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
     // Centre the grid on the start: logs whose odometry starts hundreds of metres from (0, 0) would
     // otherwise allocate the whole empty span in between.
     m_grid_centre = {m_pose.x_m, m_pose.y_m, 0.0};
-    m_grid = OccupancyGrid(m_options.resolution_m, m_options.initial_size_m, m_pose.x_m, m_pose.y_m);
+    if (scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m) useShortRangeMap();
+    m_grid = OccupancyGrid(m_resolution_m, m_options.initial_size_m, m_pose.x_m, m_pose.y_m);
   }
   const Pose2D predicted = odometry ? predict(*odometry, scan.time_s) : m_pose;
   if (odometry) m_last_scan_odometry = odometry;
@@ -223,7 +259,9 @@ void SlamREstimator::addConstraint(const PoseGraphEdge& edge) {
   optimizeNow();
 }
 
-void SlamREstimator::optimizeNow() {
+void SlamREstimator::optimizeNow() { optimizeNow(m_options.rebuild_min_shift_m); }
+
+void SlamREstimator::optimizeNow(double rebuild_min_shift_m) {
   if (m_keyframes.empty()) return;
   const int last = m_keyframes.back().node;
   const Pose2D last_before = m_graph.node(last);
@@ -235,14 +273,15 @@ void SlamREstimator::optimizeNow() {
   m_pose = correction * m_pose;
   if (m_last_integrated_pose) m_last_integrated_pose = correction * *m_last_integrated_pose;
   m_previous_pose = m_pose;
+  m_tags.followGraph(m_graph);
   // The map is stale by the largest move of any keyframe since its scans were drawn.
   double stale_m = 0.0;
   for (int k = 0; k < m_graph.nodeCount(); ++k) {
     const Pose2D& drawn = m_drawn_poses[static_cast<std::size_t>(k)];
     stale_m = std::max(stale_m, std::hypot(drawn.x_m - m_graph.node(k).x_m, drawn.y_m - m_graph.node(k).y_m));
   }
-  if (stale_m >= m_options.rebuild_min_shift_m) {
-    m_grid = m_history.rebuild(m_graph, m_options.resolution_m, m_options.initial_size_m, m_grid_centre.x_m,
+  if (stale_m >= rebuild_min_shift_m) {
+    m_grid = m_history.rebuild(m_graph, m_resolution_m, m_options.initial_size_m, m_grid_centre.x_m,
                                m_grid_centre.y_m, m_map_update);
     for (int k = 0; k < m_graph.nodeCount(); ++k) m_drawn_poses[static_cast<std::size_t>(k)] = m_graph.node(k);
     ++m_stats.map_rebuilds;

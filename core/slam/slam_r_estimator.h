@@ -16,6 +16,7 @@
 #include "core/slam/scan_history.h"
 #include "core/slam/scan_matcher.h"
 #include "core/slam/slam_estimator.h"
+#include "core/slam/tag_edges.h"
 
 namespace slamr {
 
@@ -28,6 +29,7 @@ struct BackEndStats {
   int loops_low_score = 0;
   int optimizations = 0;
   int map_rebuilds = 0;
+  int tag_edges = 0;  // returns to a known RFID tag that became pose-graph edges
 };
 
 class SlamREstimator final : public SlamEstimator {
@@ -60,6 +62,8 @@ class SlamREstimator final : public SlamEstimator {
   // p(S_t | S_t-1, U_t): the odometry increment since the last scan applied to the last pose.
   Pose2D predict(const Pose2D& odometry_now, double time_s);
   bool movedEnoughToIntegrate(const Pose2D& pose) const;
+  void useShortRangeMap();
+  void optimizeNow(double rebuild_min_shift_m);
   bool needsKeyframe(const Pose2D& pose) const;
   void addKeyframe(double time_s, const ScanPoints& points);
   void searchLoopClosure();
@@ -69,6 +73,7 @@ class SlamREstimator final : public SlamEstimator {
   OccupancyGrid m_grid;
   ScanMatcher m_matcher;
   MapUpdateOptions m_map_update;
+  double m_resolution_m;  // the map's cell size (finer for a short-range laser, see useShortRangeMap)
   ScanPointOptions m_point_options;
   ScanPointOptions m_match_point_options;
   LoopClosureOptions m_loop_options;
@@ -81,6 +86,7 @@ class SlamREstimator final : public SlamEstimator {
   std::optional<Pose2D> m_previous_pose;       // pose at the previous scan, for the travelled path
   double m_travel_m = 0.0;
   LandmarkTracker m_tags;  // R: RFID landmarks (rfid_landmarks.h)
+  TagEdgeBuilder m_tag_edges;  // a return to a known tag → a pose-graph edge (tag_edges.h)
   int m_scans_integrated = 0;
   Pose2D m_grid_centre;  // where the grid was first centred (the first pose); rebuilds start there too
 

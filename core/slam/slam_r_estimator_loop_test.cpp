@@ -166,5 +166,57 @@ TEST(SlamREstimatorLoop, ExternalConstraintHookReoptimises) {
   EXPECT_NEAR(estimator.pose().y_m, before.y_m, 1e-3);
 }
 
+// One lap and a little of the next with loop-closure searches off, so only a tag can close the loop, and with scan
+// matching off (every scan has "too few" points), so the pose is the biased odometry and drifts deliberately. The
+// tag read beside the start is read again after the lap and becomes a pose-graph edge that pulls the pose back.
+struct TagLap {
+  Pose2D end;
+  Pose2D truth_end;
+  BackEndStats stats;
+  std::vector<std::pair<double, Pose2D>> trajectory;
+  int tag_edges_in_graph = 0;
+};
+
+TagLap driveWithTag(bool use_tags, bool read_tags) {
+  const auto walls = ringWorld();
+  const auto path = ringPath();
+  const auto odo = biasedOdometry(path);
+  const std::size_t lap = path.size() / 2, end = lap + 12;
+  SlamOptions options;
+  options.loop_search_every = 0;
+  options.min_match_points = 1000000;
+  options.use_tags = use_tags;
+  SlamREstimator estimator{options};
+  for (std::size_t k = 0; k < end; ++k) {
+    estimator.addScan(testing::scanFrom(walls, path[k], 0.2 * static_cast<double>(k), odo[k]));
+    if (read_tags && (k == 8 || k == lap + 8)) estimator.addTagRead({0.2 * static_cast<double>(k) + 0.1, "AA", false});
+  }
+  TagLap out{estimator.pose(), path[end - 1], estimator.backEndStats(), estimator.trajectory(), 0};
+  for (const PoseGraphEdge& e : estimator.poseGraph().edges()) out.tag_edges_in_graph += e.kind == EdgeKind::kTagReread;
+  return out;
+}
+
+double distance(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+
+TEST(SlamREstimatorLoop, KnownTagReadAgainIsAGraphEdgeThatPullsTheDriftBack) {
+  const TagLap with = driveWithTag(true, true);
+  const TagLap without = driveWithTag(true, false);
+  EXPECT_EQ(with.stats.tag_edges, 1);
+  EXPECT_EQ(with.tag_edges_in_graph, 1);
+  EXPECT_EQ(without.stats.tag_edges, 0);
+  const double drift = distance(without.end, without.truth_end), corrected = distance(with.end, with.truth_end);
+  ASSERT_GT(drift, 0.3);  // the lap must really drift for the test to mean something
+  EXPECT_LT(corrected, 0.1 * drift);
+}
+
+TEST(SlamREstimatorLoop, TagsDisabledOrNeverReadLeaveTheRunBitIdentical) {
+  const TagLap none = driveWithTag(true, false);
+  const TagLap disabled = driveWithTag(false, true);
+  EXPECT_EQ(disabled.stats.tag_edges, 0);
+  EXPECT_EQ(disabled.tag_edges_in_graph, 0);
+  ASSERT_EQ(none.trajectory.size(), disabled.trajectory.size());
+  for (std::size_t k = 0; k < none.trajectory.size(); ++k) EXPECT_EQ(none.trajectory[k].second, disabled.trajectory[k].second);
+}
+
 }  // namespace
 }  // namespace slamr

@@ -17,12 +17,14 @@ target_link_libraries(slamr_slam PUBLIC slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(slam_test
   SOURCES
+    branch_and_bound_matcher_test.cpp
     input_guard_test.cpp
     loop_closure_report_test.cpp
     loop_closure_test.cpp
     map_update_test.cpp
     object_centre_test.cpp
     occupancy_grid_test.cpp
+    pattern_reusing_solver_test.cpp
     pose_graph_test.cpp
     rfid_landmarks_test.cpp
     scan_matcher_test.cpp

@@ -18,8 +18,9 @@ double angularStep_rad(const std::vector<Point2f>& hits, double resolution_m) {
 
 }  // namespace
 
-BranchAndBoundMatcher::BranchAndBoundMatcher(const LikelihoodField& field, const BranchAndBoundOptions& options)
-    : m_field(field), m_options(options) {
+BranchAndBoundMatcher::BranchAndBoundMatcher(const LikelihoodField& field, const BranchAndBoundOptions& options,
+                                             std::vector<std::vector<float>>* pyramid_storage)
+    : m_field(field), m_options(options), m_pyramid(pyramid_storage ? *pyramid_storage : m_own_pyramid) {
   m_window_cells = std::max(1, static_cast<int>(std::ceil(options.window_xy_m / field.resolution_m())));
   // Enough levels that the top one covers the window in a handful of blocks.
   while ((1 << (m_levels - 1)) < m_window_cells && m_levels < 8) ++m_levels;
@@ -27,37 +28,52 @@ BranchAndBoundMatcher::BranchAndBoundMatcher(const LikelihoodField& field, const
   m_padded_width = field.width() + 2 * m_pad;
   m_padded_height = field.height() + 2 * m_pad;
   const std::size_t size = static_cast<std::size_t>(m_padded_width) * static_cast<std::size_t>(m_padded_height);
-  m_pyramid.assign(static_cast<std::size_t>(m_levels), std::vector<float>());
+  if (m_pyramid.size() < static_cast<std::size_t>(m_levels)) m_pyramid.resize(static_cast<std::size_t>(m_levels));
   m_pyramid[0].assign(size, 0.0f);
   for (int row = 0; row < field.height(); ++row) {
-    for (int col = 0; col < field.width(); ++col) {
-      m_pyramid[0][static_cast<std::size_t>(row + m_pad) * m_padded_width + col + m_pad] = field.at(col, row);
-    }
+    const float* src = &field.values()[static_cast<std::size_t>(row) * static_cast<std::size_t>(field.width())];
+    std::copy(src, src + field.width(),
+              &m_pyramid[0][static_cast<std::size_t>(row + m_pad) * m_padded_width + m_pad]);
   }
-  // A 2^h block is the union of four 2^(h-1) blocks: one max per cell per level.
-  for (int h = 1; h < m_levels; ++h) {
-    const std::vector<float>& prev = m_pyramid[static_cast<std::size_t>(h - 1)];
-    std::vector<float>& cur = m_pyramid[static_cast<std::size_t>(h)];
-    cur.assign(size, 0.0f);
-    const int half = 1 << (h - 1);
-    for (int row = 0; row < m_padded_height; ++row) {
-      const bool up = row + half < m_padded_height;
-      for (int col = 0; col < m_padded_width; ++col) {
-        const std::size_t i = static_cast<std::size_t>(row) * m_padded_width + col;
-        float v = prev[i];
-        const bool right = col + half < m_padded_width;
-        if (right) v = std::max(v, prev[i + half]);
-        if (up) v = std::max(v, prev[i + static_cast<std::size_t>(half) * m_padded_width]);
-        if (right && up) v = std::max(v, prev[i + static_cast<std::size_t>(half) * m_padded_width + half]);
-        cur[i] = v;
+  for (int h = 1; h < m_levels; ++h) buildLevel(h);
+}
+
+// A 2^h block is the union of four 2^(h-1) blocks: one max per cell per level. Every cell is written, so the
+// buffer needs no clearing; the edge cells (whose right or upper half lies off the lattice) are split off so the
+// main loop has no branches.
+void BranchAndBoundMatcher::buildLevel(int level) {
+  const std::vector<float>& prev = m_pyramid[static_cast<std::size_t>(level - 1)];
+  std::vector<float>& cur = m_pyramid[static_cast<std::size_t>(level)];
+  cur.resize(prev.size());
+  const int half = 1 << (level - 1);
+  const int w = m_padded_width, inner = std::max(0, w - half);
+  for (int row = 0; row < m_padded_height; ++row) {
+    const float* a = &prev[static_cast<std::size_t>(row) * w];
+    float* out = &cur[static_cast<std::size_t>(row) * w];
+    if (row + half < m_padded_height) {
+      const float* b = a + static_cast<std::size_t>(half) * w;
+      for (int col = 0; col < inner; ++col) {
+        out[col] = std::max(std::max(a[col], a[col + half]), std::max(b[col], b[col + half]));
       }
+      for (int col = inner; col < w; ++col) out[col] = std::max(a[col], b[col]);
+    } else {
+      for (int col = 0; col < inner; ++col) out[col] = std::max(a[col], a[col + half]);
+      for (int col = inner; col < w; ++col) out[col] = a[col];
     }
   }
 }
 
-float BranchAndBoundMatcher::levelScore(int level, const std::vector<int>& cells, int dx, int dy) const {
+float BranchAndBoundMatcher::levelScore(int level, const RotatedPoints& points, int dx, int dy) const {
   const std::vector<float>& grid = m_pyramid[static_cast<std::size_t>(level)];
   float sum = 0.0f;
+  if (points.inside) {
+    // Same terms in the same order as below, without the bounds test the padding makes redundant.
+    const float* g = grid.data();
+    const std::ptrdiff_t shift = static_cast<std::ptrdiff_t>(dy) * m_padded_width + dx;
+    for (const int i : points.linear) sum += g[i + shift];
+    return sum;
+  }
+  const std::vector<int>& cells = points.cells;
   for (std::size_t k = 0; k + 1 < cells.size(); k += 2) {
     const int col = cells[k] + dx, row = cells[k + 1] + dy;
     if (col < 0 || row < 0 || col >= m_padded_width || row >= m_padded_height) continue;
@@ -82,8 +98,8 @@ void BranchAndBoundMatcher::search(const CellPoints& points, Candidate candidate
     for (int ox = 0; ox < 2; ++ox) {
       const int dx = candidate.dx + ox * half, dy = candidate.dy + oy * half;
       if (dx > m_window_cells || dy > m_window_cells) continue;
-      const std::vector<int>& cells = points[static_cast<std::size_t>(candidate.rotation)];
-      children[count++] = {candidate.rotation, dx, dy, levelScore(level - 1, cells, dx, dy)};
+      const RotatedPoints& rotated = points[static_cast<std::size_t>(candidate.rotation)];
+      children[count++] = {candidate.rotation, dx, dy, levelScore(level - 1, rotated, dx, dy)};
     }
   }
   // Insertion sort, best first: four elements at most.
@@ -127,13 +143,18 @@ BranchAndBoundResult BranchAndBoundMatcher::match(const std::vector<Point2f>& hi
   CellPoints points(static_cast<std::size_t>(2 * rotations + 1));
   for (int r = -rotations; r <= rotations; ++r) {
     const Pose2D pose{guess.x_m, guess.y_m, normalizeAngle(guess.heading_rad + r * step)};
-    std::vector<int>& cells = points[static_cast<std::size_t>(r + rotations)];
-    cells.reserve(2 * hits_robot.size());
+    RotatedPoints& rotated = points[static_cast<std::size_t>(r + rotations)];
+    rotated.cells.reserve(2 * hits_robot.size());
+    rotated.linear.reserve(hits_robot.size());
     for (const Point2f& p : hits_robot) {
       double wx = 0.0, wy = 0.0;
       pose.transformPoint(p.x_m, p.y_m, wx, wy);
-      cells.push_back(static_cast<int>(std::floor(m_field.cellX(wx))) + m_pad);
-      cells.push_back(static_cast<int>(std::floor(m_field.cellY(wy))) + m_pad);
+      const int col = static_cast<int>(std::floor(m_field.cellX(wx)));
+      const int row = static_cast<int>(std::floor(m_field.cellY(wy)));
+      rotated.inside = rotated.inside && col >= 0 && row >= 0 && col < m_field.width() && row < m_field.height();
+      rotated.cells.push_back(col + m_pad);
+      rotated.cells.push_back(row + m_pad);
+      rotated.linear.push_back((row + m_pad) * m_padded_width + col + m_pad);
     }
   }
   const double n = static_cast<double>(hits_robot.size());

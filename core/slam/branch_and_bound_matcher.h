@@ -27,8 +27,11 @@ struct BranchAndBoundResult {
 
 class BranchAndBoundMatcher {
  public:
-  // Precomputes the max-pyramid of the field; the field must outlive the matcher.
-  BranchAndBoundMatcher(const LikelihoodField& field, const BranchAndBoundOptions& options);
+  // Precomputes the max-pyramid of the field; the field must outlive the matcher. pyramid_storage, when given,
+  // holds the levels (its buffers are reused from an earlier search, see loop_search_scratch.h) and must outlive
+  // the matcher too; otherwise the matcher keeps its own.
+  BranchAndBoundMatcher(const LikelihoodField& field, const BranchAndBoundOptions& options,
+                        std::vector<std::vector<float>>* pyramid_storage = nullptr);
 
   // rival_ratio: a second search looks for rivals scoring at least rival_ratio × best (0 = skip that search).
   BranchAndBoundResult match(const std::vector<Point2f>& hits_robot, const Pose2D& guess, double rival_ratio) const;
@@ -44,9 +47,15 @@ class BranchAndBoundMatcher {
     bool active = false;
     int rotation = 0, dx = 0, dy = 0, rotation_cells = 0, xy_cells = 0;
   };
-  using CellPoints = std::vector<std::vector<int>>;  // per rotation: flat (col, row) pairs in padded cells
+  struct RotatedPoints {
+    std::vector<int> cells;   // flat (col, row) pairs in padded cells
+    std::vector<int> linear;  // row · padded width + col of each pair
+    bool inside = true;       // every point lies on the field, so no shift in the window leaves the padding
+  };
+  using CellPoints = std::vector<RotatedPoints>;  // per rotation
 
-  float levelScore(int level, const std::vector<int>& cells, int dx, int dy) const;
+  void buildLevel(int level);
+  float levelScore(int level, const RotatedPoints& points, int dx, int dy) const;
   void search(const CellPoints& points, Candidate candidate, int level, const Exclusion& exclusion,
               Candidate& best) const;
   Candidate run(const CellPoints& points, float min_total, const Exclusion& exclusion) const;
@@ -58,7 +67,8 @@ class BranchAndBoundMatcher {
   int m_padded_width = 0;
   int m_padded_height = 0;
   int m_window_cells = 0;
-  std::vector<std::vector<float>> m_pyramid;  // level h: max over the 2^h × 2^h block starting at each cell
+  std::vector<std::vector<float>> m_own_pyramid;
+  std::vector<std::vector<float>>& m_pyramid;  // level h: max over the 2^h × 2^h block starting at each cell
 };
 
 }  // namespace slamr

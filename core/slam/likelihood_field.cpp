@@ -7,8 +7,8 @@
 namespace slamr {
 
 LikelihoodField::LikelihoodField(double resolution_m, double min_x_m, double min_y_m, double max_x_m,
-                                 double max_y_m)
-    : m_resolution_m(resolution_m), m_origin_x_m(min_x_m), m_origin_y_m(min_y_m) {
+                                 double max_y_m, std::vector<float> storage)
+    : m_resolution_m(resolution_m), m_origin_x_m(min_x_m), m_origin_y_m(min_y_m), m_values(std::move(storage)) {
   m_width = std::max(1, static_cast<int>(std::ceil((max_x_m - min_x_m) / resolution_m)));
   m_height = std::max(1, static_cast<int>(std::ceil((max_y_m - min_y_m) / resolution_m)));
   m_values.assign(static_cast<std::size_t>(m_width) * static_cast<std::size_t>(m_height), 0.0f);

@@ -2,6 +2,7 @@
 // A smooth scan-matching likelihood on a local lattice: each hit spreads exp(-d²/2σ²) around it (max-combined).
 // Loop closure renders one from old keyframes and matches the current scans against it; unlike the tinySLAM map
 // it holds no free-space information, only "how close to some wall seen before".
+#include <utility>
 #include <vector>
 
 #include "core/common/pose2d.h"
@@ -11,8 +12,10 @@ namespace slamr {
 
 class LikelihoodField {
  public:
-  // Covers [min_x_m, max_x_m] × [min_y_m, max_y_m]; all values start at 0.
-  LikelihoodField(double resolution_m, double min_x_m, double min_y_m, double max_x_m, double max_y_m);
+  // Covers [min_x_m, max_x_m] × [min_y_m, max_y_m]; all values start at 0. `storage` lends its capacity (see
+  // loop_search_scratch.h); its contents are discarded.
+  LikelihoodField(double resolution_m, double min_x_m, double min_y_m, double max_x_m, double max_y_m,
+                  std::vector<float> storage = {});
 
   int width() const { return m_width; }
   int height() const { return m_height; }
@@ -26,6 +29,8 @@ class LikelihoodField {
     return col < 0 || row < 0 || col >= m_width || row >= m_height ? 0.0f : m_values[index(col, row)];
   }
   const std::vector<float>& values() const { return m_values; }
+  // Hands the buffer back for the next field to reuse; the field is empty afterwards.
+  std::vector<float> releaseStorage() { return std::move(m_values); }
 
   // Adds the hits of one scan taken at robot_pose, spread with a Gaussian of sigma_m.
   void addPoints(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot, double sigma_m);

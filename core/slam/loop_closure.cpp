@@ -92,24 +92,22 @@ std::vector<Point2f> buildQueryPoints(const std::vector<Keyframe>& keyframes, co
   return out;
 }
 
-LoopClosureResult findLoopClosure(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
-                                  const LoopClosureOptions& options) {
+namespace {
+
+// Renders the candidates into the field, searches it, and judges the match.
+LoopClosureResult matchOnField(LikelihoodField& field, const std::vector<Point2f>& query,
+                               const std::vector<int>& candidates, const std::vector<Keyframe>& keyframes,
+                               const PoseGraph& graph, int current, const LoopClosureOptions& options,
+                               std::vector<std::vector<float>>& pyramid) {
   LoopClosureResult result;
-  const std::vector<int> candidates = candidateKeyframes(keyframes, graph, current, options);
-  if (candidates.empty()) return result;
-  const Keyframe& now = keyframes[static_cast<std::size_t>(current)];
-  const Pose2D guess = graph.node(now.node);
-  const std::vector<Point2f> query = buildQueryPoints(keyframes, graph, current, options);
-  if (query.empty()) return result;
-  const Box box = searchedArea(query, guess, options);
-  LikelihoodField field(options.resolution_m, box.min_x, box.min_y, box.max_x, box.max_y);
   for (int k : candidates) {
     const Keyframe& old = keyframes[static_cast<std::size_t>(k)];
     field.addPoints(graph.node(old.node), withinRange(old.hits_robot, options.max_point_range_m),
                     options.field_sigma_m);
   }
-  const BranchAndBoundMatcher matcher(field, options.search);
-  const BranchAndBoundResult match = matcher.match(query, guess, options.rival_ratio);
+  const Keyframe& now = keyframes[static_cast<std::size_t>(current)];
+  const BranchAndBoundMatcher matcher(field, options.search, &pyramid);
+  const BranchAndBoundResult match = matcher.match(query, graph.node(now.node), options.rival_ratio);
   result.verdict = LoopVerdict::kLowScore;
   if (!match.found) return result;
   result.rival_score = match.rival_score;
@@ -132,6 +130,25 @@ LoopClosureResult findLoopClosure(const std::vector<Keyframe>& keyframes, const 
                                 .asDiagonal();
   result.verdict = LoopVerdict::kAccepted;
   return result;
+}
+
+}  // namespace
+
+LoopClosureResult findLoopClosure(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
+                                  const LoopClosureOptions& options, LoopSearchScratch* scratch) {
+  const std::vector<int> candidates = candidateKeyframes(keyframes, graph, current, options);
+  if (candidates.empty()) return {};
+  const Pose2D guess = graph.node(keyframes[static_cast<std::size_t>(current)].node);
+  const std::vector<Point2f> query = buildQueryPoints(keyframes, graph, current, options);
+  if (query.empty()) return {};
+  const Box box = searchedArea(query, guess, options);
+  LoopSearchScratch own;
+  LoopSearchScratch& buffers = scratch ? *scratch : own;
+  LikelihoodField field(options.resolution_m, box.min_x, box.min_y, box.max_x, box.max_y, std::move(buffers.field));
+  LoopClosureResult found = matchOnField(field, query, candidates, keyframes, graph, current, options,
+                                         buffers.pyramid);
+  buffers.field = field.releaseStorage();
+  return found;
 }
 
 }  // namespace slamr

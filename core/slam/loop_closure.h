@@ -6,6 +6,7 @@
 
 #include "core/slam/branch_and_bound_matcher.h"
 #include "core/slam/keyframe.h"
+#include "core/slam/loop_search_scratch.h"
 #include "core/slam/pose_graph.h"
 
 namespace slamr {
@@ -40,7 +41,8 @@ struct LoopClosureResult {
 std::vector<Point2f> buildQueryPoints(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
                                       const LoopClosureOptions& options);
 
+// scratch (optional) lends buffers from the previous search; the result does not depend on it.
 LoopClosureResult findLoopClosure(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
-                                  const LoopClosureOptions& options);
+                                  const LoopClosureOptions& options, LoopSearchScratch* scratch = nullptr);
 
 }  // namespace slamr

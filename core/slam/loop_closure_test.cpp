@@ -62,6 +62,38 @@ TEST(LoopClosure, FindsTheTruePoseDespiteDrift) {
   EXPECT_EQ(r.edge.kind, EdgeKind::kLoopClosure);
 }
 
+void expectSameResult(const LoopClosureResult& a, const LoopClosureResult& b) {
+  EXPECT_EQ(a.verdict, b.verdict);
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.rival_score, b.rival_score);
+  EXPECT_EQ(a.matched_pose.x_m, b.matched_pose.x_m);
+  EXPECT_EQ(a.matched_pose.y_m, b.matched_pose.y_m);
+  EXPECT_EQ(a.matched_pose.heading_rad, b.matched_pose.heading_rad);
+  EXPECT_EQ(a.edge.from, b.edge.from);
+}
+
+// The scratch buffers keep the previous search's field and pyramid (other sizes, other values): a search that
+// reuses them must give exactly what a search with fresh buffers gives.
+TEST(LoopClosure, ReusedScratchBuffersGiveTheFreshResult) {
+  const auto walls = testing::syntheticRoom();
+  const std::vector<Pose2D> old_truth = {{-1.0, 0.5, 0.0}, {0.0, 0.3, 0.2}, {1.0, -0.6, 0.5}, {2.5, 0.0, 1.2}};
+  const Scene wide = sceneWithDrift(walls, old_truth, Pose2D{0.3, 0.1, -0.4}, Pose2D{0.45, -0.35, 0.12});
+  const Scene small = sceneWithDrift(walls, {{0.0, 0.0, 0.0}, {0.5, 0.2, 0.1}}, Pose2D{0.2, -0.1, 0.3},
+                                     Pose2D{-0.2, 0.15, -0.05});
+  LoopClosureOptions narrow;
+  narrow.search.window_xy_m = 0.3;  // fewer pyramid levels than the scratch already holds
+  narrow.search.window_heading_rad = 0.1;
+  LoopSearchScratch scratch;
+  const LoopClosureResult first = findLoopClosure(wide.keyframes, wide.graph, 4, LoopClosureOptions{}, &scratch);
+  ASSERT_EQ(first.verdict, LoopVerdict::kAccepted);
+  EXPECT_FALSE(scratch.field.empty());  // handed back for the next search
+  const LoopClosureResult reused = findLoopClosure(small.keyframes, small.graph, 2, narrow, &scratch);
+  ASSERT_EQ(reused.verdict, LoopVerdict::kAccepted);
+  expectSameResult(reused, findLoopClosure(small.keyframes, small.graph, 2, narrow));
+  const LoopClosureResult again = findLoopClosure(wide.keyframes, wide.graph, 4, LoopClosureOptions{}, &scratch);
+  expectSameResult(again, first);
+}
+
 TEST(LoopClosure, ClosedLoopOptimisesToWithinCentimetres) {
   const auto walls = testing::syntheticRoom();
   const std::vector<Pose2D> old_truth = {{-1.0, 0.5, 0.0}, {0.0, 0.3, 0.2}, {1.0, -0.6, 0.5}};

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
 namespace slamr {
 
@@ -19,13 +21,11 @@ int profile(double t_m, double d_m, double half_hole_m) {
   return static_cast<int>(OccupancyGrid::kFree * (off / half_hole_m));
 }
 
-}  // namespace
-
-void integrateRay(OccupancyGrid& grid, double from_x_m, double from_y_m, double bearing_rad, double range_m, bool hit,
-                  const MapUpdateOptions& options) {
+// integrateRay with the ray's direction (cos, sin of its world bearing) already known.
+void drawRay(OccupancyGrid& grid, double from_x_m, double from_y_m, double c, double s, double range_m, bool hit,
+             const MapUpdateOptions& options) {
   const double half_hole = 0.5 * options.hole_width_m;
   const double length = hit ? range_m + half_hole : range_m;
-  const double c = std::cos(bearing_rad), s = std::sin(bearing_rad);
   const int x0 = static_cast<int>(std::floor(grid.cellX(from_x_m)));
   const int y0 = static_cast<int>(std::floor(grid.cellY(from_y_m)));
   const int x1 = static_cast<int>(std::floor(grid.cellX(from_x_m + c * length)));
@@ -59,15 +59,26 @@ void integrateRay(OccupancyGrid& grid, double from_x_m, double from_y_m, double 
   }
 }
 
+}  // namespace
+
+void integrateRay(OccupancyGrid& grid, double from_x_m, double from_y_m, double bearing_rad, double range_m, bool hit,
+                  const MapUpdateOptions& options) {
+  drawRay(grid, from_x_m, from_y_m, std::cos(bearing_rad), std::sin(bearing_rad), range_m, hit, options);
+}
+
 void integrateScan(OccupancyGrid& grid, const Pose2D& robot_pose, const ScanPoints& scan,
                    const MapUpdateOptions& options) {
   const Pose2D laser = robot_pose * scan.laser_offset;
   const double half_hole = 0.5 * options.hole_width_m;
   double min_x = laser.x_m, max_x = laser.x_m, min_y = laser.y_m, max_y = laser.y_m;
+  // Each ray's direction is needed twice (the bounding box, then the drawing): one sincos instead of two.
+  std::vector<std::pair<double, double>> directions;
+  directions.reserve(scan.rays.size());
   for (const ScanRay& ray : scan.rays) {
     const double reach = ray.range_m + (ray.hit ? half_hole : 0.0);
     const double a = laser.heading_rad + ray.bearing_rad;
-    const double ex = laser.x_m + reach * std::cos(a), ey = laser.y_m + reach * std::sin(a);
+    directions.emplace_back(std::cos(a), std::sin(a));
+    const double ex = laser.x_m + reach * directions.back().first, ey = laser.y_m + reach * directions.back().second;
     min_x = std::min(min_x, ex);
     max_x = std::max(max_x, ex);
     min_y = std::min(min_y, ey);
@@ -75,11 +86,12 @@ void integrateScan(OccupancyGrid& grid, const Pose2D& robot_pose, const ScanPoin
   }
   grid.ensureContains(min_x, min_y, max_x, max_y);
   // No-return rays first, so a hit along the same line is not washed out by the free sweep.
-  for (const ScanRay& ray : scan.rays) {
-    if (!ray.hit) integrateRay(grid, laser.x_m, laser.y_m, laser.heading_rad + ray.bearing_rad, ray.range_m, false, options);
-  }
-  for (const ScanRay& ray : scan.rays) {
-    if (ray.hit) integrateRay(grid, laser.x_m, laser.y_m, laser.heading_rad + ray.bearing_rad, ray.range_m, true, options);
+  for (const bool hits : {false, true}) {
+    for (std::size_t k = 0; k < scan.rays.size(); ++k) {
+      const ScanRay& ray = scan.rays[k];
+      if (ray.hit != hits) continue;
+      drawRay(grid, laser.x_m, laser.y_m, directions[k].first, directions[k].second, ray.range_m, hits, options);
+    }
   }
 }
 

@@ -1,8 +1,9 @@
 #include "core/slam/pose_graph.h"
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 #include <cmath>
+
+#include "core/slam/pattern_reusing_solver.h"
 
 namespace slamr {
 
@@ -90,8 +91,8 @@ OptimizeReport PoseGraph::optimize(const PoseGraphOptions& options) {
     report.solved = true;
     return report;
   }
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  std::vector<Eigen::Triplet<double>> triplets;
+  PatternReusingSolver solver;
+  std::vector<Eigen::Triplet<double>>& triplets = m_triplets;
   double lambda = 1e-6;  // Levenberg damping, raised when a step increases the cost
   for (int iter = 0; iter < options.max_iterations; ++iter) {
     triplets.clear();
@@ -139,8 +140,7 @@ OptimizeReport PoseGraph::optimize(const PoseGraphOptions& options) {
     for (int attempt = 0; attempt < 6 && !improved; ++attempt) {
       Eigen::SparseMatrix<double> damped = h;
       for (int k = 0; k < 3 * n; ++k) damped.coeffRef(k, k) += lambda * (diagonal[k] + 1e-9);
-      solver.compute(damped);
-      if (solver.info() != Eigen::Success) return report;
+      if (!solver.factorize(damped)) return report;
       const Eigen::VectorXd dx = solver.solve(-b);
       std::vector<Pose2D> candidate = m_nodes;
       for (int k = 0; k < n; ++k) {

@@ -3,6 +3,7 @@
 // optimiser: Gauss-Newton / Levenberg-Marquardt on SE(2), Eigen SimplicialLDLT, robust kernel on chosen edges
 // so that one wrong loop closure cannot pull the whole map apart.
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <vector>
 
 #include "core/common/pose2d.h"
@@ -63,6 +64,9 @@ class PoseGraph {
 
   std::vector<Pose2D> m_nodes;
   std::vector<PoseGraphEdge> m_edges;
+  // optimize()'s assembly buffer (36 entries an edge, megabytes on a large log), kept between calls so its
+  // pages stay mapped instead of faulting in again at every optimisation.
+  std::vector<Eigen::Triplet<double>> m_triplets;
 };
 
 }  // namespace slamr

@@ -90,6 +90,31 @@ TEST(PoseGraph, LoopClosureRemovesOdometryDrift) {
   EXPECT_LT(std::hypot(end.x_m - end_truth.x_m, end.y_m - end_truth.y_m), 0.05);
 }
 
+// optimize() keeps its assembly buffer between calls: a graph that has optimised before (a larger system, other
+// values in the buffer) must step exactly as a fresh graph with the same nodes and edges does.
+TEST(PoseGraph, ASecondOptimisationMatchesAFreshGraphBitForBit) {
+  const auto truth = squareLoop();
+  PoseGraph used = driftedChain(truth);
+  used.addEdge(edgeBetween(truth, used.nodeCount() - 1, 0, EdgeKind::kLoopClosure));
+  PoseGraphOptions few;
+  few.max_iterations = 2;  // stop short of the optimum, so the second call still moves the nodes
+  used.optimize(few);
+  PoseGraph fresh;
+  for (int k = 0; k < used.nodeCount(); ++k) fresh.addNode(used.node(k));
+  for (const PoseGraphEdge& e : used.edges()) fresh.addEdge(e);
+  used.addEdge(edgeBetween(truth, 5, 25, EdgeKind::kLoopClosure));
+  fresh.addEdge(edgeBetween(truth, 5, 25, EdgeKind::kLoopClosure));
+  const OptimizeReport a = used.optimize(few);
+  const OptimizeReport b = fresh.optimize(few);
+  EXPECT_GT(a.iterations, 0);
+  EXPECT_EQ(a.final_cost, b.final_cost);
+  for (int k = 0; k < used.nodeCount(); ++k) {
+    EXPECT_EQ(used.node(k).x_m, fresh.node(k).x_m) << k;
+    EXPECT_EQ(used.node(k).y_m, fresh.node(k).y_m) << k;
+    EXPECT_EQ(used.node(k).heading_rad, fresh.node(k).heading_rad) << k;
+  }
+}
+
 TEST(PoseGraph, RobustKernelNeutralisesAWrongLoopClosure) {
   const auto truth = squareLoop();
   PoseGraph graph;

@@ -2,22 +2,39 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace slamr {
 
 double scanDistance(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot, const Pose2D& robot_pose) {
+  return scanDistanceBelow(grid, hits_robot, robot_pose, std::numeric_limits<double>::infinity());
+}
+
+double scanDistanceBelow(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot, const Pose2D& robot_pose,
+                         double bound) {
   if (hits_robot.empty()) return OccupancyGrid::kFree;
   const double c = std::cos(robot_pose.heading_rad), s = std::sin(robot_pose.heading_rad);
   const double inv_res = 1.0 / grid.resolution_m();
   // Work in cell units: one multiply per point instead of a world → cell conversion.
   const double ox = grid.cellX(robot_pose.x_m), oy = grid.cellY(robot_pose.y_m);
   const double cr = c * inv_res, sr = s * inv_res;
+  const std::size_t count = hits_robot.size();
+  const double n = static_cast<double>(count);
+  // Every sample is >= 0, so the running sum never falls: once sum / n reaches the bound, the full mean cannot
+  // end below it. The check is the very division the mean uses, so the verdict is exact, not approximate.
+  constexpr std::size_t kCheckEvery = 32;
   double sum = 0.0;
-  for (const Point2f& p : hits_robot) {
-    sum += grid.sample(ox + cr * p.x_m - sr * p.y_m, oy + sr * p.x_m + cr * p.y_m);
+  for (std::size_t k = 0; k < count;) {
+    const std::size_t end = std::min(count, k + kCheckEvery);
+    for (; k < end; ++k) {
+      const Point2f& p = hits_robot[k];
+      sum += grid.sample(ox + cr * p.x_m - sr * p.y_m, oy + sr * p.x_m + cr * p.y_m);
+    }
+    if (k < count && sum / n >= bound) break;
   }
-  return sum / static_cast<double>(hits_robot.size());
+  return sum / n;
 }
 
 namespace {
@@ -95,7 +112,7 @@ MatchResult ScanMatcher::randomSearch(const OccupancyGrid& grid, const std::vect
   while (failures < m_options.max_failures && halvings <= m_options.max_halvings) {
     const Pose2D candidate{best.pose.x_m + sigma_xy * gauss(m_rng), best.pose.y_m + sigma_xy * gauss(m_rng),
                            normalizeAngle(best.pose.heading_rad + sigma_th * gauss(m_rng))};
-    const double d = scanDistance(grid, hits, candidate);
+    const double d = scanDistanceBelow(grid, hits, candidate, best.distance);
     ++best.evaluations;
     if (d < best.distance) {
       best.pose = candidate;
@@ -134,7 +151,7 @@ MatchResult ScanMatcher::refine(const OccupancyGrid& grid, const std::vector<Poi
     const Eigen::Vector3d delta = -H.ldlt().solve(g);
     if (!delta.allFinite()) break;
     const Pose2D candidate{p.x_m + delta.x(), p.y_m + delta.y(), normalizeAngle(p.heading_rad + delta.z())};
-    const double d = scanDistance(grid, hits, candidate);
+    const double d = scanDistanceBelow(grid, hits, candidate, best.distance);
     ++best.evaluations;
     if (d >= best.distance) break;
     best.pose = candidate;

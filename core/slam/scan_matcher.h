@@ -31,6 +31,11 @@ struct MatchResult {
 // Mean map value under the hits placed at robot_pose. Lower is better.
 double scanDistance(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot, const Pose2D& robot_pose);
 
+// The same when it is below `bound` (bit for bit); otherwise some value >= bound, found without summing every
+// hit. The search only asks "is this candidate better than the best so far?", and most candidates are not.
+double scanDistanceBelow(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot, const Pose2D& robot_pose,
+                         double bound);
+
 // The mean Gauss-Newton curvature J·Jᵀ per hit of the scan distance at robot_pose (x, y in 1/m², heading in
 // 1/rad²; the residual is the map value over kFree). A direction with little curvature is one the scan does not
 // pin down: a corridor's axis.

@@ -47,6 +47,36 @@ TEST_F(MatcherOnSyntheticRoom, DistanceIsLowestAtTheTruePose) {
   EXPECT_LT(at_truth, scanDistance(grid, scan.hits_robot, Pose2D{-0.2, 0.4, -0.15}));
 }
 
+// The plain mean, summed in the same order: what scanDistanceBelow must reproduce whenever it reports a value
+// below its bound.
+double straightforwardDistance(const OccupancyGrid& grid, const std::vector<Point2f>& hits, const Pose2D& pose) {
+  const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
+  const double inv_res = 1.0 / grid.resolution_m();
+  const double ox = grid.cellX(pose.x_m), oy = grid.cellY(pose.y_m), cr = c * inv_res, sr = s * inv_res;
+  double sum = 0.0;
+  for (const Point2f& p : hits) sum += grid.sample(ox + cr * p.x_m - sr * p.y_m, oy + sr * p.x_m + cr * p.y_m);
+  return sum / static_cast<double>(hits.size());
+}
+
+TEST_F(MatcherOnSyntheticRoom, BoundedDistanceIsExactBelowTheBoundAndAtLeastTheBoundAbove) {
+  const Pose2D truth{-0.2, 0.4, -0.2};
+  const auto hits = makeScanPoints(testing::scanFrom(testing::syntheticRoom(), truth, 0, truth), {}).hits_robot;
+  ASSERT_GT(hits.size(), 100u);  // several 32-hit chunks, so the early exit can happen
+  for (const Pose2D& pose : {truth, Pose2D{-0.1, 0.4, -0.2}, Pose2D{-0.2, 0.5, -0.1}, Pose2D{3.0, 2.0, 1.0},
+                             Pose2D{-9.0, 8.0, 0.0}}) {  // the last one mostly off the grid (unknown)
+    const double exact = straightforwardDistance(grid, hits, pose);
+    EXPECT_EQ(scanDistance(grid, hits, pose), exact);
+    EXPECT_EQ(scanDistanceBelow(grid, hits, pose, exact * 1.0001 + 1e-9), exact);
+    EXPECT_EQ(scanDistanceBelow(grid, hits, pose, std::nextafter(exact, 1e300)), exact);
+    EXPECT_GE(scanDistanceBelow(grid, hits, pose, exact), exact);  // not below: any value >= the bound
+    for (const double bound : {0.0, 0.3 * exact, 0.9 * exact}) {
+      EXPECT_GE(scanDistanceBelow(grid, hits, pose, bound), bound);
+    }
+  }
+  EXPECT_LT(scanDistanceBelow(grid, hits, truth, 0.5 * straightforwardDistance(grid, hits, Pose2D{3.0, 2.0, 1.0})),
+            straightforwardDistance(grid, hits, Pose2D{3.0, 2.0, 1.0}));
+}
+
 TEST_F(MatcherOnSyntheticRoom, SameSeedSameAnswer) {
   const Pose2D truth{0.1, -0.3, 0.5};
   const auto scan = makeScanPoints(testing::scanFrom(testing::syntheticRoom(), truth, 0, truth), {});

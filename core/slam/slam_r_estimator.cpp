@@ -198,7 +198,7 @@ void SlamREstimator::searchLoopClosure() {
     options.search.window_xy_m = m_options.loop_recent_window_xy_m;
     options.search.window_heading_rad = m_options.loop_recent_window_heading_rad;
   }
-  const LoopClosureResult found = findLoopClosure(m_keyframes, m_graph, current, options);
+  const LoopClosureResult found = findLoopClosure(m_keyframes, m_graph, current, options, &m_loop_scratch);
   if (found.verdict == LoopVerdict::kNoCandidates) return;
   ++m_stats.loop_searches;
   if (found.verdict == LoopVerdict::kAmbiguous) ++m_stats.loops_ambiguous;

@@ -72,6 +72,7 @@ class SlamREstimator final : public SlamEstimator {
   ScanPointOptions m_point_options;
   ScanPointOptions m_match_point_options;
   LoopClosureOptions m_loop_options;
+  LoopSearchScratch m_loop_scratch;  // buffers reused by every loop search (saves page faults, not results)
   PoseGraphOptions m_graph_options;
 
   Pose2D m_pose;

@@ -61,3 +61,7 @@ target_link_libraries(session_record_helper PRIVATE slamr_session_test_support s
 slamr_add_qtest(session_controller_test SOURCES session_controller_test.cpp LIBS slamr_session_test_support)
 target_compile_definitions(session_controller_test PRIVATE SLAMR_SESSION_HELPER="$<TARGET_FILE:session_record_helper>")
 add_dependencies(session_controller_test session_record_helper)
+# SIGKILL at seeded moments during Save As (issue 7), through the same helper.
+slamr_add_qtest(session_save_kill_test SOURCES session_save_kill_test.cpp LIBS slamr_session_test_support)
+target_compile_definitions(session_save_kill_test PRIVATE SLAMR_SESSION_HELPER="$<TARGET_FILE:session_record_helper>")
+add_dependencies(session_save_kill_test session_record_helper)

@@ -29,7 +29,7 @@ function(slamr_devices_add_sim_tests devices_dir)
     return()
   endif()
   slamr_add_qtest(devices_sim_test SOURCES ${devices_dir}/sim_end_to_end_test.cpp
-                  LIBS slamr_devices slamr_sim_emulators slamr_sim_world slamr_eval slamr_io)
+                  LIBS slamr_devices slamr_sim_emulators slamr_sim_world slamr_eval slamr_io slamr_slam)
   # The office-loop recording alone takes ~250 s of wall time on a loaded 2-core machine: QtTest's default
   # 300 s per test function is too close (it aborted the whole binary once under load 12).
   set_property(TEST devices_sim_test APPEND PROPERTY ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")

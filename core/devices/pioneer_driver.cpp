@@ -45,6 +45,8 @@ PioneerDriver::PioneerDriver(PioneerOptions options, QObject* parent)
 void PioneerDriver::onOpened() {
   m_decoder.reset();
   m_have_sip = false;
+  m_x.reset();  // a new session: its odometry starts again (at zero after OPEN)
+  m_y.reset();
   m_config.reset();
   send(Step::Sync0);
 }
@@ -173,14 +175,24 @@ void PioneerDriver::onSip(const p2os::Bytes& payload) {
     // The first reading is read as signed, so a robot just behind its origin is not 32 m ahead.
     m_x_offset_mm = x >= half ? -2 * half : 0;
     m_y_offset_mm = y >= half ? -2 * half : 0;
+  }
+  const Pose2D session_pose{p2os::mmToM(static_cast<double>(x + m_x_offset_mm)),
+                            p2os::mmToM(static_cast<double>(y + m_y_offset_mm)),
+                            normalizeAngle(p2os::headingToRad(sip->th_raw))};
+  if (!m_have_sip) {
     m_have_sip = true;
+    // After a reconnect the robot's odometry restarted; without this the pose would jump back to where the
+    // first session began and SLAM would take the jump for motion. The robot is stopped while its client is
+    // gone (its watchdog), so continuing from the last reading loses only the coasting in between.
+    m_session_frame = m_last_pose ? *m_last_pose * session_pose.inverse() : Pose2D{};
+    if (m_last_pose) emit logMessage(QStringLiteral("base: reconnected, odometry continues from the last reading"));
   }
   if (m_step == Step::Open) setState(DeviceState::Streaming);
   OdometryReading reading;
   reading.time_s = now_s();
-  reading.pose = {p2os::mmToM(static_cast<double>(x + m_x_offset_mm)),
-                  p2os::mmToM(static_cast<double>(y + m_y_offset_mm)),
-                  normalizeAngle(p2os::headingToRad(sip->th_raw))};
+  reading.pose = m_session_frame * session_pose;
+  reading.pose.heading_rad = normalizeAngle(reading.pose.heading_rad);
+  m_last_pose = reading.pose;
   reading.linear_velocity_mps = p2os::forwardSpeed_mps(*sip);
   reading.angular_velocity_radps =
       sip->rot_vel_ddeg_s != 0 ? sip->rot_vel_ddeg_s * 0.1 / kRadToDeg

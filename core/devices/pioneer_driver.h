@@ -2,7 +2,8 @@
 // Pioneer 3-AT / 3-DX (ARCOS / P2OS) over a serial port: SYNC0-2 handshake (robot name, class and
 // subclass), OPEN, CONFIG when the robot offers it, ENABLE, then standard SIPs become OdometryReadings
 // in SI units. A PULSE keeps the robot's watchdog quiet when no command was sent for `pulse_period_s`.
-// Velocity commands are clamped to the model's limits.
+// Velocity commands are clamped to the model's limits. Odometry is continuous across reconnects: every
+// OPEN restarts the robot's odometry at zero (ARCOS), so a new session is placed where the last one ended.
 #include <optional>
 
 #include "core/devices/device_driver.h"
@@ -83,6 +84,8 @@ class PioneerDriver final : public DeviceDriver {
   std::int64_t m_x_offset_mm = 0;
   std::int64_t m_y_offset_mm = 0;
   bool m_have_sip = false;
+  Pose2D m_session_frame;                 // this session's odometry origin in the continuous frame
+  std::optional<Pose2D> m_last_pose;      // the last reading emitted, continuous frame
   Step m_step = Step::Idle;
   int m_attempts = 0;
   QTimer* m_reply_timer;

@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -11,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <set>
 
@@ -22,6 +24,7 @@
 #include "core/eval/trajectory_error.h"
 #include "core/io/trajectory_io.h"
 #include "core/sim/emulators/sim_device_server.h"
+#include "core/slam/slam_r_estimator.h"
 #include "core/sim/world_catalog.h"
 
 using namespace slamr;
@@ -198,8 +201,19 @@ class SimEndToEndTest : public QObject {
     Rig rig = startRig(*world, {}, dir);
     std::vector<LaserScan> scans;
     std::vector<OdometryReading> odometry;
-    connect(rig.laser.get(), &HokuyoDriver::scanReceived, [&](const LaserScan& s) { scans.push_back(s); });
-    connect(rig.base.get(), &PioneerDriver::odometryReceived, [&](const OdometryReading& o) { odometry.push_back(o); });
+    // Issue 7: the live stream goes through the estimator's input guard as the worker feeds it; the URG's
+    // error codes (the model's dropouts, no echo within DMAX) are no-returns, never a "NaN/inf" warning.
+    SlamREstimator estimator{SlamOptions{}};
+    std::vector<std::string> guard_warnings;
+    estimator.setLogSink([&](LogLevel, const std::string& message) { guard_warnings.push_back(message); });
+    connect(rig.laser.get(), &HokuyoDriver::scanReceived, [&](const LaserScan& s) {
+      scans.push_back(s);
+      estimator.addScan(s);
+    });
+    connect(rig.base.get(), &PioneerDriver::odometryReceived, [&](const OdometryReading& o) {
+      odometry.push_back(o);
+      estimator.addOdometry(o);
+    });
     QTRY_VERIFY_WITH_TIMEOUT(allStreaming(rig), 15000);
     QTRY_VERIFY_WITH_TIMEOUT(scans.size() >= 10, 10000);
     QCOMPARE(scans.back().ranges_m.size(), std::size_t{682});
@@ -225,6 +239,14 @@ class SimEndToEndTest : public QObject {
     QVERIFY(std::abs(b.linear_velocity_mps - 0.3) < 0.05);
     rig.base->stop();
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(odometry.back().linear_velocity_mps) < 1e-3, 15000);
+
+    // The error codes did occur (0.2 % dropouts, ~1.4 a scan), so the assertion below is not vacuous.
+    std::size_t no_returns = 0;
+    for (const LaserScan& s : scans) no_returns += static_cast<std::size_t>(std::count(s.ranges_m.begin(), s.ranges_m.end(), 0.0f));
+    QVERIFY2(no_returns > 0, "no URG error code in the whole run");
+    QVERIFY2(guard_warnings.empty(), guard_warnings.empty() ? "" : guard_warnings.front().c_str());
+    QCOMPARE(estimator.badInputs().non_finite_ranges, std::uint64_t{0});
+    QCOMPARE(estimator.badInputs().total(), std::uint64_t{0});
   }
 
   void readsTagsOnlyNearTheirObjects() {
@@ -265,17 +287,40 @@ class SimEndToEndTest : public QObject {
     QVERIFY(world.has_value());
     Rig rig = startRig(*world, {}, dir);
     QSignalSpy scans(rig.laser.get(), &HokuyoDriver::scanReceived);
+    std::vector<OdometryReading> odometry;
+    connect(rig.base.get(), &PioneerDriver::odometryReceived, [&](const OdometryReading& o) { odometry.push_back(o); });
     QTRY_VERIFY_WITH_TIMEOUT(allStreaming(rig), 15000);
+    // Away from the origin first (0.6 m of the 1.6 m free ahead), so a reset of the odometry would show.
+    rig.base->setVelocity(0.3, 0.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!odometry.empty() && odometry.back().pose.x_m - odometry.front().pose.x_m > 0.6, 20000);
 
     QVERIFY(rig.server->unplug(sim::SimDevice::Laser).has_value());
     QVERIFY(rig.server->unplug(sim::SimDevice::Base).has_value());
     QTRY_COMPARE_WITH_TIMEOUT(rig.laser->state(), DeviceState::Error, 10000);
     QTRY_COMPARE_WITH_TIMEOUT(rig.base->state(), DeviceState::Error, 10000);
+    const OdometryReading last_before = odometry.back();
+    const std::size_t mark = odometry.size();
     QVERIFY(rig.server->replug(sim::SimDevice::Laser).has_value());
     QVERIFY(rig.server->replug(sim::SimDevice::Base).has_value());
     QTRY_VERIFY_WITH_TIMEOUT(allStreaming(rig), 15000);
     const auto before = scans.count();
     QTRY_VERIFY_WITH_TIMEOUT(scans.count() > before + 5, 10000);
+    QCOMPARE(rig.base->statistics().reconnects, std::uint64_t{1});
+
+    // The new session restarted the robot's odometry at zero (OPEN); the driver continues from the last
+    // reading, so SLAM sees no jump (the robot was stopped while unplugged, so it barely moved).
+    QTRY_VERIFY_WITH_TIMEOUT(odometry.size() > mark + 3, 10000);
+    const OdometryReading& first_after = odometry[mark];
+    QVERIFY(first_after.time_s > last_before.time_s);
+    const double jump_m = std::hypot(first_after.pose.x_m - last_before.pose.x_m, first_after.pose.y_m - last_before.pose.y_m);
+    QVERIFY2(jump_m < 0.1, qPrintable(QStringLiteral("odometry jumps %1 m across the reconnect").arg(jump_m)));
+    QVERIFY(std::abs(normalizeAngle(first_after.pose.heading_rad - last_before.pose.heading_rad)) < 0.05);
+    // And it still follows the motion from there.
+    rig.base->setVelocity(0.0, 0.5);
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(normalizeAngle(odometry.back().pose.heading_rad - first_after.pose.heading_rad)) > 0.3,
+                             15000);
+    QVERIFY(std::hypot(odometry.back().pose.x_m - last_before.pose.x_m, odometry.back().pose.y_m - last_before.pose.y_m) < 0.1);
+    rig.base->stop();
   }
 
   // Issue 3: 1 % of the bytes corrupted on all three links, plus bursts of 1..16 garbage bytes before
@@ -444,6 +489,126 @@ class SimEndToEndTest : public QObject {
     QVERIFY(text.count("\nRFID ") >= min_tag_reads);
     QVERIFY(text.count("\nODOM ") > 100);
   }
+  // Issue 7: each device unplugged and replugged in turn while `slamr record` drives the lap. The log must
+  // hold no measurement twice and none out of order (each kind's timestamps strictly increasing, the file in
+  // time order), the odometry must not jump at the base's reconnect, the recording must still map against
+  // the ground truth, and every reconnect must be in the recorder's output.
+  void recordSurvivesEachDeviceUnpluggedAndReplugged() {
+    QTemporaryDir dir;
+    auto world = sim::loadWorldByName("square_8_objects");
+    QVERIFY(world.has_value());
+    sim::SimServerOptions options;
+    options.time_scale = kRecordTimeScale;
+    options.symlink_dir = dir.path().toStdString();
+    auto server = sim::SimDeviceServer::start(*world, options);
+    QVERIFY2(server.has_value(), server ? "" : server.error().message.c_str());
+    const QString log = dir.filePath("run.clf");
+    const auto port = [&](sim::SimDevice d) { return QString::fromStdString((*server)->symlinkPath(d).string()); };
+    QProcess record;
+    record.start(QStringLiteral(SLAMR_BINARY),
+                 {"record", "--laser", port(sim::SimDevice::Laser), "--rfid", port(sim::SimDevice::Rfid), "--base",
+                  port(sim::SimDevice::Base), "-o", log, "--drive", "square_8_objects", "--time-scale",
+                  QString::number(kRecordTimeScale), "--laser-offset", "0.16", "--duration", "120"});
+    QVERIFY(record.waitForStarted(5000));
+    QByteArray status;  // the recorder's stderr: state changes and log messages
+    const auto streamingCount = [&](const char* device) {
+      status += record.readAllStandardError();
+      return status.count(QByteArray(device) + ": streaming");
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(streamingCount("laser") >= 1 && streamingCount("base") >= 1 && streamingCount("rfid") >= 1,
+                             30000);
+    QTest::qWait(2000);  // driving
+    const std::array<const char*, 3> names{"laser", "rfid", "base"};
+    for (std::size_t k = 0; k < kAllDevices.size(); ++k) {
+      QVERIFY((*server)->unplug(kAllDevices[k]).has_value());
+      QTest::qWait(1000);
+      QVERIFY((*server)->replug(kAllDevices[k]).has_value());
+      QTRY_VERIFY_WITH_TIMEOUT(streamingCount(names[k]) >= 2, 30000);
+      QTest::qWait(1500);  // mapping goes on
+    }
+    record.terminate();  // SIGTERM: a clean stop, the summary is printed
+    QVERIFY(record.waitForFinished(30000));
+    status += record.readAllStandardError();
+    QCOMPARE(record.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(record.exitCode(), 0);
+    const auto truth = (*server)->groundTruth();
+    (*server)->stop();
+
+    // Every reconnect is in the output: the summary counts one per device, the base says how it continued.
+    for (const char* name : names) {
+      const QRegularExpression summary(QStringLiteral("\\n  %1: .* (\\d+) reconnects").arg(QLatin1String(name)));
+      const auto match = summary.match(QString::fromUtf8(status));
+      QVERIFY2(match.hasMatch() && match.captured(1).toInt() >= 1, qPrintable(QString::fromUtf8(status.right(600))));
+    }
+    QVERIFY(status.contains("base: reconnected, odometry continues from the last reading"));
+
+    // No measurement twice, none out of order.
+    QFile file(log);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    std::map<QByteArray, double> last_time;
+    std::set<QByteArray> scan_ranges;
+    double last_any = -1.0;
+    std::optional<Pose2D> last_odometry;
+    double largest_odometry_step_m = 0.0;
+    std::size_t scans = 0, odometry = 0, tags = 0;
+    while (!file.atEnd()) {
+      const QByteArray line = file.readLine().trimmed();
+      if (line.isEmpty() || line.startsWith('#') || line.startsWith("PARAM")) continue;
+      const QList<QByteArray> f = line.split(' ');
+      QVERIFY(f.size() > 4);
+      const QByteArray kind = f.front();
+      const double time_s = f[f.size() - 3].toDouble();
+      QVERIFY2(!last_time.contains(kind) || time_s > last_time[kind], line.left(80).constData());
+      QVERIFY2(time_s >= last_any, line.left(80).constData());
+      last_time[kind] = time_s;
+      last_any = time_s;
+      if (kind == "ROBOTLASER1" || kind == "FLASER") {
+        ++scans;
+        const qsizetype n = kind == "FLASER" ? f[1].toInt() : f[8].toInt();
+        const qsizetype first = kind == "FLASER" ? 2 : 9;
+        QVERIFY(n > 0 && first + n <= f.size());
+        QByteArray ranges;
+        for (qsizetype i = first; i < first + n; ++i) ranges += f[i] + ' ';
+        QVERIFY2(scan_ranges.insert(ranges).second, "a scan is in the log twice");
+      } else if (kind == "ODOM") {
+        ++odometry;
+        const Pose2D pose{f[1].toDouble(), f[2].toDouble(), f[3].toDouble()};
+        if (last_odometry)
+          largest_odometry_step_m = std::max(largest_odometry_step_m, std::hypot(pose.x_m - last_odometry->x_m, pose.y_m - last_odometry->y_m));
+        last_odometry = pose;
+      } else if (kind == "RFID") {
+        ++tags;
+      }
+    }
+    qInfo("unplug/replug recording: %zu scans, %zu odometry, %zu tag reads; largest odometry step %.3f m", scans,
+          odometry, tags, largest_odometry_step_m);
+    QVERIFY(scans > 50 && odometry > 50);
+    QVERIFY2(largest_odometry_step_m < 0.2, "the odometry jumps at a reconnect");
+
+    // The map is kept: the recording maps, and the trajectory matches the ground truth as without unplugs.
+    QProcess map;
+    map.setProcessChannelMode(QProcess::ForwardedChannels);
+    map.start(QStringLiteral(SLAMR_BINARY), {"map", log, "-o", dir.filePath("map"), "-q"});
+    QVERIFY(map.waitForFinished(120'000));
+    QCOMPARE(map.exitCode(), 0);
+    auto trajectory = readTrajectoryFile(dir.filePath("map/trajectory.txt").toStdString(), {});
+    QVERIFY(trajectory.has_value() && trajectory->size() > 50);
+    const auto error = bestAlignedError(*trajectory, truth);
+    // The same recording's raw odometry, aligned the same way: arrival times carry the host's load (a run in
+    // parallel with the whole suite once gave SLAM rms 0.17 m), so SLAM is judged against its own odometry,
+    // which the reconnects would have broken first (before the driver fix the odometry jumped 0.6 m).
+    QProcess odometry_only;
+    odometry_only.start(QStringLiteral(SLAMR_BINARY), {"map", log, "-o", dir.filePath("odo"), "-q", "--odometry-only"});
+    QVERIFY(odometry_only.waitForFinished(60'000));
+    auto odometry_path = readTrajectoryFile(dir.filePath("odo/trajectory.txt").toStdString(), {});
+    QVERIFY(odometry_path.has_value());
+    const auto odometry_error = bestAlignedError(*odometry_path, truth);
+    qInfo("record with unplugs + map: %zu poses, ATE rms %.3f m, max %.3f m (odometry only: rms %.3f m, max %.3f m)",
+          error.poses, error.rms_m, error.max_m, odometry_error.rms_m, odometry_error.max_m);
+    QVERIFY2(error.rms_m < std::max(0.15, odometry_error.rms_m + 0.05), "SLAM lost the map at a reconnect");
+    QVERIFY(error.max_m < std::max(0.40, odometry_error.max_m + 0.10));
+  }
+
   // Ctrl-C / SIGTERM ends a recording cleanly (exit 0, robot stopped); kill -9 keeps what was written.
   void recordStopsOnSignalAndSurvivesKill() {
     QTemporaryDir dir;

@@ -33,5 +33,7 @@ slamr_add_gtest(io_test
     trajectory_io_test.cpp
     tag_csv_test.cpp
     test_files.cpp
+    write_faults.cpp
+    write_faults_test.cpp
   LIBS slamr_io)
 add_subdirectory(session)

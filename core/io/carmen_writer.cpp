@@ -18,13 +18,13 @@ std::string tail(double time_s, const std::string& host, double logger_time_s) {
   return num(time_s) + " " + host + " " + num(logger_time_s) + "\n";
 }
 
-// A no-return reading is written as the scan's no-return value, which every CARMEN reader understands.
+// CARMEN has no NaN. A NaN/inf range is a bad value, not an echo-free beam, so it is written as 0 (an
+// invalid reading that clears nothing), never as range_max (which a reader would take for free space).
 std::string rangeFields(const LaserScan& scan) {
-  const float no_return = scan.range_max_m > 0.0f ? scan.range_max_m : static_cast<float>(kCarmenFlaserMaxRange_m);
   std::string out;
   out.reserve(scan.ranges_m.size() * 7);
   for (const float r : scan.ranges_m) {
-    out += num(std::isfinite(r) ? static_cast<double>(r) : static_cast<double>(no_return), 3);
+    out += num(std::isfinite(r) ? static_cast<double>(r) : 0.0, 3);
     out += ' ';
   }
   return out;

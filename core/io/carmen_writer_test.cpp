@@ -51,6 +51,22 @@ TEST(CarmenWriter, LineFormats) {
   EXPECT_EQ(splitFields(formatRobotLaserLine(hokuyoScan(1.0, {}), "h", 0.0)).size(), 4u + 24u);
 }
 
+// A NaN range is a bad value: written as an invalid reading (0), not as range_max, which a reader would take
+// for an echo-free beam that clears free space.
+TEST(CarmenWriter, NonFiniteRangesAreWrittenAsInvalidReadings) {
+  LaserScan scan = hokuyoScan(1.0, {});
+  scan.ranges_m[1] = std::numeric_limits<float>::infinity();
+  std::string line = formatRobotLaserLine(scan, "h", 0.0);
+  line.pop_back();
+  const auto parsed = parseRobotLaserFields(splitFields(line), 20000);
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  ASSERT_EQ(parsed->ranges_m.size(), 4u);
+  EXPECT_FLOAT_EQ(parsed->ranges_m[0], 0.25f);
+  EXPECT_EQ(parsed->ranges_m[1], 0.0f);
+  EXPECT_EQ(parsed->ranges_m[2], 0.0f);
+  EXPECT_FLOAT_EQ(parsed->ranges_m[3], 3.125f);
+}
+
 // Fuzz finding F3 (docs/hardening.md): a one-beam scan was written with fov 0, which no reader accepts.
 TEST(CarmenWriter, OneBeamScanReadsBack) {
   LaserScan scan = hokuyoScan(1.0, {});

@@ -52,7 +52,7 @@ LaserScan toLaserScan(const UrgRawScan& raw, const UrgOptions& options) {
   scan.laser_offset = options.mount;
   scan.ranges_m.reserve(raw.ranges_mm.size());
   for (std::uint32_t mm : raw.ranges_mm)
-    scan.ranges_m.push_back(mm < 20 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(mm / 1000.0));
+    scan.ranges_m.push_back(mm < 20 ? 0.0f : static_cast<float>(mm / 1000.0));
   return scan;
 }
 

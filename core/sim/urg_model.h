@@ -61,7 +61,7 @@ inline std::size_t urgStepCount(const UrgOptions& options) {
   return static_cast<std::size_t>(options.last_step - options.first_step + 1);
 }
 
-// The scan as SLAM consumes it; error codes become NaN (no return).
+// The scan as SLAM consumes it; error codes become 0 (no return, as the URG driver reports them).
 LaserScan toLaserScan(const UrgRawScan& raw, const UrgOptions& options);
 
 }  // namespace slamr::sim

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 namespace slamr::sim {
@@ -116,6 +117,8 @@ TEST(UrgModel, ConvertsToLaserScan) {
   EXPECT_NEAR(scan.ranges_m[384 - 44], 2.9f, 1e-6);
   EXPECT_TRUE(scan.isHit(384 - 44));
   EXPECT_FALSE(scan.isHit(0));
+  EXPECT_EQ(scan.ranges_m[0], 0.0f);  // the no-return convention, not NaN (a bad value, issue 7)
+  for (const float r : scan.ranges_m) EXPECT_TRUE(std::isfinite(r));
   EXPECT_EQ(scan.laser_offset, o.mount);
   // A reading at exactly DMAX is still a hit.
   raw.ranges_mm[1] = 5600;

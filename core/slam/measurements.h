@@ -18,7 +18,10 @@ struct LaserScan {
   double angle_increment_rad = 0.0;  // bearing step between consecutive ranges
   float range_min_m = 0.0f;          // readings below are invalid
   float range_max_m = 0.0f;          // readings at or above are "no return"
-  std::vector<float> ranges_m;       // NaN, <= 0, < range_min or >= range_max: no return
+  // <= 0 or < range_min: no return, no information (devices report their error codes as 0);
+  // >= range_max: no echo within range (clears free space). NaN/inf are bad values, never a
+  // convention: the estimator's input guard warns about them, counts them and ignores those beams.
+  std::vector<float> ranges_m;
   Pose2D laser_offset;               // laser mount in the robot frame
   bool has_odometry = false;         // true when odometry_pose was sampled with the scan
   Pose2D odometry_pose;              // robot odometry at time_s (CARMEN FLASER's second triple)

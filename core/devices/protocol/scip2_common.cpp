@@ -50,8 +50,8 @@ std::optional<std::uint32_t> decodeValue(std::string_view chars) {
 }
 
 float rangeToMeters(std::uint32_t range_mm) {
-  return isRangeError(range_mm) ? std::numeric_limits<float>::quiet_NaN()
-                                : static_cast<float>(range_mm) * 0.001f;
+  // 0 is LaserScan's "no return"; NaN would be a bad value that the estimator warns about.
+  return isRangeError(range_mm) ? 0.0f : static_cast<float>(range_mm) * 0.001f;
 }
 
 std::string encodeRanges(std::span<const std::uint32_t> ranges_mm, int chars) {

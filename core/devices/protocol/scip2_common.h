@@ -34,7 +34,7 @@ std::optional<std::uint32_t> decodeValue(std::string_view chars);
 // Range readings below 20 mm are sensor error codes (no echo, too bright, ...): keep them, never use
 // them as distances.
 inline bool isRangeError(std::uint32_t range_mm) { return range_mm < kMinValidRange_mm; }
-// Metres for a valid reading, NaN for an error code: the SI conversion the drivers use.
+// Metres for a valid reading, 0 (LaserScan's no return) for an error code: the SI conversion the drivers use.
 float rangeToMeters(std::uint32_t range_mm);
 
 // Values encoded with `chars` characters each (clamped to the largest value that fits, 4095 for two

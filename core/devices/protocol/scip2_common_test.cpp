@@ -62,7 +62,10 @@ TEST(Scip2Ranges, ErrorCodesStayDistinguishable) {
   EXPECT_TRUE(isRangeError(0));
   EXPECT_TRUE(isRangeError(19));
   EXPECT_FALSE(isRangeError(20));
-  EXPECT_TRUE(std::isnan(rangeToMeters(7)));
+  // An error code is LaserScan's no return (0), never NaN: NaN is a bad value the estimator warns about.
+  EXPECT_EQ(rangeToMeters(7), 0.0f);
+  EXPECT_EQ(rangeToMeters(0), 0.0f);
+  EXPECT_EQ(rangeToMeters(19), 0.0f);
   EXPECT_FLOAT_EQ(rangeToMeters(1500), 1.5f);
 }
 

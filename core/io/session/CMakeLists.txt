@@ -25,4 +25,5 @@ slamr_add_gtest(session_test
     session_save_as_test.cpp
     session_test_util.cpp
     ../test_files.cpp
+    ../write_faults.cpp
   LIBS slamr_session)

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include "core/io/session/session_schema.h"
@@ -36,7 +38,18 @@ Result<void> finishCopy(const std::string& temp_path) {
   return {};
 }
 
+// Made by us first (VACUUM INTO accepts an empty file): SQLite's own open retries read-only when the
+// folder refuses the file and then reports that retry's error, so the real reason (read-only, permission,
+// no space for the entry) would be lost.
+Result<void> createEmpty(const std::string& temp_path) {
+  const int fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return makeError(temp_path + ": cannot create the copy: " + std::strerror(errno));
+  ::close(fd);
+  return {};
+}
+
 Result<void> copyToTemp(SqliteDb& source, const std::string& temp_path) {
+  if (auto created = createEmpty(temp_path); !created) return created;
   auto vacuum = Statement::prepare(source, "VACUUM INTO ?1");
   if (!vacuum) return std::unexpected(vacuum.error());
   vacuum->bind(1, temp_path);

@@ -1,10 +1,14 @@
 #include "core/io/session/session_save_as.h"
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +16,7 @@
 #include "core/io/session/session_test_util.h"
 #include "core/io/session/session_writer.h"
 #include "core/io/test_files.h"
+#include "core/io/write_faults.h"
 
 namespace fs = std::filesystem;
 
@@ -104,6 +109,7 @@ TEST(SessionSaveAs, ReadOnlyDirectoryIsAClearErrorAndTheOldFileStays) {
   const std::string dest = ro_dir + "/old.slamr";
   writeSession(source, 9);
   writeSession(dest, 3);
+  const std::string before = testing::fileBytes(dest);
   // The source side must stay usable by the unprivileged child (it opens it read-write for WAL).
   ::chmod(dir.file("").c_str(), 0755);
   ::chmod(src_dir.c_str(), 0777);
@@ -116,8 +122,81 @@ TEST(SessionSaveAs, ReadOnlyDirectoryIsAClearErrorAndTheOldFileStays) {
   EXPECT_NE(message.find("failed"), std::string::npos) << message;
   EXPECT_NE(message.find("unchanged"), std::string::npos) << message;
   EXPECT_NE(message.find(dest), std::string::npos) << message;
+  EXPECT_NE(message.find(std::strerror(EACCES)), std::string::npos) << "the OS error is named: " << message;
   EXPECT_EQ(rowsIn(dest), 3u) << "the previous file must be intact";
+  EXPECT_EQ(testing::fileBytes(dest), before);
   EXPECT_EQ(entriesIn(ro_dir), 1u);
+}
+
+// Issue 7: the disk fills during Save As (RLIMIT_FSIZE in a child, SIGXFSZ ignored: the copy's writes fail
+// with EFBIG). The error names the destination and the OS error, the previous file is byte-identical, no
+// temporary is left (checked in the child, right after the failure), and the live writer goes on: once
+// there is room again it records and saves.
+TEST(SessionSaveAs, FullDiskIsAClearErrorAndTheOldFileStaysByteIdentical) {
+  testing::TempDir dir;
+  const std::string live = dir.file("live.slamr");
+  const std::string dest = dir.file("old.slamr");
+  writeSession(dest, 3);
+  const std::string before = testing::fileBytes(dest);
+  const auto report = testing::runInChild([&]() -> std::string {
+    auto writer = SessionWriter::create(live);
+    if (!writer) return "setup: " + writer.error().message;
+    for (int i = 0; i < 300; ++i)
+      if (!(*writer)->append(testing::sampleMeasurement(i))) return "setup: append failed";
+    if (!(*writer)->flush()) return "setup: flush failed";
+    if (!testing::limitFileSize(64 * 1024)) return "setup: setrlimit failed";  // the copy is ~300 kB
+    auto full = (*writer)->saveAs(dest);
+    if (full) return "setup: the save fitted under the limit";
+    if (testing::fileBytes(dest) != before) return "the previous file changed: " + full.error().message;
+    for (const auto& entry : fs::directory_iterator(dir.file("")))
+      if (entry.path().filename().string().starts_with("old.slamr.")) return "a temporary was left: " + entry.path().string();
+    if (!testing::limitFileSize(RLIM_INFINITY)) return "setup: cannot lift the limit";
+    if (!(*writer)->append(testing::sampleMeasurement(300))) return "the writer broke after the failed save";
+    auto again = (*writer)->saveAs(dest);
+    return full.error().message + "\n" + (again ? "saved again" : "second save failed: " + again.error().message);
+  });
+  ASSERT_TRUE(report.has_value()) << "the child died: a full disk must be an error, not a crash";
+  ASSERT_FALSE(report->starts_with("setup:")) << *report;
+  const std::string message = report->substr(0, report->find('\n'));
+  EXPECT_NE(message.find(dest), std::string::npos) << message;
+  EXPECT_NE(message.find("unchanged"), std::string::npos) << message;
+  EXPECT_NE(message.find(std::strerror(EFBIG)), std::string::npos) << "the OS error is named: " << message;
+  EXPECT_TRUE(report->ends_with("saved again")) << *report;
+  EXPECT_EQ(rowsIn(dest), 301u) << "the second save, with room again, holds everything";
+  EXPECT_EQ(rowsIn(live), 301u);
+}
+
+// The same with a real ENOSPC: a 128 kB tmpfs over the destination folder (root in a mount namespace; skipped
+// elsewhere, where the RLIMIT_FSIZE test above covers the path). The previous file is written into the tmpfs
+// first, so the copy is what does not fit.
+TEST(SessionSaveAs, NoSpaceLeftIsAClearErrorAndTheOldFileStaysByteIdentical) {
+  testing::TempDir dir;
+  const std::string source = dir.file("big.slamr"), small = dir.file("small.slamr");
+  const std::string dest_dir = dir.file("full");
+  fs::create_directory(dest_dir);
+  writeSession(source, 300);  // ~300 kB
+  writeSession(small, 3);
+  const std::string previous = testing::fileBytes(small);
+  const std::string dest = dest_dir + "/old.slamr";
+  const auto message = testing::runInChild([&]() -> std::string {
+    if (std::string why = testing::mountSmallTmpfs(dest_dir, 128 * 1024); !why.empty()) return why;
+    {
+      std::ofstream out(dest, std::ios::binary);
+      out << previous;
+    }
+    if (testing::fileBytes(dest) != previous) return "setup: cannot write the previous file";
+    auto saved = saveSessionAs(source, dest);
+    if (saved) return "setup: the copy fitted";
+    if (testing::fileBytes(dest) != previous) return "the previous file changed: " + saved.error().message;
+    if (entriesIn(dest_dir) != 1) return "a temporary was left: " + saved.error().message;
+    return saved.error().message;
+  });
+  ASSERT_TRUE(message.has_value()) << "the child died";
+  if (message->starts_with(testing::kCannotMountTmpfs)) GTEST_SKIP() << *message;
+  EXPECT_FALSE(message->starts_with("setup:")) << *message;
+  EXPECT_NE(message->find(dest), std::string::npos) << *message;
+  EXPECT_NE(message->find("unchanged"), std::string::npos) << *message;
+  EXPECT_NE(message->find(std::strerror(ENOSPC)), std::string::npos) << "the OS error is named: " << *message;
 }
 
 TEST(SessionSaveAs, MissingDirectoryIsAClearError) {

@@ -2,9 +2,25 @@
 
 #include <sqlite3.h>
 
+#include <cerrno>
+#include <cstring>
 #include <utility>
 
 namespace slamr {
+namespace {
+
+// SQLite says "disk I/O error" for a write that the OS refused (EFBIG, EIO, ...): add the OS's reason.
+std::string withOsError(sqlite3* db, std::string message) {
+  const int primary = sqlite3_extended_errcode(db) & 0xff;
+  const int os_errno = sqlite3_system_errno(db);
+  if ((primary == SQLITE_IOERR || primary == SQLITE_CANTOPEN) && os_errno > 0)
+    message += std::string(" (OS error: ") + std::strerror(os_errno) + ")";
+  // The unix VFS turns ENOSPC into SQLITE_FULL without recording the errno.
+  if (primary == SQLITE_FULL) message += std::string(" (OS error: ") + std::strerror(ENOSPC) + ")";
+  return message;
+}
+
+}  // namespace
 
 Result<SqliteDb> SqliteDb::open(const std::string& path, SqliteOpen mode) {
   int flags = SQLITE_OPEN_READONLY;
@@ -46,7 +62,7 @@ Result<void> SqliteDb::exec(const std::string& sql) {
   if (!m_db) return makeError(m_path + ": database closed");
   char* err = nullptr;
   if (sqlite3_exec(m_db, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    std::string message = m_path + ": " + sql.substr(0, 40) + ": " + (err ? err : sqlite3_errmsg(m_db));
+    std::string message = withOsError(m_db, m_path + ": " + sql.substr(0, 40) + ": " + (err ? err : sqlite3_errmsg(m_db)));
     sqlite3_free(err);
     return makeError(std::move(message));
   }
@@ -55,7 +71,7 @@ Result<void> SqliteDb::exec(const std::string& sql) {
 
 std::unexpected<Error> SqliteDb::fail(std::string_view what) const {
   if (!m_db) return makeError(m_path + ": " + std::string(what) + ": database closed");
-  return makeError(m_path + ": " + std::string(what) + ": " + sqlite3_errmsg(m_db));
+  return makeError(withOsError(m_db, m_path + ": " + std::string(what) + ": " + sqlite3_errmsg(m_db)));
 }
 
 Result<Statement> Statement::prepare(const SqliteDb& db, const std::string& sql) {

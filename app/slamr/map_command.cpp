@@ -73,6 +73,8 @@ int runMapCommand(const Args& words) {
     if (result->closures) {
       std::fprintf(stderr, "loop closures: %d accepted, %d consistent with the optimised graph (within 0.10 m, 2 deg)\n",
                    result->closures->accepted, result->closures->consistent);
+      std::fprintf(stderr, "history pruning: %d of %d keyframes and %d integrated scans dropped as redundant\n",
+                   result->keyframes_pruned, result->keyframes, result->scans_pruned);
     }
   }
   return 0;

@@ -47,8 +47,12 @@ Result<MapJobResult> runMapJob(const std::string& log_path, const MapJobOptions&
   if (!options.odometry_only) adoptCorrectedTrajectory(*estimator, result.trajectory);
   result.map = estimator->mapSnapshot();
   result.landmarks = estimator->landmarks();
-  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(estimator.get()); slam_r && !options.odometry_only)
+  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(estimator.get()); slam_r && !options.odometry_only) {
     result.closures = reportLoopClosures(slam_r->poseGraph(), slam_r->keyframes());
+    result.keyframes = slam_r->backEndStats().keyframes;
+    result.keyframes_pruned = slam_r->backEndStats().keyframes_pruned;
+    result.scans_pruned = slam_r->backEndStats().scans_pruned;
+  }
   result.read_stats = reader->stats();
   result.data_duration_s = std::max(0.0, last_s - first_s);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

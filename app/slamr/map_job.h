@@ -26,6 +26,9 @@ struct MapJobResult {
   double data_duration_s = 0.0;  // last scan time − first scan time
   double wall_s = 0.0;
   std::optional<LoopClosureReport> closures;  // when the estimator has a pose graph
+  int keyframes = 0;         // keyframes made, and of those the ones pruned as redundant (history_pruning.h)
+  int keyframes_pruned = 0;
+  int scans_pruned = 0;      // integrated scans dropped with them
 };
 
 // fraction of the file read, scans processed; return false to cancel.

@@ -44,6 +44,8 @@ const std::vector<IntOption>& intOptions() {
       {"--quality", "map blend weight of a hit, out of 256", [](SlamOptions& o) -> int& { return o.hit_quality; }},
       {"--search-failures", "failed mutations before the search stops",
        [](SlamOptions& o) -> int& { return o.search_max_failures; }},
+      {"--prune-covering", "keep the scans of this many passes per place and heading; 0 keeps every scan",
+       [](SlamOptions& o) -> int& { return o.prune_max_covering; }},
   };
   return options;
 }

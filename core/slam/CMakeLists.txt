@@ -1,5 +1,6 @@
 add_library(slamr_slam
   branch_and_bound_matcher.cpp
+  history_pruning.cpp
   input_guard.cpp
   likelihood_field.cpp
   loop_closure.cpp
@@ -17,6 +18,7 @@ target_link_libraries(slamr_slam PUBLIC slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(slam_test
   SOURCES
+    history_pruning_test.cpp
     input_guard_test.cpp
     loop_closure_report_test.cpp
     loop_closure_test.cpp
@@ -25,8 +27,10 @@ slamr_add_gtest(slam_test
     occupancy_grid_test.cpp
     pose_graph_test.cpp
     rfid_landmarks_test.cpp
+    scan_history_test.cpp
     scan_matcher_test.cpp
     slam_r_estimator_bad_input_test.cpp
     slam_r_estimator_loop_test.cpp
+    slam_r_estimator_pruning_test.cpp
     slam_r_estimator_test.cpp
   LIBS slamr_slam)

@@ -11,7 +11,7 @@ struct Keyframe {
   double time_s = 0.0;
   int node = 0;                      // index in the pose graph; the pose lives there
   double travel_m = 0.0;             // path length driven before this keyframe (to skip "recent" neighbours)
-  std::vector<Point2f> hits_robot;   // laser hits in the robot frame
+  std::vector<Point2f> hits_robot;   // laser hits in the robot frame; empty once pruned (history_pruning.h)
 };
 
 }  // namespace slamr

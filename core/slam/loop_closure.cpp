@@ -17,6 +17,7 @@ std::vector<int> candidateKeyframes(const std::vector<Keyframe>& keyframes, cons
   for (int k = 0; k < current; ++k) {
     const Keyframe& old = keyframes[static_cast<std::size_t>(k)];
     if (now.travel_m - old.travel_m < options.min_travel_gap_m) break;  // keyframes are in travel order
+    if (old.hits_robot.empty()) continue;  // pruned: retained keyframes nearby hold its view
     const Pose2D& there = graph.node(old.node);
     const double d = std::hypot(there.x_m - here.x_m, there.y_m - here.y_m);
     if (d <= options.search_radius_m) near.emplace_back(d, k);

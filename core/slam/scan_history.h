@@ -16,10 +16,14 @@ class ScanHistory {
  public:
   // keyframe_node < 0: no keyframe yet, `relative` is then the absolute pose.
   void addPose(double time_s, int keyframe_node, const Pose2D& relative);
-  // A scan that was written into the map; its rays are kept to rebuild the map later.
-  void addIntegrated(int keyframe_node, const Pose2D& relative, ScanPoints points);
+  // A scan that was written into the map; its rays are kept (packed) to rebuild the map later.
+  void addIntegrated(int keyframe_node, const Pose2D& relative, const ScanPoints& points);
+  // Forgets the integrated scans anchored to a keyframe (history pruning); returns how many went.
+  std::size_t dropIntegrated(int keyframe_node);
 
   std::size_t size() const { return m_poses.size(); }
+  std::size_t integratedCount() const { return m_integrated.size(); }
+  std::size_t storedRays() const;  // rays allocated for the integrated scans (their memory, 8 bytes each)
   std::vector<std::pair<double, Pose2D>> trajectory(const PoseGraph& graph) const;
 
   // A fresh tinySLAM map from every integrated scan at its corrected pose (eq. 3 replayed).
@@ -32,10 +36,21 @@ class ScanHistory {
     int keyframe_node;
     Pose2D relative;
   };
+  // A ray in 8 bytes instead of 12: a no-return ray is stored with a negated range (ranges are > 0), so the
+  // unpacked scan is bit-identical to the one that was integrated.
+  struct PackedRay {
+    float bearing_rad;
+    float signed_range_m;
+  };
+  struct Integrated {
+    Anchored anchor;
+    Pose2D laser_offset;
+    std::vector<PackedRay> rays;
+  };
   static Pose2D resolve(const PoseGraph& graph, const Anchored& a);
 
   std::vector<std::pair<double, Anchored>> m_poses;
-  std::vector<std::pair<Anchored, ScanPoints>> m_integrated;
+  std::vector<Integrated> m_integrated;  // in anchor order (anchors only grow)
 };
 
 }  // namespace slamr

@@ -66,6 +66,17 @@ struct SlamOptions {
   int optimize_max_pending = 10;         // ...else once this many agreeing closures have piled up
   double rebuild_min_shift_m = 0.20;     // rebuild the map once a keyframe moved this much since it was drawn
 
+  // Bounded memory on revisits (history_pruning.h): a keyframe whose place (within prune_radius_m, facing within
+  // prune_heading_rad) retained keyframes of prune_max_covering earlier passes already hold is dropped, with the
+  // integrated scans anchored to it; its graph node and per-scan poses stay. Passes are told apart by
+  // prune_min_travel_gap_m of path.
+  bool prune_history = true;             // false = keep every keyframe's scan and every integrated scan
+  double prune_radius_m = 0.30;
+  double prune_heading_rad = 0.35;
+  int prune_max_covering = 4;            // passes kept per place and heading (more = more memory); 4 leaves
+                                         // intel and fr079 bit-identical (2 and 3 prune a few there)
+  double prune_min_travel_gap_m = 5.0;
+
   // Landmarks (R): RFID tags (rfid_landmarks.h)
   bool use_tags = true;
   double rfid_read_range_m = 0.12;       // the reader's maximum read range (ID-12LA with an ISO card)

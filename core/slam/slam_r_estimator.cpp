@@ -37,6 +37,17 @@ LoopClosureOptions loopOptionsFrom(const SlamOptions& o) {
   return l;
 }
 
+HistoryPruningOptions pruningOptionsFrom(const SlamOptions& o, const LoopClosureOptions& loop) {
+  HistoryPruningOptions p;
+  p.enabled = o.prune_history;
+  p.radius_m = o.prune_radius_m;
+  p.heading_rad = o.prune_heading_rad;
+  p.max_covering = o.prune_max_covering;
+  p.min_travel_gap_m = o.prune_min_travel_gap_m;
+  p.settle_travel_m = loop.query_travel_m;  // the loop query still reads the keyframes this far back
+  return p;
+}
+
 PoseGraphOptions graphOptionsFrom(const SlamOptions& o) {
   PoseGraphOptions g;
   g.max_iterations = o.optimize_iterations;
@@ -59,7 +70,8 @@ SlamREstimator::SlamREstimator(const SlamOptions& options)
       m_map_update(mapUpdateFrom(options)),
       m_loop_options(loopOptionsFrom(options)),
       m_graph_options(graphOptionsFrom(options)),
-      m_tags(rfidOptionsFrom(options)) {
+      m_tags(rfidOptionsFrom(options)),
+      m_pruner(pruningOptionsFrom(options, m_loop_options)) {
   m_point_options.max_range_m = options.max_range_m;
   m_point_options.no_return_clip_m = options.no_return_clip_m;
   m_match_point_options = m_point_options;
@@ -188,6 +200,16 @@ void SlamREstimator::addKeyframe(double time_s, const ScanPoints& points) {
   ++m_stats.keyframes;
   if (m_options.loop_search_every > 0 && static_cast<int>(m_keyframes.size()) % m_options.loop_search_every == 0) {
     searchLoopClosure();
+  }
+  pruneHistory();
+}
+
+void SlamREstimator::pruneHistory() {
+  for (const int k : m_pruner.update(m_keyframes, m_graph)) {
+    Keyframe& kf = m_keyframes[static_cast<std::size_t>(k)];
+    std::vector<Point2f>().swap(kf.hits_robot);  // releases the storage (clear() and `= {}` keep the capacity)
+    m_stats.scans_pruned += static_cast<int>(m_history.dropIntegrated(kf.node));
+    ++m_stats.keyframes_pruned;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/slam/history_pruning.h"
 #include "core/slam/input_guard.h"
 #include "core/slam/keyframe.h"
 #include "core/slam/loop_closure.h"
@@ -28,6 +29,8 @@ struct BackEndStats {
   int loops_low_score = 0;
   int optimizations = 0;
   int map_rebuilds = 0;
+  int keyframes_pruned = 0;  // keyframes whose scan was dropped as redundant (history_pruning.h)
+  int scans_pruned = 0;      // integrated scans dropped with them
 };
 
 class SlamREstimator final : public SlamEstimator {
@@ -50,6 +53,7 @@ class SlamREstimator final : public SlamEstimator {
   const PoseGraph& poseGraph() const { return m_graph; }
   const std::vector<Keyframe>& keyframes() const { return m_keyframes; }
   const BackEndStats& backEndStats() const { return m_stats; }
+  const ScanHistory& history() const { return m_history; }
 
   // Adds an external constraint between two keyframe nodes (the RFID re-read hook) and re-optimises.
   void addConstraint(const PoseGraphEdge& edge);
@@ -63,6 +67,7 @@ class SlamREstimator final : public SlamEstimator {
   bool needsKeyframe(const Pose2D& pose) const;
   void addKeyframe(double time_s, const ScanPoints& points);
   void searchLoopClosure();
+  void pruneHistory();
 
   SlamOptions m_options;
   InputGuard m_guard;  // validates every measurement at the entry points
@@ -87,6 +92,7 @@ class SlamREstimator final : public SlamEstimator {
   PoseGraph m_graph;
   std::vector<Keyframe> m_keyframes;
   ScanHistory m_history;
+  HistoryPruner m_pruner;
   std::vector<Pose2D> m_drawn_poses;  // per graph node: the pose its scans have in the current map
   int m_pending_closures = 0;         // accepted closures not yet optimised
   int m_last_closure_keyframe = -1000000;  // keyframe index of the newest accepted closure

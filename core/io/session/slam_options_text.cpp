@@ -35,7 +35,9 @@ constexpr auto kFields = std::to_array<Field>({
     SLAMR_FIELD(loop_min_score), SLAMR_FIELD(loop_rival_ratio), SLAMR_FIELD(loop_sigma_xy_m),
     SLAMR_FIELD(loop_sigma_heading_rad), SLAMR_FIELD(robust_kernel_width), SLAMR_FIELD(optimize_iterations),
     SLAMR_FIELD(optimize_min_correction_m), SLAMR_FIELD(optimize_min_correction_rad), SLAMR_FIELD(optimize_max_pending),
-    SLAMR_FIELD(rebuild_min_shift_m), SLAMR_FIELD(use_tags), SLAMR_FIELD(rfid_read_range_m),
+    SLAMR_FIELD(rebuild_min_shift_m), SLAMR_FIELD(prune_history), SLAMR_FIELD(prune_radius_m),
+    SLAMR_FIELD(prune_heading_rad), SLAMR_FIELD(prune_max_covering), SLAMR_FIELD(prune_min_travel_gap_m),
+    SLAMR_FIELD(use_tags), SLAMR_FIELD(rfid_read_range_m),
     SLAMR_FIELD(rfid_mean_read_range_m), SLAMR_FIELD(rfid_mount_x_m), SLAMR_FIELD(rfid_mount_y_m),
     SLAMR_FIELD(rfid_mount_heading_rad), SLAMR_FIELD(rfid_read_sigma_m), SLAMR_FIELD(rfid_max_object_radius_m),
 });

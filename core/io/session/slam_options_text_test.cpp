@@ -47,9 +47,9 @@ TEST(SlamOptionsText, TextRoundTripIsExact) {
 }
 
 TEST(SlamOptionsText, EveryMemberHasAKey) {
-  // 56 members in slam_options.h today: a new member needs its line in kFields (and this count bumped).
+  // 61 members in slam_options.h today: a new member needs its line in kFields (and this count bumped).
   const auto pairs = slamOptionsToKeyValues(SlamOptions{});
-  EXPECT_EQ(pairs.size(), 56u);
+  EXPECT_EQ(pairs.size(), 61u);
 }
 
 TEST(SlamOptionsText, BadLinesAreLoggedCountedAndSkipped) {

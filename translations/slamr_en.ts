@@ -621,6 +621,18 @@ Recover the session from %2?</source>
         <source>devices disconnected</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>saving %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>could not save %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>slamr::MapCanvas</name>
@@ -823,6 +835,26 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>Session saved to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>start a new session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>open %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A save to %1 is under way: %2 is not saved now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saving the session to %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot %1 while the session is being saved to %2: try again when the save has finished</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

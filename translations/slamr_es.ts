@@ -624,6 +624,18 @@ Recover the session from %2?</source>
         <source>devices disconnected</source>
         <translation>dispositivos desconectados</translation>
     </message>
+    <message>
+        <source>saving %1…</source>
+        <translation>guardando %1…</translation>
+    </message>
+    <message>
+        <source>saved %1</source>
+        <translation>%1 guardado</translation>
+    </message>
+    <message>
+        <source>could not save %1</source>
+        <translation>no se pudo guardar %1</translation>
+    </message>
 </context>
 <context>
     <name>slamr::MapCanvas</name>
@@ -827,6 +839,26 @@ Recover the session from %2?</source>
     <message>
         <source>Session saved to %1</source>
         <translation>Sesión guardada en %1</translation>
+    </message>
+    <message>
+        <source>start a new session</source>
+        <translation>iniciar una sesión nueva</translation>
+    </message>
+    <message>
+        <source>open %1</source>
+        <translation>abrir %1</translation>
+    </message>
+    <message>
+        <source>A save to %1 is under way: %2 is not saved now</source>
+        <translation>Ya se está guardando en %1: %2 no se guarda ahora</translation>
+    </message>
+    <message>
+        <source>Saving the session to %1…</source>
+        <translation>Guardando la sesión en %1…</translation>
+    </message>
+    <message>
+        <source>Cannot %1 while the session is being saved to %2: try again when the save has finished</source>
+        <translation>No se puede %1 mientras la sesión se guarda en %2: inténtelo de nuevo cuando termine el guardado</translation>
     </message>
 </context>
 <context>

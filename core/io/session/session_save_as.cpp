@@ -1,6 +1,7 @@
 #include "core/io/session/session_save_as.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -18,6 +19,32 @@ namespace {
 std::string tempPathFor(const std::string& dest_path) {
   static std::atomic<unsigned> counter{0};
   return dest_path + ".saving-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
+// "<dest>.saving-<pid>-<n>" left by a save whose process was killed: the pid no longer runs. A live
+// process's temporaries (another workstation saving to the same place) are never touched.
+bool isStaleTemporary(const std::string& name, const std::string& prefix) {
+  if (!name.starts_with(prefix)) return false;
+  const std::string rest = name.substr(prefix.size());
+  const auto dash = rest.find('-');
+  if (dash == 0 || dash == std::string::npos) return false;
+  pid_t pid = 0;
+  for (std::size_t i = 0; i < dash; ++i) {
+    if (rest[i] < '0' || rest[i] > '9' || pid > 100'000'000) return false;
+    pid = pid * 10 + (rest[i] - '0');
+  }
+  return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;
+}
+
+void removeStaleTemporaries(const std::string& dest_path) {
+  const fs::path dest(dest_path);
+  const fs::path dir = dest.parent_path().empty() ? fs::path(".") : dest.parent_path();
+  const std::string prefix = dest.filename().string() + ".saving-";
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (isStaleTemporary(name, prefix)) fs::remove(it->path(), ec);
+  }
 }
 
 // Durability of the rename needs the data and then the directory entry on disk.
@@ -64,6 +91,7 @@ Result<void> copyToTemp(SqliteDb& source, const std::string& temp_path) {
 Result<void> copySessionTo(SqliteDb& source, const std::string& dest_path) {
   std::error_code ec;
   if (fs::exists(dest_path, ec) && fs::equivalent(source.path(), dest_path, ec)) return {};
+  removeStaleTemporaries(dest_path);
   const std::string temp_path = tempPathFor(dest_path);
   auto ok = copyToTemp(source, temp_path);
   if (ok) {

@@ -99,6 +99,29 @@ TEST(SessionSaveAs, ReplacesAnExistingDestination) {
   EXPECT_EQ(rowsIn(dir.file("old.slamr")), 9u);
 }
 
+// A save killed mid-copy leaves "<dest>.saving-<pid>-<n>"; the next save to that place removes it once its
+// process is gone, and never a temporary of a process that still runs.
+TEST(SessionSaveAs, TemporariesOfKilledSavesAreRemovedByTheNextSave) {
+  testing::TempDir dir;
+  writeSession(dir.file("live.slamr"), 4);
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);  // reaped: its pid no longer runs
+  const std::string dead = dir.file("copy.slamr.saving-" + std::to_string(child) + "-0");
+  const std::string dead_journal = dead + "-journal";
+  const std::string alive = dir.file("copy.slamr.saving-" + std::to_string(::getppid()) + "-3");
+  const std::string other = dir.file("other.slamr.saving-" + std::to_string(child) + "-0");
+  for (const auto& path : {dead, dead_journal, alive, other}) std::ofstream(path) << "partial";
+  auto saved = saveSessionAs(dir.file("live.slamr"), dir.file("copy.slamr"));
+  ASSERT_TRUE(saved) << saved.error().message;
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_FALSE(fs::exists(dead_journal));
+  EXPECT_TRUE(fs::exists(alive)) << "a running process's temporary was removed";
+  EXPECT_TRUE(fs::exists(other)) << "another destination's temporary was removed";
+  EXPECT_EQ(rowsIn(dir.file("copy.slamr")), 4u);
+}
+
 TEST(SessionSaveAs, ReadOnlyDirectoryIsAClearErrorAndTheOldFileStays) {
   testing::TempDir dir;
   const std::string src_dir = dir.file("src");

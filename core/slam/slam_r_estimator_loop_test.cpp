@@ -15,19 +15,12 @@ using testing::Segment;
 
 // A ring corridor (2.5 m wide) around a central block, with boxes that make each stretch distinguishable.
 std::vector<Segment> ringWorld() {
-  std::vector<Segment> w = {{-6, -4, 6, -4}, {6, -4, 6, 4}, {6, 4, -6, 4}, {-6, 4, -6, -4},
-                            {-3, -1.5, 3, -1.5}, {3, -1.5, 3, 1.5}, {3, 1.5, -3, 1.5}, {-3, 1.5, -3, -1.5}};
-  auto box = [&w](double cx, double cy, double h) {
-    w.push_back({cx - h, cy - h, cx + h, cy - h});
-    w.push_back({cx + h, cy - h, cx + h, cy + h});
-    w.push_back({cx + h, cy + h, cx - h, cy + h});
-    w.push_back({cx - h, cy + h, cx - h, cy - h});
-  };
-  box(0.5, -3.6, 0.25);
-  box(5.5, 0.8, 0.3);
-  box(-2.0, 3.7, 0.2);
-  box(-5.6, -1.5, 0.35);
-  box(3.8, 3.6, 0.15);
+  std::vector<Segment> w = testing::ringCorridor();
+  testing::addBox(w, 0.5, -3.6, 0.25, 0.25);
+  testing::addBox(w, 5.5, 0.8, 0.3, 0.3);
+  testing::addBox(w, -2.0, 3.7, 0.2, 0.2);
+  testing::addBox(w, -5.6, -1.5, 0.35, 0.35);
+  testing::addBox(w, 3.8, 3.6, 0.15, 0.15);
   return w;
 }
 

@@ -16,18 +16,11 @@ using testing::Segment;
 
 // A 2.5 m ring corridor round a central block, with a few boxes so each stretch is recognisable.
 std::vector<Segment> ringWorld() {
-  std::vector<Segment> w = {{-6, -4, 6, -4}, {6, -4, 6, 4}, {6, 4, -6, 4}, {-6, 4, -6, -4},
-                            {-3, -1.5, 3, -1.5}, {3, -1.5, 3, 1.5}, {3, 1.5, -3, 1.5}, {-3, 1.5, -3, -1.5}};
-  const auto box = [&w](double cx, double cy, double h) {
-    w.push_back({cx - h, cy - h, cx + h, cy - h});
-    w.push_back({cx + h, cy - h, cx + h, cy + h});
-    w.push_back({cx + h, cy + h, cx - h, cy + h});
-    w.push_back({cx - h, cy + h, cx - h, cy - h});
-  };
-  box(-1.0, -3.6, 0.25);
-  box(5.5, -0.5, 0.3);
-  box(1.5, 3.7, 0.2);
-  box(-5.6, 1.0, 0.35);
+  std::vector<Segment> w = testing::ringCorridor();
+  testing::addBox(w, -1.0, -3.6, 0.25, 0.25);
+  testing::addBox(w, 5.5, -0.5, 0.3, 0.3);
+  testing::addBox(w, 1.5, 3.7, 0.2, 0.2);
+  testing::addBox(w, -5.6, 1.0, 0.35, 0.35);
   return w;
 }
 

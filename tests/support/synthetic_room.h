@@ -16,18 +16,27 @@ struct Segment {
   double x1, y1, x2, y2;
 };
 
+// An axis-aligned box of half sizes half_w × half_h, its four sides counter-clockwise.
+inline void addBox(std::vector<Segment>& walls, double cx, double cy, double half_w, double half_h) {
+  walls.push_back({cx - half_w, cy - half_h, cx + half_w, cy - half_h});
+  walls.push_back({cx + half_w, cy - half_h, cx + half_w, cy + half_h});
+  walls.push_back({cx + half_w, cy + half_h, cx - half_w, cy + half_h});
+  walls.push_back({cx - half_w, cy + half_h, cx - half_w, cy - half_h});
+}
+
 inline std::vector<Segment> syntheticRoom() {
   std::vector<Segment> walls = {{-3, -2, 4, -2}, {4, -2, 4, 3}, {4, 3, -3, 3}, {-3, 3, -3, -2}};
   // Two pillars break the room's symmetry so the matcher has a unique answer.
-  auto box = [&walls](double cx, double cy, double hw, double hh) {
-    walls.push_back({cx - hw, cy - hh, cx + hw, cy - hh});
-    walls.push_back({cx + hw, cy - hh, cx + hw, cy + hh});
-    walls.push_back({cx + hw, cy + hh, cx - hw, cy + hh});
-    walls.push_back({cx - hw, cy + hh, cx - hw, cy - hh});
-  };
-  box(1.5, 1.0, 0.3, 0.2);
-  box(-1.5, -0.8, 0.2, 0.4);
+  addBox(walls, 1.5, 1.0, 0.3, 0.2);
+  addBox(walls, -1.5, -0.8, 0.2, 0.4);
   return walls;
+}
+
+// A 2.5 m wide ring corridor round a 6 × 3 m central block (outer walls 12 × 8 m); callers add boxes so that
+// each stretch is recognisable.
+inline std::vector<Segment> ringCorridor() {
+  return {{-6, -4, 6, -4}, {6, -4, 6, 4}, {6, 4, -6, 4}, {-6, 4, -6, -4},
+          {-3, -1.5, 3, -1.5}, {3, -1.5, 3, 1.5}, {3, 1.5, -3, 1.5}, {-3, 1.5, -3, -1.5}};
 }
 
 inline double castRay(const std::vector<Segment>& walls, double ox, double oy, double angle_rad) {

@@ -5,9 +5,14 @@
 namespace slamr {
 namespace {
 
+// What the reader trims from a value; the writer quotes a name that starts or ends with it. One pair of
+// predicates for both, so they cannot disagree again (a trailing '\r' did: fuzz finding F10).
+bool trimmedAtFront(char c) { return c == ' ' || c == '\t'; }
+bool trimmedAtBack(char c) { return c == ' ' || c == '\t' || c == '\r'; }  // '\r': CRLF files
+
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && trimmedAtFront(s.front())) s.remove_prefix(1);
+  while (!s.empty() && trimmedAtBack(s.back())) s.remove_suffix(1);
   return s;
 }
 
@@ -28,9 +33,8 @@ std::string unquote(std::string_view s) {
 // A name that a bare value would lose (surrounding blanks are trimmed, a leading quote is taken as
 // quoting) is written in single quotes, so what was read comes back the same (docs/hardening.md F6).
 std::string quotedImage(const std::string& name) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
-  const bool needs_quotes =
-      name.empty() || blank(name.front()) || blank(name.back()) || name.front() == '"' || name.front() == '\'';
+  const bool needs_quotes = name.empty() || trimmedAtFront(name.front()) || trimmedAtBack(name.back()) ||
+                            name.front() == '"' || name.front() == '\'';
   if (!needs_quotes) return name;
   std::string out = "'";
   for (const char c : name) out += c == '\'' ? std::string("''") : std::string(1, c);

@@ -23,7 +23,8 @@ TEST(MapYaml, ReadsTheMapServerKeys) {
 }
 
 TEST(MapYaml, ImageNamesThatABareValueWouldLoseSurviveAReload) {
-  for (const std::string name : {" map.pgm", "map.pgm ", "\"map.pgm", "'map.pgm", "it's.pgm", "'", "a''b"}) {
+  for (const std::string name : {" map.pgm", "map.pgm ", "\"map.pgm", "'map.pgm", "it's.pgm", "'", "a''b",
+                                 "map.pgm\r", "\tmap.pgm"}) {
     MapYaml yaml;
     yaml.image = name;
     EXPECT_EQ(reloaded(yaml).image, name) << "name [" << name << "] as written:\n" << formatMapYaml(yaml);

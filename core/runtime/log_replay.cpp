@@ -11,6 +11,10 @@
 namespace slamr {
 namespace {
 constexpr int kWaitStep_ms = 2;
+// A log whose clock jumps back by more than this (a restarted logger, a spliced file) is paced afresh from there:
+// held to the old anchor, everything after the jump would be "overdue" and arrive at once. The small backward
+// steps of real logs (Intel: up to 0.9 s, from out-of-order ipc timestamps) stay on the old anchor.
+constexpr double kBackwardJumpRepace_s = 1.0;
 constexpr int kProgressEvery = 200;      // measurements between progress signals...
 constexpr qint64 kProgressEvery_ms = 100;  // ...or this much wall time, whichever comes first
 }  // namespace
@@ -33,6 +37,7 @@ bool LogReplay::start(MeasurementSource source) {
   wait();
   m_cancel = false;
   m_anchor_log_s.reset();
+  m_last_log_s.reset();
   m_thread.reset(QThread::create([this, source = std::move(source)]() mutable { run(std::move(source)); }));
   m_thread->setObjectName(QStringLiteral("log-replay"));
   m_thread->start();
@@ -58,6 +63,7 @@ void LogReplay::run(MeasurementSource source) {
   quint64 count = 0;
   std::optional<double> origin_s;
   double elapsed_s = 0.0;
+  bool caught_up = false;
   QElapsedTimer since_report;
   since_report.start();
   while (!m_cancel) {
@@ -66,8 +72,9 @@ void LogReplay::run(MeasurementSource source) {
     const double time_s = measurementTime_s(*measurement);
     if (!origin_s) origin_s = time_s;
     elapsed_s = time_s - *origin_s;
-    const bool catching_up = elapsed_s < m_options.catch_up_to_s;
-    if (!catching_up && !holdUntilDue(time_s)) break;
+    // Catching up is the start of a run only: a clock that later jumps back must not make it unpaced again.
+    caught_up = caught_up || elapsed_s >= m_options.catch_up_to_s;
+    if (caught_up && !holdUntilDue(time_s)) break;
     if (!waitForRoom()) break;
     m_worker.submit(std::move(*measurement));
     if (++count % kProgressEvery == 0 || since_report.elapsed() >= kProgressEvery_ms) {
@@ -104,7 +111,9 @@ bool LogReplay::holdUntilDue(double log_time_s) {
     }
     const double speed = m_speed.load();
     if (speed <= 0.0) return true;
-    if (!m_anchor_log_s || m_reanchor.exchange(false)) {
+    const bool jumped_back = m_last_log_s && log_time_s < *m_last_log_s - kBackwardJumpRepace_s;
+    if (!m_last_log_s || jumped_back || log_time_s > *m_last_log_s) m_last_log_s = log_time_s;
+    if (!m_anchor_log_s || m_reanchor.exchange(false) || jumped_back) {
       m_anchor_log_s = log_time_s;
       m_anchor_wall_ms = QDateTime::currentMSecsSinceEpoch();
       return true;

@@ -77,6 +77,7 @@ class LogReplay : public QObject {
   // Pacing state, replay thread only: the log time and wall time pacing counts from.
   std::optional<double> m_anchor_log_s;
   qint64 m_anchor_wall_ms = 0;
+  std::optional<double> m_last_log_s;  // the latest log time paced so far, to see a backward jump
 };
 
 }  // namespace slamr

@@ -1,5 +1,6 @@
 // A replay delivers every measurement to the worker even through a tiny queue, can be cancelled,
-// paused and resumed, sped up while running, and catches up to a point before pacing.
+// paused and resumed, sped up while running, catches up to a point before pacing, and paces a log whose clock
+// jumps back afresh from the jump.
 #include <QTest>
 #include <QThread>
 
@@ -42,6 +43,19 @@ MeasurementSource countingSource(int total, std::atomic<int>& produced) {
             return scan;
           },
           [index, total] { return double(*index) / total; }};
+}
+
+// `first` scans 0.01 s apart from t = 0, then `after` scans 0.01 s apart from t = -100 s: a clock that jumps back.
+MeasurementSource jumpingBackSource(int first, int after) {
+  auto index = std::make_shared<int>(0);
+  return {[index, first, after]() -> std::optional<Measurement> {
+            const int i = (*index)++;
+            if (i >= first + after) return std::nullopt;
+            LaserScan scan;
+            scan.time_s = i < first ? 0.01 * i : -100.0 + 0.01 * (i - first);
+            return scan;
+          },
+          [index, first, after] { return double(*index) / (first + after); }};
 }
 
 }  // namespace
@@ -154,6 +168,28 @@ class LogReplayTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(done, 30000);
     QTRY_COMPARE_WITH_TIMEOUT(scans.load(), 1000, 30000);
     QCOMPARE(last_position_s, 9.99);
+    host.stop();
+  }
+
+  // Held to the anchor from before the jump, every later scan would be 100 s overdue and all 1000 (10 s of log)
+  // would arrive at once; paced afresh, a third of a second of real time lets through about 30 of them.
+  void aClockThatJumpsBackIsPacedAfreshFromTheJump() {
+    std::atomic<int> scans{0};
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<CountingEstimator>(scans); }, SlamOptions{});
+    host.start();
+    ReplayOptions options;
+    options.speed = 1.0;
+    LogReplay replay(*host.worker(), options);
+    bool done = false;
+    connect(&replay, &LogReplay::finished, this, [&](quint64, bool) { done = true; });
+    QVERIFY(replay.start(jumpingBackSource(10, 1000)));
+    QTRY_VERIFY_WITH_TIMEOUT(scans.load() > 10, 30000);  // the first scan after the jump has arrived
+    QTest::qWait(300);
+    QVERIFY2(scans.load() < 10 + 500, qPrintable(QString::number(scans.load())));
+    QVERIFY(!done);
+    replay.setSpeed(0.0);  // the rest at once
+    QTRY_VERIFY_WITH_TIMEOUT(done, 30000);
+    QTRY_COMPARE_WITH_TIMEOUT(scans.load(), 1010, 30000);
     host.stop();
   }
 

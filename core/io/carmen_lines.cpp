@@ -139,12 +139,13 @@ Result<CarmenLaserLine> parseRobotLaserFields(Fields fields, std::size_t max_bea
   cursor.integer();  // remission mode
   if (!cursor.ok()) return makeError("ROBOTLASER1: " + cursor.error());
   if (std::abs(line.start_angle_rad) > 2.0 * kPi || fov_rad <= 0.0 || fov_rad > 2.0 * kPi + 1e-6 ||
-      line.angle_increment_rad <= 0.0 || line.max_range_m <= 0.0)
+      line.angle_increment_rad <= 0.0 || line.angle_increment_rad > 2.0 * kPi + 1e-6 || line.max_range_m <= 0.0)
     return makeError("ROBOTLASER1: implausible laser configuration (start, fov, resolution or max range)");
   auto n = beamCount(cursor, "ROBOTLASER1", max_beams);
   if (!n) return std::unexpected(n.error());
   if (fields.size() < *n + 24) return makeError(countError("ROBOTLASER1", *n + 24, fields.size()));
-  // The bearings come from the resolution, so it must fit the beams into one turn whatever the fov says.
+  // The bearings come from the resolution, so it must fit the beams into one turn whatever the fov says (and
+  // even one beam may not claim more than a turn between beams: the writer would print that as its fov, F11).
   if (*n > 1 && line.angle_increment_rad * static_cast<double>(*n - 1) > 2.0 * kPi + 1e-6)
     return makeError("ROBOTLASER1: " + std::to_string(*n) + " beams at a resolution of " +
                      std::to_string(line.angle_increment_rad) + " rad span more than a full turn");

@@ -87,16 +87,29 @@ TEST(CarmenLines, RobotLaserWithRemissions) {
 }
 
 // Fuzz finding F2 (docs/hardening.md): the bearings come from the resolution, so a fov that looks fine
-// does not make 4 beams 15 rad apart plausible.
+// does not make 4 beams 2.5 rad apart (7.5 rad in all) plausible.
 TEST(CarmenLines, RobotLaserRefusesBeamsSpanningMoreThanATurn) {
-  const std::string line = "ROBOTLASER1 0 -1.5 3.14 15.05 81.9 0.01 0 4 1 1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 "
+  const std::string line = "ROBOTLASER1 0 -1.5 3.14 2.500 81.9 0.01 0 4 1 1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 "
                            "12.5 host 12.6";
   const auto parsed = parseRobotLaserFields(splitFields(line), 20000);
   ASSERT_FALSE(parsed);
   EXPECT_NE(parsed.error().message.find("full turn"), std::string::npos) << parsed.error().message;
   std::string fine = line;
-  fine.replace(fine.find("15.05"), 5, "1.0");
+  fine.replace(fine.find("2.500"), 5, "1.0");
   EXPECT_TRUE(parseRobotLaserFields(splitFields(fine), 20000)) << "3 rad of beams is a real scanner";
+}
+
+// Fuzz finding F11: one beam spans nothing, so the full-turn check passed a 15 rad resolution; the writer gives a
+// one-beam scan its resolution as fov, which the reader then refused. A resolution over a turn is refused now.
+TEST(CarmenLines, RobotLaserRefusesAResolutionOverATurnEvenForOneBeam) {
+  const std::string line = "ROBOTLASER1 0 -1.5 3.14 15.05 50 0.01 0 1 1 0 0 0 0 0 0 0 0 0 0 0 0 12.5 host 12.6";
+  const auto parsed = parseRobotLaserFields(splitFields(line), 20000);
+  ASSERT_FALSE(parsed);
+  EXPECT_NE(parsed.error().message.find("implausible"), std::string::npos) << parsed.error().message;
+  std::string fine = line;
+  fine.replace(fine.find("15.05"), 5, "0.0175");
+  EXPECT_TRUE(parseRobotLaserFields(splitFields(fine), 20000)) << parseRobotLaserFields(splitFields(fine), 20000)
+                                                                      .error().message;
 }
 
 TEST(CarmenLines, OdomRfidParam) {

@@ -20,4 +20,4 @@ target_compile_definitions(slamr_cli PRIVATE SLAMR_VERSION="${PROJECT_VERSION}")
 add_executable(slamr main.cpp)
 target_link_libraries(slamr PRIVATE slamr_cli slamr_warnings)
 
-slamr_add_gtest(cli_test SOURCES arg_list_test.cpp closure_job_test.cpp LIBS slamr_cli)
+slamr_add_gtest(cli_test SOURCES arg_list_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)

@@ -41,6 +41,17 @@ const std::vector<NumericOption>& numericOptions() {
        [](SlamOptions& o) -> double& { return o.match_weak_ratio; }},
       {"--match-weak-max-range", "...for sensors whose maximum range is at most this, m",
        [](SlamOptions& o) -> double& { return o.match_weak_max_range_m; }},
+      // The pose graph's weights (docs/algorithm.md, "Back end"): how a loop closure's correction is shared out.
+      {"--sequential-sigma-xy", "assumed std of a front-end edge between keyframes, m",
+       [](SlamOptions& o) -> double& { return o.sequential_sigma_xy_m; }},
+      {"--sequential-sigma-heading", "assumed std of a front-end edge between keyframes, rad",
+       [](SlamOptions& o) -> double& { return o.sequential_sigma_heading_rad; }},
+      {"--loop-sigma-xy", "assumed std of a loop-closure edge, m",
+       [](SlamOptions& o) -> double& { return o.loop_sigma_xy_m; }},
+      {"--loop-sigma-heading", "assumed std of a loop-closure edge, rad",
+       [](SlamOptions& o) -> double& { return o.loop_sigma_heading_rad; }},
+      {"--robust-kernel-width", "Cauchy kernel width on loop edges, in sigmas",
+       [](SlamOptions& o) -> double& { return o.robust_kernel_width; }},
   };
   return options;
 }
@@ -86,6 +97,10 @@ Result<SlamOptions> slamOptionsFromArgs(const ArgList& args) {
   options.seed = static_cast<std::uint64_t>(*seed);
   if (args.has("--no-tags")) options.use_tags = false;
   if (options.resolution_m < 0.005) return makeError("--resolution must be at least 0.005 m");
+  // An edge's information is 1/sigma²: a zero sigma would put an infinity into the pose graph.
+  if (!(options.sequential_sigma_xy_m > 0.0 && options.sequential_sigma_heading_rad > 0.0 &&
+        options.loop_sigma_xy_m > 0.0 && options.loop_sigma_heading_rad > 0.0))
+    return makeError("the --sequential-sigma-* and --loop-sigma-* options must be positive");
   return options;
 }
 

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The paper's Table 2 (cycle closure, mm) on the three paper worlds, each with RFID tags and with tags disabled,
 # plus what the paper could not measure: ATE against the simulator's ground truth and the tag position error.
-#   bash bench/closure.sh [BUILD_DIR] [OUT_DIR]
+#   bash bench/closure.sh [BUILD_DIR] [OUT_DIR] [SIM_SEED]   (seed 1 by default, as in Table 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 out=${2:-bench/out/closure}
+seed=${3:-1}
 slamr="$build/app/slamr/slamr"
 [ -x "$slamr" ] || { echo "no $slamr: build first" >&2; exit 1; }
 mkdir -p "$out"
@@ -17,8 +18,8 @@ echo "| world | drive | readings | paper (mm) | cycle closure, tags (mm) | cycle
 echo "|---|---|---|---|---|---|---|---|---|"
 row() {  # row WORLD DRIVE PAPER_MM
   local w=$1 d=$2 paper=$3
-  "$slamr" closure --world "$w" --drive "$d" -o "$out/$d" > "$out/$d.txt"
-  "$slamr" closure --world "$w" --drive "$d" -o "$out/$d-notags" --no-tags > "$out/$d-notags.txt"
+  "$slamr" closure --world "$w" --drive "$d" --sim-seed "$seed" -o "$out/$d" > "$out/$d.txt"
+  "$slamr" closure --world "$w" --drive "$d" --sim-seed "$seed" -o "$out/$d-notags" --no-tags > "$out/$d-notags.txt"
   local readings closure closure_off
   readings=$(awk '/^readings/ { print $2 }' "$out/$d.txt")
   closure=$(awk '/^cycle closure error/ { print $4 }' "$out/$d.txt")

@@ -9,6 +9,7 @@ add_library(slamr_slam
   object_centre.cpp
   occupancy_grid.cpp
   pose_graph.cpp
+  read_time_motion.cpp
   rfid_landmarks.cpp
   scan_history.cpp
   scan_matcher.cpp
@@ -29,6 +30,7 @@ slamr_add_gtest(slam_test
     occupancy_grid_test.cpp
     pattern_reusing_solver_test.cpp
     pose_graph_test.cpp
+    read_time_motion_test.cpp
     rfid_landmarks_test.cpp
     scan_history_test.cpp
     scan_matcher_test.cpp

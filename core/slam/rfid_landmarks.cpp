@@ -84,19 +84,27 @@ void LandmarkTracker::followGraph(const PoseGraph& graph) {
   }
 }
 
-void LandmarkTracker::addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) {
-  for (Track& t : m_tracks) {
-    const Pose2D centre = t.frame * Pose2D{t.landmark.x_m, t.landmark.y_m, 0.0};
-    const double reach = 0.5 * t.hits.width() * t.hits.resolution_m();
-    if (std::hypot(robot_pose.x_m - centre.x_m, robot_pose.y_m - centre.y_m) > reach + 6.0) continue;
-    const Pose2D in_frame = t.frame.inverse() * robot_pose;  // hits go into the grid's own frame
-    for (const Point2f& p : hits_robot) {
-      double x = 0.0, y = 0.0;
-      in_frame.transformPoint(p.x_m, p.y_m, x, y);
-      const int col = static_cast<int>(std::floor(t.hits.cellX(x))), row = static_cast<int>(std::floor(t.hits.cellY(y)));
-      if (t.hits.contains(col, row) && t.hits.at(col, row) < 65535) ++t.hits.at(col, row);
-    }
+void LandmarkTracker::addHits(Track& t, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) {
+  const Pose2D centre = t.frame * Pose2D{t.landmark.x_m, t.landmark.y_m, 0.0};
+  const double reach = 0.5 * t.hits.width() * t.hits.resolution_m();
+  if (std::hypot(robot_pose.x_m - centre.x_m, robot_pose.y_m - centre.y_m) > reach + 6.0) return;
+  const Pose2D in_frame = t.frame.inverse() * robot_pose;  // hits go into the grid's own frame
+  for (const Point2f& p : hits_robot) {
+    double x = 0.0, y = 0.0;
+    in_frame.transformPoint(p.x_m, p.y_m, x, y);
+    const int col = static_cast<int>(std::floor(t.hits.cellX(x))), row = static_cast<int>(std::floor(t.hits.cellY(y)));
+    if (t.hits.contains(col, row) && t.hits.at(col, row) < 65535) ++t.hits.at(col, row);
   }
+}
+
+void LandmarkTracker::addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) {
+  for (Track& t : m_tracks) addHits(t, robot_pose, hits_robot);
+}
+
+void LandmarkTracker::addEarlierScan(const std::string& tag_id, const Pose2D& robot_pose,
+                                     const std::vector<Point2f>& hits_robot) {
+  const auto it = m_index.find(tag_id);
+  if (it != m_index.end()) addHits(m_tracks[it->second], robot_pose, hits_robot);
 }
 
 // The hit counts become an obstacle/free grid so the map's blob finder and shape fits serve both.

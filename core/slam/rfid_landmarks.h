@@ -49,6 +49,9 @@ class LandmarkTracker {
   // Laser hits near known tags are kept in a fine local grid per tag, so the object's outline is seen from every
   // viewpoint the robot passes, without the map's hole-width blur.
   void addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
+  // The same for one tag only: the scans seen before its first read (the keyframes), which often show the faces
+  // of the object that the robot passes before it reaches the tag (a box's depth, seen on the approach).
+  void addEarlierScan(const std::string& tag_id, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
 
   // Landmarks in first-read order, each at its object's centre when the object's outline is known: from the
   // local hit grid when it holds one, else from `grid` (may be null), else at the tag itself.
@@ -76,6 +79,7 @@ class LandmarkTracker {
     Pose2D frame;
   };
   std::optional<ObjectCentre> centreFromHits(const Track& track) const;
+  static void addHits(Track& track, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
 
   RfidOptions m_options;
   std::vector<Track> m_tracks;

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 namespace slamr {
 namespace {
 
@@ -98,6 +102,55 @@ TEST(LandmarkTracker, LaserOutlineFromSeveralViewpointsGivesTheCentre) {
   const Landmark lm = tracker.landmarks(nullptr)[0];
   EXPECT_NEAR(lm.x_m, cx, 0.02);
   EXPECT_NEAR(lm.y_m, cy, 0.02);
+}
+
+}  // namespace
+}  // namespace slamr
+
+namespace slamr {
+namespace {
+
+// A 0.50 m wide, 0.36 m deep box below the path, tagged on the face the robot passes (as object 7 of
+// square_8_objects): after the read only that face is in view, its west side only on the approach.
+std::vector<Point2f> boxSeenFrom(const Pose2D& pose) {
+  constexpr double kWest = -0.25, kEast = 0.25, kTop = -0.35, kBottom = -0.71;
+  std::vector<std::pair<double, double>> world;
+  for (double x = kWest; x <= kEast + 1e-9; x += 0.005) world.emplace_back(x, kTop);
+  if (pose.x_m < kWest) {
+    for (double y = kBottom; y <= kTop + 1e-9; y += 0.005) world.emplace_back(kWest, y);
+  }
+  std::vector<Point2f> hits;
+  for (const auto& [x, y] : world) {
+    const Pose2D local = relativePose(pose, Pose2D{x, y, 0.0});
+    hits.push_back({static_cast<float>(local.x_m), static_cast<float>(local.y_m)});
+  }
+  return hits;
+}
+
+Landmark boxLabel(bool with_the_approach) {
+  LandmarkTracker tracker{RfidOptions{}};
+  tracker.observe(readOf("AB", 10.0), Pose2D{0.0, 0.0, 0.0}, 2.0);  // the tag: (0, −0.35), on the top face
+  if (with_the_approach) {
+    for (int k = 0; k < 8; ++k) {
+      const Pose2D before{-1.6 + 0.2 * k, 0.0, 0.0};  // the keyframes driven before the read
+      tracker.addEarlierScan("AB", before, boxSeenFrom(before));
+    }
+  }
+  tracker.addEarlierScan("unknown tag", Pose2D{}, boxSeenFrom(Pose2D{-1.0, 0.0, 0.0}));  // ignored
+  for (int k = 0; k < 5; ++k) {
+    const Pose2D after{0.05 * k, 0.0, 0.0};
+    tracker.addScan(after, boxSeenFrom(after));
+  }
+  return tracker.landmarks(nullptr).at(0);
+}
+
+TEST(LandmarkTracker, OutlineSeenOnTheApproachGivesTheBoxItsDepth) {
+  const Landmark with = boxLabel(true);
+  EXPECT_NEAR(with.x_m, 0.0, 0.02);
+  EXPECT_NEAR(with.y_m, -0.53, 0.02);
+  // From the passed face alone the box is assumed square (0.50 m deep): 7 cm too far from the path.
+  const Landmark without = boxLabel(false);
+  EXPECT_GT(std::abs(without.y_m + 0.53), 0.05);
 }
 
 }  // namespace

@@ -101,12 +101,18 @@ void SlamREstimator::addOdometry(const OdometryReading& odometry) {
 
 void SlamREstimator::addTagRead(const TagRead& read) {
   // A tag is placed even with use_tags off (so it can be labelled); only the pose correction depends on it.
-  const TagObservation seen = m_tags.observe(read, m_pose, m_travel_m);
-  if (seen.corrected) m_pose = seen.pose;
+  // The read is placed from the pose at its own time, not the last scan's (read_time_motion.h).
+  const Pose2D since_scan = m_read_motion.sinceLastScan(read.time_s);
+  const TagObservation seen = m_tags.observe(read, m_pose * since_scan, m_travel_m);
+  if (seen.corrected) m_pose = seen.pose * since_scan.inverse();
   if (m_keyframes.empty()) return;
   const int node = m_keyframes.back().node;
-  if (seen.first_read) m_tags.anchorTo(read.tag_id, node, m_graph.node(node));
-  const auto edge = m_tag_edges.observe(read, m_graph, node, m_tags.tagPositionFor(m_pose), m_travel_m);
+  if (seen.first_read) {
+    m_tags.anchorTo(read.tag_id, node, m_graph.node(node));
+    // The object's outline also from what was seen on the approach (a box's side before the robot reaches it).
+    for (const Keyframe& k : m_keyframes) m_tags.addEarlierScan(read.tag_id, m_graph.node(k.node), k.hits_robot);
+  }
+  const auto edge = m_tag_edges.observe(read, m_graph, node, m_tags.tagPositionFor(m_pose * since_scan), m_travel_m);
   if (edge && m_options.use_tags) {
     ++m_stats.tag_edges;
     m_graph.addEdge(*edge);
@@ -163,6 +169,7 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
   }
   const Pose2D predicted = odometry ? predict(*odometry, scan.time_s) : m_pose;
   if (odometry) m_last_scan_odometry = odometry;
+  if (odometry) m_read_motion.addScan(scan.time_s, *odometry);
 
   ScanUpdate update;
   update.time_s = scan.time_s;

@@ -14,6 +14,7 @@
 #include "core/slam/occupancy_grid.h"
 #include "core/slam/rfid_landmarks.h"
 #include "core/slam/pose_graph.h"
+#include "core/slam/read_time_motion.h"
 #include "core/slam/scan_history.h"
 #include "core/slam/scan_matcher.h"
 #include "core/slam/slam_estimator.h"
@@ -93,6 +94,7 @@ class SlamREstimator final : public SlamEstimator {
   double m_travel_m = 0.0;
   LandmarkTracker m_tags;  // R: RFID landmarks (rfid_landmarks.h)
   TagEdgeBuilder m_tag_edges;  // a return to a known tag → a pose-graph edge (tag_edges.h)
+  ReadTimeMotion m_read_motion;  // moves a tag read's pose from the last scan to the read's own time
   int m_scans_integrated = 0;
   Pose2D m_grid_centre;  // where the grid was first centred (the first pose); rebuilds start there too
 

@@ -41,12 +41,19 @@ std::optional<PoseGraphEdge> TagEdgeBuilder::observe(const TagRead& read, const 
   }
   const Pose2D& a = graph.node(first.sighting.node);
   const Pose2D first_world = a * Pose2D{first.sighting.x_m, first.sighting.y_m, 0.0};
-  if (std::hypot(first_world.x_m - tag_world.x_m, first_world.y_m - tag_world.y_m) > m_options.max_innovation_m) {
+  const double innovation_m = std::hypot(first_world.x_m - tag_world.x_m, first_world.y_m - tag_world.y_m);
+  if (innovation_m > m_options.max_innovation_m) {
     ++m_rejected;
     return std::nullopt;
   }
   ++m_edges_made;
-  return tagRereadEdge(first.sighting, here, relativePose(a, graph.node(node)).heading_rad, m_options);
+  TagEdgeOptions weighting = m_options;
+  const double pair_sigma_m = std::sqrt(2.0) * m_options.read_sigma_m;
+  if (innovation_m < m_options.confirm_within_sigmas * pair_sigma_m) {
+    weighting.read_sigma_m *= m_options.confirm_sigma_scale;
+    ++m_confirming;
+  }
+  return tagRereadEdge(first.sighting, here, relativePose(a, graph.node(node)).heading_rad, weighting);
 }
 
 }  // namespace slamr

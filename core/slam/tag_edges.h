@@ -18,6 +18,12 @@ struct TagEdgeOptions {
   double heading_sigma_rad = 0.3;  // weak prior on the relative heading: a point landmark does not observe it
   double min_travel_m = 1.0;       // path since the first read before a read counts as a return
   double max_innovation_m = 2.0;   // a larger disagreement is a wrong estimate to report, not to apply
+  // A return whose disagreement the two reads' spread explains (within confirm_within_sigmas of it) says that the
+  // path is about right, not where it is wrong: at full weight it pulls a good path towards a noisy read (the
+  // front-end edges claim more drift than a short-range front end has). It is weighted as if each read spread
+  // confirm_sigma_scale times more. A larger disagreement is drift the tag sees, at full weight. BENCHMARKS.md §2.
+  double confirm_within_sigmas = 2.0;
+  double confirm_sigma_scale = 4.0;
 };
 
 // Where one read puts the tag, in the frame of a keyframe node.
@@ -45,6 +51,7 @@ class TagEdgeBuilder {
 
   int edgesMade() const { return m_edges_made; }
   int rejected() const { return m_rejected; }
+  int confirming() const { return m_confirming; }  // edges down-weighted as within the read spread
 
  private:
   struct FirstRead {
@@ -56,6 +63,7 @@ class TagEdgeBuilder {
   std::map<std::string, FirstRead> m_first;
   int m_edges_made = 0;
   int m_rejected = 0;  // returns whose disagreement exceeded max_innovation_m
+  int m_confirming = 0;
 };
 
 }  // namespace slamr

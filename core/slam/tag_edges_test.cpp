@@ -106,6 +106,27 @@ TEST(TagEdgeBuilder, FirstReadsRereadsAndShortReturnsMakeNoEdge) {
   EXPECT_EQ(builder.edgesMade(), 1);
 }
 
+TEST(TagEdgeBuilder, ReturnWithinTheReadSpreadOnlyConfirmsThePath) {
+  // σ 3 cm per read: the pair spreads 4.2 cm, so 1 cm of disagreement is noise and 30 cm is drift.
+  PoseGraph graph;
+  graph.addNode({0.0, 0.0, 0.0});
+  graph.addNode({5.0, 0.0, 0.0});
+  const TagEdgeOptions options;
+  const Eigen::Vector3d slide(0.01, 0.0, 0.0);
+  const auto sliding_cost = [&](double disagreement_m) {
+    TagEdgeBuilder builder{options};
+    builder.observe({0.0, "AA", false}, graph, 0, tagIn(graph.node(0)), 0.0);
+    const Pose2D off = graph.node(0) * Pose2D{disagreement_m, 0.0, 0.0};
+    const auto edge = builder.observe({9.0, "AA", false}, graph, 1, tagIn(off), 6.0);
+    EXPECT_TRUE(edge);
+    EXPECT_EQ(builder.confirming(), disagreement_m < 2.0 * std::sqrt(2.0) * options.read_sigma_m ? 1 : 0);
+    return edge ? slide.dot(edge->information * slide) : 0.0;
+  };
+  const double full = 0.01 * 0.01 / (2.0 * 0.03 * 0.03);
+  EXPECT_NEAR(sliding_cost(0.30), full, 1e-9);
+  EXPECT_NEAR(sliding_cost(0.01), full / (4.0 * 4.0), 1e-9);
+}
+
 TEST(TagEdgeBuilder, ImplausibleDisagreementIsRejectedNotApplied) {
   PoseGraph graph;
   graph.addNode({0.0, 0.0, 0.0});

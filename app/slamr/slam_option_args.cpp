@@ -24,6 +24,8 @@ struct IntOption {
 const std::vector<NumericOption>& numericOptions() {
   static const std::vector<NumericOption> options = {
       {"--resolution", "map cell size, m", [](SlamOptions& o) -> double& { return o.resolution_m; }},
+      {"--coarse-match-resolution", "cell size of a second map for the pose search (0 = off), m",
+       [](SlamOptions& o) -> double& { return o.coarse_match_resolution_m; }},
       {"--hole-width", "tinySLAM hole width, m", [](SlamOptions& o) -> double& { return o.hole_width_m; }},
       {"--short-range-resolution", "cell size for a short-range laser (0 = --resolution), m",
        [](SlamOptions& o) -> double& { return o.short_range_resolution_m; }},
@@ -97,6 +99,8 @@ Result<SlamOptions> slamOptionsFromArgs(const ArgList& args) {
   options.seed = static_cast<std::uint64_t>(*seed);
   if (args.has("--no-tags")) options.use_tags = false;
   if (options.resolution_m < 0.005) return makeError("--resolution must be at least 0.005 m");
+  if (options.coarse_match_resolution_m != 0.0 && !(options.coarse_match_resolution_m > options.resolution_m))
+    return makeError("--coarse-match-resolution must be 0 (off) or coarser than --resolution");
   // An edge's information is 1/sigma²: a zero sigma would put an infinity into the pose graph.
   if (!(options.sequential_sigma_xy_m > 0.0 && options.sequential_sigma_heading_rad > 0.0 &&
         options.loop_sigma_xy_m > 0.0 && options.loop_sigma_heading_rad > 0.0))

@@ -32,6 +32,17 @@ TEST(SlamOptionArgs, WithoutFlagsTheDefaultsStand) {
   EXPECT_EQ(o->loop_sigma_heading_rad, defaults.loop_sigma_heading_rad);
 }
 
+// A "coarse" search map no coarser than the map would only cost time; a tiny one would exhaust memory.
+TEST(SlamOptionArgs, CoarseMatchResolutionMustBeOffOrCoarserThanTheMap) {
+  const auto on = optionsFrom({"--resolution", "0.03", "--coarse-match-resolution", "0.04"});
+  ASSERT_TRUE(on);
+  EXPECT_DOUBLE_EQ(on->coarse_match_resolution_m, 0.04);
+  EXPECT_TRUE(optionsFrom({"--coarse-match-resolution", "0"}));
+  EXPECT_FALSE(optionsFrom({"--coarse-match-resolution", "0.05"}));  // equal to the default 5 cm map
+  EXPECT_FALSE(optionsFrom({"--resolution", "0.03", "--coarse-match-resolution", "0.02"}));
+  EXPECT_FALSE(optionsFrom({"--coarse-match-resolution", "-0.1"}));
+}
+
 // Information is 1/sigma²: a zero sigma must be refused before it reaches the pose graph as an infinity.
 TEST(SlamOptionArgs, ZeroEdgeSigmaIsRefused) {
   EXPECT_FALSE(optionsFrom({"--sequential-sigma-xy", "0"}));

@@ -13,6 +13,7 @@ constexpr std::array kFields{
     SlamOptionField{"slam/hole_width_m", &SlamOptions::hole_width_m, 0.01, 5, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
     SlamOptionField{"slam/short_range_resolution_m", &SlamOptions::short_range_resolution_m, 0, 1.0, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
     SlamOptionField{"slam/short_range_hole_width_m", &SlamOptions::short_range_hole_width_m, 0, 5, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
+    SlamOptionField{"slam/coarse_match_resolution_m", &SlamOptions::coarse_match_resolution_m, 0, 1.0, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
     SlamOptionField{"slam/hit_quality", &SlamOptions::hit_quality, 1, 256, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
     SlamOptionField{"slam/no_return_quality", &SlamOptions::no_return_quality, 0, 256, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},
     SlamOptionField{"slam/no_return_clip_m", &SlamOptions::no_return_clip_m, 0, 100, QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Map")},

@@ -101,6 +101,15 @@ MatchResult ScanMatcher::match(const OccupancyGrid& grid, const std::vector<Poin
   return result;
 }
 
+MatchResult ScanMatcher::matchCoarseToFine(const OccupancyGrid& coarse, const OccupancyGrid& fine,
+                                           const std::vector<Point2f>& hits_robot, const Pose2D& prediction) {
+  const MatchResult on_coarse = match(coarse, hits_robot, prediction);
+  if (m_options.refine_iterations <= 0) return on_coarse;
+  MatchResult result = refine(fine, hits_robot, {on_coarse.pose, scanDistance(fine, hits_robot, on_coarse.pose), 1});
+  result.evaluations += on_coarse.evaluations;
+  return result;
+}
+
 MatchResult ScanMatcher::randomSearch(const OccupancyGrid& grid, const std::vector<Point2f>& hits,
                                       const Pose2D& start) {
   MatchResult best{start, scanDistance(grid, hits, start), 1};

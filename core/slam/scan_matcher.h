@@ -55,6 +55,9 @@ class ScanMatcher {
   explicit ScanMatcher(const ScanMatchOptions& options, std::uint64_t seed);
 
   MatchResult match(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot, const Pose2D& prediction);
+  // The search on `coarse` (its wide basin keeps a fast robot on track), the polish on `fine` (its sharper walls).
+  MatchResult matchCoarseToFine(const OccupancyGrid& coarse, const OccupancyGrid& fine,
+                                const std::vector<Point2f>& hits_robot, const Pose2D& prediction);
 
  private:
   MatchResult randomSearch(const OccupancyGrid& grid, const std::vector<Point2f>& hits, const Pose2D& start);

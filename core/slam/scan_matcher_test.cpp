@@ -39,6 +39,30 @@ TEST_F(MatcherOnSyntheticRoom, RecoversAKnownDisplacement) {
   EXPECT_LT(result.distance, scanDistance(grid, scan.hits_robot, guess));
 }
 
+// The search on the 5 cm map, the polish on a 2.5 cm one built from the same views: the answer is scored on the
+// fine map and is never worse there than the coarse map's own answer.
+TEST_F(MatcherOnSyntheticRoom, CoarseToFineScoresOnTheFineMapAndRecoversTheDisplacement) {
+  OccupancyGrid fine{0.025, 12.0, 0.5, 0.5};
+  const auto walls = testing::syntheticRoom();
+  const MapUpdateOptions update{0.30, 100, 25};
+  for (const Pose2D& p : {Pose2D{0, 0, 0}, Pose2D{0.5, 0.2, 0.3}, Pose2D{-0.5, 0.5, -0.4}, Pose2D{1, -1, 1.5}}) {
+    for (int k = 0; k < 4; ++k) integrateScan(fine, p, makeScanPoints(testing::scanFrom(walls, p, 0, p), {}), update);
+  }
+  const Pose2D truth{0.30, 0.10, 0.12};
+  const auto scan = makeScanPoints(testing::scanFrom(walls, truth, 0, truth), {});
+  const Pose2D guess{0.22, 0.18, 0.05};
+  ScanMatcher coarse_only(ScanMatchOptions{}, 7);
+  const MatchResult on_coarse = coarse_only.match(grid, scan.hits_robot, guess);
+  ScanMatcher matcher(ScanMatchOptions{}, 7);
+  const MatchResult result = matcher.matchCoarseToFine(grid, fine, scan.hits_robot, guess);
+  EXPECT_EQ(result.distance, scanDistance(fine, scan.hits_robot, result.pose));
+  EXPECT_LE(result.distance, scanDistance(fine, scan.hits_robot, on_coarse.pose));
+  EXPECT_GT(result.evaluations, on_coarse.evaluations);  // the polish came on top of the same coarse search
+  EXPECT_NEAR(result.pose.x_m, truth.x_m, 0.02);
+  EXPECT_NEAR(result.pose.y_m, truth.y_m, 0.02);
+  EXPECT_NEAR(result.pose.heading_rad, truth.heading_rad, 0.01);
+}
+
 TEST_F(MatcherOnSyntheticRoom, DistanceIsLowestAtTheTruePose) {
   const Pose2D truth{-0.2, 0.4, -0.2};
   const auto scan = makeScanPoints(testing::scanFrom(testing::syntheticRoom(), truth, 0, truth), {});

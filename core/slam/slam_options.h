@@ -19,6 +19,11 @@ struct SlamOptions {
   // (docs/algorithm.md, "Small rooms"). 0 = use resolution_m / hole_width_m for every sensor.
   double short_range_resolution_m = 0.025;
   double short_range_hole_width_m = 0.20;
+  // Coarse-to-fine matching (issue 6): a second map with this cell size is kept beside the resolution_m one; the
+  // random search runs on it, Gauss-Newton then polishes on the fine map. 0 (or not coarser than resolution_m) = off.
+  // Long-range lasers only. 0.04 with resolution_m 0.03 meets the issue-6 targets on intel and fr079, but is not
+  // the default yet (mit-csail CPU and map, see docs/algorithm.md "Intel accuracy").
+  double coarse_match_resolution_m = 0.0;
 
   // Scan integration
   double min_travel_m = 0.20;         // motion needed before a scan is written into the map

@@ -135,6 +135,13 @@ void SlamREstimator::useShortRangeMap() {
   if (m_options.short_range_hole_width_m > 0.0) m_map_update.hole_width_m = m_options.short_range_hole_width_m;
 }
 
+// The short-range map has its own fine cells and narrow hole (useShortRangeMap): no coarse search map there.
+// A "coarse" map no coarser than the map itself would only cost time (and a tiny cell size memory): off.
+bool SlamREstimator::useCoarseMatch(const LaserScan& scan) const {
+  const bool short_range = scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m;
+  return m_options.coarse_match_resolution_m > m_resolution_m && !short_range;
+}
+
 bool SlamREstimator::movedEnoughToIntegrate(const Pose2D& pose) const {
   if (!m_last_integrated_pose) return true;
   const Pose2D d = relativePose(*m_last_integrated_pose, pose);
@@ -160,6 +167,10 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
     m_grid_centre = {m_pose.x_m, m_pose.y_m, 0.0};
     if (scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m) useShortRangeMap();
     m_grid = OccupancyGrid(m_resolution_m, m_options.initial_size_m, m_pose.x_m, m_pose.y_m);
+    if (useCoarseMatch(scan)) {
+      m_coarse_grid = OccupancyGrid(m_options.coarse_match_resolution_m, m_options.initial_size_m, m_pose.x_m,
+                                    m_pose.y_m);
+    }
   }
   const Pose2D predicted = odometry ? predict(*odometry, scan.time_s) : m_pose;
   if (odometry) m_last_scan_odometry = odometry;
@@ -172,7 +183,9 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
       m_options.match_point_spacing_m > 0.0 ? makeScanPoints(scan, m_match_point_options) : points;
   m_pose = predicted;
   if (m_scans_integrated > 0 && static_cast<int>(match_points.hits_robot.size()) >= m_options.min_match_points) {
-    const MatchResult match = m_matcher.match(m_grid, match_points.hits_robot, predicted);
+    const MatchResult match =
+        m_coarse_grid ? m_matcher.matchCoarseToFine(*m_coarse_grid, m_grid, match_points.hits_robot, predicted)
+                      : m_matcher.match(m_grid, match_points.hits_robot, predicted);
     // No robot moves that far off its odometry between two scans: such a "match" is the search wandering into
     // a wrong basin (typically when the scan sees mostly unmapped space), so odometry is kept instead.
     const Pose2D correction = relativePose(predicted, match.pose);
@@ -203,6 +216,7 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
   m_history.addPose(scan.time_s, anchor, relative);
   if (!points.rays.empty() && movedEnoughToIntegrate(m_pose)) {
     integrateScan(m_grid, m_pose, points, m_map_update);
+    if (m_coarse_grid) integrateScan(*m_coarse_grid, m_pose, points, m_map_update);
     if (m_options.use_loop_closure) m_history.addIntegrated(anchor, relative, points);
     m_last_integrated_pose = m_pose;
     ++m_scans_integrated;
@@ -305,6 +319,10 @@ void SlamREstimator::optimizeNow(double rebuild_min_shift_m) {
   if (stale_m >= rebuild_min_shift_m) {
     m_grid = m_history.rebuild(m_graph, m_resolution_m, m_options.initial_size_m, m_grid_centre.x_m,
                                m_grid_centre.y_m, m_map_update);
+    if (m_coarse_grid) {
+      m_coarse_grid = m_history.rebuild(m_graph, m_options.coarse_match_resolution_m, m_options.initial_size_m,
+                                        m_grid_centre.x_m, m_grid_centre.y_m, m_map_update);
+    }
     for (int k = 0; k < m_graph.nodeCount(); ++k) m_drawn_poses[static_cast<std::size_t>(k)] = m_graph.node(k);
     ++m_stats.map_rebuilds;
   }

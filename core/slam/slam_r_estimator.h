@@ -69,6 +69,7 @@ class SlamREstimator final : public SlamEstimator {
   void useShortRangeMap();
   void optimizeNow(double rebuild_min_shift_m);
   bool needsKeyframe(const Pose2D& pose) const;
+  bool useCoarseMatch(const LaserScan& scan) const;
   void addKeyframe(double time_s, const ScanPoints& points);
   void searchLoopClosure();
   void pruneHistory();
@@ -76,6 +77,7 @@ class SlamREstimator final : public SlamEstimator {
   SlamOptions m_options;
   InputGuard m_guard;  // validates every measurement at the entry points
   OccupancyGrid m_grid;
+  std::optional<OccupancyGrid> m_coarse_grid;  // the search map of coarse-to-fine matching (none when off)
   ScanMatcher m_matcher;
   MapUpdateOptions m_map_update;
   double m_resolution_m;  // the map's cell size (finer for a short-range laser, see useShortRangeMap)

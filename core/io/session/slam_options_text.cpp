@@ -22,7 +22,7 @@ struct Field {
 constexpr auto kFields = std::to_array<Field>({
     SLAMR_FIELD(resolution_m), SLAMR_FIELD(initial_size_m), SLAMR_FIELD(hole_width_m), SLAMR_FIELD(hit_quality),
     SLAMR_FIELD(no_return_quality), SLAMR_FIELD(no_return_clip_m), SLAMR_FIELD(max_range_m), SLAMR_FIELD(short_range_resolution_m),
-    SLAMR_FIELD(short_range_hole_width_m), SLAMR_FIELD(min_travel_m),
+    SLAMR_FIELD(short_range_hole_width_m), SLAMR_FIELD(coarse_match_resolution_m), SLAMR_FIELD(min_travel_m),
     SLAMR_FIELD(min_rotation_rad), SLAMR_FIELD(search_sigma_xy_m), SLAMR_FIELD(search_sigma_heading_rad),
     SLAMR_FIELD(search_max_failures), SLAMR_FIELD(search_halve_after), SLAMR_FIELD(search_max_halvings),
     SLAMR_FIELD(refine_iterations), SLAMR_FIELD(refine_first), SLAMR_FIELD(match_point_spacing_m),

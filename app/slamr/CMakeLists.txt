@@ -19,5 +19,8 @@ target_compile_definitions(slamr_cli PRIVATE SLAMR_VERSION="${PROJECT_VERSION}")
 
 add_executable(slamr main.cpp)
 target_link_libraries(slamr PRIVATE slamr_cli slamr_warnings)
+if(SLAMR_TSAN_QT_SHIM)  # the device tests run `slamr record` / `slamr sim` as child processes
+  target_link_libraries(slamr PRIVATE slamr_tsan_qt_shim)
+endif()
 
 slamr_add_gtest(cli_test SOURCES arg_list_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)

@@ -26,6 +26,9 @@ target_link_libraries(slamr_workstation_ui PUBLIC slamr_cli)
 
 add_executable(slamr-workstation main.cpp)
 target_link_libraries(slamr-workstation PRIVATE slamr_workstation_ui slamr_warnings)
+if(SLAMR_TSAN_QT_SHIM)  # a TSan build of the workstation runs on the same uninstrumented Qt
+  target_link_libraries(slamr-workstation PRIVATE slamr_tsan_qt_shim)
+endif()
 
 # Translations: lupdate reads the app's and the widgets' sources; the .qm files are embedded under :/i18n.
 file(GLOB slamr_translated_sources CONFIGURE_DEPENDS

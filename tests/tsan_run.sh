@@ -11,8 +11,7 @@ build=$root/build-tsan
 logs=$build/tsan-logs
 
 # Test binary and the QtTest functions / gtest filter to run (empty: all of them).
-# devices_sim_test's recordings take minutes each even in Release; under TSan the run is limited to
-# the functions that stream live from the simulator through the driver threads (docs/hardening.md).
+# devices_sim_test runs whole: about 10 minutes under TSan for its recordings (docs/hardening.md).
 tests=(
   "tsan_qt_shim_test|"
   "session_test|"
@@ -23,7 +22,7 @@ tests=(
   "device_controller_test|"
   "devices_test|"
   "sim_emulators_test|"
-  "devices_sim_test|streamsFromTheSimulator readsTagsOnlyNearTheirObjects reconnectsAfterUnplug"
+  "devices_sim_test|"
 )
 declare -A binary_dir=(
   [tsan_qt_shim_test]=tests [session_test]=core/io/session [slam_worker_test]=core/runtime

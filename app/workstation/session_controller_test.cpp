@@ -334,6 +334,11 @@ class SessionControllerTest : public QObject {
     QVERIFY2(replayed >= quint64(recorded_well_before_kill),
              qPrintable(QStringLiteral("%1 recovered, %2 recorded 3 s before the kill").arg(replayed).arg(recorded_well_before_kill)));
     QVERIFY(replayed <= quint64(recorded + 4 * 20));
+    // What the kill cost, for BENCHMARKS.md §8 (the 3 s bound above is slack for a loaded machine, not the aim).
+    const double per_s = (recorded - recorded_well_before_kill) / 3.0;
+    const double lost = std::max(0.0, double(recorded) - double(replayed));
+    qInfo("SIGKILL: %llu of at least %d recorded measurements recovered; lost %.0f, %.2f s at %.0f per s",
+          static_cast<unsigned long long>(replayed), recorded, lost, per_s > 0 ? lost / per_s : 0.0, per_s);
 
     // Saved, it is a clean file holding the same intact stream.
     const QString saved = dir.filePath("recovered.slamr");

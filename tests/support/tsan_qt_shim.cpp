@@ -311,6 +311,34 @@ void slamrTsanShimAcquireBeforeDestruction(void* object) {
 // Models: QThread::wait() returns true, isFinished() true and isRunning() false (after a start) only once
 // QThreadPrivate::finish has run, which is after the thread's run() returned and finished() was emitted
 // (d->mutex orders them). The release is a direct slot on finished(), run by the finishing thread.
+// isFinished() turns true (and isRunning() false) as soon as QThreadPrivate::finish begins (isInFinish), a
+// moment before finished() is emitted, so an acquire there may come before the release it pairs with. The
+// caller then waits, bounded, for the finished() slot to have run; the thread's run() had returned before
+// either (found by tsan_qt_shim_test's isFinished case, which raced about once in a few runs).
+namespace {
+// Started threads whose finished() has not run yet, by bucket. Relaxed atomics, like the post marks above:
+// the wait must add no edge of its own (a mutex here would order unrelated callers through the shim).
+constexpr std::size_t kThreadBuckets = 256;
+std::atomic<int> g_threads_unreleased[kThreadBuckets];
+
+std::atomic<int>& threadsUnreleased(const QThread* thread) {
+  return g_threads_unreleased[(reinterpret_cast<std::uintptr_t>(thread) >> 4) % kThreadBuckets];
+}
+
+// Bounded like waitForPostsTo: a thread that never emits finished() (or one sharing the bucket that is
+// still running) costs at worst a missed edge, which TSan then reports, never a hang.
+void waitForThreadEnd(const QThread* thread) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+  while (threadsUnreleased(thread).load(std::memory_order_relaxed) > 0) {
+    if (std::chrono::steady_clock::now() > give_up) {
+      g_wait_timeouts.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    std::this_thread::yield();
+  }
+}
+}  // namespace
+
 void QThread::start(Priority priority) {
   static const auto real = realFunction<void (*)(QThread*, Priority)>("_ZN7QThread5startENS_8PriorityE");
   connect(
@@ -318,8 +346,10 @@ void QThread::start(Priority priority) {
       [this] {
         __tsan_release(threadEndKey(this));
         g_thread_ends.fetch_add(1, std::memory_order_relaxed);
+        threadsUnreleased(this).fetch_sub(1, std::memory_order_relaxed);
       },
       Qt::ConnectionType(Qt::DirectConnection | Qt::SingleShotConnection));
+  threadsUnreleased(this).fetch_add(1, std::memory_order_relaxed);
   real(this, priority);
 }
 
@@ -339,6 +369,7 @@ void QThread::quit() {
 
 namespace {
 void acquireThreadEnd(const QThread* thread) {
+  waitForThreadEnd(thread);
   __tsan_acquire(threadEndKey(thread));
   g_thread_joins.fetch_add(1, std::memory_order_relaxed);
 }
@@ -469,7 +500,7 @@ namespace {
 struct ReportTimeoutsAtExit {
   ~ReportTimeoutsAtExit() {
     if (const long n = g_wait_timeouts.load(std::memory_order_relaxed); n > 0)
-      std::fprintf(stderr, "tsan_qt_shim: %ld deliveries stopped waiting for a post's release\n", n);
+      std::fprintf(stderr, "tsan_qt_shim: %ld waits stopped waiting for a release (a post's or a thread end's)\n", n);
     if (const long n = g_cut_windows.load(std::memory_order_relaxed); n > 0)
       std::fprintf(stderr, "tsan_qt_shim: %ld queued posts lost their after-hook\n", n);
   }

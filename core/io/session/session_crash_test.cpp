@@ -42,9 +42,22 @@ using namespace std::chrono_literals;
   }
 }
 
+// Owns the forked recorder. A failed assertion returns from the test early: the child must not outlive it,
+// or it keeps the test's output pipe open and ctest waits for the 900 s timeout instead of showing the failure.
 struct Child {
   pid_t pid = -1;
   int fd = -1;
+  Child() = default;
+  Child(pid_t child_pid, int read_fd) : pid(child_pid), fd(read_fd) {}
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() {
+    if (pid > 0) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+    }
+    if (fd >= 0) ::close(fd);
+  }
 };
 
 Child startChild(const std::string& path, int stop_after) {
@@ -64,11 +77,13 @@ std::int32_t readCount(int fd) {
   return ::read(fd, &n, sizeof n) == sizeof n ? n : -1;
 }
 
-void killChild(const Child& child) {
+void killChild(Child& child) {
   ::kill(child.pid, SIGKILL);
   int status = 0;
   ::waitpid(child.pid, &status, 0);
   ::close(child.fd);
+  child.pid = -1;
+  child.fd = -1;
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
 }
 
@@ -82,7 +97,7 @@ void expectIntactPrefix(const SessionData& data) {
 TEST(SessionCrash, KilledWhileStreamingKeepsRowsOlderThanTheCommitInterval) {
   testing::TempDir dir;
   const std::string path = dir.file("crash.slamr");
-  const Child child = startChild(path, -1);
+  Child child = startChild(path, -1);
   ASSERT_GT(child.pid, 0);
   std::int32_t appended = 0;
   while (appended >= 0 && appended < 300) appended = readCount(child.fd);
@@ -105,7 +120,7 @@ TEST(SessionCrash, QuietStreamIsCommittedByTheBackgroundThread) {
   testing::TempDir dir;
   const std::string path = dir.file("quiet.slamr");
   constexpr int kRows = 25;
-  const Child child = startChild(path, kRows);
+  Child child = startChild(path, kRows);
   ASSERT_GT(child.pid, 0);
   std::int32_t n = 0;
   while (n >= 0 && n < kRows) n = readCount(child.fd);

@@ -18,7 +18,7 @@ Pose2D ReadTimeMotion::sinceLastScan(double time_s) const {
     return {};
   }
   // Constant twist over a tenth of a second: scaling the last step is exact enough at a few centimetres.
-  const Pose2D step = relativePose(m_previous->odometry, m_last->odometry);
+  const Pose2D step = lastStep();
   const double f = since_s / scan_gap_s;
   return {f * step.x_m, f * step.y_m, f * step.heading_rad};
 }

@@ -21,8 +21,9 @@ struct SlamOptions {
   double short_range_hole_width_m = 0.20;
   // Coarse-to-fine matching (issue 6): a second map with this cell size is kept beside the resolution_m one; the
   // random search runs on it, Gauss-Newton then polishes on the fine map. 0 (or not coarser than resolution_m) = off.
-  // Long-range lasers only. 0.04 with resolution_m 0.03 meets the issue-6 targets on intel and fr079, but is not
-  // the default yet (mit-csail CPU and map, see docs/algorithm.md "Intel accuracy").
+  // Long-range lasers only. 0.04 with resolution_m 0.03 meets the issue-6 targets on intel and fr079 with seeds 1
+  // and 2, but intel diverges with seed 3 and mit-csail costs more CPU, so it is not the default (docs/algorithm.md
+  // "Coarse-to-fine matching").
   double coarse_match_resolution_m = 0.0;
 
   // Scan integration

@@ -222,8 +222,27 @@ constexpr std::size_t kPendingBuckets = 1024;
 std::atomic<int> g_posts_in_progress[kPendingBuckets];  // relaxed: no edge of their own
 thread_local const QObject* tl_posting_to = nullptr;
 
+// The bucket of a per-object mark: objects are at least 16-byte aligned, so the low bits carry nothing.
+std::size_t bucketOf(const void* object, std::size_t buckets) {
+  return (reinterpret_cast<std::uintptr_t>(object) >> 4) % buckets;
+}
+
 std::atomic<int>& postsInProgress(const QObject* receiver) {
-  return g_posts_in_progress[(reinterpret_cast<std::uintptr_t>(receiver) >> 4) % kPendingBuckets];
+  return g_posts_in_progress[bucketOf(receiver, kPendingBuckets)];
+}
+
+// Waits until `mark` clears. Bounded, so that a mark left set (a hook pair cut in half by connectImpl racing
+// with an emission, a thread that never emits finished(), a bucket shared with a busy object) costs at worst a
+// missed edge, which TSan then reports, never a hang. Counted in wait_timeouts.
+void waitWhileMarked(const std::atomic<int>& mark) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+  while (mark.load(std::memory_order_relaxed) > 0) {
+    if (std::chrono::steady_clock::now() > give_up) {
+      g_wait_timeouts.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    std::this_thread::yield();
+  }
 }
 
 // Qt's own rule (QMetaObject::activate): auto is queued when the receiver lives in another thread.
@@ -260,18 +279,7 @@ void afterQueuedPost(const QObject* receiver) {
   endPostWindow();
 }
 
-// Bounded, so that a mark left by a hook pair cut in half (connectImpl racing with an emission) costs at
-// worst a missed edge, which TSan then reports, never a hang. Counted in wait_timeouts.
-void waitForPostsTo(const QObject* receiver) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
-  while (postsInProgress(receiver).load(std::memory_order_relaxed) > 0) {
-    if (std::chrono::steady_clock::now() > give_up) {
-      g_wait_timeouts.fetch_add(1, std::memory_order_relaxed);
-      return;
-    }
-    std::this_thread::yield();
-  }
-}
+void waitForPostsTo(const QObject* receiver) { waitWhileMarked(postsInProgress(receiver)); }
 
 }  // namespace
 
@@ -322,21 +330,10 @@ constexpr std::size_t kThreadBuckets = 256;
 std::atomic<int> g_threads_unreleased[kThreadBuckets];
 
 std::atomic<int>& threadsUnreleased(const QThread* thread) {
-  return g_threads_unreleased[(reinterpret_cast<std::uintptr_t>(thread) >> 4) % kThreadBuckets];
+  return g_threads_unreleased[bucketOf(thread, kThreadBuckets)];
 }
 
-// Bounded like waitForPostsTo: a thread that never emits finished() (or one sharing the bucket that is
-// still running) costs at worst a missed edge, which TSan then reports, never a hang.
-void waitForThreadEnd(const QThread* thread) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
-  while (threadsUnreleased(thread).load(std::memory_order_relaxed) > 0) {
-    if (std::chrono::steady_clock::now() > give_up) {
-      g_wait_timeouts.fetch_add(1, std::memory_order_relaxed);
-      return;
-    }
-    std::this_thread::yield();
-  }
-}
+void waitForThreadEnd(const QThread* thread) { waitWhileMarked(threadsUnreleased(thread)); }
 }  // namespace
 
 void QThread::start(Priority priority) {

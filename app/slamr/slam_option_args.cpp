@@ -39,10 +39,14 @@ const std::vector<NumericOption>& numericOptions() {
        [](SlamOptions& o) -> double& { return o.min_rotation_rad; }},
       {"--sigma-xy", "first search step, m", [](SlamOptions& o) -> double& { return o.search_sigma_xy_m; }},
       {"--sigma-heading", "first search step, rad", [](SlamOptions& o) -> double& { return o.search_sigma_heading_rad; }},
+      {"--max-match-correction", "a match farther than this from the odometry prediction keeps odometry, m",
+       [](SlamOptions& o) -> double& { return o.max_match_correction_m; }},
       {"--match-weak-ratio", "keep odometry along match directions weaker than this fraction of the strongest",
        [](SlamOptions& o) -> double& { return o.match_weak_ratio; }},
       {"--match-weak-max-range", "...for sensors whose maximum range is at most this, m",
        [](SlamOptions& o) -> double& { return o.match_weak_max_range_m; }},
+      {"--long-range-match-weak-ratio", "the same for sensors of longer range (0 = off)",
+       [](SlamOptions& o) -> double& { return o.long_range_match_weak_ratio; }},
       // The pose graph's weights (docs/algorithm.md, "Back end"): how a loop closure's correction is shared out.
       {"--sequential-sigma-xy", "assumed std of a front-end edge between keyframes, m",
        [](SlamOptions& o) -> double& { return o.sequential_sigma_xy_m; }},
@@ -52,8 +56,23 @@ const std::vector<NumericOption>& numericOptions() {
        [](SlamOptions& o) -> double& { return o.loop_sigma_xy_m; }},
       {"--loop-sigma-heading", "assumed std of a loop-closure edge, rad",
        [](SlamOptions& o) -> double& { return o.loop_sigma_heading_rad; }},
+      {"--odometry-smoothing", "weight of the odometry between scans in the trajectory's positions (0 = off)",
+       [](SlamOptions& o) -> double& { return o.odometry_smoothing_weight; }},
+      {"--odometry-smoothing-width", "Cauchy width on a step's disagreement with odometry, m",
+       [](SlamOptions& o) -> double& { return o.odometry_smoothing_width_m; }},
       {"--robust-kernel-width", "Cauchy kernel width on loop edges, in sigmas",
        [](SlamOptions& o) -> double& { return o.robust_kernel_width; }},
+      // The loop search (docs/algorithm.md, "Back end"): which closures are found and accepted.
+      {"--loop-min-score", "mean likelihood a loop closure needs (0..1)",
+       [](SlamOptions& o) -> double& { return o.loop_min_score; }},
+      {"--loop-rival-ratio", "reject a closure when a different pose scores this fraction of the best",
+       [](SlamOptions& o) -> double& { return o.loop_rival_ratio; }},
+      {"--loop-search-radius", "old keyframes this close to the estimate are loop candidates, m",
+       [](SlamOptions& o) -> double& { return o.loop_search_radius_m; }},
+      {"--loop-min-travel-gap", "...when driven past at least this much path ago, m",
+       [](SlamOptions& o) -> double& { return o.loop_min_travel_gap_m; }},
+      {"--rebuild-min-shift", "rebuild the map once a keyframe moved this far since it was drawn, m",
+       [](SlamOptions& o) -> double& { return o.rebuild_min_shift_m; }},
   };
   return options;
 }
@@ -63,6 +82,8 @@ const std::vector<IntOption>& intOptions() {
       {"--quality", "map blend weight of a hit, out of 256", [](SlamOptions& o) -> int& { return o.hit_quality; }},
       {"--search-failures", "failed mutations before the search stops",
        [](SlamOptions& o) -> int& { return o.search_max_failures; }},
+      {"--loop-every", "search for a loop closure at every n-th keyframe",
+       [](SlamOptions& o) -> int& { return o.loop_search_every; }},
       {"--prune-covering", "keep the scans of this many passes per place and heading; 0 keeps every scan",
        [](SlamOptions& o) -> int& { return o.prune_max_covering; }},
   };
@@ -76,6 +97,7 @@ void addSlamOptionArgs(ArgSpec& spec) {
   for (const auto& o : intOptions()) spec.valued.insert(o.name);
   spec.valued.insert("--seed");
   spec.flags.insert("--no-tags");
+  spec.flags.insert("--odometry-start-only");
 }
 
 Result<SlamOptions> slamOptionsFromArgs(const ArgList& args) {
@@ -98,8 +120,12 @@ Result<SlamOptions> slamOptionsFromArgs(const ArgList& args) {
   if (!seed) return std::unexpected(seed.error());
   options.seed = static_cast<std::uint64_t>(*seed);
   if (args.has("--no-tags")) options.use_tags = false;
+  if (args.has("--odometry-start-only")) options.search_from_last_motion = false;
   if (options.resolution_m < 0.005) return makeError("--resolution must be at least 0.005 m");
-  if (options.coarse_match_resolution_m != 0.0 && !(options.coarse_match_resolution_m > options.resolution_m))
+  // Asked for explicitly, a search map that is not coarser is a mistake; left at its default it just turns off
+  // (slam_options.h) when --resolution alone is made coarse.
+  if (args.value("--coarse-match-resolution") && options.coarse_match_resolution_m != 0.0 &&
+      !(options.coarse_match_resolution_m > options.resolution_m))
     return makeError("--coarse-match-resolution must be 0 (off) or coarser than --resolution");
   // An edge's information is 1/sigma²: a zero sigma would put an infinity into the pose graph.
   if (!(options.sequential_sigma_xy_m > 0.0 && options.sequential_sigma_heading_rad > 0.0 &&
@@ -120,6 +146,7 @@ std::string slamOptionsHelp() {
   }
   text += "  --seed N\trandom seed of the pose search (default " + std::to_string(defaults.seed) + ")\n";
   text += "  --no-tags\tignore RFID reads\n";
+  text += "  --odometry-start-only\tsearch each scan from the odometry prediction only, not also from the last motion\n";
   return text;
 }
 

@@ -39,6 +39,8 @@ TEST(SlamOptionArgs, CoarseMatchResolutionMustBeOffOrCoarserThanTheMap) {
   EXPECT_DOUBLE_EQ(on->coarse_match_resolution_m, 0.04);
   EXPECT_TRUE(optionsFrom({"--coarse-match-resolution", "0"}));
   EXPECT_FALSE(optionsFrom({"--coarse-match-resolution", "0.05"}));  // equal to the default 5 cm map
+  // Without --coarse-match-resolution its value is not checked (a search map no coarser than the map is off).
+  EXPECT_FALSE(optionsFrom({"--resolution", "0.03", "--coarse-match-resolution", "0.03"}));
   EXPECT_FALSE(optionsFrom({"--resolution", "0.03", "--coarse-match-resolution", "0.02"}));
   EXPECT_FALSE(optionsFrom({"--coarse-match-resolution", "-0.1"}));
 }

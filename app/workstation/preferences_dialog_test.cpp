@@ -48,7 +48,7 @@ class PreferencesDialogTest : public QObject {
       auto* failures = editor<QSpinBox>(dialog, "slam/search_max_failures");
       auto* tags = editor<QCheckBox>(dialog, "slam/use_tags");
       QVERIFY(resolution && failures && tags);
-      QCOMPARE(resolution->value(), 0.05);
+      QCOMPARE(resolution->value(), SlamOptions{}.resolution_m);  // the estimator's default, shown as is
       QCOMPARE(resolution->suffix(), QStringLiteral(" m"));
       resolution->setValue(0.1);
       failures->setValue(321);
@@ -128,12 +128,12 @@ class PreferencesDialogTest : public QObject {
     PreferencesDialog dialog(settings, devices());
     QCOMPARE(editor<QDoubleSpinBox>(dialog, "slam/resolution_m")->value(), 0.2);
     dialog.findChild<QPushButton*>("restoreSlamDefaults")->click();
-    QCOMPARE(editor<QDoubleSpinBox>(dialog, "slam/resolution_m")->value(), 0.05);
+    QCOMPARE(editor<QDoubleSpinBox>(dialog, "slam/resolution_m")->value(), SlamOptions{}.resolution_m);
     QVERIFY(editor<QCheckBox>(dialog, "slam/use_loop_closure")->isChecked());
     QCOMPARE(qobject_cast<QLineEdit*>(dialog.editorFor("slam/seed"))->text(), QStringLiteral("1"));
     dialog.accept();
     const SlamOptions back = slamOptionsFromSettings(settings);
-    QCOMPARE(back.resolution_m, 0.05);
+    QCOMPARE(back.resolution_m, SlamOptions{}.resolution_m);
     QCOMPARE(back.use_loop_closure, true);
     QCOMPARE(back.seed, std::uint64_t{1});
     QCOMPARE(back.rfid_mount_heading_rad, SlamOptions{}.rfid_mount_heading_rad);

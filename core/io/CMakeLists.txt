@@ -29,6 +29,7 @@ slamr_add_gtest(io_test
     file_sink_test.cpp
     map_export_test.cpp
     map_yaml_test.cpp
+    path_plot_test.cpp
     pgm_test.cpp
     trajectory_io_test.cpp
     tag_csv_test.cpp

@@ -30,8 +30,9 @@ Frame frameFor(const std::vector<Pose2D>& a, const std::vector<Pose2D>& b, const
   }
   const double span = std::max({max_x - min_x, max_y - min_y, 0.5});
   const double scale = (o.size_px - 2 * o.margin_px) / span;
-  size = {static_cast<int>((max_x - min_x) * scale) + 2 * o.margin_px,
-          static_cast<int>((max_y - min_y) * scale) + 2 * o.margin_px};
+  // Rounded, not truncated: span * (size / span) can come out a hair under size, and the longer side one pixel short.
+  size = {static_cast<int>(std::lround((max_x - min_x) * scale)) + 2 * o.margin_px,
+          static_cast<int>(std::lround((max_y - min_y) * scale)) + 2 * o.margin_px};
   return {min_x, min_y, scale, o.margin_px, size.height};
 }
 

@@ -21,9 +21,8 @@ struct SlamOptions {
   double short_range_hole_width_m = 0.20;
   // Coarse-to-fine matching (issue 6): a second map with this cell size is kept beside the resolution_m one; the
   // random search runs on it, Gauss-Newton then polishes on the fine map. 0 (or not coarser than resolution_m) = off.
-  // Long-range lasers only. 0.04 with resolution_m 0.03 meets the issue-6 targets on intel and fr079 with seeds 1
-  // and 2, but intel diverges with seed 3 and mit-csail costs more CPU, so it is not the default (docs/algorithm.md
-  // "Coarse-to-fine matching").
+  // Long-range lasers only. With resolution_m 0.03, 0.04 is 7 % more accurate on Intel than the defaults but costs
+  // mit-csail a quarter more CPU (92-131x real time against 149x), so it is not the default (docs/algorithm.md).
   double coarse_match_resolution_m = 0.0;
 
   // Scan integration
@@ -39,6 +38,9 @@ struct SlamOptions {
   int refine_iterations = 8;          // Gauss-Newton steps on the interpolated map after the random search
   bool refine_first = false;          // Gauss-Newton from the prediction before the random search too
   double match_point_spacing_m = 0.0; // thin hits closer than this before matching (0 = use every hit)
+  bool search_from_last_motion = true;     // a second search from the last scan's motion repeated (constant
+                                           // velocity); the better fit wins (catches wrong odometry steps);
+                                           // long-range lasers only, as the smoothing below
   double max_match_correction_m = 0.5;     // a match farther than this from the odometry prediction is refused
   double max_match_correction_rad = 0.35;  // (kept as odometry) — see slam_r_estimator.cpp
   double max_match_distance = 30000.0;     // a match whose mean map value is worse than this is refused too
@@ -46,6 +48,8 @@ struct SlamOptions {
   double match_weak_ratio = 0.2;      // a match keeps odometry along a direction whose curvature is below this
                                       // fraction of the strongest (a corridor's axis); 0 = take the match as is
   double match_weak_max_range_m = 10.0;  // ...for sensors whose maximum range is at most this (URG: 5.6 m)
+  double long_range_match_weak_ratio = 0.07;  // the same rule for longer-range sensors (SICK): only a nearly flat
+                                              // axis, as in a corridor whose far features are few (0 = off)
   int min_match_points = 20;          // fewer hits than this: trust odometry for that scan
   double max_odometry_jump_m = 5.0;   // an odometry step longer than this between scans is ignored as broken
   std::uint64_t seed = 1;             // the search is deterministic for a fixed seed
@@ -76,6 +80,10 @@ struct SlamOptions {
   double optimize_min_correction_rad = 0.01;
   int optimize_max_pending = 10;         // ...else once this many agreeing closures have piled up
   double rebuild_min_shift_m = 0.20;     // rebuild the map once a keyframe moved this much since it was drawn
+  // The per-scan trajectory: positions smoothed with the odometry between scans (odometry_smoothing.h).
+  // Long-range lasers only (the paper's rooms keep their matched poses: docs/algorithm.md).
+  double odometry_smoothing_weight = 1.0;    // (match noise / odometry noise per scan step)^2; 0 = off
+  double odometry_smoothing_width_m = 0.01;  // Cauchy width: a step that far off odometry (a slip) counts little
 
   // Bounded memory on revisits (history_pruning.h): a keyframe whose place (within prune_radius_m, facing within
   // prune_heading_rad) retained keyframes of prune_max_covering earlier passes already hold is dropped, with the

@@ -137,6 +137,7 @@ Pose2D SlamREstimator::predict(const Pose2D& odometry_now, double time_s) {
 // In a small room seen by a short-range laser, 5 cm cells and a 0.5 m valley blur the objects the matcher relies
 // on, and the blur biases it (the lap comes out short and turned, worse than odometry): see docs/algorithm.md.
 void SlamREstimator::useShortRangeMap() {
+  m_short_range_sensor = true;
   if (m_options.short_range_resolution_m > 0.0) m_resolution_m = m_options.short_range_resolution_m;
   if (m_options.short_range_hole_width_m > 0.0) m_map_update.hole_width_m = m_options.short_range_hole_width_m;
 }
@@ -146,6 +147,14 @@ void SlamREstimator::useShortRangeMap() {
 bool SlamREstimator::useCoarseMatch(const LaserScan& scan) const {
   const bool short_range = scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m;
   return m_options.coarse_match_resolution_m > m_resolution_m && !short_range;
+}
+
+// A short-range sensor leaves a corridor's axis to a few nearby features. A long-range one sees the corridor's
+// ends, so its weak axis usually carries real information (fr079 needs it: its odometry is poor); only a nearly
+// flat axis keeps odometry there (Intel's short, open-ended corridors, where the match stalls).
+double SlamREstimator::weakRatioFor(const LaserScan& scan) const {
+  const bool short_range = scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m;
+  return short_range ? m_options.match_weak_ratio : m_options.long_range_match_weak_ratio;
 }
 
 bool SlamREstimator::movedEnoughToIntegrate(const Pose2D& pose) const {
@@ -190,27 +199,25 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
       m_options.match_point_spacing_m > 0.0 ? makeScanPoints(scan, m_match_point_options) : points;
   m_pose = predicted;
   if (m_scans_integrated > 0 && static_cast<int>(match_points.hits_robot.size()) >= m_options.min_match_points) {
-    const MatchResult match =
-        m_coarse_grid ? m_matcher.matchCoarseToFine(*m_coarse_grid, m_grid, match_points.hits_robot, predicted)
-                      : m_matcher.match(m_grid, match_points.hits_robot, predicted);
+    const MatchResult match = matchScan(match_points.hits_robot, predicted);
     // No robot moves that far off its odometry between two scans: such a "match" is the search wandering into
     // a wrong basin (typically when the scan sees mostly unmapped space), so odometry is kept instead.
     const Pose2D correction = relativePose(predicted, match.pose);
     if (correction.translationNorm_m() <= m_options.max_match_correction_m &&
         std::abs(correction.heading_rad) <= m_options.max_match_correction_rad &&
         match.distance <= m_options.max_match_distance) {
-      // Only a short-range sensor leaves a corridor's axis to a few nearby features; a long-range one sees the
-      // corridor's ends, so its weak axis still carries real information (fr079 needs it: its odometry is poor).
-      const bool short_range = scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m;
       m_pose = match.pose;
-      if (short_range && m_options.match_weak_ratio > 0.0) {
+      const double weak_ratio = weakRatioFor(scan);
+      if (weak_ratio > 0.0) {
         const Eigen::Matrix3d curvature = scanCurvature(m_grid, match_points.hits_robot, match.pose);
-        m_pose = keepPredictionAlongWeakDirections(predicted, match.pose, curvature, m_options.match_weak_ratio);
+        m_pose = keepPredictionAlongWeakDirections(predicted, match.pose, curvature, weak_ratio);
       }
       update.matched = true;
       update.match_score = match.distance;
     }
   }
+  // A scan with no valid beam says nothing about the motion: the second search start keeps the last real step.
+  if (m_previous_pose && !points.rays.empty()) m_last_step = relativePose(*m_previous_pose, m_pose);
   if (m_previous_pose) m_travel_m += relativePose(*m_previous_pose, m_pose).translationNorm_m();
   m_previous_pose = m_pose;
   m_tags.addScan(m_pose, points.hits_robot);  // outlines of tagged objects, for label placement
@@ -221,6 +228,7 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
   const int anchor = m_keyframes.empty() ? -1 : m_keyframes.back().node;
   const Pose2D relative = anchor < 0 ? m_pose : relativePose(m_graph.node(anchor), m_pose);
   m_history.addPose(scan.time_s, anchor, relative);
+  m_scan_odometry.push_back(odometry);
   if (!points.rays.empty() && movedEnoughToIntegrate(m_pose)) {
     integrateScan(m_grid, m_pose, points, m_map_update);
     if (m_coarse_grid) integrateScan(*m_coarse_grid, m_pose, points, m_map_update);
@@ -232,6 +240,26 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
   // A loop closure may have moved the pose: report the re-anchored one.
   update.pose = m_pose;
   return update;
+}
+
+MatchResult SlamREstimator::matchFrom(const std::vector<Point2f>& hits, const Pose2D& start) {
+  return m_coarse_grid ? m_matcher.matchCoarseToFine(*m_coarse_grid, m_grid, hits, start)
+                       : m_matcher.match(m_grid, hits, start);
+}
+
+// The random search starts at the odometry prediction and mostly stays within a few centimetres of it. When the
+// odometry step is wrong (fr079 logs a stretch of backward driving as forward) or the map is flat along the
+// motion (a stall in Intel's corridors), the last scan's motion repeated is the better guess: the search also
+// starts there, and the better fit of the two wins. Long-range lasers only, as the trajectory smoothing: both were
+// measured on the SICK logs, and on the paper's rooms (URG) they moved Table 2 both ways (docs/algorithm.md).
+MatchResult SlamREstimator::matchScan(const std::vector<Point2f>& hits, const Pose2D& predicted) {
+  MatchResult best = matchFrom(hits, predicted);
+  if (!m_options.search_from_last_motion || !m_last_step || m_short_range_sensor) return best;
+  MatchResult other = matchFrom(hits, m_pose * *m_last_step);
+  other.evaluations += best.evaluations;
+  if (other.distance < best.distance) return other;
+  best.evaluations = other.evaluations;
+  return best;
 }
 
 bool SlamREstimator::needsKeyframe(const Pose2D& pose) const {
@@ -294,6 +322,16 @@ void SlamREstimator::searchLoopClosure() {
       m_pending_closures >= m_options.optimize_max_pending) {
     optimizeNow();
   }
+}
+
+std::vector<std::pair<double, Pose2D>> SlamREstimator::trajectory() const {
+  std::vector<std::pair<double, Pose2D>> poses = m_history.trajectory(m_graph);
+  if (m_short_range_sensor) return poses;  // measured on the SICK logs only (see matchScan)
+  OdometrySmoothingOptions smoothing;
+  smoothing.weight = m_options.odometry_smoothing_weight;
+  smoothing.robust_width_m = m_options.odometry_smoothing_width_m;
+  smoothPositionsWithOdometry(poses, m_scan_odometry, smoothing);
+  return poses;
 }
 
 void SlamREstimator::addConstraint(const PoseGraphEdge& edge) {

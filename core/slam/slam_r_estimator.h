@@ -11,6 +11,7 @@
 #include "core/slam/keyframe.h"
 #include "core/slam/loop_closure.h"
 #include "core/slam/map_update.h"
+#include "core/slam/odometry_smoothing.h"
 #include "core/slam/occupancy_grid.h"
 #include "core/slam/rfid_landmarks.h"
 #include "core/slam/pose_graph.h"
@@ -48,7 +49,7 @@ class SlamREstimator final : public SlamEstimator {
   GridSnapshot mapSnapshot() const override { return m_grid.snapshot(); }
   std::vector<Landmark> landmarks() const override { return m_tags.landmarks(&m_grid); }
   const SlamOptions& options() const override { return m_options; }
-  std::vector<std::pair<double, Pose2D>> trajectory() const override { return m_history.trajectory(m_graph); }
+  std::vector<std::pair<double, Pose2D>> trajectory() const override;
   void setLogSink(LogSink sink) override { m_guard.setLogSink(std::move(sink)); }
   BadInputStats badInputs() const override { return m_guard.stats(); }
 
@@ -71,6 +72,9 @@ class SlamREstimator final : public SlamEstimator {
   void optimizeNow(double rebuild_min_shift_m);
   bool needsKeyframe(const Pose2D& pose) const;
   bool useCoarseMatch(const LaserScan& scan) const;
+  double weakRatioFor(const LaserScan& scan) const;
+  MatchResult matchFrom(const std::vector<Point2f>& hits, const Pose2D& start);
+  MatchResult matchScan(const std::vector<Point2f>& hits, const Pose2D& predicted);
   void addKeyframe(double time_s, const ScanPoints& points);
   void searchLoopClosure();
   void pruneHistory();
@@ -82,6 +86,7 @@ class SlamREstimator final : public SlamEstimator {
   ScanMatcher m_matcher;
   MapUpdateOptions m_map_update;
   double m_resolution_m;  // the map's cell size (finer for a short-range laser, see useShortRangeMap)
+  bool m_short_range_sensor = false;  // set by useShortRangeMap: no second search start, no trajectory smoothing
   ScanPointOptions m_point_options;
   ScanPointOptions m_match_point_options;
   LoopClosureOptions m_loop_options;
@@ -93,6 +98,7 @@ class SlamREstimator final : public SlamEstimator {
   std::optional<Pose2D> m_latest_odometry;     // newest ODOM reading, for scans that carry none
   std::optional<Pose2D> m_last_integrated_pose;
   std::optional<Pose2D> m_previous_pose;       // pose at the previous scan, for the travelled path
+  std::optional<Pose2D> m_last_step;           // motion between the last two scans (the second search start)
   double m_travel_m = 0.0;
   LandmarkTracker m_tags;  // R: RFID landmarks (rfid_landmarks.h)
   TagEdgeBuilder m_tag_edges;  // a return to a known tag → a pose-graph edge (tag_edges.h)
@@ -103,6 +109,7 @@ class SlamREstimator final : public SlamEstimator {
   PoseGraph m_graph;
   std::vector<Keyframe> m_keyframes;
   ScanHistory m_history;
+  std::vector<std::optional<Pose2D>> m_scan_odometry;  // per history pose: the raw odometry at that scan
   HistoryPruner m_pruner;
   std::vector<Pose2D> m_drawn_poses;  // per graph node: the pose its scans have in the current map
   int m_pending_closures = 0;         // accepted closures not yet optimised

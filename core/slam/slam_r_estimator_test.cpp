@@ -47,6 +47,33 @@ TEST(SlamREstimator, CorrectsOdometryDriftOnASyntheticRoom) {
   EXPECT_NEAR(est.heading_rad, truth.heading_rad, 0.02);
 }
 
+// The robot drives straight at 15 cm a scan; for eight scans the odometry logs the same steps backwards (fr079 has
+// such a stretch): 30 cm of error a scan, beyond where a search from the odometry prediction goes.
+double errorAfterBackwardOdometry(bool search_from_last_motion) {
+  const auto walls = testing::syntheticRoom();
+  SlamOptions options;
+  options.search_from_last_motion = search_from_last_motion;
+  SlamREstimator estimator{options};
+  Pose2D truth{-2.0, 0.0, 0.0}, odometry = truth;
+  for (int k = 0; k < 30; ++k) {
+    estimator.addScan(testing::scanFrom(walls, truth, 0.2 * k, odometry));
+    const bool backwards = k >= 12 && k < 20;
+    truth = truth * Pose2D{0.15, 0.0, 0.0};
+    odometry = odometry * Pose2D{backwards ? -0.15 : 0.15, 0.0, 0.0};
+  }
+  const Pose2D last = truth * Pose2D{-0.15, 0.0, 0.0};  // the pose of the last scan fed
+  return std::hypot(estimator.pose().x_m - last.x_m, estimator.pose().y_m - last.y_m);
+}
+
+TEST(SlamREstimator, ASecondSearchFromTheLastMotionOutlivesBackwardOdometry) {
+  EXPECT_LT(errorAfterBackwardOdometry(true), 0.04);
+}
+
+TEST(SlamREstimator, FromTheOdometryPredictionAloneTheSameStretchIsLost) {
+  // The counterpart of the test above: the data does defeat a search that starts at the odometry prediction only.
+  EXPECT_GT(errorAfterBackwardOdometry(false), 0.2);
+}
+
 TEST(SlamREstimator, ScanWithNoHitsKeepsOdometryAndDoesNotCorruptTheMap) {
   SlamREstimator estimator{SlamOptions{}};
   const auto walls = testing::syntheticRoom();

@@ -47,9 +47,9 @@ TEST(SlamOptionsText, TextRoundTripIsExact) {
 }
 
 TEST(SlamOptionsText, EveryMemberHasAKey) {
-  // 64 members in slam_options.h today: a new member needs its line in kFields (and this count bumped).
+  // 68 members in slam_options.h today: a new member needs its line in kFields (and this count bumped).
   const auto pairs = slamOptionsToKeyValues(SlamOptions{});
-  EXPECT_EQ(pairs.size(), 64u);
+  EXPECT_EQ(pairs.size(), 68u);
 }
 
 TEST(SlamOptionsText, BadLinesAreLoggedCountedAndSkipped) {

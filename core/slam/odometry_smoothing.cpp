@@ -6,24 +6,27 @@ namespace slamr {
 
 namespace {
 
-// One odometry link between scans i and i+1: the increment in world axes, and whether it may be used.
-struct Link {
-  bool valid = false;
-  double dx_m = 0.0, dy_m = 0.0;
+// The odometry links between scans i and i+1 (n - 1 of them): the increment in world axes, and whether it may
+// be used at all (an unusable link keeps weight 0).
+struct Links {
+  std::vector<double> dx_m, dy_m;
+  std::vector<bool> valid;
 };
 
-std::vector<Link> odometryLinks(const std::vector<std::pair<double, Pose2D>>& trajectory,
-                                const std::vector<std::optional<Pose2D>>& odometry,
-                                const OdometrySmoothingOptions& options) {
-  std::vector<Link> links(trajectory.size() > 0 ? trajectory.size() - 1 : 0);
-  for (std::size_t i = 0; i < links.size(); ++i) {
+Links odometryLinks(const std::vector<std::pair<double, Pose2D>>& trajectory,
+                    const std::vector<std::optional<Pose2D>>& odometry, const OdometrySmoothingOptions& options) {
+  const std::size_t count = trajectory.size() - 1;
+  Links links{std::vector<double>(count, 0.0), std::vector<double>(count, 0.0), std::vector<bool>(count, false)};
+  for (std::size_t i = 0; i < count; ++i) {
     const double gap_s = trajectory[i + 1].first - trajectory[i].first;
     if (!odometry[i] || !odometry[i + 1] || !(gap_s > 0.0 && gap_s <= options.max_gap_s)) continue;
     const Pose2D step = relativePose(*odometry[i], *odometry[i + 1]);
     if (!(step.translationNorm_m() <= options.max_step_m)) continue;
     // The robot-frame step turned into the world by the scan's own (matched) heading, not the odometry's.
-    const double c = std::cos(trajectory[i].second.heading_rad), s = std::sin(trajectory[i].second.heading_rad);
-    links[i] = {true, c * step.x_m - s * step.y_m, s * step.x_m + c * step.y_m};
+    const Pose2D turned = Pose2D{0.0, 0.0, trajectory[i].second.heading_rad} * step;
+    links.dx_m[i] = turned.x_m;
+    links.dy_m[i] = turned.y_m;
+    links.valid[i] = true;
   }
   return links;
 }
@@ -62,23 +65,21 @@ void smoothPositionsWithOdometry(std::vector<std::pair<double, Pose2D>>& traject
                                  const OdometrySmoothingOptions& options) {
   const std::size_t n = trajectory.size();
   if (n < 2 || odometry.size() != n || !(options.weight > 0.0)) return;
-  const std::vector<Link> links = odometryLinks(trajectory, odometry, options);
-  std::vector<double> mx(n), my(n), dx(n - 1), dy(n - 1), w(n - 1);
+  const Links links = odometryLinks(trajectory, odometry, options);
+  const std::vector<double>& dx = links.dx_m;
+  const std::vector<double>& dy = links.dy_m;
+  std::vector<double> mx(n), my(n), w(n - 1);
   for (std::size_t i = 0; i < n; ++i) {
     mx[i] = trajectory[i].second.x_m;
     my[i] = trajectory[i].second.y_m;
   }
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    dx[i] = links[i].dx_m;
-    dy[i] = links[i].dy_m;
-    w[i] = links[i].valid ? options.weight : 0.0;
-  }
+  for (std::size_t i = 0; i + 1 < n; ++i) w[i] = links.valid[i] ? options.weight : 0.0;
   std::vector<double> x = solveAxis(mx, dx, w), y = solveAxis(my, dy, w);
   const double c2 = options.robust_width_m * options.robust_width_m;
   for (int pass = 0; pass < options.iterations && c2 > 0.0; ++pass) {
     // Iteratively reweighted least squares: a link the smoothed path disagrees with by much counts for little.
     for (std::size_t i = 0; i + 1 < n; ++i) {
-      if (!links[i].valid) continue;
+      if (!links.valid[i]) continue;
       const double ex = x[i + 1] - x[i] - dx[i], ey = y[i + 1] - y[i] - dy[i];
       w[i] = options.weight / (1.0 + (ex * ex + ey * ey) / c2);
     }

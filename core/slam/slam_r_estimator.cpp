@@ -144,17 +144,15 @@ void SlamREstimator::useShortRangeMap() {
 
 // The short-range map has its own fine cells and narrow hole (useShortRangeMap): no coarse search map there.
 // A "coarse" map no coarser than the map itself would only cost time (and a tiny cell size memory): off.
-bool SlamREstimator::useCoarseMatch(const LaserScan& scan) const {
-  const bool short_range = scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m;
-  return m_options.coarse_match_resolution_m > m_resolution_m && !short_range;
+bool SlamREstimator::useCoarseMatch() const {
+  return m_options.coarse_match_resolution_m > m_resolution_m && !m_short_range_sensor;
 }
 
 // A short-range sensor leaves a corridor's axis to a few nearby features. A long-range one sees the corridor's
 // ends, so its weak axis usually carries real information (fr079 needs it: its odometry is poor); only a nearly
 // flat axis keeps odometry there (Intel's short, open-ended corridors, where the match stalls).
-double SlamREstimator::weakRatioFor(const LaserScan& scan) const {
-  const bool short_range = scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m;
-  return short_range ? m_options.match_weak_ratio : m_options.long_range_match_weak_ratio;
+double SlamREstimator::weakRatio() const {
+  return m_short_range_sensor ? m_options.match_weak_ratio : m_options.long_range_match_weak_ratio;
 }
 
 bool SlamREstimator::movedEnoughToIntegrate(const Pose2D& pose) const {
@@ -182,7 +180,7 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
     m_grid_centre = {m_pose.x_m, m_pose.y_m, 0.0};
     if (scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m) useShortRangeMap();
     m_grid = OccupancyGrid(m_resolution_m, m_options.initial_size_m, m_pose.x_m, m_pose.y_m);
-    if (useCoarseMatch(scan)) {
+    if (useCoarseMatch()) {
       m_coarse_grid = OccupancyGrid(m_options.coarse_match_resolution_m, m_options.initial_size_m, m_pose.x_m,
                                     m_pose.y_m);
     }
@@ -207,7 +205,7 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
         std::abs(correction.heading_rad) <= m_options.max_match_correction_rad &&
         match.distance <= m_options.max_match_distance) {
       m_pose = match.pose;
-      const double weak_ratio = weakRatioFor(scan);
+      const double weak_ratio = weakRatio();
       if (weak_ratio > 0.0) {
         const Eigen::Matrix3d curvature = scanCurvature(m_grid, match_points.hits_robot, match.pose);
         m_pose = keepPredictionAlongWeakDirections(predicted, match.pose, curvature, weak_ratio);

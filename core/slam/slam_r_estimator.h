@@ -71,8 +71,8 @@ class SlamREstimator final : public SlamEstimator {
   void useShortRangeMap();
   void optimizeNow(double rebuild_min_shift_m);
   bool needsKeyframe(const Pose2D& pose) const;
-  bool useCoarseMatch(const LaserScan& scan) const;
-  double weakRatioFor(const LaserScan& scan) const;
+  bool useCoarseMatch() const;
+  double weakRatio() const;
   MatchResult matchFrom(const std::vector<Point2f>& hits, const Pose2D& start);
   MatchResult matchScan(const std::vector<Point2f>& hits, const Pose2D& predicted);
   void addKeyframe(double time_s, const ScanPoints& points);
@@ -86,7 +86,8 @@ class SlamREstimator final : public SlamEstimator {
   ScanMatcher m_matcher;
   MapUpdateOptions m_map_update;
   double m_resolution_m;  // the map's cell size (finer for a short-range laser, see useShortRangeMap)
-  bool m_short_range_sensor = false;  // set by useShortRangeMap: no second search start, no trajectory smoothing
+  bool m_short_range_sensor = false;  // decided at the first scan (useShortRangeMap); every range-dependent
+                                      // choice reads it: map, search map, weak ratio, second start, smoothing
   ScanPointOptions m_point_options;
   ScanPointOptions m_match_point_options;
   LoopClosureOptions m_loop_options;

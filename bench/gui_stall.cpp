@@ -167,6 +167,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gui_stall: the simulated laser did not stream within 30 s\n");
     app.exit(1);
   });
-  window.startSimulation({options.world, options.drive, options.speed});
+  slamr::SimulationRequest request;
+  request.world = options.world;
+  request.drive = options.drive;
+  request.speed = options.speed;
+  window.startSimulation(request);
   return app.exec();
 }

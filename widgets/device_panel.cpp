@@ -107,7 +107,17 @@ void DevicePanel::updateLabels() {
                           .arg(m_status.messages)
                           .arg(m_status.checksum_errors)
                           .arg(m_status.dropped_bytes)
-                          .arg(m_status.reconnects));
+                          .arg(m_status.reconnects) +
+                      QLatin1Char('\n') + clockText());
+}
+
+// Whether measurements carry the device's own time, and how much arrival jitter that took out.
+QString DevicePanel::clockText() const {
+  if (!m_status.has_device_clock) return tr("time: host arrival");
+  return tr("time: device clock, offset %1 s · arrival jitter %2 ms rms, %3 ms max")
+      .arg(m_status.clock_offset_s, 0, 'f', 3)
+      .arg(m_status.jitter_rms_ms, 0, 'f', 1)
+      .arg(m_status.jitter_max_ms, 0, 'f', 1);
 }
 
 }  // namespace slamr

@@ -39,6 +39,7 @@ class DevicePanel : public QGroupBox {
  private:
   void onButton();
   void updateLabels();
+  QString clockText() const;
 
   QString m_device;
   DeviceStatus m_status;

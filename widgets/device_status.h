@@ -17,6 +17,10 @@ struct DeviceStatus {
   quint64 checksum_errors = 0;
   quint64 dropped_bytes = 0;
   quint64 reconnects = 0;
+  bool has_device_clock = false;  // stamped by the device's own clock
+  double clock_offset_s = 0.0;    // host − device clock
+  double jitter_rms_ms = 0.0;     // arrival jitter the device clock took out
+  double jitter_max_ms = 0.0;
   QString last_error;           // empty when none
 };
 

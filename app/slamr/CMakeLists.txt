@@ -13,8 +13,10 @@ add_library(slamr_cli STATIC
   sim_command.cpp
   record_command.cpp
   closure_command.cpp
+  live_job.cpp
+  live_command.cpp
   cli_main.cpp)
-target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_io slamr_eval slamr_sim_world slamr_sim_emulators PRIVATE slamr_devices Qt6::Core Qt6::SerialPort slamr_warnings)
+target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_io slamr_eval slamr_sim_world slamr_sim_emulators PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
 target_compile_definitions(slamr_cli PRIVATE SLAMR_VERSION="${PROJECT_VERSION}")
 
 add_executable(slamr main.cpp)
@@ -24,3 +26,6 @@ if(SLAMR_TSAN_QT_SHIM)  # the device tests run `slamr record` / `slamr sim` as c
 endif()
 
 slamr_add_gtest(cli_test SOURCES arg_list_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)
+
+# The live path (ptys, drivers, worker) against the session rebuild and `slamr map` of its recording.
+slamr_add_qtest(live_agreement_test SOURCES live_agreement_test.cpp LIBS slamr_cli slamr_runtime slamr_session)

@@ -16,6 +16,7 @@ const char* kUsage =
     "  sim --world FILE|NAME       simulated laser, RFID reader and base on pseudo-terminals\n"
     "  record --laser P --rfid P --base P -o FILE   record a live run as a CARMEN log\n"
     "  closure LOG -o DIR          cycle-closure test: forward and reversed replay\n"
+    "  live --world W --drive D -o DIR   the workstation's live path headless: simulator, drivers, worker\n"
     "options: --help, --version; `slamr COMMAND --help` for a command's options\n";
 
 }  // namespace
@@ -41,6 +42,7 @@ int runCli(int argc, char** argv) {
   if (command == "sim") return runSimCommand(rest);
   if (command == "record") return runRecordCommand(rest);
   if (command == "closure") return runClosureCommand(rest);
+  if (command == "live") return runLiveCommand(rest);
   std::fprintf(stderr, "slamr: unknown command '%s' (see slamr --help)\n", command.c_str());
   return 2;
 }

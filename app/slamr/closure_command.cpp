@@ -23,7 +23,9 @@ const char* kClosureUsage =
     "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml/.png and tags.csv.\n"
     "With --world the run is simulated in-process and scored against ground truth (ATE of the forward and backward\n"
     "runs and of the raw odometry, tag position error).\n"
-    "  --sim-seed N\tnoise seed of the simulated run (default 1)\n";
+    "  --sim-seed N\tnoise seed of the simulated run (default 1)\n"
+    "  --ground-truth FILE\twith a LOG: the true trajectory on the log's clock (`timestamp x y theta`, as `slamr live`\n"
+    "\twrites it): the runs are scored against it as a simulated one is (ATE, heading error, final pose)\n";
 
 int fail(const std::string& reason) {
   std::fprintf(stderr, "slamr closure: %s\n", reason.c_str());
@@ -56,7 +58,7 @@ Result<void> writeOutputs(const std::string& dir, const ClosureResult& r, const 
 }  // namespace
 
 int runClosureCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed"}, {"-h", "--help"}};
+  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed", "--ground-truth"}, {"-h", "--help"}};
   addSlamOptionArgs(spec);
   auto args = parseArgs(words, spec);
   if (!args) return fail(args.error().message + " (see slamr closure --help)");
@@ -87,6 +89,12 @@ int runClosureCommand(const Args& words) {
     title = std::filesystem::path(args->positional[0]).filename().string();
   }
   if (!input) return fail(input.error().message);
+  if (const auto truth_path = args->value("--ground-truth")) {
+    if (world) return fail("--ground-truth goes with a LOG (a simulated run has its own)");
+    auto truth = readTrajectoryFile(*truth_path, {});
+    if (!truth) return fail(truth.error().message);
+    if (auto attached = attachGroundTruth(*input, *truth, false); !attached) return fail(attached.error().message);
+  }
   auto result = runClosure(*input, *options);
   if (!result) return fail(result.error().message);
   if (auto w = writeOutputs(*out_dir, *result, *input, names, title); !w) return fail(w.error().message);

@@ -8,8 +8,14 @@
 #include "app/slamr/tag_outputs.h"
 #include "core/common/log_sink.h"
 #include "core/common/result.h"
+#include "core/sim/drive_script.h"
+#include "core/sim/world.h"
 
 namespace slamr::cli {
+
+// A shipped name, or a file path (anything with '/' or '.').
+Result<sim::World> loadWorld(const std::string& name_or_path);
+Result<sim::DriveScript> loadDrive(const std::string& name_or_path);
 
 // world_arg / drive_arg: a shipped name, or a file path (anything with '/' or '.'). The world's tag labels go
 // into names (when given) so outputs can show them.
@@ -18,5 +24,13 @@ Result<ClosureInput> simulatedClosureInput(const std::string& world_arg, const s
 
 // Every measurement of the log, in file order; reader warnings go to log.
 Result<ClosureInput> loggedClosureInput(const std::string& path, const LogSink& log);
+
+// The true pose at every scan of a recorded run, interpolated in `truth` (the simulator's samples, one per SIP):
+// at the scan's sensor time when `by_sensor_time` (a live recording: the URG emulator's clock is sim time, the
+// truth `slamr sim --ground-truth` writes), else at its time_s (a truth file on the log's own clock, as `slamr live`
+// writes). Fails, saying which scan, when a scan lies outside the truth.
+Result<void> attachGroundTruth(ClosureInput& input, const std::vector<TimedPose>& truth, bool by_sensor_time);
+// The world's tagged objects as the true tag positions (and their labels into names when given).
+Result<void> attachWorldTags(ClosureInput& input, const std::string& world_arg, TagNames* names = nullptr);
 
 }  // namespace slamr::cli

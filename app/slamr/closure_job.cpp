@@ -9,6 +9,7 @@
 
 #include "app/slamr/estimator_feed.h"
 #include "core/io/path_plot.h"
+#include "core/slam/estimator_runner.h"
 #include "core/slam/slam_estimator.h"
 #include "core/slam/slam_r_estimator.h"
 
@@ -23,25 +24,30 @@ struct Run {
   std::optional<LoopClosureReport> closures;
 };
 
-constexpr std::size_t kProgressEvery = 256;  // measurements between progress reports
+constexpr std::size_t kProgressEvery = 256;
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;  // measurements between progress reports
 
 // Reports `offset + share * done / total`; false once the caller cancelled.
 template <typename It>
 std::optional<Run> runThrough(It begin, It end, const SlamOptions& options, const ProgressFn& progress,
-                              double offset, double share, const TruthAt& truth = {}) {
-  auto estimator = createSlamEstimator(options);
+                              double offset, double share, bool reversed, const TruthAt& truth = {}) {
+  EstimatorRunnerOptions runner_options;
+  runner_options.reversed = reversed;
+  EstimatorRunner runner(createSlamEstimator(options), runner_options);
   Run run;
   const auto total = static_cast<double>(std::max<std::ptrdiff_t>(std::distance(begin, end), 1));
   std::size_t done = 0;
   for (It it = begin; it != end; ++it, ++done) {
     if (done % kProgressEvery == 0 && !reportProgress(progress, offset + share * static_cast<double>(done) / total))
       return std::nullopt;
-    feedEstimator(*estimator, *it, run.poses);
+    runner.push(*it);
   }
-  adoptCorrectedTrajectory(*estimator, run.poses);
-  run.landmarks = estimator->landmarks();
-  run.map = estimator->mapSnapshot();
-  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(estimator.get()))
+  runner.finish();
+  run.poses = timedPoses(runner.trajectory());
+  const SlamEstimator& estimator = runner.estimator();
+  run.landmarks = estimator.landmarks();
+  run.map = estimator.mapSnapshot();
+  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(&estimator))
     run.closures = reportLoopClosures(slam_r->poseGraph(), slam_r->keyframes(), {}, truth);
   return run;
 }
@@ -98,11 +104,11 @@ std::vector<TagError> scoreTags(const std::vector<Landmark>& landmarks, const st
 
 Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& options, const ProgressFn& progress) {
   const auto& m = input.measurements;
-  const std::optional<Run> fwd_run = runThrough(m.begin(), m.end(), options, progress, 0.0, 0.5, truthByScanTime(input));
+  const std::optional<Run> fwd_run = runThrough(m.begin(), m.end(), options, progress, 0.0, 0.5, false, truthByScanTime(input));
   if (!fwd_run) return makeError("the cycle-closure test was cancelled");
   const Run& fwd = *fwd_run;
   if (fwd.poses.size() < 2) return makeError("the log needs at least two laser scans");
-  std::optional<Run> bwd_run = runThrough(m.rbegin(), m.rend(), options, progress, 0.5, 0.5);
+  std::optional<Run> bwd_run = runThrough(m.rbegin(), m.rend(), options, progress, 0.5, 0.5, true);
   if (!bwd_run) return makeError("the cycle-closure test was cancelled");
   Run& bwd = *bwd_run;
   std::reverse(bwd.poses.begin(), bwd.poses.end());  // now in forward order, index i = scan i
@@ -146,8 +152,11 @@ std::string describeClosure(const ClosureResult& r) {
   out += buf;
   auto ate = [&](const char* name, const std::optional<AbsoluteTrajectoryError>& a) {
     if (!a) return;
-    std::snprintf(buf, sizeof buf, "%s ATE mean %.2f mm rms %.2f mm max %.2f mm\n", name, 1000.0 * a->mean_m,
-                  1000.0 * a->rms_m, 1000.0 * a->max_m);
+    std::snprintf(buf, sizeof buf,
+                  "%s ATE mean %.2f mm rms %.2f mm max %.2f mm, heading rms %.2f deg max %.2f deg, final pose %.2f mm "
+                  "%.2f deg\n",
+                  name, 1000.0 * a->mean_m, 1000.0 * a->rms_m, 1000.0 * a->max_m, a->heading_rms_rad * kDegPerRad,
+                  a->heading_max_rad * kDegPerRad, 1000.0 * a->final_error_m, a->final_heading_error_rad * kDegPerRad);
     out += buf;
   };
   ate("forward", r.forward_ate);

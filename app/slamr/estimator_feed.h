@@ -1,18 +1,12 @@
 #pragma once
-// Feeding recorded measurements to an estimator, shared by every job that replays a log (map, closure).
+// The runner's trajectory in the form every output of the command line writes.
+#include <utility>
 #include <vector>
 
 #include "core/io/trajectory_io.h"
-#include "core/slam/measurements.h"
-#include "core/slam/slam_estimator.h"
 
 namespace slamr::cli {
 
-// Hands one measurement to the estimator; a scan also appends its pose to `trajectory`. True for a scan.
-bool feedEstimator(SlamEstimator& estimator, const Measurement& m, std::vector<TimedPose>& trajectory);
-
-// The back end may have revised earlier poses: where the estimator keeps a per-scan trajectory, it replaces the
-// poses reported scan by scan.
-void adoptCorrectedTrajectory(const SlamEstimator& estimator, std::vector<TimedPose>& trajectory);
+std::vector<TimedPose> timedPoses(const std::vector<std::pair<double, Pose2D>>& poses);
 
 }  // namespace slamr::cli

@@ -7,6 +7,7 @@
 
 #include "core/io/map_export.h"
 #include "app/slamr/estimator_feed.h"
+#include "core/slam/estimator_runner.h"
 #include "core/slam/slam_estimator.h"
 #include "core/slam/slam_r_estimator.h"
 
@@ -28,33 +29,36 @@ Result<MapJobResult> runMapJob(const std::string& log_path, const MapJobOptions&
   auto reader = CarmenReader::open(log_path, options.read, log);
   if (!reader) return std::unexpected(reader.error());
   const auto start = std::chrono::steady_clock::now();
-  auto estimator = createSlamEstimator(options.slam);
-  estimator->setLogSink(log);  // NaN, odometry jumps, time going back: warned, counted, never in the map
+  EstimatorRunner runner(createSlamEstimator(options.slam));
+  runner.estimator().setLogSink(log);  // NaN, odometry jumps, time going back: warned, counted, never in the map
   MapJobResult result;
   std::size_t scans = 0;
-  double first_s = 0.0, last_s = 0.0;
   while (auto m = reader->next()) {
-    const bool scan = options.odometry_only ? feedOdometryOnly(*m, result.trajectory)
-                                           : feedEstimator(*estimator, *m, result.trajectory);
-    if (!scan) continue;
-    last_s = result.trajectory.back().time_s;
-    if (scans++ == 0) first_s = last_s;
-    if (progress && scans % 64 == 0 && !progress(reader->progressFraction(), scans)) {
-      return makeError("cancelled");
+    if (options.odometry_only) {
+      if (!feedOdometryOnly(*m, result.trajectory)) continue;
+    } else {
+      const std::size_t before = runner.onlinePoses().size();
+      runner.push(*m);
+      if (runner.onlinePoses().size() == before) continue;
     }
+    if (++scans % 64 == 0 && progress && !progress(reader->progressFraction(), scans)) return makeError("cancelled");
   }
-  if (scans == 0) return makeError(log_path + ": no laser scans in the log");
-  if (!options.odometry_only) adoptCorrectedTrajectory(*estimator, result.trajectory);
-  result.map = estimator->mapSnapshot();
-  result.landmarks = estimator->landmarks();
-  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(estimator.get()); slam_r && !options.odometry_only) {
+  if (!options.odometry_only) {
+    runner.finish();
+    result.trajectory = timedPoses(runner.trajectory());
+  }
+  if (result.trajectory.empty()) return makeError(log_path + ": no laser scans in the log");
+  const SlamEstimator& estimator = runner.estimator();
+  result.map = estimator.mapSnapshot();
+  result.landmarks = estimator.landmarks();
+  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(&estimator); slam_r && !options.odometry_only) {
     result.closures = reportLoopClosures(slam_r->poseGraph(), slam_r->keyframes());
     result.keyframes = slam_r->backEndStats().keyframes;
     result.keyframes_pruned = slam_r->backEndStats().keyframes_pruned;
     result.scans_pruned = slam_r->backEndStats().scans_pruned;
   }
   result.read_stats = reader->stats();
-  result.data_duration_s = std::max(0.0, last_s - first_s);
+  result.data_duration_s = std::max(0.0, result.trajectory.back().time_s - result.trajectory.front().time_s);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

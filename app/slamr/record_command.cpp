@@ -26,10 +26,13 @@
 #include "core/sim/drive_follower.h"
 #include "core/sim/drive_script.h"
 #include "core/sim/world_catalog.h"
+#include "core/slam/measurement_pairing.h"
 
 namespace slamr::cli {
 
 namespace {
+
+constexpr double kP3atUrgMount_m = 0.16;  // as core/sim/urg_model.h mounts the simulated URG
 
 const char* kRecordUsage =
     "usage: slamr record [--laser PORT] [--rfid PORT] [--base PORT] -o FILE [options]\n"
@@ -42,7 +45,8 @@ const char* kRecordUsage =
     "  --drive SCRIPT\tdrive the base along a drive script (file, or a shipped name such as office_loop)\n"
     "  --start X,Y,THETA\twhere the robot starts in the script's frame (default: the start of the script's world)\n"
     "  --duration S\tstop after S seconds of recording\n"
-    "  --laser-offset X\tlaser mount ahead of the robot centre, metres (default 0)\n"
+    "  --laser-offset X\tlaser mount ahead of the robot centre, metres (default 0.16: a URG on a P3-AT's top\n"
+    "\tplate, where the simulator mounts it)\n"
     "  --time-scale K\tthe devices run K times faster than real time (a simulator's time_scale; default 1)\n"
     "  -q\tno status lines on stderr\n";
 
@@ -97,7 +101,7 @@ struct RecordOptions {
   std::optional<sim::DriveScript> drive;
   std::optional<Pose2D> start;
   double duration_s = 0.0;  // 0: no limit
-  double laser_offset_m = 0.0;
+  double laser_offset_m = kP3atUrgMount_m;
   double time_scale = 1.0;
   bool quiet = false;
 };
@@ -128,7 +132,7 @@ Result<RecordOptions> parseRecordOptions(const ArgList& args) {
   if (!o.laser && !o.rfid && !o.base) return makeError("needs at least one of --laser, --rfid, --base");
   if (auto d = args.number("--duration", 0.0); d && *d >= 0.0) o.duration_s = *d;
   else return makeError(d ? "--duration must be positive" : d.error().message);
-  if (auto x = args.number("--laser-offset", 0.0)) o.laser_offset_m = *x;
+  if (auto x = args.number("--laser-offset", kP3atUrgMount_m)) o.laser_offset_m = *x;
   else return makeError(x.error().message);
   if (auto k = args.number("--time-scale", 1.0); k && *k > 0.0) o.time_scale = *k;
   else return makeError(k ? "--time-scale must be positive" : k.error().message);
@@ -176,12 +180,6 @@ devices::DeviceHubOptions hubOptions(const RecordOptions& o) {
   return h;
 }
 
-// The robot pose at `time_s`, carried forward from the last odometry reading at its velocities.
-Pose2D poseAt(const OdometryReading& odo, double time_s) {
-  const double dt = std::clamp(time_s - odo.time_s, 0.0, 0.25);
-  return odo.pose * Pose2D{odo.linear_velocity_mps * dt, 0.0, odo.angular_velocity_radps * dt};
-}
-
 class Recorder {
  public:
   Recorder(RecordOptions options, FileSink& sink)
@@ -200,7 +198,7 @@ class Recorder {
     QObject::connect(m_hub.get(), &devices::DeviceHub::odometryReceived, &m_context,
                      [this](const OdometryReading& o) { onOdometry(o); });
     QObject::connect(m_hub.get(), &devices::DeviceHub::tagRead, &m_context,
-                     [this](const TagRead& t) { write(t); });
+                     [this](const TagRead& t) { m_pairing.push(t); });
     QObject::connect(m_hub.get(), &devices::DeviceHub::deviceStateChanged, &m_context,
                      [this](const QString& device, devices::DeviceState state) { onState(device, state); });
     QObject::connect(m_hub.get(), &devices::DeviceHub::statisticsUpdated, &m_context,
@@ -254,19 +252,16 @@ class Recorder {
     }
   }
 
-  void onScan(LaserScan scan) {
-    if (m_last_odometry) {
-      scan.has_odometry = true;
-      scan.odometry_pose = poseAt(*m_last_odometry, scan.time_s);
-    }
+  // The scan goes out with the odometry of its own time, as the estimator pairs it (measurement_pairing.h): the log
+  // then maps exactly as the live run did. It waits for the odometry reading after it (a SIP cycle or so).
+  void onScan(const LaserScan& scan) {
     ++m_scans;
-    write(scan);
+    m_pairing.push(scan);
   }
 
   void onOdometry(const OdometryReading& odometry) {
     if (!m_odometry_origin) m_odometry_origin = odometry.pose;
-    m_last_odometry = odometry;
-    write(odometry);
+    m_pairing.push(odometry);
     if (!m_follower || m_finishing) return;
     if (!m_driving) {
       if (!allStreaming()) return;  // the map should see the start: wait for every device
@@ -300,6 +295,9 @@ class Recorder {
     // Let the stop command leave before the session is closed.
     QTimer::singleShot(200, &m_context, [this] {
       m_hub->stop();
+      m_finishing = false;  // what the pairing still holds is written, then nothing more
+      m_pairing.finish();
+      m_finishing = true;
       if (auto closed = m_writer.close(); !closed) {
         std::fprintf(stderr, "slamr record: %s\n", closed.error().message.c_str());
         m_exit_code = 1;
@@ -320,13 +318,13 @@ class Recorder {
 
   RecordOptions m_options;
   CarmenWriter m_writer;
+  MeasurementPairing m_pairing{[this](const Measurement& m) { write(m); }};
   QObject m_context;  // receives the hub's queued signals on this thread
   std::unique_ptr<devices::DeviceHub> m_hub;
   QTimer m_tick;
   std::optional<sim::DriveFollower> m_follower;
   Pose2D m_start;
   std::optional<Pose2D> m_odometry_origin;
-  std::optional<OdometryReading> m_last_odometry;
   std::map<QString, devices::DeviceState> m_states;
   std::map<QString, devices::DeviceStatistics> m_stats;
   double m_begin_s = 0.0;

@@ -99,6 +99,9 @@ int runSimCommand(const Args& raw_args) {
 
   auto server = sim::SimDeviceServer::start(*world, *options);
   if (!server) return fail(server.error().message);
+  // The mount first: a client that reads the three ports may start connecting at the last of them.
+  const Pose2D mount = (*server)->laserMount();
+  std::printf("laser_mount %.17g %.17g %.17g\n", mount.x_m, mount.y_m, mount.heading_rad);
   std::printf("laser %s\nrfid %s\nbase %s\n", (*server)->laserPath().c_str(), (*server)->rfidPath().c_str(),
               (*server)->basePath().c_str());
   std::fflush(stdout);

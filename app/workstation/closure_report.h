@@ -15,6 +15,8 @@ struct ClosureReport {
   std::size_t readings = 0;                 // laser scans
   double closure_error_m = 0.0;             // backward end vs forward start
   std::optional<double> forward_ate_rms_m;  // when the ground truth is known (simulated runs)
+  std::optional<double> forward_heading_max_rad;   // the worst heading error of the forward run, same condition
+  std::optional<double> final_heading_error_rad;   // and at its last pose
 };
 
 }  // namespace slamr

@@ -4,6 +4,7 @@
 
 #include "app/slamr/closure_input.h"
 #include "core/io/session/session_reader.h"
+#include "core/io/trajectory_io.h"
 
 namespace slamr {
 
@@ -26,6 +27,17 @@ Result<cli::ClosureInput> loadSessionClosureInput(const std::string& session_pat
   return cli::ClosureInput{std::move(session->measurements), {}, {}};
 }
 
+// The live run's own recording, scored against the simulator's truth of that same run.
+Result<cli::ClosureInput> loadSimulatedRunInput(const ClosureSource& source, const LogSink& log) {
+  auto input = loadSessionClosureInput(source.path, log);
+  if (!input) return input;
+  auto truth = readTrajectoryFile(source.ground_truth, log);
+  if (!truth) return std::unexpected(truth.error());
+  if (auto attached = cli::attachGroundTruth(*input, *truth, true); !attached) return std::unexpected(attached.error());
+  if (auto tags = cli::attachWorldTags(*input, source.world); !tags) return std::unexpected(tags.error());
+  return input;
+}
+
 Result<cli::ClosureInput> loadClosureInput(const ClosureSource& source, const LogSink& log) {
   switch (source.kind) {
     case ClosureSource::Kind::CarmenLog:
@@ -33,7 +45,7 @@ Result<cli::ClosureInput> loadClosureInput(const ClosureSource& source, const Lo
     case ClosureSource::Kind::Session:
       return loadSessionClosureInput(source.path, log);
     case ClosureSource::Kind::Simulation:
-      return cli::simulatedClosureInput(source.world, source.drive, 1);  // seed 1, as `slamr closure`
+      return loadSimulatedRunInput(source, log);
     case ClosureSource::Kind::None:
       break;
   }

@@ -1,7 +1,8 @@
 #pragma once
-// What Evaluate ▸ Cycle-closure test replays: the measurement source of the current run. A CARMEN log the
-// workstation replayed, a recorded session file, or a simulated run with a drive script (re-simulated
-// in-process, which also gives the ground truth). Qt-free so the loading can run on a worker thread.
+// What Evaluate ▸ Cycle-closure test replays: the measurement source of the run on the screen. A CARMEN log the
+// workstation replayed, a recorded session file, or a simulated live run: its own recording (the live session)
+// scored against the simulator's own ground truth of that run, never a re-simulation. Qt-free so the loading can
+// run on a worker thread.
 #include <string>
 
 #include "app/slamr/closure_job.h"
@@ -13,14 +14,14 @@ namespace slamr {
 struct ClosureSource {
   enum class Kind { None, CarmenLog, Session, Simulation };
   Kind kind = Kind::None;
-  std::string path;   // CarmenLog, Session
-  std::string world;  // Simulation: a shipped name or a world file
-  std::string drive;  // Simulation: its drive script (name or file)
+  std::string path;          // CarmenLog, Session; Simulation: the live session recording the run
+  std::string world;         // Simulation: a shipped name or a world file (its tags are the true ones)
+  std::string ground_truth;  // Simulation: the simulator's true path (`slamr sim --ground-truth`), sim time
 
   static ClosureSource carmenLog(std::string log_path) { return {Kind::CarmenLog, std::move(log_path), {}, {}}; }
   static ClosureSource session(std::string session_path) { return {Kind::Session, std::move(session_path), {}, {}}; }
-  static ClosureSource simulation(std::string world_name, std::string drive_name) {
-    return {Kind::Simulation, {}, std::move(world_name), std::move(drive_name)};
+  static ClosureSource simulation(std::string session_path, std::string world_name, std::string truth_path) {
+    return {Kind::Simulation, std::move(session_path), std::move(world_name), std::move(truth_path)};
   }
   bool isSet() const { return kind != Kind::None; }
   // The file name or world, for titles.
@@ -30,6 +31,7 @@ struct ClosureSource {
 // The one place that reads a recorded session (.slamr) for the test: its measurements in recording order.
 Result<cli::ClosureInput> loadSessionClosureInput(const std::string& session_path, const LogSink& log);
 
+Result<cli::ClosureInput> loadSimulatedRunInput(const ClosureSource& source, const LogSink& log);
 Result<cli::ClosureInput> loadClosureInput(const ClosureSource& source, const LogSink& log);
 
 }  // namespace slamr

@@ -1,6 +1,7 @@
 #include "app/workstation/device_controller.h"
 
 #include "core/devices/device_hub.h"
+#include "core/runtime/device_feed.h"
 #include "core/runtime/slam_worker.h"
 #include "widgets/device_panel.h"
 #include "widgets/teleop_pad.h"
@@ -23,6 +24,10 @@ DeviceStatus panelStatus(const devices::DeviceStatistics& statistics, DeviceStat
   status.checksum_errors = statistics.frames_bad;
   status.dropped_bytes = statistics.skipped_bytes;
   status.reconnects = statistics.reconnects;
+  status.has_device_clock = statistics.has_device_clock;
+  status.clock_offset_s = statistics.clock_offset_s;
+  status.jitter_rms_ms = statistics.jitter_rms_s * 1e3;
+  status.jitter_max_ms = statistics.jitter_max_s * 1e3;
   return status;
 }
 
@@ -66,6 +71,11 @@ bool DeviceController::anyConnected() const {
 }
 
 void DeviceController::connectDevice(DeviceRole role, const QString& port, int baud_rate, double time_scale) {
+  connectDevice(role, port, baud_rate, time_scale, m_laser_mount);
+}
+
+void DeviceController::connectDevice(DeviceRole role, const QString& port, int baud_rate, double time_scale,
+                                     const Pose2D& laser_mount) {
   disconnectDevice(role);
   if (!anyConnected() && !m_connecting_simulator) emit sessionStarting(tr("live from %1").arg(port));
   devices::DeviceHubOptions options;
@@ -77,7 +87,12 @@ void DeviceController::connectDevice(DeviceRole role, const QString& port, int b
     return device_options;
   };
   switch (role) {
-    case DeviceRole::Laser: options.laser = with_link(devices::HokuyoOptions{}); break;
+    case DeviceRole::Laser: {
+      devices::HokuyoOptions laser;
+      laser.laser_offset = laser_mount;  // the scans' origin on the robot: turns move it by the lever arm
+      options.laser = with_link(laser);
+      break;
+    }
     case DeviceRole::Rfid: options.rfid = with_link(devices::Id12Options{}); break;
     case DeviceRole::Base: options.base = with_link(devices::PioneerOptions{}); break;
   }
@@ -94,16 +109,7 @@ void DeviceController::connectDevice(DeviceRole role, const QString& port, int b
 }
 
 void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
-  // Measurements go from the device thread straight into the worker's thread-safe queue: the GUI
-  // thread never carries them, and the estimator runs on the worker's thread.
-  SlamWorker* worker = &m_worker;
-  if (m_tap) wireTap(hub);
-  if (auto* laser = hub.laser())
-    connect(laser, &devices::HokuyoDriver::scanReceived, worker, &SlamWorker::addScan, Qt::DirectConnection);
-  if (auto* rfid = hub.rfid())
-    connect(rfid, &devices::Id12Driver::tagRead, worker, &SlamWorker::addTagRead, Qt::DirectConnection);
-  if (auto* base = hub.base())
-    connect(base, &devices::PioneerDriver::odometryReceived, worker, &SlamWorker::addOdometry, Qt::DirectConnection);
+  feedWorkerFromHub(hub, m_worker, m_tap);
   connect(&hub, &devices::DeviceHub::odometryReceived, this, [this](const OdometryReading& reading) {
     emit measuredVelocity(reading.linear_velocity_mps, reading.angular_velocity_radps);
   });
@@ -127,23 +133,13 @@ void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
           [this](const QString& message) { logTo(m_log, LogLevel::Info, message.toStdString()); });
 }
 
-// Connected before the worker, so the raw stream is recorded even when SLAM's queue drops a measurement.
-void DeviceController::wireTap(devices::DeviceHub& hub) {
-  const MeasurementTap tap = m_tap;
-  constexpr auto direct = Qt::DirectConnection;
-  if (auto* laser = hub.laser())
-    connect(laser, &devices::HokuyoDriver::scanReceived, laser, [tap](const LaserScan& scan) { tap(scan); }, direct);
-  if (auto* rfid = hub.rfid())
-    connect(rfid, &devices::Id12Driver::tagRead, rfid, [tap](const TagRead& read) { tap(read); }, direct);
-  if (auto* base = hub.base())
-    connect(base, &devices::PioneerDriver::odometryReceived, base, [tap](const OdometryReading& o) { tap(o); }, direct);
-}
-
 void DeviceController::disconnectDevice(DeviceRole role) {
   auto& hub = m_hubs[index(role)];
   if (!hub) return;
   hub->stop();  // says goodbye (the base stops) and joins the device thread
   hub.reset();
+  // The last device gone ends the live input: the scans the runner still holds for their odometry are mapped.
+  if (!anyConnected()) QMetaObject::invokeMethod(&m_worker, &SlamWorker::finishInput, Qt::QueuedConnection);
   DeviceStatus status;
   status.port = m_status[index(role)].port;
   setStatus(role, status);
@@ -175,7 +171,7 @@ void DeviceController::onSimulatorReady(const SimulatorPorts& ports) {
   emit sessionStarting(tr("simulating %1").arg(m_sim_request.world));
   const double scale = m_sim_request.speed;
   m_connecting_simulator = true;
-  connectDevice(DeviceRole::Laser, ports.laser, 115200, scale);
+  connectDevice(DeviceRole::Laser, ports.laser, 115200, scale, ports.laser_mount.value_or(m_laser_mount));
   connectDevice(DeviceRole::Rfid, ports.rfid, 9600, scale);
   connectDevice(DeviceRole::Base, ports.base, 9600, scale);
   m_connecting_simulator = false;

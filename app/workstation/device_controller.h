@@ -13,6 +13,7 @@
 #include "app/workstation/sim_launcher.h"
 #include "core/common/log_sink.h"
 #include "core/devices/device_types.h"
+#include "core/runtime/device_feed.h"
 #include "core/slam/measurements.h"
 #include "widgets/device_status.h"
 
@@ -33,7 +34,6 @@ DeviceState panelState(devices::DeviceState state);
 DeviceStatus panelStatus(const devices::DeviceStatistics& statistics, DeviceStatus status);
 
 // Sees every measurement a device delivers, on the device's thread, before SLAM queues it.
-using MeasurementTap = std::function<void(const Measurement&)>;
 
 class DeviceController : public QObject {
   Q_OBJECT
@@ -49,6 +49,10 @@ class DeviceController : public QObject {
 
   // Connects one device (replacing its previous link); time_scale as DeviceHubOptions::time_scale.
   void connectDevice(DeviceRole role, const QString& port, int baud_rate, double time_scale = 1.0);
+  void connectDevice(DeviceRole role, const QString& port, int baud_rate, double time_scale, const Pose2D& laser_mount);
+  // Where the laser sits on a base connected by hand (the simulator says where its own laser is).
+  void setLaserMount(const Pose2D& mount) { m_laser_mount = mount; }
+  const Pose2D& laserMount() const { return m_laser_mount; }
   void disconnectDevice(DeviceRole role);
   void disconnectAll();  // and stops the simulator
 
@@ -75,12 +79,13 @@ class DeviceController : public QObject {
   static int index(DeviceRole role) { return static_cast<int>(role); }
   bool anyConnected() const;
   void wireHub(DeviceRole role, devices::DeviceHub& hub);
-  void wireTap(devices::DeviceHub& hub);
   void setStatus(DeviceRole role, const DeviceStatus& status);
   void onSimulatorReady(const SimulatorPorts& ports);
 
   SlamWorker& m_worker;
   MeasurementTap m_tap;
+  // A URG on a Pioneer 3-AT's top plate, 16 cm ahead of the centre of rotation (as the simulator mounts it).
+  Pose2D m_laser_mount{0.16, 0.0, 0.0};
   LogSink m_log;
   SimLauncher m_sim;
   SimulationRequest m_sim_request;

@@ -38,7 +38,11 @@ Result<ClosureReport> runClosureReport(const ClosureSource& source, const SlamOp
   report.summary = QString::fromStdString(cli::describeClosure(*result));
   report.readings = result->readings;
   report.closure_error_m = result->closure_error_m;
-  if (result->forward_ate) report.forward_ate_rms_m = result->forward_ate->rms_m;
+  if (result->forward_ate) {
+    report.forward_ate_rms_m = result->forward_ate->rms_m;
+    report.forward_heading_max_rad = result->forward_ate->heading_max_rad;
+    report.final_heading_error_rad = result->forward_ate->final_heading_error_rad;
+  }
   return report;
 }
 

@@ -18,9 +18,43 @@
 #include "app/workstation/main_window.h"
 #include "app/workstation/synthetic_log_test_util.h"
 #include "core/io/session/session_writer.h"
+#include "core/io/trajectory_io.h"
+#include "core/sim/sim_recording.h"
 
 namespace slamr {
 namespace {
+
+// A simulated run as the workstation leaves it: the live session of its measurements, and the simulator's ground
+// truth file (sim time; each scan's sensor clock is sim time, as the URG emulator's counter).
+struct SimulatedRunFiles {
+  std::string session;
+  std::string truth;
+  std::size_t scans = 0;
+};
+
+SimulatedRunFiles writeSimulatedRun(QTemporaryDir& dir, const std::string& world_name, const std::string& drive_name,
+                                    std::uint64_t seed) {
+  SimulatedRunFiles files;
+  files.session = dir.filePath("live.slamr").toStdString();
+  files.truth = dir.filePath("live.slamr.truth.txt").toStdString();
+  auto world = cli::loadWorld(world_name);
+  auto drive = cli::loadDrive(drive_name);
+  if (!world || !drive) return files;
+  sim::SimRunnerOptions options;
+  options.seed = seed;
+  const sim::SimRecording rec = sim::recordDrive(*world, *drive, options);
+  auto writer = SessionWriter::create(files.session);
+  if (!writer) return files;
+  for (const Measurement& m : rec.measurements) {
+    (void)(*writer)->append(m);
+    if (std::holds_alternative<LaserScan>(m)) ++files.scans;
+  }
+  (void)(*writer)->close();
+  std::vector<TimedPose> truth;
+  for (const auto& p : rec.true_path) truth.push_back({p.time_s, p.pose});
+  (void)exportTrajectory(truth, files.truth, diskSinkFactory());
+  return files;
+}
 
 bool finishedOk(QSignalSpy& spy) {
   if (spy.count() == 0 && !spy.wait(120000)) return false;
@@ -85,18 +119,24 @@ class EvaluateControllerTest : public QObject {
     checkReport(*evaluate.lastReport(), 31);
   }
 
-  void simulatedRunIsScoredAgainstTheGroundTruth() {
+  // The run on the screen, not a re-simulation: its own recording (here seed 5, which a re-simulation with seed 1
+  // would not reproduce) against the simulator's truth of that very run, heading error included.
+  void simulatedRunIsScoredOnItsOwnRecordingAndTruth() {
+    QTemporaryDir dir;
+    const SimulatedRunFiles run = writeSimulatedRun(dir, "empty_square", "empty_square", 5);
     EvaluateController evaluate({}, {}, nullptr);
-    evaluate.setSource(ClosureSource::simulation("empty_square", "empty_square"));
+    evaluate.setSource(ClosureSource::simulation(run.session, "empty_square", run.truth));
     QSignalSpy done(&evaluate, &EvaluateController::finished);
     QVERIFY(evaluate.run());
-    QVERIFY(finishedOk(done));
+    QVERIFY2(finishedOk(done), qPrintable(done.isEmpty() ? QString() : done.at(0).at(1).toString()));
     const ClosureReport& report = *evaluate.lastReport();
-    QVERIFY(report.readings > 10);
-    checkReport(report, report.readings);
+    checkReport(report, run.scans);
     QVERIFY(report.forward_ate_rms_m.has_value());
     QVERIFY(std::isfinite(*report.forward_ate_rms_m));
-    QVERIFY(report.summary.contains(QStringLiteral("forward ATE")));
+    QVERIFY(report.final_heading_error_rad.has_value());
+    QVERIFY(report.forward_heading_max_rad.has_value());
+    QVERIFY(*report.forward_heading_max_rad >= *report.final_heading_error_rad);
+    QVERIFY(report.summary.contains(QStringLiteral("heading")));
   }
 
   void noSourceOrAMissingFileIsAnErrorNotACrash() {
@@ -113,8 +153,10 @@ class EvaluateControllerTest : public QObject {
   }
 
   void cancelStopsTheTest() {
+    QTemporaryDir dir;
+    const SimulatedRunFiles run = writeSimulatedRun(dir, "empty_square", "empty_square", 1);
     EvaluateController evaluate({}, {}, nullptr);
-    evaluate.setSource(ClosureSource::simulation("empty_square", "empty_square"));
+    evaluate.setSource(ClosureSource::simulation(run.session, "empty_square", run.truth));
     QSignalSpy done(&evaluate, &EvaluateController::finished);
     QVERIFY(evaluate.run());
     evaluate.cancel();

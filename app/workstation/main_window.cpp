@@ -1,5 +1,7 @@
 #include "app/workstation/main_window.h"
 
+#include <numbers>
+
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -357,6 +359,21 @@ void MainWindow::connectSession() {
   connect(m_session, &SessionController::rebuildProgress, this, [this](double fraction) {
     m_status->setSessionState(tr("rebuilding the session %1%").arg(qRound(fraction * 100.0)));
   });
+  connect(m_session, &SessionController::rebuildChecked, this,
+          [this](bool same, double max_m, double max_heading_rad, quint64 poses) {
+            if (same) {
+              log(int(LogLevel::Info), tr("Session rebuilt: the same map and trajectory as saved (%1 poses)").arg(poses));
+              return;
+            }
+            const QString text =
+                tr("The rebuild of this session differs from the saved map by up to %1 mm and %2° (%3 poses compared). "
+                   "The saved map stays on screen; connecting the devices continues from the rebuilt estimate.")
+                    .arg(max_m * 1000.0, 0, 'f', 1)
+                    .arg(max_heading_rad * 180.0 / std::numbers::pi, 0, 'f', 2)
+                    .arg(poses);
+            log(int(LogLevel::Warning), text);
+            m_status->setSessionState(tr("session %1: saved map shown (rebuild differs)").arg(m_session->displayName()));
+          });
   connect(m_session, &SessionController::rebuildFinished, this, [this](quint64 n, bool cancelled) {
     m_status->setSessionState(tr("session %1").arg(m_session->displayName()));
     log(int(LogLevel::Info), tr("Session rebuilt from %1 measurement(s)%2").arg(n).arg(cancelled ? tr(" (stopped)") : QString()));
@@ -375,10 +392,14 @@ void MainWindow::startSimulation(const SimulationRequest& request) {
     return;
   }
   if (named > 0) log(int(LogLevel::Info), tr("%1 tag name(s) suggested by world %2").arg(named).arg(request.world));
-  m_evaluate->setSource(request.drive.isEmpty() ? ClosureSource{}
-                                                : ClosureSource::simulation(request.world.toStdString(),
-                                                                            request.drive.toStdString()));
-  m_devices->startSimulation(request);
+  // Evaluate scores this very run: its live recording against the simulator's truth of it.
+  SimulationRequest with_truth = request;
+  with_truth.ground_truth_path = m_session->livePath() + QStringLiteral(".truth.txt");
+  m_evaluate->setSource(request.drive.isEmpty()
+                            ? ClosureSource{}
+                            : ClosureSource::simulation(m_session->livePath().toStdString(), request.world.toStdString(),
+                                                        with_truth.ground_truth_path.toStdString()));
+  m_devices->startSimulation(with_truth);
 }
 
 void MainWindow::startSimulationWithDialog() {

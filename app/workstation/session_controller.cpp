@@ -7,6 +7,7 @@
 #include <QLockFile>
 #include <QStandardPaths>
 #include <QThread>
+#include <QPointer>
 #include <QTimer>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include "core/io/session/session_reader.h"
 #include "core/io/session/session_save_as.h"
 #include "core/runtime/log_replay.h"
+#include "core/eval/trajectory_compare.h"
 #include "core/runtime/slam_worker.h"
 #include "widgets/tag_table_model.h"
 
@@ -357,6 +359,7 @@ void SessionController::restore(SessionData data) {
   resetWorker(m_session_options);
   GridSnapshotPtr map = data.map ? std::make_shared<const GridSnapshot>(std::move(*data.map)) : nullptr;
   TrajectoryPtr trajectory = trajectoryPoints(data.trajectory);
+  m_stored_trajectory = trajectory;
   m_map.reset();
   m_trajectory.reset();
   m_map_dirty = m_trajectory_dirty = false;
@@ -397,8 +400,31 @@ void SessionController::releaseViewWhenIdle() {
     QTimer::singleShot(50, this, &SessionController::releaseViewWhenIdle);
     return;
   }
+  // The rebuilt state is published, then checked against the stored one before it may replace it on screen:
+  // posted in that order to this thread, so checkRebuild() sees the final trajectory.
+  QPointer<SessionController> self(this);
+  SlamWorker* worker = &m_worker;
+  QMetaObject::invokeMethod(worker, [worker, self] {
+    worker->finishInput();
+    if (self) QMetaObject::invokeMethod(self.data(), &SessionController::checkRebuild, Qt::QueuedConnection);
+  }, Qt::QueuedConnection);
+}
+
+void SessionController::checkRebuild() {
+  if (!m_holding_view) return;  // mapping went on meanwhile: the live view already took over
+  const auto pairs = [](const TrajectoryPtr& t) {
+    std::vector<std::pair<double, Pose2D>> out;
+    if (t) for (const TrajectoryPoint& p : *t) out.emplace_back(p.time_s, p.pose);
+    return out;
+  };
+  const TrajectoryDifference d = compareByTime(pairs(m_stored_trajectory), pairs(m_trajectory));
+  // A session that stored no trajectory has nothing to disagree with.
+  const bool same = !m_stored_trajectory || m_stored_trajectory->empty() ||
+                    d.within(kSameRunPosition_m, kSameRunHeading_rad);
+  emit rebuildChecked(same, d.max_position_m, d.max_heading_rad, d.matched);
+  if (!same) return;  // the stored map stays until the devices continue (yieldWorker)
   m_holding_view = false;
-  QMetaObject::invokeMethod(&m_worker, &SlamWorker::flush, Qt::QueuedConnection);  // publishes the rebuilt state
+  QMetaObject::invokeMethod(&m_worker, &SlamWorker::flush, Qt::QueuedConnection);  // now the view takes it
 }
 
 void SessionController::cancelRebuild() {

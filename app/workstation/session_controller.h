@@ -97,6 +97,9 @@ class SessionController : public QObject {
   void restored(slamr::GridSnapshotPtr map, slamr::TrajectoryPtr trajectory);  // show at once
   void rebuildProgress(double fraction);
   void rebuildFinished(quint64 measurements, bool cancelled);
+  // The rebuild against what the session stored: the same (within 1 mm and 0.05° at every stored pose), and
+  // the rebuilt map is shown; or not, and the stored map stays on screen until mapping goes on.
+  void rebuildChecked(bool same, double max_position_m, double max_heading_rad, quint64 poses);
   void stateChanged();    // name or modified flag
   void fileUsed(const QString& path);  // opened or saved: for the recent files
   void saveStarted(const QString& path);
@@ -116,6 +119,7 @@ class SessionController : public QObject {
   void startRebuild(std::vector<Measurement> measurements);
   void onRebuildFinished(quint64 measurements, bool cancelled);
   void releaseViewWhenIdle();
+  void checkRebuild();
   bool confirmReplace();
   bool saveTo(const QString& path);
   void finishSave(const std::shared_ptr<PendingSave>& pending);
@@ -146,6 +150,7 @@ class SessionController : public QObject {
   QString m_document_path;
   GridSnapshotPtr m_map;
   TrajectoryPtr m_trajectory;
+  TrajectoryPtr m_stored_trajectory;  // what the opened session stored, to check its rebuild against
   bool m_map_dirty = false;
   bool m_trajectory_dirty = false;
   bool m_modified = false;

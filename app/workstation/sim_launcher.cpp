@@ -18,6 +18,15 @@ bool parseSimulatorLine(const QString& line, SimulatorPorts& ports) {
   const QString key = trimmed.left(space);
   const QString path = trimmed.mid(space + 1).trimmed();
   if (path.isEmpty()) return false;
+  if (key == QLatin1String("laser_mount")) {
+    const QStringList v = path.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    bool ok[3] = {false, false, false};
+    if (v.size() != 3) return false;
+    const Pose2D mount{v[0].toDouble(&ok[0]), v[1].toDouble(&ok[1]), v[2].toDouble(&ok[2])};
+    if (!ok[0] || !ok[1] || !ok[2]) return false;
+    ports.laser_mount = mount;
+    return true;
+  }
   if (key == QLatin1String("laser")) ports.laser = path;
   else if (key == QLatin1String("rfid")) ports.rfid = path;
   else if (key == QLatin1String("base")) ports.base = path;
@@ -70,6 +79,7 @@ bool SimLauncher::start(const SimulationRequest& request) {
   QStringList args{QStringLiteral("sim"), QStringLiteral("--world"), request.world, QStringLiteral("--speed"),
                    QString::number(request.speed)};
   if (!request.drive.isEmpty()) args << QStringLiteral("--drive") << request.drive;
+  if (!request.ground_truth_path.isEmpty()) args << QStringLiteral("--ground-truth") << request.ground_truth_path;
   m_pending.clear();
   m_ports = {};
   m_ready = false;

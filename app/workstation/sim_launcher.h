@@ -5,18 +5,25 @@
 #include <QProcess>
 #include <QString>
 
+#include <optional>
+
+#include "core/common/pose2d.h"
+
 namespace slamr {
 
 struct SimulationRequest {
   QString world = QStringLiteral("square_8_objects");
   QString drive;       // empty: the robot waits for teleop commands
   double speed = 1.0;  // simulator time scale (`slamr sim --speed`)
+  QString ground_truth_path;  // non-empty: the simulator logs its true path there (Evaluate scores the run on it)
 };
 
 struct SimulatorPorts {
   QString laser;
   QString rfid;
   QString base;
+  // The simulated laser's mount on the robot ("laser_mount X Y THETA"); unset from an older simulator.
+  std::optional<Pose2D> laser_mount;
   bool complete() const { return !laser.isEmpty() && !rfid.isEmpty() && !base.isEmpty(); }
 };
 

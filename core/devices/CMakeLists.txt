@@ -4,6 +4,7 @@ add_library(slamr_devices STATIC
   device_types.cpp
   device_clock.cpp
   device_driver.cpp
+  device_time_filter.cpp
   hokuyo_driver.cpp
   id12_driver.cpp
   pioneer_driver.cpp
@@ -20,6 +21,7 @@ set_target_properties(slamr_devices_testing PROPERTIES AUTOMOC ON)
 target_link_libraries(slamr_devices_testing PUBLIC slamr_protocol Qt6::Core PRIVATE slamr_warnings)
 
 slamr_add_qtest(devices_test SOURCES drivers_test.cpp LIBS slamr_devices slamr_devices_testing)
+slamr_add_gtest(device_time_test SOURCES device_time_filter_test.cpp device_time_filter.cpp)
 
 # End to end against the simulator's device server (core/sim/emulators, configured after this folder)
 # and, when the app is built, `slamr record` + `slamr map` through the real binary. Added once the

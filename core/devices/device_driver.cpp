@@ -47,6 +47,12 @@ DeviceStatistics DeviceDriver::statistics() const {
   s.measurements = m_measurements;
   s.reconnects = m_reconnects;
   s.rate_hz = m_rate_hz;
+  if (const auto time = timeStats()) {
+    s.has_device_clock = true;
+    s.clock_offset_s = time->offset_s;
+    s.jitter_rms_s = time->jitter_rms_s;
+    s.jitter_max_s = time->jitter_max_s;
+  }
   return s;
 }
 

@@ -13,7 +13,10 @@
 #include <QString>
 #include <QTimer>
 
+#include <optional>
+
 #include "core/devices/device_clock.h"
+#include "core/devices/device_time_filter.h"
 #include "core/devices/device_types.h"
 #include "core/devices/protocol/codec_counters.h"
 
@@ -63,6 +66,8 @@ class DeviceDriver : public QObject {
   virtual void onClosed() {}
   // The codec's counters, for the statistics.
   virtual protocol::CodecCounters codecCounters() const = 0;
+  // How the device's clock maps to the host's, for a device that has one (none: stamped by arrival).
+  virtual std::optional<DeviceTimeStats> timeStats() const { return std::nullopt; }
   // Nothing happened for silence_timeout_s: by default, reconnect.
   virtual void onSilence();
 

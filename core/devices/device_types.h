@@ -23,6 +23,10 @@ struct DeviceStatistics {
   std::uint64_t measurements = 0;   // scans / tag reads / odometry readings emitted
   std::uint64_t reconnects = 0;     // times the link was reopened after a failure
   double rate_hz = 0.0;             // measurements per second over the last few seconds
+  bool has_device_clock = false;    // measurements are stamped by the device's clock, not by arrival
+  double clock_offset_s = 0.0;      // host − device clock (device_time_filter.h)
+  double jitter_rms_s = 0.0;        // arrival − stamped time over the last seconds
+  double jitter_max_s = 0.0;
 };
 
 }  // namespace slamr::devices

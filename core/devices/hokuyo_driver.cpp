@@ -39,6 +39,7 @@ HokuyoDriver::HokuyoDriver(HokuyoOptions options, QObject* parent)
 void HokuyoDriver::onOpened() {
   m_parser.reset();
   m_sensor_clock.reset();
+  m_time.reset();  // a power-cycled sensor restarts its clock
   write(std::string_view("\n"));  // ends whatever half line the sensor holds; an empty line is ignored
   send(Step::StopStream);
 }
@@ -187,7 +188,8 @@ void HokuyoDriver::onScan(const scip2::Reply& reply) {
   const double sensor_s = static_cast<double>(m_sensor_clock.update(scan->timestamp_ms)) * 1e-3;
   countMeasurement();
   kickWatchdog();
-  emit scanReceived(toLaserScan(*scan, m_params, now_s(), sensor_s, m_options.laser_offset));
+  // Stamped by the sensor's own clock: the arrival time carries the port's and the machine's jitter.
+  emit scanReceived(toLaserScan(*scan, m_params, m_time.update(sensor_s, now_s()), sensor_s, m_options.laser_offset));
 }
 
 }  // namespace slamr::devices

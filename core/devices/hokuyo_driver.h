@@ -44,6 +44,7 @@ class HokuyoDriver final : public DeviceDriver {
   void onBytes(const QByteArray& bytes) override;
   void onClosing() override;
   void onClosed() override;
+  std::optional<DeviceTimeStats> timeStats() const override { return m_time.stats(); }
   protocol::CodecCounters codecCounters() const override { return m_parser.counters(); }
 
  private:
@@ -63,6 +64,7 @@ class HokuyoDriver final : public DeviceDriver {
   scip2::VersionInfo m_version;
   scip2::StatusInfo m_status;
   TimestampUnwrapper m_sensor_clock;
+  DeviceTimeFilter m_time;  // the sensor's millisecond clock mapped to the host (device_time_filter.h)
   Step m_step = Step::Idle;
   int m_attempts = 0;
   QTimer* m_reply_timer;

@@ -45,6 +45,7 @@ PioneerDriver::PioneerDriver(PioneerOptions options, QObject* parent)
 void PioneerDriver::onOpened() {
   m_decoder.reset();
   m_have_sip = false;
+  m_time.reset();
   m_x.reset();  // a new session: its odometry starts again (at zero after OPEN)
   m_y.reset();
   m_config.reset();
@@ -189,7 +190,7 @@ void PioneerDriver::onSip(const p2os::Bytes& payload) {
   }
   if (m_step == Step::Open) setState(DeviceState::Streaming);
   OdometryReading reading;
-  reading.time_s = now_s();
+  reading.time_s = m_time.update(now_s());
   reading.pose = m_session_frame * session_pose;
   reading.pose.heading_rad = normalizeAngle(reading.pose.heading_rad);
   m_last_pose = reading.pose;

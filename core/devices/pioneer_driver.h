@@ -61,6 +61,7 @@ class PioneerDriver final : public DeviceDriver {
   void onClosing() override;
   void onClosed() override;
   protocol::CodecCounters codecCounters() const override { return m_decoder.counters(); }
+  std::optional<DeviceTimeStats> timeStats() const override { return m_time.filter().stats(); }
 
  private:
   enum class Step { Idle, Sync0, Sync1, Sync2, Config, Open };
@@ -84,6 +85,7 @@ class PioneerDriver final : public DeviceDriver {
   std::int64_t m_x_offset_mm = 0;
   std::int64_t m_y_offset_mm = 0;
   bool m_have_sip = false;
+  CycleClock m_time;  // SIPs come one per SIP cycle of the robot's clock (device_time_filter.h)
   Pose2D m_session_frame;                 // this session's odometry origin in the continuous frame
   std::optional<Pose2D> m_last_pose;      // the last reading emitted, continuous frame
   Step m_step = Step::Idle;

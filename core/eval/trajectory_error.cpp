@@ -32,16 +32,22 @@ AbsoluteTrajectoryError absoluteTrajectoryError(const std::vector<Pose2D>& estim
   out.poses = std::min(estimate.size(), truth.size());
   if (out.poses == 0) return out;
   out.alignment = alignSe2(estimate, truth);
-  double sum = 0, sum2 = 0;
+  double sum = 0, sum2 = 0, heading2 = 0;
   for (std::size_t i = 0; i < out.poses; ++i) {
     const Pose2D a = out.alignment * estimate[i];
     const double e = std::hypot(a.x_m - truth[i].x_m, a.y_m - truth[i].y_m);
+    const double h = std::abs(normalizeAngle(a.heading_rad - truth[i].heading_rad));
     sum += e;
     sum2 += e * e;
+    heading2 += h * h;
     out.max_m = std::max(out.max_m, e);
+    out.heading_max_rad = std::max(out.heading_max_rad, h);
+    out.final_error_m = e;
+    out.final_heading_error_rad = h;
   }
   out.mean_m = sum / out.poses;
   out.rms_m = std::sqrt(sum2 / out.poses);
+  out.heading_rms_rad = std::sqrt(heading2 / out.poses);
   return out;
 }
 

@@ -13,6 +13,12 @@ struct AbsoluteTrajectoryError {
   double mean_m = 0.0;
   double rms_m = 0.0;
   double max_m = 0.0;
+  // Headings, after the same alignment: a loop can close in position and still be turned (the paper's cycle
+  // closure cannot see this; the operator's map can).
+  double heading_rms_rad = 0.0;
+  double heading_max_rad = 0.0;
+  double final_error_m = 0.0;        // the last pose
+  double final_heading_error_rad = 0.0;
   Pose2D alignment;  // truth ≈ alignment ⊕ estimate
 };
 

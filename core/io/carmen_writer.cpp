@@ -10,7 +10,8 @@
 namespace slamr {
 namespace {
 
-std::string num(double value, int decimals = 6) { return formatFixed(value, decimals); }
+// Exact: a live run written as a log must map to the same trajectory, bit for bit (text_parse.h).
+std::string num(double value, int decimals = 6) { return formatExact(value, decimals); }
 
 std::string poseFields(const Pose2D& p) { return num(p.x_m) + " " + num(p.y_m) + " " + num(p.heading_rad); }
 
@@ -24,7 +25,7 @@ std::string rangeFields(const LaserScan& scan) {
   std::string out;
   out.reserve(scan.ranges_m.size() * 7);
   for (const float r : scan.ranges_m) {
-    out += num(std::isfinite(r) ? static_cast<double>(r) : 0.0, 3);
+    out += formatExact(std::isfinite(r) ? r : 0.0f, 3);
     out += ' ';
   }
   return out;

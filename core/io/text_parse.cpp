@@ -1,6 +1,7 @@
 #include "core/io/text_parse.h"
 
 #include <charconv>
+#include <system_error>
 #include <cmath>
 #include <cstdio>
 
@@ -50,5 +51,24 @@ std::string formatFixed(double value, int decimals) {
 std::string placeOf(const std::string& source, std::size_t line_number) {
   return source + ":" + std::to_string(line_number);
 }
+
+namespace {
+
+template <typename T>
+std::string exactText(T value, int decimals) {
+  std::string fixed = formatFixed(static_cast<double>(value), decimals);
+  T back{};
+  const auto [end, ec] = std::from_chars(fixed.data(), fixed.data() + fixed.size(), back);
+  if (ec == std::errc() && end == fixed.data() + fixed.size() && back == value) return fixed;
+  char buffer[512];
+  const auto written = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+  if (written.ec != std::errc()) return fixed;
+  return std::string(buffer, written.ptr);
+}
+
+}  // namespace
+
+std::string formatExact(double value, int decimals) { return exactText(value, decimals); }
+std::string formatExact(float value, int decimals) { return exactText(value, decimals); }
 
 }  // namespace slamr

@@ -17,6 +17,10 @@ std::optional<long long> parseInteger(std::string_view field);
 
 // printf-style "%.Nf" without iostreams or locale surprises.
 std::string formatFixed(double value, int decimals);
+// "%.Nf" when that reads back as exactly `value`, else the shortest fixed-point text that does: a recorded log
+// must give the estimator the very numbers the live run gave it (the same trajectory to the bit).
+std::string formatExact(double value, int decimals);
+std::string formatExact(float value, int decimals);
 
 // "name:line" for messages.
 std::string placeOf(const std::string& source, std::size_t line_number);

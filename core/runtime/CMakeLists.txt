@@ -4,9 +4,10 @@ add_library(slamr_runtime
   slam_worker.cpp
   slam_worker_host.cpp
   settings_adapter.cpp
+  device_feed.cpp
   log_replay.cpp)
 set_target_properties(slamr_runtime PROPERTIES AUTOMOC ON)
-target_link_libraries(slamr_runtime PUBLIC Qt6::Core slamr_common PRIVATE slamr_warnings)
+target_link_libraries(slamr_runtime PUBLIC Qt6::Core slamr_common slamr_slam slamr_devices PRIVATE slamr_warnings)
 
 slamr_add_qtest(slam_worker_test SOURCES slam_worker_test.cpp LIBS slamr_runtime)
 if(TARGET slamr_slam)

@@ -83,7 +83,7 @@ void LogReplay::run(MeasurementSource source) {
     }
   }
   // Once what is still queued is processed, every snapshot is published, so the view ends complete.
-  QMetaObject::invokeMethod(&m_worker, &SlamWorker::publishWhenIdle, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(&m_worker, &SlamWorker::finishWhenIdle, Qt::QueuedConnection);
   report(source, elapsed_s);
   emit finished(count, m_cancel.load());
 }

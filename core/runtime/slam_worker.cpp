@@ -24,12 +24,14 @@ SlamWorker::SlamWorker(EstimatorFactory factory, const SlamOptions& options,
 SlamWorker::~SlamWorker() = default;
 
 void SlamWorker::adoptEstimator(std::unique_ptr<SlamEstimator> estimator) {
-  m_estimator = std::move(estimator);
-  if (!m_estimator) return;
+  m_runner.reset();
+  if (!estimator) return;
+  m_runner = std::make_unique<EstimatorRunner>(std::move(estimator));
   // Called on the worker thread while it processes; the signal queues the text to whoever listens.
-  m_estimator->setLogSink([this](LogLevel, const std::string& message) {
+  m_runner->estimator().setLogSink([this](LogLevel, const std::string& message) {
     emit warning(QString::fromStdString(message));
   });
+  m_runner->setScanObserver([this](const LaserScan& scan, const ScanUpdate& update) { onScanProcessed(scan, update); });
 }
 
 void SlamWorker::submit(Measurement measurement) {
@@ -68,9 +70,11 @@ void SlamWorker::stop() {
 void SlamWorker::reset(const SlamOptions& options) {
   m_queue.clear();
   adoptEstimator(m_factory(options));
-  m_trajectory.clear();
+  m_corrected.clear();
+  m_corrected_scans = 0;
   m_last_scan.reset();
   m_scans = m_integrated = m_odometry = m_tag_reads = m_bad_inputs = 0;
+  m_tags_published = 0;
   m_map_dirty = m_view_dirty = m_landmarks_dirty = true;
   flush();
 }
@@ -80,14 +84,22 @@ void SlamWorker::flush() {
   publishAll();
 }
 
-void SlamWorker::publishWhenIdle() {
+void SlamWorker::finishInput() {
+  m_finish_when_idle = false;
+  while (auto item = m_queue.pop()) process(*item);
+  if (m_runner) m_runner->finish();
+  publishAll();
+}
+
+void SlamWorker::finishWhenIdle() {
   // Processing goes on batch by batch, with the timers publishing as usual; drain() finishes this.
-  m_publish_when_idle = true;
-  if (m_queue.size() == 0) publishAll();
+  m_finish_when_idle = true;
+  if (m_queue.size() == 0) finishInput();
 }
 
 void SlamWorker::publishAll() {
-  m_publish_when_idle = false;
+  m_finish_when_idle = false;
+  m_corrected_age.invalidate();  // everything published now is the back end's latest
   m_map_dirty = m_view_dirty = m_landmarks_dirty = true;
   publishMap();
   publishView();
@@ -102,7 +114,7 @@ void SlamWorker::drain() {
       m_drain_posted = false;
       // A producer may have pushed between pop() and the store above without posting.
       if (m_queue.size() > 0 && !m_drain_posted.exchange(true)) break;
-      if (m_publish_when_idle) publishAll();
+      if (m_finish_when_idle) finishInput();
       return;
     }
     process(*item);
@@ -111,30 +123,20 @@ void SlamWorker::drain() {
 }
 
 void SlamWorker::process(const Measurement& measurement) {
-  if (!m_estimator) return;
+  if (!m_runner) return;
   m_last_time_s = measurementTime_s(measurement);
-  if (const auto* scan = std::get_if<LaserScan>(&measurement)) {
-    processScan(*scan);
-  } else if (const auto* odometry = std::get_if<OdometryReading>(&measurement)) {
-    m_estimator->addOdometry(*odometry);
-    ++m_odometry;
-  } else if (const auto* read = std::get_if<TagRead>(&measurement)) {
-    m_estimator->addTagRead(*read);
-    ++m_tag_reads;
-    m_landmarks_dirty = true;
-  }
-  m_bad_inputs = m_estimator->badInputs().total();
+  if (std::holds_alternative<LaserScan>(measurement)) ++m_scans;
+  if (std::holds_alternative<OdometryReading>(measurement)) ++m_odometry;
+  if (std::holds_alternative<TagRead>(measurement)) ++m_tag_reads;
+  m_runner->push(measurement);  // the scans it releases come back through onScanProcessed
+  m_bad_inputs = m_runner->estimator().badInputs().total();
 }
 
-void SlamWorker::processScan(const LaserScan& scan) {
-  const ScanUpdate update = m_estimator->addScan(scan);
-  ++m_scans;
-  if (update.rejected) return;  // nothing changed; the warning went out through the estimator's sink
+void SlamWorker::onScanProcessed(const LaserScan& scan, const ScanUpdate& update) {
   if (update.integrated) {
     ++m_integrated;
     m_map_dirty = true;
   }
-  m_trajectory.push_back({update.time_s, update.pose});
   m_last_scan = std::make_shared<const LaserScan>(scan);
   m_last_scan_pose = update.pose;
   m_view_dirty = true;
@@ -143,20 +145,40 @@ void SlamWorker::processScan(const LaserScan& scan) {
 }
 
 void SlamWorker::publishMap() {
-  if (!m_map_dirty || !m_estimator) return;
+  if (!m_map_dirty || !m_runner) return;
   m_map_dirty = false;
-  emit mapUpdated(std::make_shared<const GridSnapshot>(m_estimator->mapSnapshot()));
+  emit mapUpdated(std::make_shared<const GridSnapshot>(m_runner->estimator().mapSnapshot()));
+}
+
+// The back end revises earlier poses (loop closures, tag edges, smoothing): what the canvas draws, File ▸ Export
+// writes and the session stores is the corrected trajectory, as `slamr map` writes. Recomputing it costs a pass
+// over every scan, so it is refreshed at most every corrected_interval_ms, with the online poses appended between.
+std::vector<TrajectoryPoint> SlamWorker::publishedTrajectory() {
+  const auto& online = m_runner->onlinePoses();
+  if (!m_corrected_age.isValid() || m_corrected_age.elapsed() >= m_config.corrected_interval_ms ||
+      m_corrected_scans > online.size()) {
+    m_corrected.clear();
+    for (const auto& [time_s, pose] : m_runner->trajectory()) m_corrected.push_back({time_s, pose});
+    m_corrected_scans = online.size();
+    m_corrected_age.start();
+  }
+  std::vector<TrajectoryPoint> out = m_corrected;
+  for (std::size_t i = m_corrected_scans; i < online.size(); ++i) out.push_back({online[i].first, online[i].second});
+  return out;
 }
 
 void SlamWorker::publishView() {
-  if (m_view_dirty) {
+  if (m_view_dirty && m_runner) {
     m_view_dirty = false;
     if (m_last_scan) emit laserScanUpdated(m_last_scan, m_last_scan_pose);
-    emit trajectoryUpdated(std::make_shared<const std::vector<TrajectoryPoint>>(m_trajectory));
+    emit trajectoryUpdated(std::make_shared<const std::vector<TrajectoryPoint>>(publishedTrajectory()));
   }
-  if (m_landmarks_dirty && m_estimator) {
+  // A tag read reaches the estimator when the runner releases it, not when it was submitted.
+  if (m_runner && m_runner->stats().tag_reads != m_tags_published) m_landmarks_dirty = true;
+  if (m_landmarks_dirty && m_runner) {
+    m_tags_published = m_runner->stats().tag_reads;
     m_landmarks_dirty = false;
-    emit landmarksUpdated(std::make_shared<const std::vector<Landmark>>(m_estimator->landmarks()));
+    emit landmarksUpdated(std::make_shared<const std::vector<Landmark>>(m_runner->estimator().landmarks()));
   }
 }
 

@@ -2,6 +2,7 @@
 // The SLAM estimator on its own thread. Producers hand measurements in through a bounded queue
 // (thread-safe slots, never blocking); the GUI hears back only through queued signals carrying
 // immutable snapshots. The pose goes out at scan rate, the map and the rest at a bounded rate.
+#include <QElapsedTimer>
 #include <QObject>
 
 #include <atomic>
@@ -11,6 +12,7 @@
 
 #include "core/runtime/bounded_measurement_queue.h"
 #include "core/runtime/runtime_types.h"
+#include "core/slam/estimator_runner.h"
 #include "core/slam/slam_estimator.h"
 
 class QTimer;
@@ -22,6 +24,7 @@ struct SlamWorkerConfig {
   int map_interval_ms = 200;    // map snapshots at most 5 Hz
   int view_interval_ms = 100;   // laser scan, trajectory and landmarks at most 10 Hz
   int stats_interval_ms = 500;
+  int corrected_interval_ms = 1000;  // the back end's corrected trajectory at most 1 Hz (online poses between)
   int batch_size = 32;          // measurements processed before timers get a turn
 };
 
@@ -51,7 +54,10 @@ class SlamWorker : public QObject {
   void stop();                                  // stops them; call before the thread quits
   void reset(const slamr::SlamOptions& options);  // new estimator, empty queue and trajectory
   void flush();                                 // process what is queued and publish everything now
-  void publishWhenIdle();                       // publish everything once the queue runs dry
+  // The input has ended (a replay or rebuild finished, the devices stopped): what the runner still holds for
+  // pairing goes to the estimator too, then everything is published. Live data keeps coming otherwise.
+  void finishInput();
+  void finishWhenIdle();                        // finishInput() once the queue runs dry (a replay's end)
 
  signals:
   void poseUpdated(double time_s, slamr::Pose2D pose);
@@ -67,7 +73,8 @@ class SlamWorker : public QObject {
  private:
   void drain();
   void process(const Measurement& measurement);
-  void processScan(const LaserScan& scan);
+  void onScanProcessed(const LaserScan& scan, const ScanUpdate& update);
+  std::vector<TrajectoryPoint> publishedTrajectory();
   void publishMap();
   void publishView();
   void publishStats();
@@ -75,7 +82,7 @@ class SlamWorker : public QObject {
   void adoptEstimator(std::unique_ptr<SlamEstimator> estimator);
 
   EstimatorFactory m_factory;
-  std::unique_ptr<SlamEstimator> m_estimator;
+  std::unique_ptr<EstimatorRunner> m_runner;  // the estimator, fed on the data's own time (estimator_runner.h)
   SlamWorkerConfig m_config;
   BoundedMeasurementQueue m_queue;
   std::atomic<bool> m_drain_posted{false};
@@ -84,13 +91,17 @@ class SlamWorker : public QObject {
   QTimer* m_map_timer = nullptr;
   QTimer* m_view_timer = nullptr;
   QTimer* m_stats_timer = nullptr;
-  std::vector<TrajectoryPoint> m_trajectory;
+  // What the view shows: the back end's corrected poses as of the last refresh, then the online poses since.
+  std::vector<TrajectoryPoint> m_corrected;
+  std::size_t m_corrected_scans = 0;  // online poses the corrected part covers
+  QElapsedTimer m_corrected_age;
   LaserScanPtr m_last_scan;
   Pose2D m_last_scan_pose;
   bool m_map_dirty = false;
   bool m_view_dirty = false;
   bool m_landmarks_dirty = false;
-  bool m_publish_when_idle = false;
+  std::uint64_t m_tags_published = 0;  // tag reads the estimator had when landmarks were last published
+  bool m_finish_when_idle = false;
 
   // Counters read from other threads.
   std::atomic<std::uint64_t> m_scans{0};

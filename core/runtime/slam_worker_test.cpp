@@ -148,7 +148,7 @@ class SlamWorkerTest : public QObject {
     QCOMPARE(worker.stats().scans, std::uint64_t{4});
   }
 
-  void publishWhenIdleSendsTheFinalStateAfterTheQueueDrains() {
+  void finishWhenIdleSendsTheFinalStateAfterTheQueueDrains() {
     FakeEstimator::Shared shared;
     SlamWorkerConfig config;
     config.map_interval_ms = config.view_interval_ms = 3600 * 1000;  // timers never fire during the test
@@ -158,7 +158,7 @@ class SlamWorkerTest : public QObject {
     collector.connectTo(host.worker());
     host.start();
     for (int i = 0; i < 100; ++i) host.worker()->addScan(scanAt(i));
-    QMetaObject::invokeMethod(host.worker(), &SlamWorker::publishWhenIdle, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(host.worker(), &SlamWorker::finishWhenIdle, Qt::QueuedConnection);
     QTRY_VERIFY_WITH_TIMEOUT(!collector.maps.empty(), 10000);
     QTRY_VERIFY_WITH_TIMEOUT(collector.trajectory != nullptr, 10000);
     QCOMPARE(collector.trajectory->size(), std::size_t{100});  // published after the last scan

@@ -15,6 +15,10 @@ add_library(slamr_slam
   scan_history.cpp
   scan_matcher.cpp
   scan_points.cpp
+  estimator_runner.cpp
+  measurement_pairing.cpp
+  measurement_merge.cpp
+  odometry_track.cpp
   slam_r_estimator.cpp
   tag_edges.cpp)
 target_link_libraries(slamr_slam PUBLIC slamr_common PRIVATE slamr_warnings)
@@ -22,6 +26,9 @@ target_link_libraries(slamr_slam PUBLIC slamr_common PRIVATE slamr_warnings)
 slamr_add_gtest(slam_test
   SOURCES
     branch_and_bound_matcher_test.cpp
+    estimator_runner_test.cpp
+    measurement_merge_test.cpp
+    odometry_track_test.cpp
     history_pruning_test.cpp
     input_guard_test.cpp
     loop_closure_report_test.cpp

@@ -388,6 +388,16 @@ double SimDeviceServer::simTime_s() const {
   return m_impl->m_runner.time_s();
 }
 
+Pose2D SimDeviceServer::laserMount() const {
+  std::lock_guard lock(m_impl->m_mutex);
+  return m_impl->m_runner.options().laser.mount;
+}
+
+bool SimDeviceServer::driveFinished() const {
+  std::lock_guard lock(m_impl->m_mutex);
+  return m_impl->m_runner.autopilotFinished();
+}
+
 Pose2D SimDeviceServer::truePose() const {
   std::lock_guard lock(m_impl->m_mutex);
   return m_impl->m_runner.robot().truePose();

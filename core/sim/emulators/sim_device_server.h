@@ -96,6 +96,11 @@ class SimDeviceServer {
 
   double simTime_s() const;
   Pose2D truePose() const;
+  // The drive script has run to its end (always true without one).
+  bool driveFinished() const;
+  // Where the simulated URG sits on the robot: a client must map with this mount, or every turn moves the laser
+  // sideways by the lever arm (16 cm ahead of the centre on the P3-AT: 3 cm a scan in a 2 rad/s turn).
+  Pose2D laserMount() const;
   // Every true pose logged so far (one per SIP cycle, 10 Hz sim time).
   std::vector<GroundTruthSample> groundTruth() const;
   SimDeviceStats stats(SimDevice device) const;

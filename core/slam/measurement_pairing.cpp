@@ -1,0 +1,84 @@
+#include "core/slam/measurement_pairing.h"
+
+#include <cmath>
+
+namespace slamr {
+
+namespace {
+
+bool finitePose(const Pose2D& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.heading_rad); }
+
+}  // namespace
+
+MeasurementPairing::MeasurementPairing(Sink sink, const MeasurementPairingOptions& options)
+    : m_sink(std::move(sink)), m_options(options), m_merge(options.merge), m_odometry(options.odometry) {}
+
+void MeasurementPairing::push(const Measurement& measurement) {
+  if (const auto* odometry = std::get_if<OdometryReading>(&measurement)) {
+    addOdometry(*odometry);
+  } else {
+    const double time_s = measurementTime_s(measurement);
+    // Nothing without a time can be ordered: it goes straight on (the estimator's input guard refuses it).
+    if (!std::isfinite(time_s)) return m_sink(measurement);
+    m_merge.push(keyOf(time_s), measurement);
+  }
+  release(false);
+}
+
+void MeasurementPairing::finish() { release(true); }
+
+void MeasurementPairing::addOdometry(const OdometryReading& reading) {
+  m_sink(reading);  // the estimator's guard counts and reports bad readings; only good ones are paired
+  if (!std::isfinite(reading.time_s) || !finitePose(reading.pose)) return;
+  const double key = keyOf(reading.time_s);
+  if (!m_odometry.add(key, reading)) ++m_stats.odometry_out_of_order;
+  m_merge.noteKey(key);
+}
+
+// A scan without odometry waits for the reading after it, or for the first reading at all (the base may start
+// streaming a moment after the laser), until the data has moved on past the wait: a laser on its own, or a base
+// that stopped sending.
+bool MeasurementPairing::scanMayGo(const KeyedMeasurement& item) const {
+  const auto& scan = std::get<LaserScan>(item.measurement);
+  if (scan.has_odometry || m_odometry.covers(item.key)) return true;
+  return m_merge.horizon() >= item.key + m_options.odometry_wait_s;
+}
+
+void MeasurementPairing::release(bool end_of_data) {
+  for (;;) {
+    const KeyedMeasurement* item = end_of_data ? m_merge.peekAny() : m_merge.peekReleasable();
+    if (!item) return;
+    if (!end_of_data && std::holds_alternative<LaserScan>(item->measurement) && !scanMayGo(*item)) return;
+    Measurement measurement = item->measurement;
+    const double key = item->key;
+    m_merge.pop();
+    handOn(std::move(measurement), key);
+  }
+}
+
+void MeasurementPairing::handOn(Measurement measurement, double key) {
+  if (auto* scan = std::get_if<LaserScan>(&measurement)) {
+    if (!scan->has_odometry) {
+      if (const auto pose = m_odometry.poseAt(key)) {
+        scan->has_odometry = true;
+        scan->odometry_pose = *pose;
+        ++m_stats.scans_paired;
+      } else if (!m_odometry.empty()) {
+        ++m_stats.scans_without_odometry;
+      }
+    }
+    m_odometry.forgetBefore(key);
+    ++m_stats.scans;
+  } else {
+    ++m_stats.tag_reads;
+  }
+  m_sink(measurement);
+}
+
+MeasurementPairingStats MeasurementPairing::stats() const {
+  MeasurementPairingStats s = m_stats;
+  s.late = m_merge.late();
+  return s;
+}
+
+}  // namespace slamr

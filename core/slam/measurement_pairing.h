@@ -1,0 +1,55 @@
+#pragma once
+// Measurements as the estimator must see them, decided on the data's own time, never on arrival: scans and tag
+// reads merged in time order (measurement_merge.h), and a scan that came without odometry given the odometry
+// interpolated at its own time (odometry_track.h), after waiting for the reading that follows it. The same
+// measurements in any arrival interleaving come out the same. Used by the estimator runner and by the recorders
+// that write a live run as a log (so the log holds exactly the scans the estimator saw).
+#include <cstdint>
+#include <functional>
+
+#include "core/slam/measurement_merge.h"
+#include "core/slam/odometry_track.h"
+
+namespace slamr {
+
+struct MeasurementPairingOptions {
+  double odometry_wait_s = 0.5;  // a scan waits this long (in data time) for the odometry reading after it
+  MeasurementMergeOptions merge;
+  OdometryTrackOptions odometry;
+  bool reversed = false;  // the data runs backwards in time (the cycle-closure test's return pass)
+};
+
+struct MeasurementPairingStats {
+  std::uint64_t scans = 0;                   // handed on
+  std::uint64_t tag_reads = 0;               // handed on
+  std::uint64_t scans_paired = 0;            // given the odometry at their own time
+  std::uint64_t scans_without_odometry = 0;  // no reading close enough, though a base is sending
+  std::uint64_t late = 0;                    // arrived after later data of another stream had gone out
+  std::uint64_t odometry_out_of_order = 0;   // readings older than the previous one, left out of the pairing
+};
+
+class MeasurementPairing {
+ public:
+  // Receives every measurement in the order to process it: odometry as it arrives, scans and tag reads merged.
+  using Sink = std::function<void(const Measurement&)>;
+
+  explicit MeasurementPairing(Sink sink, const MeasurementPairingOptions& options = {});
+  void push(const Measurement& measurement);  // arrival order
+  void finish();                              // end of the data: whatever still waits goes on, in order
+  MeasurementPairingStats stats() const;
+
+ private:
+  double keyOf(double time_s) const { return m_options.reversed ? -time_s : time_s; }
+  void addOdometry(const OdometryReading& reading);
+  void release(bool end_of_data);
+  bool scanMayGo(const KeyedMeasurement& item) const;
+  void handOn(Measurement measurement, double key);
+
+  Sink m_sink;
+  MeasurementPairingOptions m_options;
+  MeasurementMerge m_merge;
+  OdometryTrack m_odometry;
+  MeasurementPairingStats m_stats;
+};
+
+}  // namespace slamr

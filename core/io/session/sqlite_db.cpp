@@ -20,6 +20,12 @@ std::string withOsError(sqlite3* db, std::string message) {
   return message;
 }
 
+// "path: what: sqlite message" from the connection `db`.
+std::unexpected<Error> failOn(sqlite3* db, const std::string& path, std::string_view what) {
+  if (!db) return makeError(path + ": " + std::string(what) + ": database closed");
+  return makeError(withOsError(db, path + ": " + std::string(what) + ": " + sqlite3_errmsg(db)));
+}
+
 }  // namespace
 
 Result<SqliteDb> SqliteDb::open(const std::string& path, SqliteOpen mode) {
@@ -69,10 +75,7 @@ Result<void> SqliteDb::exec(const std::string& sql) {
   return {};
 }
 
-std::unexpected<Error> SqliteDb::fail(std::string_view what) const {
-  if (!m_db) return makeError(m_path + ": " + std::string(what) + ": database closed");
-  return makeError(withOsError(m_db, m_path + ": " + std::string(what) + ": " + sqlite3_errmsg(m_db)));
-}
+std::unexpected<Error> SqliteDb::fail(std::string_view what) const { return failOn(m_db, m_path, what); }
 
 Result<Statement> Statement::prepare(const SqliteDb& db, const std::string& sql) {
   sqlite3_stmt* stmt = nullptr;
@@ -80,16 +83,16 @@ Result<Statement> Statement::prepare(const SqliteDb& db, const std::string& sql)
   if (sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK) {
     return db.fail("prepare '" + sql.substr(0, 40) + "'");
   }
-  return Statement(&db, stmt);
+  return Statement(db.path(), stmt);
 }
 
 Statement::Statement(Statement&& other) noexcept
-    : m_db(other.m_db), m_stmt(std::exchange(other.m_stmt, nullptr)) {}
+    : m_path(std::move(other.m_path)), m_stmt(std::exchange(other.m_stmt, nullptr)) {}
 
 Statement& Statement::operator=(Statement&& other) noexcept {
   if (this != &other) {
     sqlite3_finalize(m_stmt);
-    m_db = other.m_db;
+    m_path = std::move(other.m_path);
     m_stmt = std::exchange(other.m_stmt, nullptr);
   }
   return *this;
@@ -115,7 +118,7 @@ Result<bool> Statement::step() {
     sqlite3_reset(m_stmt);
     return false;
   }
-  auto error = m_db->fail("step");  // read the message before reset can touch it
+  auto error = failOn(sqlite3_db_handle(m_stmt), m_path, "step");  // read the message before reset can touch it
   sqlite3_reset(m_stmt);
   return error;
 }

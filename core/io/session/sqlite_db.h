@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "core/common/result.h"
 
@@ -38,6 +39,9 @@ class SqliteDb {
   std::string m_path;
 };
 
+// Borrows the connection itself (sqlite3*, which stays put when its SqliteDb is moved), never the SqliteDb
+// object: a statement prepared before its SqliteDb moves into an owner stays valid. Destroy it before the
+// connection closes.
 class Statement {
  public:
   static Result<Statement> prepare(const SqliteDb& db, const std::string& sql);
@@ -63,8 +67,8 @@ class Statement {
   std::span<const std::uint8_t> columnBlob(int column) const;
 
  private:
-  Statement(const SqliteDb* db, sqlite3_stmt* stmt) : m_db(db), m_stmt(stmt) {}
-  const SqliteDb* m_db = nullptr;
+  Statement(std::string path, sqlite3_stmt* stmt) : m_path(std::move(path)), m_stmt(stmt) {}
+  std::string m_path;  // for messages
   sqlite3_stmt* m_stmt = nullptr;
 };
 

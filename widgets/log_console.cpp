@@ -58,9 +58,4 @@ void LogConsole::flush() {
   m_pending.clear();
 }
 
-void LogConsole::clearLog() {
-  m_pending.clear();
-  m_text->clear();
-}
-
 }  // namespace slamr

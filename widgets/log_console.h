@@ -27,7 +27,6 @@ class LogConsole : public QDockWidget {
  public slots:
   void appendLine(int level, const QString& message);  // level is a slamr::LogLevel
   void flush();
-  void clearLog();
 
  private:
   QPlainTextEdit* m_text = nullptr;

@@ -42,7 +42,6 @@ class ExportController : public QObject {
   bool exportMapPgmYaml(const QString& path);  // and the .yaml beside it
   bool exportTrajectory(const QString& path);
   bool exportTags(const QString& path);
-  bool isBusy() const { return m_thread != nullptr; }
   bool hasMap() const { return m_map != nullptr; }
 
   // Where files are written; the disk by default (tests may inject memory).

@@ -140,8 +140,6 @@ QString SessionController::displayName() const {
   return m_document_path.isEmpty() ? tr("Untitled") : QFileInfo(m_document_path).fileName();
 }
 
-bool SessionController::isRebuilding() const { return m_rebuilding; }
-
 Result<QString> SessionController::newLivePath() const {
   const QString dir = autosaveDir();
   if (!QDir().mkpath(dir)) return std::unexpected(Error{utf8(tr("cannot create the folder %1").arg(dir))});

@@ -80,7 +80,6 @@ class SessionController : public QObject {
   // The view shows a stored map (being rebuilt, or a session without measurements): keep the worker's
   // maps and trajectories off the canvas until this is false.
   bool holdsStoredView() const { return m_holding_view; }
-  bool isRebuilding() const;
   // Devices are starting: true when the worker's state belongs to this session and must be kept
   // (mapping continues); stops a rebuild still running and releases the stored view.
   bool continueMapping();

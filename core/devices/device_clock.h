@@ -10,7 +10,6 @@ class DeviceClock {
  public:
   explicit DeviceClock(double time_scale = 1.0);
   double now_s() const;
-  double timeScale() const { return m_time_scale; }
   // Wall-clock seconds for `host_s` seconds of this clock (timer periods under a time scale).
   double wallSeconds(double host_s) const { return host_s / m_time_scale; }
 

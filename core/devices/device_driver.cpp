@@ -41,7 +41,7 @@ DeviceDriver::~DeviceDriver() = default;
 DeviceStatistics DeviceDriver::statistics() const {
   const protocol::CodecCounters c = codecCounters();
   DeviceStatistics s;
-  s.frames_good = c.good + m_extra_good;
+  s.frames_good = c.good;
   s.frames_bad = c.bad_checksum + c.malformed + c.overflows + m_extra_bad;
   s.skipped_bytes = c.skipped_bytes;
   s.measurements = m_measurements;

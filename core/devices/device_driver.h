@@ -77,7 +77,6 @@ class DeviceDriver : public QObject {
   // Progress (a reply, a measurement): restarts the silence watchdog.
   void kickWatchdog();
   void countMeasurement() { ++m_measurements; }
-  void countGoodFrame() { ++m_extra_good; }
   void countBadFrame() { ++m_extra_bad; }
   double now_s() const { return m_clock.now_s(); }
   bool isOpen() const { return m_port->isOpen(); }
@@ -103,7 +102,6 @@ class DeviceDriver : public QObject {
   bool m_running = false;
   bool m_ever_opened = false;
   std::uint64_t m_measurements = 0;
-  std::uint64_t m_extra_good = 0;
   std::uint64_t m_extra_bad = 0;
   std::uint64_t m_reconnects = 0;
   std::uint64_t m_rate_last_count = 0;

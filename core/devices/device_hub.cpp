@@ -1,6 +1,23 @@
 #include "core/devices/device_hub.h"
 
 namespace slamr::devices {
+namespace {
+
+QString qs(const std::string& text) { return QString::fromStdString(text); }
+
+// "laser: URG-04LX(Hokuyo Automatic Co.,Ltd.), firmware 3.3.00, 682 steps, 20-5600 mm" once the PP reply is in.
+QString describeLaser(const scip2::VersionInfo& version, const scip2::SensorParameters& p) {
+  QString text = QStringLiteral("laser: %1").arg(qs(p.model));
+  if (!version.firmware.empty()) text += QStringLiteral(", firmware %1").arg(qs(version.firmware));
+  return text + QStringLiteral(", %1 steps, %2-%3 mm").arg(p.amax - p.amin + 1).arg(p.dmin_mm).arg(p.dmax_mm);
+}
+
+// "base: Pioneer P3AT-SH "SimP3AT"" once the SYNC2 echo is in.
+QString describeBase(const p2os::RobotIdentity& identity) {
+  return QStringLiteral("base: %1 %2 \"%3\"").arg(qs(identity.robot_class), qs(identity.subclass), qs(identity.name));
+}
+
+}  // namespace
 
 void registerDeviceMetaTypes() {
   static const bool once = [] {
@@ -23,6 +40,11 @@ DeviceHub::DeviceHub(DeviceHubOptions options, QObject* parent)
   if (options.laser) {
     m_laser = std::make_unique<HokuyoDriver>(*options.laser);
     connect(m_laser.get(), &HokuyoDriver::scanReceived, this, &DeviceHub::scanReceived, Qt::QueuedConnection);
+    // On the device thread, where version() is safe to read; the text reaches the log like the driver's own.
+    HokuyoDriver* laser = m_laser.get();
+    connect(laser, &HokuyoDriver::parametersRead, laser, [laser](const scip2::SensorParameters& parameters) {
+      emit laser->logMessage(describeLaser(laser->version(), parameters));
+    });
     wire(m_laser.get());
   }
   if (options.rfid) {
@@ -34,6 +56,9 @@ DeviceHub::DeviceHub(DeviceHubOptions options, QObject* parent)
     m_base = std::make_unique<PioneerDriver>(*options.base);
     connect(m_base.get(), &PioneerDriver::odometryReceived, this, &DeviceHub::odometryReceived,
             Qt::QueuedConnection);
+    PioneerDriver* base = m_base.get();
+    connect(base, &PioneerDriver::identified, base,
+            [base](const p2os::RobotIdentity& identity) { emit base->logMessage(describeBase(identity)); });
     wire(m_base.get());
   }
 }

@@ -345,9 +345,16 @@ class DriversTest : public QObject {
     QSignalSpy scans(&hub, &DeviceHub::scanReceived);
     QSignalSpy odometry(&hub, &DeviceHub::odometryReceived);
     QSignalSpy states(&hub, &DeviceHub::deviceStateChanged);
+    QStringList log;
+    connect(&hub, &DeviceHub::logMessage, this, [&log](const QString& line) { log << line; });
     hub.start();
     QTRY_VERIFY_WITH_TIMEOUT(scans.count() >= 3 && odometry.count() >= 3, 10000);
     QVERIFY(states.count() >= 2);
+    // What the handshakes learnt is shown (the workstation's log console, `slamr record`'s stderr).
+    QVERIFY2(log.contains(QStringLiteral("laser: URG-04LX(Hokuyo Automatic Co.,Ltd.), firmware 3.3.00, 682 steps, "
+                                         "20-5600 mm")),
+             qPrintable(log.join(u'\n')));
+    QVERIFY2(log.contains(QStringLiteral("base: Pioneer P3AT-SH \"FakeBot\"")), qPrintable(log.join(u'\n')));
     hub.setVelocity(0.25, 0.0);
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(robot.linear_mps() - 0.25) < 1e-9, 5000);
     hub.stop();  // stops the robot and closes the session

@@ -5,7 +5,6 @@
 
 #include "core/common/pose2d.h"
 #include "core/common/result.h"
-#include "core/io/file_sink.h"
 
 namespace slamr {
 
@@ -20,7 +19,5 @@ struct PathPlotOptions {
 // PNG bytes of the two paths (either may be empty); start points marked with a circle.
 Result<std::string> plotPathsPng(const std::vector<Pose2D>& solid, const std::vector<Pose2D>& dotted,
                                  const PathPlotOptions& options);
-Result<void> exportPathPlot(const std::vector<Pose2D>& solid, const std::vector<Pose2D>& dotted,
-                            const PathPlotOptions& options, const std::string& png_path, const FileSinkFactory& sinks);
 
 }  // namespace slamr

@@ -4,8 +4,6 @@
 #include <cctype>
 #include <limits>
 
-#include "core/io/file_read.h"
-
 namespace slamr {
 namespace {
 
@@ -93,12 +91,6 @@ Result<cv::Mat> decodePgm(std::string_view bytes, const std::string& source) {
     }
   }
   return grey;
-}
-
-Result<cv::Mat> readPgmFile(const std::string& path) {
-  auto bytes = readFileBytes(path, std::size_t{1} << 33);
-  if (!bytes) return std::unexpected(bytes.error());
-  return decodePgm(*bytes, path);
 }
 
 }  // namespace slamr

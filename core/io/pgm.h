@@ -16,6 +16,5 @@ std::string encodePgm(const cv::Mat& grey, std::string_view comment);
 // Accepts P5 with maxval <= 255 (values are rescaled to 0..255 when maxval < 255). `source` names the
 // file in error messages.
 Result<cv::Mat> decodePgm(std::string_view bytes, const std::string& source);
-Result<cv::Mat> readPgmFile(const std::string& path);
 
 }  // namespace slamr

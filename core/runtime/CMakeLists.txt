@@ -8,10 +8,6 @@ add_library(slamr_runtime
 set_target_properties(slamr_runtime PROPERTIES AUTOMOC ON)
 target_link_libraries(slamr_runtime PUBLIC Qt6::Core slamr_common PRIVATE slamr_warnings)
 
-slamr_add_qtest(slam_worker_test SOURCES slam_worker_test.cpp LIBS slamr_runtime)
-if(TARGET slamr_slam)
-  target_link_libraries(slam_worker_test PRIVATE slamr_slam)
-  target_compile_definitions(slam_worker_test PRIVATE SLAMR_HAVE_SLAM=1)
-endif()
+slamr_add_qtest(slam_worker_test SOURCES slam_worker_test.cpp LIBS slamr_runtime slamr_slam)
 slamr_add_qtest(settings_adapter_test SOURCES settings_adapter_test.cpp LIBS slamr_runtime)
 slamr_add_qtest(log_replay_test SOURCES log_replay_test.cpp LIBS slamr_runtime)

@@ -167,9 +167,6 @@ class SlamWorkerTest : public QObject {
   }
 
   void realEstimatorMapsASyntheticRoom() {
-#ifndef SLAMR_HAVE_SLAM
-    QSKIP("slamr_slam is not built yet");
-#else
     SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
     Collector collector;
     collector.connectTo(host.worker());
@@ -191,16 +188,12 @@ class SlamWorkerTest : public QObject {
     for (double x = 1.9; x <= 2.1; x += map.resolution_m / 2) darkest = std::min<int>(darkest, cellValue(x, 0.0));
     QVERIFY(darkest < GridSnapshot::kUnknown);
     host.stop();
-#endif
   }
 
   // Issue 7: a scan with non-finite geometry and a NaN odometry reading reach the worker. The estimator
   // refuses both, the worker passes its warning on (a signal, once) and counts it; the map equals the map
   // of the same run without them.
   void badInputIsWarnedCountedAndKeptOutOfTheMap() {
-#ifndef SLAMR_HAVE_SLAM
-    QSKIP("slamr_slam is not built yet");
-#else
     SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
     Collector collector;
     collector.connectTo(host.worker());
@@ -229,7 +222,6 @@ class SlamWorkerTest : public QObject {
     QVERIFY2(warnings[1].contains("odometry"), qPrintable(warnings[1]));
     QCOMPARE(host.worker()->stats().bad_inputs, std::uint64_t{2});
     host.stop();
-#endif
   }
 };
 

@@ -74,7 +74,6 @@ class SimWorldRunner {
   void setVelocityCommand(double linear_mps, double angular_radps) { m_robot.command(linear_mps, angular_radps); }
   void pulse() { m_robot.pulse(); }
   void setLaserEnabled(bool enabled) { m_options.laser_enabled = enabled; }
-  void setRfidEnabled(bool enabled) { m_options.rfid_enabled = enabled; }
 
   // A script that drives the robot from its true pose; null removes it.
   void setAutopilot(std::unique_ptr<DriveFollower> follower);

@@ -1,5 +1,5 @@
 #pragma once
-// RFID landmarks: the R term of the paper's state (S, R, M). Filled by the RFID issue; the place is kept now.
+// An RFID landmark: one entry of the R term of the paper's state (S, R, M), kept by RfidLandmarks.
 #include <string>
 
 #include "core/common/pose2d.h"

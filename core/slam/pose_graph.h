@@ -48,7 +48,6 @@ class PoseGraph {
 
   int nodeCount() const { return static_cast<int>(m_nodes.size()); }
   const Pose2D& node(int index) const { return m_nodes[static_cast<std::size_t>(index)]; }
-  void setNode(int index, const Pose2D& pose) { m_nodes[static_cast<std::size_t>(index)] = pose; }
   const std::vector<PoseGraphEdge>& edges() const { return m_edges; }
 
   // Node 0 is held fixed (it defines the map frame). Deterministic.

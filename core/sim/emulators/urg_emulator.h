@@ -37,7 +37,6 @@ class UrgEmulator {
   bool laserOn() const { return m_laser_on; }
   bool streaming() const { return m_stream.has_value(); }
   bool scip2Mode() const { return m_scip2; }
-  bool timeSyncMode() const { return m_time_sync; }
   const protocol::CodecCounters& counters() const { return m_parser.counters(); }
 
  private:

@@ -1,12 +1,22 @@
 # Cross-cutting tests; unit tests live beside the code they test.
-add_test(NAME layering_qt_free
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_qt_free.cmake)
-
-# The checker must catch an offender, or it proves nothing: run it on a planted tree.
-add_test(NAME layering_qt_free_detects_offender
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/qt_leak
+# The layering table of check_qt_free.cmake over the whole tree. The check tells a Qt header's module by the
+# folder that holds it: the one holding QtCore/, QtGui/, ... beside Qt6::Core's own include folder.
+get_target_property(slamr_qt_core_includes Qt6::Core INTERFACE_INCLUDE_DIRECTORIES)
+foreach(dir ${slamr_qt_core_includes})
+  if(dir MATCHES "/QtCore$")
+    get_filename_component(slamr_qt_include_dir "${dir}" DIRECTORY)
+  endif()
+endforeach()
+add_test(NAME layering_dependencies
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DQT_INCLUDE_DIR=${slamr_qt_include_dir}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_qt_free.cmake)
-set_tests_properties(layering_qt_free_detects_offender PROPERTIES WILL_FAIL TRUE)
+
+# The checker must catch offenders (an upward include, Qt in a Qt-free folder, a folder without a row, no files
+# at all, a missing folder) or it proves nothing: run it on planted temporary trees.
+add_test(NAME layering_check_detects_offences
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_qt_free.cmake
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering_trees -DQT_INCLUDE_DIR=${slamr_qt_include_dir}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_test.cmake)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

@@ -27,7 +27,7 @@ set(layering_rules
   "core/sim                | core/common core/slam                                                 |"  # TODO issue 16: types target (core/slam)
   "core/sim/emulators      | core/common core/devices/protocol core/sim                            |"
   "core/runtime            | core/common core/slam QtCore                                          | tests/support QtTest"  # TODO issue 16: types target (core/slam)
-  "widgets                 | core/common core/slam core/io core/runtime QtCore QtGui QtWidgets QtSerialPort | QtTest"
+  "widgets                 | core/common core/slam core/io core/runtime QtCore QtGui QtWidgets QtSerialPort | QtTest"  # TODO issue 16: types target (core/slam)
   "app/slamr               | core/common core/slam core/io core/eval core/sim core/sim/emulators core/devices QtCore |"
   "app/workstation         | core/common core/slam core/io core/io/session core/devices core/sim core/runtime widgets app/slamr QtCore QtGui QtWidgets | tests/support QtTest"
   "fuzz                    | core/common core/slam core/io core/io/session core/eval core/devices/protocol core/sim |"

@@ -18,6 +18,14 @@ add_test(NAME layering_check_detects_offences
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering_trees -DQT_INCLUDE_DIR=${slamr_qt_include_dir}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_test.cmake)
 
+# The C++ lines changed since SLAMR_FORMAT_BASE (default: where the branch left main) follow .clang-format; the
+# self-test proves the check fails on a changed off-style line and ignores untouched ones. Both skip (77) with a
+# message when clang-format or git is missing, or the source is not a git checkout.
+add_test(NAME format_changed_lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh)
+add_test(NAME format_check_detects_offences
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format_test.sh ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(format_changed_lines format_check_detects_offences PROPERTIES SKIP_RETURN_CODE 77)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

@@ -23,7 +23,7 @@ set(layering_rules
   "core/eval               | core/common core/io                                                   |"
   "core/devices/protocol   | core/common                                                           |"
   "core/devices            | core/common core/devices/protocol core/slam QtCore QtSerialPort       | core/devices/testing tests/support QtTest core/eval core/io core/sim core/sim/emulators"  # TODO issue 16: types target (core/slam); tests/ (sim_end_to_end_test.cpp)
-  "core/devices/testing    | core/common core/devices/protocol QtCore                              |"
+  "core/devices/testing    | core/common core/devices/protocol core/sim/emulators QtCore           |"
   "core/sim                | core/common core/slam                                                 |"  # TODO issue 16: types target (core/slam)
   "core/sim/emulators      | core/common core/devices/protocol core/sim                            |"
   "core/runtime            | core/common core/slam QtCore                                          | tests/support QtTest"  # TODO issue 16: types target (core/slam)

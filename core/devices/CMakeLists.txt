@@ -12,12 +12,13 @@ set_target_properties(slamr_devices PROPERTIES AUTOMOC ON)
 target_link_libraries(slamr_devices PUBLIC slamr_protocol slamr_common Qt6::Core Qt6::SerialPort
                       PRIVATE slamr_warnings)
 
-# In-test fake devices on pseudo-terminals, answering with the device-side codecs.
+# In-test fake devices on pseudo-terminals, answering with the device-side codecs; the pseudo-terminal pair is
+# the simulator's (core/sim/emulators, configured after this folder: CMake resolves the target at generation).
 add_library(slamr_devices_testing STATIC
   testing/pty_port.cpp
   testing/fake_devices.cpp)
 set_target_properties(slamr_devices_testing PROPERTIES AUTOMOC ON)
-target_link_libraries(slamr_devices_testing PUBLIC slamr_protocol Qt6::Core PRIVATE slamr_warnings)
+target_link_libraries(slamr_devices_testing PUBLIC slamr_protocol slamr_sim_emulators Qt6::Core PRIVATE slamr_warnings)
 
 slamr_add_qtest(devices_test SOURCES drivers_test.cpp LIBS slamr_devices slamr_devices_testing)
 

@@ -1,11 +1,11 @@
 #include "core/devices/testing/pty_port.h"
 
 #include <fcntl.h>
-#include <termios.h>
 #include <unistd.h>
 
-#include <cstdlib>
-#include <cstdio>
+#include <string>
+#include <string_view>
+#include <utility>
 
 namespace slamr::devices::testing {
 
@@ -15,31 +15,19 @@ PtyPort::~PtyPort() { unplug(); }
 
 bool PtyPort::plug() {
   if (plugged()) return true;
-  const int master = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
-  if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0) {
-    if (master >= 0) ::close(master);
-    return false;
-  }
-  const char* slave_name = ptsname(master);
-  const int slave = slave_name ? ::open(slave_name, O_RDWR | O_NOCTTY | O_NONBLOCK) : -1;
-  if (slave < 0) {
-    ::close(master);
-    return false;
-  }
-  termios tio{};
-  tcgetattr(slave, &tio);
-  cfmakeraw(&tio);  // no echo, no CR→LF: ID-12 frames and P2OS bytes pass untouched
-  tcsetattr(slave, TCSANOW, &tio);
+  auto pty = sim::PtyPort::open();  // raw on both ends, close-on-exec, ptsname_r
+  if (!pty) return false;
+  const int slave = ::open(pty->slavePath().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (slave < 0) return false;
   const QByteArray link = m_link_path.toLocal8Bit();
   ::unlink(link.constData());
-  if (::symlink(slave_name, link.constData()) != 0) {
+  if (::symlink(pty->slavePath().c_str(), link.constData()) != 0) {
     ::close(slave);
-    ::close(master);
     return false;
   }
-  m_master = master;
+  m_pty = std::move(*pty);
   m_slave = slave;
-  m_notifier = new QSocketNotifier(m_master, QSocketNotifier::Read, this);
+  m_notifier = new QSocketNotifier(m_pty.masterFd(), QSocketNotifier::Read, this);
   connect(m_notifier, &QSocketNotifier::activated, this, &PtyPort::onReadable);
   return true;
 }
@@ -50,9 +38,8 @@ void PtyPort::unplug() {
   m_notifier = nullptr;
   ::unlink(m_link_path.toLocal8Bit().constData());
   ::close(m_slave);
-  ::close(m_master);
   m_slave = -1;
-  m_master = -1;
+  m_pty.close();
 }
 
 void PtyPort::setFaults(double corrupt_fraction, double garbage_probability, std::uint64_t seed) {
@@ -80,17 +67,13 @@ bool PtyPort::writeFrame(const QByteArray& bytes) {
     out.append(c);
   }
   // Non-blocking: when the client does not read, the pty buffer fills and the rest is dropped.
-  const ssize_t written = ::write(m_master, out.constData(), static_cast<size_t>(out.size()));
-  return intact && written == out.size();
+  const std::size_t written = m_pty.write(std::string_view(out.constData(), static_cast<std::size_t>(out.size())));
+  return intact && written == static_cast<std::size_t>(out.size());
 }
 
 void PtyPort::onReadable() {
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = ::read(m_master, buffer, sizeof buffer);
-    if (n <= 0) break;
-    emit received(QByteArray(buffer, static_cast<qsizetype>(n)));
-  }
+  const std::string bytes = m_pty.readAvailable();
+  if (!bytes.empty()) emit received(QByteArray(bytes.data(), static_cast<qsizetype>(bytes.size())));
 }
 
 }  // namespace slamr::devices::testing

@@ -1,8 +1,9 @@
 #pragma once
 // Test fake: the device end of a pseudo-terminal, reachable by the driver through a stable symlink.
-// plug() makes a new pty pair (raw slave, a slave descriptor kept open so the master never sees EIO),
-// unplug() closes it so the driver's descriptor hangs up, as a USB device pulled out. Writes never block
-// (output nobody reads is dropped). Fault hooks corrupt bytes and insert garbage.
+// plug() makes a new pty pair with the simulator's sim::PtyPort (raw, close-on-exec) and keeps a slave
+// descriptor open so the master never sees EIO; unplug() closes both so the driver's descriptor hangs up,
+// as a USB device pulled out. Writes never block (output nobody reads is dropped). Fault hooks corrupt
+// bytes and insert garbage.
 #include <cstdint>
 #include <random>
 
@@ -10,6 +11,8 @@
 #include <QObject>
 #include <QSocketNotifier>
 #include <QString>
+
+#include "core/sim/emulators/pty_port.h"
 
 namespace slamr::devices::testing {
 
@@ -22,7 +25,7 @@ class PtyPort final : public QObject {
 
   bool plug();
   void unplug();
-  bool plugged() const { return m_master >= 0; }
+  bool plugged() const { return m_pty.isOpen(); }
   QString path() const { return m_link_path; }
 
   // Each byte written is changed (XOR with a random non-zero value) with this chance; each frame is
@@ -39,7 +42,7 @@ class PtyPort final : public QObject {
   void onReadable();
 
   QString m_link_path;
-  int m_master = -1;
+  sim::PtyPort m_pty;
   int m_slave = -1;
   QSocketNotifier* m_notifier = nullptr;
   double m_corrupt_fraction = 0.0;

@@ -23,7 +23,8 @@ function(expect_check name expect)
   execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${WORK_DIR}/${name} -DQT_INCLUDE_DIR=${QT_INCLUDE_DIR}
                           -P ${CHECK}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  set(text "${out}${err}")
+  # CMake wraps long messages: compare with every run of white space as one space.
+  string(REGEX REPLACE "[ \t\r\n]+" " " text "${out}${err}")
   if(expect STREQUAL "PASS")
     if(NOT rc EQUAL 0)
       set(failures "${failures}\n${name}: expected to pass, failed:\n${text}" PARENT_SCOPE)

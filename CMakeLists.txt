@@ -19,7 +19,7 @@ set(SLAMR_DATASETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/datasets"
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets SerialPort Test LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Svg Widgets SerialPort Test LinguistTools)
 find_package(GTest REQUIRED)
 
 # Include paths are written from the repository root so layering shows in every include.

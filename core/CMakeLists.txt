@@ -6,3 +6,7 @@ foreach(dir ${SLAMR_CORE_DIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The picture renderer (Qt Gui) sits on io; added with it, so build folders configured before it existed get it too.
+if("io" IN_LIST SLAMR_CORE_DIRS)
+  add_subdirectory(render)
+endif()

@@ -4,7 +4,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <source>Export map as PNG</source>
+        <source>Export map as PNG or SVG</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -21,6 +21,10 @@
     </message>
     <message>
         <source>Scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Automatic (for printing)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -275,7 +279,7 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Map as &amp;PNG…</source>
+        <source>Map as &amp;PNG or SVG…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -344,7 +348,7 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Export map as PNG</source>
+        <source>Export map as PNG or SVG</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -373,6 +377,30 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>Tag tables (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RFID tag</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>map SVG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SLAM-R map, %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

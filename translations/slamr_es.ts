@@ -4,8 +4,8 @@
 <context>
     <name>QObject</name>
     <message>
-        <source>Export map as PNG</source>
-        <translation>Exportar mapa como PNG</translation>
+        <source>Export map as PNG or SVG</source>
+        <translation>Exportar mapa como PNG o SVG</translation>
     </message>
     <message>
         <source>With tag labels</source>
@@ -22,6 +22,10 @@
     <message>
         <source>Scale</source>
         <translation>Escala</translation>
+    </message>
+    <message>
+        <source>Automatic (for printing)</source>
+        <translation>Automática (para imprimir)</translation>
     </message>
 </context>
 <context>
@@ -277,8 +281,8 @@ Recover the session from %2?</source>
         <translation>E&amp;xportar</translation>
     </message>
     <message>
-        <source>Map as &amp;PNG…</source>
-        <translation>Mapa como &amp;PNG…</translation>
+        <source>Map as &amp;PNG or SVG…</source>
+        <translation>Mapa como &amp;PNG o SVG…</translation>
     </message>
     <message>
         <source>Map as P&amp;GM + YAML…</source>
@@ -347,8 +351,8 @@ Recover the session from %2?</source>
 %2</translation>
     </message>
     <message>
-        <source>Export map as PNG</source>
-        <translation>Exportar mapa como PNG</translation>
+        <source>Export map as PNG or SVG</source>
+        <translation>Exportar mapa como PNG o SVG</translation>
     </message>
     <message>
         <source>PNG images (*.png)</source>
@@ -377,6 +381,30 @@ Recover the session from %2?</source>
     <message>
         <source>Tag tables (*.csv)</source>
         <translation>Tablas de etiquetas (*.csv)</translation>
+    </message>
+    <message>
+        <source>robot path</source>
+        <translation>trayectoria del robot</translation>
+    </message>
+    <message>
+        <source>RFID tag</source>
+        <translation>etiqueta RFID</translation>
+    </message>
+    <message>
+        <source>cell</source>
+        <translation>celda</translation>
+    </message>
+    <message>
+        <source>map SVG</source>
+        <translation>el mapa SVG</translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation>Dibujos SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>SLAM-R map, %1</source>
+        <translation>Mapa SLAM-R, %1</translation>
     </message>
 </context>
 <context>

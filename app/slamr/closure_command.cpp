@@ -20,10 +20,13 @@ const char* kClosureUsage =
     "       slamr closure --world NAME|FILE --drive NAME|FILE -o DIR [options]\n"
     "The paper's cycle-closure test: the readings forward, then reversed, through the same algorithm; prints the\n"
     "distance (mm) between the forward start and the reversed end, and writes DIR/closure.txt, closure.png\n"
-    "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml/.png and tags.csv.\n"
+    "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml, map.png/.svg (labelled) and tags.csv.\n"
     "With --world the run is simulated in-process and scored against ground truth (ATE of the forward and backward\n"
     "runs and of the raw odometry, tag position error).\n"
     "  --sim-seed N\tnoise seed of the simulated run (default 1)\n";
+
+// closure.png is for printing: larger than the workstation's on-screen plot.
+constexpr int kPrintedPlotPx = 1400;
 
 int fail(const std::string& reason) {
   std::fprintf(stderr, "slamr closure: %s\n", reason.c_str());
@@ -40,7 +43,7 @@ Result<void> writeOutputs(const std::string& dir, const ClosureResult& r, const 
   if (auto w = writeWholeFile(sinks, (base / "closure.txt").string(), describeClosure(r)); !w) return w;
   if (auto w = exportTrajectory(r.forward, (base / "forward.txt").string(), sinks); !w) return w;
   if (auto w = exportTrajectory(r.backward, (base / "backward.txt").string(), sinks); !w) return w;
-  auto plot = plotClosurePng(r, title);
+  auto plot = plotClosurePng(r, title, kPrintedPlotPx);
   if (!plot) return std::unexpected(plot.error());
   if (auto w = writeWholeFile(sinks, (base / "closure.png").string(), *plot); !w) return w;
   if (auto w = exportMapPgmYaml(r.map, (base / "map.pgm").string(), sinks); !w) return w;
@@ -50,7 +53,7 @@ Result<void> writeOutputs(const std::string& dir, const ClosureResult& r, const 
       if (auto w = writeCarmenLog(**sink, input.measurements, {}, carmen); !w) return w;
     }
   }
-  return writeTagOutputs(dir, r.map, r.forward, tagTable(r.landmarks, names));
+  return writeTagOutputs(dir, r.map, r.forward, tagTable(r.landmarks, names), title + ": map of the forward run");
 }
 
 }  // namespace
@@ -79,7 +82,7 @@ int runClosureCommand(const Args& words) {
     const auto drive = args->value("--drive");
     if (!drive) return fail("--world needs --drive NAME|FILE");
     input = simulatedClosureInput(*world, *drive, static_cast<std::uint64_t>(*seed), &names);
-    title = *world;
+    title = std::filesystem::path(*world).filename().string();  // a world given as a file: its name, not its folder
   } else if (args->positional.size() == 1) {
     input = loggedClosureInput(args->positional[0], [](LogLevel level, const std::string& m) {
       if (level >= LogLevel::Warning) std::fprintf(stderr, "%s\n", m.c_str());

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "app/slamr/estimator_feed.h"
-#include "core/io/path_plot.h"
+#include "core/render/path_plot.h"
 #include "core/slam/slam_estimator.h"
 #include "core/slam/slam_r_estimator.h"
 
@@ -134,8 +134,12 @@ Result<std::string> plotClosurePng(const ClosureResult& r, const std::string& ti
   char heading[160];
   std::snprintf(heading, sizeof heading, "%s: cycle closure %.2f mm over %zu readings", title.c_str(),
                 1000.0 * r.closure_error_m, r.readings);
-  return plotPathsPng(posesOf(r.forward), posesOf(r.backward),
-                      PathPlotOptions{size_px, 50, heading, "forward", "backward (reversed replay)"});
+  render::PathPlotOptions options;
+  options.size_px = size_px;
+  options.title = heading;
+  options.solid_label = "forward";
+  options.dotted_label = "backward (reversed replay)";
+  return render::plotPathsPng(posesOf(r.forward), posesOf(r.backward), options);
 }
 
 std::string describeClosure(const ClosureResult& r) {

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "app/slamr/commands.h"
@@ -12,12 +13,17 @@ namespace {
 
 const char* kMapUsage =
     "usage: slamr map LOG -o DIR [options]\n"
-    "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png and DIR/trajectory.txt.\n"
+    "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png, DIR/map.svg and DIR/trajectory.txt.\n"
     "  -o DIR\toutput folder (created)\n"
     "  -q\tno progress on stderr\n"
     "  --range-max X\ttreat readings at or above X m as no-return (default: from the log, at most 80)\n"
     "  --odometry-only\twrite the raw odometry as the trajectory (the accuracy floor)\n"
     "  --tags FILE\ttag table (CSV: id,name,...) naming the tags in DIR/tags.csv and map.png\n";
+
+// "intel.clf: SLAM-R map" for the pictures' title band.
+std::string mapTitle(const std::string& log_path) {
+  return std::filesystem::path(log_path).filename().string() + ": SLAM-R map";
+}
 
 int fail(const std::string& reason) {
   std::fprintf(stderr, "slamr map: %s\n", reason.c_str());
@@ -64,7 +70,7 @@ int runMapCommand(const Args& words) {
                           });
   progress.finish();
   if (!result) return fail(result.error().message);
-  if (auto written = writeMapOutputs(*out_dir, *result, names); !written) return fail(written.error().message);
+  if (auto written = writeMapOutputs(*out_dir, *result, names, mapTitle(args->positional[0])); !written) return fail(written.error().message);
   if (!quiet) {
     const double rtf = result->wall_s > 0.0 ? result->data_duration_s / result->wall_s : 0.0;
     std::fprintf(stderr, "%zu scans, %.1f s of data in %.2f s (%.0fx real time); map %dx%d cells; %s\n",

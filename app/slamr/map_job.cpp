@@ -59,17 +59,20 @@ Result<MapJobResult> runMapJob(const std::string& log_path, const MapJobOptions&
   return result;
 }
 
-Result<void> writeMapOutputs(const std::string& dir, const MapJobResult& result, const TagNames& names) {
+Result<void> writeMapOutputs(const std::string& dir, const MapJobResult& result, const TagNames& names,
+                             const std::string& title) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return makeError("cannot create " + dir + ": " + ec.message());
   const FileSinkFactory sinks = diskSinkFactory();
   const std::filesystem::path base(dir);
   if (auto r = exportMapPgmYaml(result.map, (base / "map.pgm").string(), sinks); !r) return r;
-  if (auto r = exportMapPng(result.map, (base / "map.png").string(), sinks); !r) return r;
   if (auto r = exportTrajectory(result.trajectory, (base / "trajectory.txt").string(), sinks); !r) return r;
-  if (result.landmarks.empty() && names.empty()) return {};
-  return writeTagOutputs(dir, result.map, result.trajectory, tagTable(result.landmarks, names));
+  if (!result.landmarks.empty() || !names.empty())
+    return writeTagOutputs(dir, result.map, result.trajectory, tagTable(result.landmarks, names), title);
+  if (!result.trajectory.empty()) return writeMapPictures(dir, result.map, result.trajectory, {}, title);
+  // Nothing to draw on it: the plain grey map (the PGM's pixels).
+  return exportMapPng(result.map, (base / "map.png").string(), sinks);
 }
 
 }  // namespace slamr::cli

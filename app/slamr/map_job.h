@@ -43,8 +43,10 @@ struct MapJobOptions {
 Result<MapJobResult> runMapJob(const std::string& log_path, const MapJobOptions& options, const LogSink& log,
                                const MapJobProgress& progress);
 
-// Writes DIR/map.pgm, DIR/map.yaml, DIR/map.png and DIR/trajectory.txt (creating DIR); with tags (read or named)
-// also DIR/tags.csv, and map.png then shows the trajectory and the labelled tags.
-Result<void> writeMapOutputs(const std::string& dir, const MapJobResult& result, const TagNames& names = {});
+// Writes DIR/map.pgm, DIR/map.yaml, DIR/trajectory.txt and DIR/map.png (creating DIR). With a trajectory map.png is
+// the rendered map (cropped, the trajectory, a scale bar, titled title) and DIR/map.svg the same picture; with tags
+// (read or named) also DIR/tags.csv, and the pictures label the tags.
+Result<void> writeMapOutputs(const std::string& dir, const MapJobResult& result, const TagNames& names = {},
+                             const std::string& title = {});
 
 }  // namespace slamr::cli

@@ -2,7 +2,8 @@
 
 #include <filesystem>
 
-#include "core/io/map_export.h"
+#include "core/render/map_render.h"
+#include "core/render/text_environment.h"
 
 namespace slamr::cli {
 
@@ -20,20 +21,30 @@ std::vector<TagRecord> tagTable(const std::vector<Landmark>& landmarks, const Ta
   return table;
 }
 
-Result<void> writeTagOutputs(const std::string& dir, const GridSnapshot& map, const std::vector<TimedPose>& trajectory,
-                             const std::vector<TagRecord>& table) {
+Result<void> writeMapPictures(const std::string& dir, const GridSnapshot& map, const std::vector<TimedPose>& trajectory,
+                              const std::vector<TagRecord>& table, const std::string& title) {
+  // The command line has no application: one offscreen QGuiApplication serves both pictures (fonts need it).
+  const render::TextEnvironment text;
+  if (auto ok = text.ready(); !ok) return ok;
+  render::MapPicture picture;
+  picture.title = title;
+  for (const auto& p : trajectory) picture.trajectory.push_back(p.pose);
+  for (const TagRecord& t : table) {
+    if (t.has_position) picture.labels.push_back({t.x_m, t.y_m, t.label()});
+  }
   const FileSinkFactory sinks = diskSinkFactory();
   const std::filesystem::path base(dir);
-  if (auto r = writeWholeFile(sinks, (base / "tags.csv").string(), formatTagCsv(table)); !r) return r;
-  MapOverlay overlay;
-  for (const auto& p : trajectory) overlay.trajectory.push_back(p.pose);
-  for (const TagRecord& t : table) {
-    if (t.has_position) overlay.labels.push_back({t.x_m, t.y_m, t.label()});
+  for (const char* name : {"map.png", "map.svg"}) {
+    if (auto r = render::exportMapPicture(map, picture, {}, (base / name).string(), sinks); !r) return r;
   }
-  MapRenderOptions render;
-  // Small rooms get more pixels per cell so labels stay legible.
-  render.scale = map.width_cells < 300 ? 4 : (map.width_cells < 800 ? 2 : 1);
-  return exportRenderedPng(map, overlay, render, (base / "map.png").string(), sinks);
+  return {};
+}
+
+Result<void> writeTagOutputs(const std::string& dir, const GridSnapshot& map, const std::vector<TimedPose>& trajectory,
+                             const std::vector<TagRecord>& table, const std::string& title) {
+  const std::filesystem::path base(dir);
+  if (auto r = writeWholeFile(diskSinkFactory(), (base / "tags.csv").string(), formatTagCsv(table)); !r) return r;
+  return writeMapPictures(dir, map, trajectory, table, title);
 }
 
 }  // namespace slamr::cli

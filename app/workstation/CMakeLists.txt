@@ -20,7 +20,7 @@ add_library(slamr_workstation_ui STATIC
   recent_files.cpp
   session_menu.cpp)
 set_target_properties(slamr_workstation_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_slam slamr_io slamr_session slamr_devices slamr_sim_world PRIVATE slamr_warnings)
+target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_slam slamr_io slamr_render slamr_session slamr_devices slamr_sim_world PRIVATE slamr_warnings)
 # Evaluate ▸ Cycle-closure test reuses `slamr closure`'s job.
 target_link_libraries(slamr_workstation_ui PUBLIC slamr_cli)
 

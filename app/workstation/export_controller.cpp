@@ -1,6 +1,7 @@
 #include "app/workstation/export_controller.h"
 
 #include <QCheckBox>
+#include <QDateTime>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -33,19 +34,21 @@ struct AskingScope {
   bool& m_flag;
 };
 
-// The PNG options dialog; false when cancelled. The choices are remembered in settings.
+// The map picture's options dialog; false when cancelled. The choices are remembered in settings.
 bool askMapPngOptions(QWidget* parent, QSettings& settings, MapPngOptions& options) {
   QDialog dialog(parent);
-  dialog.setWindowTitle(QObject::tr("Export map as PNG"));
+  dialog.setWindowTitle(QObject::tr("Export map as PNG or SVG"));
   auto* form = new QFormLayout(&dialog);
   auto* labels = new QCheckBox(QObject::tr("With tag labels"));
   labels->setChecked(settings.value(QStringLiteral("export/png_labels"), true).toBool());
   auto* path = new QCheckBox(QObject::tr("With the trajectory"));
   path->setChecked(settings.value(QStringLiteral("export/png_trajectory"), true).toBool());
   auto* scale = new QSpinBox;
-  scale->setRange(1, 8);
+  scale->setRange(0, 16);
+  scale->setSpecialValueText(QObject::tr("Automatic (for printing)"));
   scale->setSuffix(QObject::tr(" px per cell"));
-  scale->setValue(settings.value(QStringLiteral("export/png_scale"), 2).toInt());
+  // A key of its own: the old key's default (2 px per cell) would otherwise hide the automatic size.
+  scale->setValue(settings.value(QStringLiteral("export/picture_px_per_cell"), 0).toInt());
   form->addRow(labels);
   form->addRow(path);
   form->addRow(QObject::tr("Scale"), scale);
@@ -54,12 +57,16 @@ bool askMapPngOptions(QWidget* parent, QSettings& settings, MapPngOptions& optio
   QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
   QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
   if (dialog.exec() != QDialog::Accepted) return false;
-  options = {labels->isChecked(), path->isChecked(), scale->value()};
+  options.with_labels = labels->isChecked();
+  options.with_trajectory = path->isChecked();
+  options.scale = scale->value();
   settings.setValue(QStringLiteral("export/png_labels"), options.with_labels);
   settings.setValue(QStringLiteral("export/png_trajectory"), options.with_trajectory);
-  settings.setValue(QStringLiteral("export/png_scale"), options.scale);
+  settings.setValue(QStringLiteral("export/picture_px_per_cell"), options.scale);
   return true;
 }
+
+bool isSvgPath(const QString& path) { return path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive); }
 
 }  // namespace
 
@@ -79,7 +86,7 @@ void ExportController::connectWorker(SlamWorker& worker) {
 void ExportController::addMenu(QMenu& file_menu) {
   QMenu* menu = file_menu.addMenu(tr("E&xport"));
   menu->setObjectName(QStringLiteral("exportMenu"));
-  menu->addAction(tr("Map as &PNG…"), this, &ExportController::exportMapPngWithDialog);
+  menu->addAction(tr("Map as &PNG or SVG…"), this, &ExportController::exportMapPngWithDialog);
   menu->addAction(tr("Map as P&GM + YAML…"), this, &ExportController::exportMapPgmYamlWithDialog);
   menu->addAction(tr("&Trajectory…"), this, &ExportController::exportTrajectoryWithDialog);
   menu->addAction(tr("Tags as &CSV…"), this, &ExportController::exportTagsWithDialog);
@@ -92,7 +99,10 @@ bool ExportController::exportMapPng(const QString& path, const MapPngOptions& op
   const std::vector<TagRecord> tags = tagRecordsOf(m_tags.entries());
   const std::string target = path.toStdString();
   const FileSinkFactory sinks = m_sinks;
-  return start(path, tr("map PNG"), [=] { return writeMapPng(*map, *trajectory, tags, options, target, sinks); });
+  MapPngOptions drawn = options;
+  drawn.legend = {tr("robot path").toStdString(), tr("RFID tag").toStdString(), tr("cell").toStdString()};
+  return start(path, isSvgPath(path) ? tr("map SVG") : tr("map PNG"),
+               [=] { return writeMapPng(*map, *trajectory, tags, drawn, target, sinks); });
 }
 
 bool ExportController::exportMapPgmYaml(const QString& path) {
@@ -169,9 +179,11 @@ void ExportController::onThreadFinished() {
   emit exportFinished(m_path, false, error);
 }
 
-QString ExportController::askPath(const QString& title, const QString& file_name, const QString& filter) {
+QString ExportController::askPath(const QString& title, const QString& file_name, const QString& filter,
+                                  QString* selected_filter) {
   const QString dir = m_settings.value(QLatin1String(kLastDirKey), QDir::homePath()).toString();
-  const QString path = QFileDialog::getSaveFileName(m_window, title, QDir(dir).filePath(file_name), filter);
+  const QString path =
+      QFileDialog::getSaveFileName(m_window, title, QDir(dir).filePath(file_name), filter, selected_filter);
   if (!path.isEmpty()) m_settings.setValue(QLatin1String(kLastDirKey), QFileInfo(path).absolutePath());
   return path;
 }
@@ -181,8 +193,16 @@ void ExportController::exportMapPngWithDialog() {
   if (!m_map) return void(refuse(tr("Export: there is no map yet")));
   MapPngOptions options;
   if (!askMapPngOptions(m_window, m_settings, options)) return;
-  const QString path = askPath(tr("Export map as PNG"), QStringLiteral("map.png"), tr("PNG images (*.png)"));
-  if (!path.isEmpty()) exportMapPng(path, options);
+  const QString png_filter = tr("PNG images (*.png)"), svg_filter = tr("SVG drawings (*.svg)");
+  QString filter = png_filter;
+  QString path = askPath(tr("Export map as PNG or SVG"), QStringLiteral("map.png"), png_filter + QStringLiteral(";;") + svg_filter,
+                         &filter);
+  if (path.isEmpty()) return;
+  // A name typed without an extension gets the one of the chosen filter.
+  if (QFileInfo(path).suffix().isEmpty()) path += filter == svg_filter ? QStringLiteral(".svg") : QStringLiteral(".png");
+  options.title = tr("SLAM-R map, %1").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
+                      .toStdString();
+  exportMapPng(path, options);
 }
 
 void ExportController::exportMapPgmYamlWithDialog() {

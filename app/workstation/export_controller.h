@@ -38,7 +38,7 @@ class ExportController : public QObject {
 
   // Without dialogs (tests, scripts): start writing and return true, or false (with a message) when there is
   // nothing to export or an export is still running. exportFinished tells how it ended.
-  bool exportMapPng(const QString& path, const MapPngOptions& options);
+  bool exportMapPng(const QString& path, const MapPngOptions& options);  // SVG when path ends in .svg
   bool exportMapPgmYaml(const QString& path);  // and the .yaml beside it
   bool exportTrajectory(const QString& path);
   bool exportTags(const QString& path);
@@ -65,7 +65,8 @@ class ExportController : public QObject {
   bool start(const QString& path, const QString& what, Work work);
   void onThreadFinished();
   bool refuse(const QString& text);
-  QString askPath(const QString& title, const QString& file_name, const QString& filter);
+  QString askPath(const QString& title, const QString& file_name, const QString& filter,
+                  QString* selected_filter = nullptr);
 
   TagTableModel& m_tags;
   QSettings& m_settings;

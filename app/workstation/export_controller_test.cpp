@@ -120,28 +120,48 @@ class ExportControllerTest : public QObject {
     QCOMPARE(loaded->grid.width_cells, map->width_cells);
   }
 
-  void pngHasTheMapSizeTimesTheScale() {
+  // The picture is core/render's labelled map: the grid (all of it is known here) plus a 0.5 m margin, scaled,
+  // between a title band and a legend; the labels and the path are drawn in colour, a plain export has none.
+  void pictureIsTheCroppedMapTimesTheScaleBetweenItsBands() {
     const QString plain = m_dir.filePath("plain.png"), drawn = m_dir.filePath("drawn.png");
     QSignalSpy done(m_exporter.get(), &ExportController::exportFinished);
-    QVERIFY(m_exporter->exportMapPng(plain, MapPngOptions{false, false, 1}));
+    QVERIFY(m_exporter->exportMapPng(plain, MapPngOptions{false, false, 1, {}, {}}));
     QVERIFY(waitFinished(done));
-    QVERIFY(m_exporter->exportMapPng(drawn, MapPngOptions{true, true, 3}));
+    QVERIFY(m_exporter->exportMapPng(drawn, MapPngOptions{true, true, 3, {}, {}}));
     QVERIFY(done.count() == 2 || done.wait(20000));
     QVERIFY(done.at(0).at(1).toBool() && done.at(1).at(1).toBool());
 
     const QImage a(plain, "PNG"), b(drawn, "PNG");
-    QCOMPARE(a.size(), QSize(37, 23));
-    QCOMPARE(b.size(), QSize(3 * 37, 3 * 23));
-    // Without an overlay the PNG is the grey map; with one, something is drawn in colour.
-    const GridSnapshotPtr map = testMap();
-    QCOMPARE(qGray(a.pixel(5, 22)), int(greyOfCell(map->at(5, 0))));
-    bool coloured = false;
-    for (int y = 0; y < b.height() && !coloured; ++y)
-      for (int x = 0; x < b.width() && !coloured; ++x) {
-        const QRgb p = b.pixel(x, y);
-        coloured = qRed(p) != qGreen(p) || qGreen(p) != qBlue(p);
-      }
-    QVERIFY(coloured);
+    QVERIFY(!a.isNull() && !b.isNull());
+    const int margin_cells = 10;  // 0.5 m at 5 cm
+    QCOMPARE(b.height() - a.height(), (3 - 1) * (23 + 2 * margin_cells));
+    QVERIFY(a.width() >= 37 + 2 * margin_cells);
+    QCOMPARE(a.dotsPerMeterX(), 7874);  // 200 dpi, for printing
+    const auto colouredPixels = [](const QImage& image) {
+      int n = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+          const QRgb p = image.pixel(x, y);
+          n += std::abs(qRed(p) - qBlue(p)) > 60;
+        }
+      return n;
+    };
+    QCOMPARE(colouredPixels(a), 0);
+    QVERIFY(colouredPixels(b) > 50);
+  }
+
+  void svgExportKeepsTheTagNamesAsText() {
+    const QString svg = m_dir.filePath("drawn.svg");
+    QSignalSpy done(m_exporter.get(), &ExportController::exportFinished);
+    QVERIFY(m_exporter->exportMapPng(svg, MapPngOptions{}));
+    QVERIFY(waitFinished(done));
+    QVERIFY2(done.at(0).at(1).toBool(), qPrintable(done.at(0).at(2).toString()));
+    QFile file(svg);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray text = file.readAll();
+    QVERIFY(text.contains("<svg"));
+    QVERIFY(text.contains("Kitchen, &quot;main&quot; door") || text.contains("Kitchen, \"main\" door"));
+    QVERIFY(text.contains("04FFEE0011"));  // an unnamed tag shows its ID
   }
 
   void trajectoryReadsBackToTheSamePoses() {

@@ -44,19 +44,21 @@ std::vector<TimedPose> timedPosesOf(const std::vector<TrajectoryPoint>& trajecto
 Result<void> writeMapPng(const GridSnapshot& map, const std::vector<TrajectoryPoint>& trajectory,
                          const std::vector<TagRecord>& tags, const MapPngOptions& options, const std::string& path,
                          const FileSinkFactory& sinks) {
-  if (options.scale < 1 || options.scale > 16) return makeError(path + ": the PNG scale must be 1 to 16");
-  MapOverlay overlay;
+  if (options.scale < 0 || options.scale > 16) return makeError(path + ": the PNG scale must be 1 to 16 (0: automatic)");
+  render::MapPicture picture;
+  picture.title = options.title;
+  picture.legend = options.legend;
   if (options.with_trajectory) {
-    for (const TrajectoryPoint& p : trajectory) overlay.trajectory.push_back(p.pose);
+    for (const TrajectoryPoint& p : trajectory) picture.trajectory.push_back(p.pose);
   }
   if (options.with_labels) {
     for (const TagRecord& t : tags) {
-      if (t.has_position) overlay.labels.push_back({t.x_m, t.y_m, t.label()});
+      if (t.has_position) picture.labels.push_back({t.x_m, t.y_m, t.label()});
     }
   }
-  MapRenderOptions render;
-  render.scale = options.scale;
-  return exportRenderedPng(map, overlay, render, path, sinks);
+  render::MapRenderOptions render;
+  render.px_per_cell = options.scale;
+  return render::exportMapPicture(map, picture, render, path, sinks);
 }
 
 Result<void> writeMapPgmYaml(const GridSnapshot& map, const std::string& path, const FileSinkFactory& sinks) {

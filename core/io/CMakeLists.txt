@@ -15,7 +15,6 @@ add_library(slamr_io STATIC
   map_export.cpp
   trajectory_io.cpp
   tag_csv.cpp
-  path_plot.cpp
 )
 target_link_libraries(slamr_io PUBLIC slamr_common ${OpenCV_LIBS} PRIVATE slamr_warnings)
 
@@ -29,7 +28,6 @@ slamr_add_gtest(io_test
     file_sink_test.cpp
     map_export_test.cpp
     map_yaml_test.cpp
-    path_plot_test.cpp
     pgm_test.cpp
     trajectory_io_test.cpp
     tag_csv_test.cpp

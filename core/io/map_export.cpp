@@ -53,12 +53,6 @@ Result<void> exportMapPng(const GridSnapshot& grid, const std::string& png_path,
   return writePng(gridToGrey(grid), png_path, sinks);
 }
 
-Result<void> exportRenderedPng(const GridSnapshot& grid, const MapOverlay& overlay, const MapRenderOptions& options,
-                               const std::string& png_path, const FileSinkFactory& sinks) {
-  if (auto ok = checkGrid(grid, png_path); !ok) return ok;
-  return writePng(renderMap(grid, overlay, options), png_path, sinks);
-}
-
 Result<LoadedMap> loadMapYaml(const std::string& yaml_path) {
   auto text = readFileBytes(yaml_path, kMaxYamlBytes);
   if (!text) return std::unexpected(text.error());

@@ -1,5 +1,5 @@
 #pragma once
-// Map export: PGM + map_server YAML, greyscale PNG, and a rendered colour PNG with an overlay.
+// Map export: PGM + map_server YAML and a greyscale PNG (the labelled picture is core/render/map_render.h).
 // Everything goes through a FileSinkFactory, so tests run in memory and real files appear atomically.
 #include <string>
 
@@ -18,9 +18,6 @@ std::string yamlPathFor(const std::string& pgm_path);
 Result<void> exportMapPgmYaml(const GridSnapshot& grid, const std::string& pgm_path, const FileSinkFactory& sinks);
 // Greyscale PNG (same pixels as the PGM).
 Result<void> exportMapPng(const GridSnapshot& grid, const std::string& png_path, const FileSinkFactory& sinks);
-// Colour PNG of renderMap(grid, overlay, options).
-Result<void> exportRenderedPng(const GridSnapshot& grid, const MapOverlay& overlay, const MapRenderOptions& options,
-                               const std::string& png_path, const FileSinkFactory& sinks);
 
 struct LoadedMap {
   GridSnapshot grid;

@@ -121,27 +121,5 @@ TEST(MapExport, EmptyGridIsAnError) {
   EXPECT_TRUE(store.files().empty());
 }
 
-TEST(MapRender, DrawsTrajectoryAndLabels) {
-  GridSnapshot grid;
-  grid.width_cells = grid.height_cells = 40;
-  grid.resolution_m = 0.1;
-  grid.cells.assign(1600, GridSnapshot::kFree);
-  MapOverlay overlay;
-  overlay.trajectory = {{0.5, 0.5, 0}, {3.5, 0.5, 0}};
-  overlay.labels = {{2.0, 3.0, "tag 1"}};
-  MapRenderOptions options;
-  options.scale = 2;
-  const cv::Mat bgr = renderMap(grid, overlay, options);
-  ASSERT_EQ(bgr.type(), CV_8UC3);
-  ASSERT_EQ(bgr.rows, 80);
-  // Trajectory along y = 0.5 m: image row (40 - 5) * 2 = 70; the middle of the segment is coloured.
-  const cv::Vec3b on_path = bgr.at<cv::Vec3b>(70, 40);
-  EXPECT_NE(on_path, cv::Vec3b(255, 255, 255));
-  EXPECT_GT(on_path[0], on_path[2]);  // blue-ish trajectory
-  const cv::Vec3b marker = bgr.at<cv::Vec3b>((40 - 30) * 2, 20 * 2);
-  EXPECT_GT(marker[2], marker[0]);  // red-ish label marker at (2, 3)
-  EXPECT_EQ(bgr.at<cv::Vec3b>(2, 78), cv::Vec3b(255, 255, 255));  // far from both: untouched
-}
-
 }  // namespace
 }  // namespace slamr

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
-
 namespace slamr {
 
 MapGeometry geometryOf(const GridSnapshot& grid) {
@@ -62,34 +60,6 @@ GridSnapshot greyToGrid(const cv::Mat& grey, const MapGeometry& geometry) {
           cellOfGrey(in[col]);
   }
   return grid;
-}
-
-cv::Mat renderMap(const GridSnapshot& grid, const MapOverlay& overlay, const MapRenderOptions& options) {
-  const cv::Mat grey = gridToGrey(grid);
-  if (grey.empty()) return {};
-  const int scale = std::clamp(options.scale, 1, 16);
-  cv::Mat bgr;
-  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  if (scale > 1) cv::resize(bgr, bgr, cv::Size(), scale, scale, cv::INTER_NEAREST);
-  const MapGeometry g = geometryOf(grid);
-  const auto toPixel = [&](double x_m, double y_m) {
-    const cv::Point2d p = worldToImage(g, x_m, y_m) * static_cast<double>(scale);
-    return cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
-  };
-  if (overlay.trajectory.size() >= 2) {
-    std::vector<cv::Point> points;
-    points.reserve(overlay.trajectory.size());
-    for (const Pose2D& pose : overlay.trajectory) points.push_back(toPixel(pose.x_m, pose.y_m));
-    cv::polylines(bgr, points, false, options.trajectory_bgr, options.line_thickness_px, cv::LINE_AA);
-  }
-  for (const auto& label : overlay.labels) {
-    const cv::Point p = toPixel(label.x_m, label.y_m);
-    cv::circle(bgr, p, std::max(2, 2 * scale), options.label_bgr, cv::FILLED, cv::LINE_AA);
-    if (!label.text.empty())
-      cv::putText(bgr, label.text, p + cv::Point(4 + scale, -4), cv::FONT_HERSHEY_SIMPLEX, options.font_scale,
-                  options.label_bgr, 1, cv::LINE_AA);
-  }
-  return bgr;
 }
 
 }  // namespace slamr

@@ -1,11 +1,9 @@
 #pragma once
-// The occupancy grid as an image: grey levels, world <-> pixel geometry, and a colour rendering with a
-// trajectory and labelled markers (RFID tags). Image row 0 is the top, i.e. the highest world y;
+// The occupancy grid as an image: grey levels and world <-> pixel geometry (the labelled picture with the
+// trajectory and tags is core/render's). Image row 0 is the top, i.e. the highest world y;
 // grid row 0 is the lowest y, so rows are flipped here and only here.
 #include <cstdint>
 #include <optional>
-#include <string>
-#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -47,26 +45,5 @@ std::uint16_t cellOfGrey(std::uint8_t grey);
 cv::Mat gridToGrey(const GridSnapshot& grid);
 // The inverse; the geometry gives resolution and origin.
 GridSnapshot greyToGrid(const cv::Mat& grey, const MapGeometry& geometry);
-
-struct MapOverlay {
-  std::vector<Pose2D> trajectory;
-  struct Label {
-    double x_m = 0.0;
-    double y_m = 0.0;
-    std::string text;
-  };
-  std::vector<Label> labels;
-};
-
-struct MapRenderOptions {
-  int scale = 1;  // each cell becomes scale x scale pixels
-  cv::Scalar trajectory_bgr{255, 96, 0};
-  cv::Scalar label_bgr{0, 0, 220};
-  int line_thickness_px = 1;
-  double font_scale = 0.4;
-};
-
-// CV_8UC3 BGR: the grey map with the overlay drawn on it.
-cv::Mat renderMap(const GridSnapshot& grid, const MapOverlay& overlay, const MapRenderOptions& options = {});
 
 }  // namespace slamr

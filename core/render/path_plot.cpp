@@ -78,7 +78,7 @@ PathPlotLayout planPathPlot(const std::vector<Pose2D>& solid, const std::vector<
   PathPlotLayout layout;
   const int size = std::max(200, o.size_px);
   layout.title_px = std::max(12, size / 40);
-  layout.legend_px = std::max(10, size / 50);
+  layout.legend_px = std::max(10, size / 60);
   const int pad = int(std::lround(0.8 * layout.legend_px));
   const int title_h = o.title.empty() ? 0 : int(std::ceil(1.3 * layout.title_px));
   const int legend_h = int(std::ceil(1.6 * layout.legend_px));

@@ -87,7 +87,7 @@ class PathPlotTest : public QObject {
       const QImage image = decode(*png);
       QCOMPARE(image.width(), 800);
       QVERIFY(image.height() < 800);
-      QVERIFY(image.height() > 100);  // the bands, the margins, plus the 0.1 m of y
+      QVERIFY(image.height() > 2 * PathPlotOptions{}.margin_px + 20);  // the margins, the legend, the 0.1 m of y
     }
   }
 

@@ -6,12 +6,13 @@ namespace slamr::render {
 
 namespace {
 
-// QGuiApplication keeps references to argc and argv for its lifetime.
-int g_argc = 3;
+// QGuiApplication keeps references to argc and argv for its lifetime, and removes the options it read from them,
+// so both are set again before each application is made.
+int g_argc = 0;
 char g_name[] = "slamr";
 char g_platform_flag[] = "-platform";
 char g_platform[] = "offscreen";  // no display needed, and fonts still come from fontconfig
-char* g_argv[] = {g_name, g_platform_flag, g_platform, nullptr};
+char* g_argv[4] = {};
 
 }  // namespace
 
@@ -22,6 +23,10 @@ TextEnvironment::TextEnvironment() {
   }
   if (QCoreApplication::instance()) return;
   g_argc = 3;
+  g_argv[0] = g_name;
+  g_argv[1] = g_platform_flag;
+  g_argv[2] = g_platform;
+  g_argv[3] = nullptr;
   m_app = std::make_unique<QGuiApplication>(g_argc, g_argv);
   m_ready = true;
 }

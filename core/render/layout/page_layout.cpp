@@ -5,11 +5,18 @@
 
 namespace slamr::render {
 
+namespace {
+
+// Up to whole pixels, but a hair over (a size computed back from a scale) is rounding, not a pixel more.
+int wholePixels(double px) { return int(std::ceil(px - 1e-6)); }
+
+}  // namespace
+
 PageBands stackBands(double body_w_px, double body_h_px, double title_h_px, double legend_h_px,
                      double legend_min_w_px, double pad_px) {
   PageBands page;
   const double inner_w = std::max(body_w_px, legend_min_w_px);
-  page.width_px = int(std::ceil(inner_w + 2 * pad_px));
+  page.width_px = wholePixels(inner_w + 2 * pad_px);
   double y = pad_px;
   page.title = {pad_px, y, inner_w, title_h_px};
   y += title_h_px + (title_h_px > 0 ? pad_px : 0.0);
@@ -18,7 +25,7 @@ PageBands stackBands(double body_w_px, double body_h_px, double title_h_px, doub
   y += body_h_px + pad_px;
   page.legend = {pad_px, y, inner_w, legend_h_px};
   y += legend_h_px + (legend_h_px > 0 ? pad_px : 0.0);
-  page.height_px = int(std::ceil(y));
+  page.height_px = wholePixels(y);
   return page;
 }
 

@@ -10,6 +10,7 @@
 #include "app/slamr/tag_outputs.h"
 #include "core/io/carmen_writer.h"
 #include "core/io/map_export.h"
+#include "core/io/tag_csv.h"
 
 namespace slamr::cli {
 
@@ -20,10 +21,12 @@ const char* kClosureUsage =
     "       slamr closure --world NAME|FILE --drive NAME|FILE -o DIR [options]\n"
     "The paper's cycle-closure test: the readings forward, then reversed, through the same algorithm; prints the\n"
     "distance (mm) between the forward start and the reversed end, and writes DIR/closure.txt, closure.png\n"
-    "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml, map.png/.svg (labelled) and tags.csv.\n"
+    "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml, map.png/.svg (labelled) and\n"
+    "tags.csv.\n"
     "With --world the run is simulated in-process and scored against ground truth (ATE of the forward and backward\n"
     "runs and of the raw odometry, tag position error).\n"
-    "  --sim-seed N\tnoise seed of the simulated run (default 1)\n";
+    "  --sim-seed N\tnoise seed of the simulated run (default 1)\n"
+    "  --tags FILE\ttag table (CSV: id,name,...) naming the tags in DIR/tags.csv and the map (over a world's names)\n";
 
 // closure.png is for printing: larger than the workstation's on-screen plot.
 constexpr int kPrintedPlotPx = 1400;
@@ -59,7 +62,7 @@ Result<void> writeOutputs(const std::string& dir, const ClosureResult& r, const 
 }  // namespace
 
 int runClosureCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed"}, {"-h", "--help"}};
+  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed", "--tags"}, {"-h", "--help"}};
   addSlamOptionArgs(spec);
   auto args = parseArgs(words, spec);
   if (!args) return fail(args.error().message + " (see slamr closure --help)");
@@ -82,7 +85,7 @@ int runClosureCommand(const Args& words) {
     const auto drive = args->value("--drive");
     if (!drive) return fail("--world needs --drive NAME|FILE");
     input = simulatedClosureInput(*world, *drive, static_cast<std::uint64_t>(*seed), &names);
-    title = std::filesystem::path(*world).filename().string();  // a world given as a file: its name, not its folder
+    title = std::filesystem::path(*world).stem().string();  // a world given as a file: its name, not its folder
   } else if (args->positional.size() == 1) {
     input = loggedClosureInput(args->positional[0], [](LogLevel level, const std::string& m) {
       if (level >= LogLevel::Warning) std::fprintf(stderr, "%s\n", m.c_str());
@@ -90,6 +93,15 @@ int runClosureCommand(const Args& words) {
     title = std::filesystem::path(args->positional[0]).filename().string();
   }
   if (!input) return fail(input.error().message);
+  if (const auto tags_path = args->value("--tags")) {
+    auto table = readTagCsvFile(*tags_path, [](LogLevel level, const std::string& m) {
+      if (level >= LogLevel::Warning) std::fprintf(stderr, "%s\n", m.c_str());
+    });
+    if (!table) return fail(table.error().message);
+    for (const TagRecord& t : *table) {
+      if (!t.name.empty()) names[t.tag_id] = t.name;
+    }
+  }
   auto result = runClosure(*input, *options);
   if (!result) return fail(result.error().message);
   if (auto w = writeOutputs(*out_dir, *result, *input, names, title); !w) return fail(w.error().message);

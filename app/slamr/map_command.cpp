@@ -70,7 +70,8 @@ int runMapCommand(const Args& words) {
                           });
   progress.finish();
   if (!result) return fail(result.error().message);
-  if (auto written = writeMapOutputs(*out_dir, *result, names, mapTitle(args->positional[0])); !written) return fail(written.error().message);
+  if (auto written = writeMapOutputs(*out_dir, *result, names, mapTitle(args->positional[0])); !written)
+    return fail(written.error().message);
   if (!quiet) {
     const double rtf = result->wall_s > 0.0 ? result->data_duration_s / result->wall_s : 0.0;
     std::fprintf(stderr, "%zu scans, %.1f s of data in %.2f s (%.0fx real time); map %dx%d cells; %s\n",

@@ -195,11 +195,12 @@ void ExportController::exportMapPngWithDialog() {
   if (!askMapPngOptions(m_window, m_settings, options)) return;
   const QString png_filter = tr("PNG images (*.png)"), svg_filter = tr("SVG drawings (*.svg)");
   QString filter = png_filter;
-  QString path = askPath(tr("Export map as PNG or SVG"), QStringLiteral("map.png"), png_filter + QStringLiteral(";;") + svg_filter,
-                         &filter);
+  QString path = askPath(tr("Export map as PNG or SVG"), QStringLiteral("map.png"),
+                         png_filter + QStringLiteral(";;") + svg_filter, &filter);
   if (path.isEmpty()) return;
   // A name typed without an extension gets the one of the chosen filter.
-  if (QFileInfo(path).suffix().isEmpty()) path += filter == svg_filter ? QStringLiteral(".svg") : QStringLiteral(".png");
+  if (QFileInfo(path).suffix().isEmpty())
+    path += filter == svg_filter ? QStringLiteral(".svg") : QStringLiteral(".png");
   options.title = tr("SLAM-R map, %1").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
                       .toStdString();
   exportMapPng(path, options);

@@ -44,7 +44,8 @@ std::vector<TimedPose> timedPosesOf(const std::vector<TrajectoryPoint>& trajecto
 Result<void> writeMapPng(const GridSnapshot& map, const std::vector<TrajectoryPoint>& trajectory,
                          const std::vector<TagRecord>& tags, const MapPngOptions& options, const std::string& path,
                          const FileSinkFactory& sinks) {
-  if (options.scale < 0 || options.scale > 16) return makeError(path + ": the PNG scale must be 1 to 16 (0: automatic)");
+  if (options.scale < 0 || options.scale > 16)
+    return makeError(path + ": the PNG scale must be 1 to 16 (0: automatic)");
   render::MapPicture picture;
   picture.title = options.title;
   picture.legend = options.legend;

@@ -35,7 +35,8 @@ PictureFormat pictureFormatOf(const std::string& path) {
 }
 
 Result<std::string> renderMapPng(const GridSnapshot& grid, const MapPicture& picture, const MapRenderOptions& options) {
-  return renderWith(grid, picture, options, [](QSize size, const PaintFunction& paint) { return paintPng(size, paint); });
+  return renderWith(grid, picture, options,
+                    [](QSize size, const PaintFunction& paint) { return paintPng(size, paint); });
 }
 
 Result<std::string> renderMapSvg(const GridSnapshot& grid, const MapPicture& picture, const MapRenderOptions& options) {

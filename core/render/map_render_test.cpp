@@ -117,7 +117,8 @@ class MapRenderTest : public QObject {
   }
 
   void svgKeepsTheUtf8Text() {
-    const MapPicture picture = pictureWith({{3.0, 4.0, "cajón"}, {4.0, 4.2, "estantería"}, {3.5, 3.2, "Café planta"}});
+    const MapPicture picture =
+        pictureWith({{3.0, 4.0, "cajón"}, {4.0, 4.2, "estantería"}, {3.5, 3.2, "Café planta"}});
     auto svg = renderMapSvg(roomGrid(), picture, {});
     QVERIFY2(svg, svg ? "" : svg.error().message.c_str());
     QVERIFY(svg->find("<svg") != std::string::npos);

@@ -122,11 +122,12 @@ Result<MapScene> planMapScene(const GridSnapshot& grid, const MapPicture& pictur
   s.label_font = renderFont(pxOfPoints(kLabelPt));
   s.legend_font = renderFont(pxOfPoints(kLegendPt));
   s.marker_radius_px = 0.3 * s.label_font.pixelSize();
-  s.line_width_px = std::max(2.0, 0.11 * s.label_font.pixelSize());
+  s.line_width_px = std::max(2.0, 0.14 * s.label_font.pixelSize());
   s.label_pad_px = 0.25 * s.label_font.pixelSize();
   s.map_image = cropImage(grid, s.crop);
 
-  const double body_w = double(s.crop.widthCells()) * s.px_per_cell, body_h = double(s.crop.heightCells()) * s.px_per_cell;
+  const double body_w = double(s.crop.widthCells()) * s.px_per_cell;
+  const double body_h = double(s.crop.heightCells()) * s.px_per_cell;
   s.page.body = {0, 0, body_w, body_h};  // the legend's scale bar reads the body's width
   const double legend_w = layoutLegend(s, picture, grid);
   const double title_w = s.title.isEmpty() ? 0.0 : QFontMetricsF(s.title_font).horizontalAdvance(s.title);

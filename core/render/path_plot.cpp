@@ -110,9 +110,13 @@ void paintGrid(QPainter& p, const PathPlotLayout& l) {
   const WorldFrame& f = l.frame;
   const double step = gridStep_m(f.px_per_m);
   p.setPen(QPen(kGridColour, 1.0));
-  const double x0 = f.min_x_m + (b.x - f.left_px) / f.px_per_m, y0 = f.min_y_m - (b.bottom() - f.bottom_px) / f.px_per_m;
-  for (double x = std::ceil(x0 / step) * step; f.toX(x) <= b.right(); x += step) p.drawLine(QPointF(f.toX(x), b.y), QPointF(f.toX(x), b.bottom()));
-  for (double y = std::ceil(y0 / step) * step; f.toY(y) >= b.y; y += step) p.drawLine(QPointF(b.x, f.toY(y)), QPointF(b.right(), f.toY(y)));
+  // The world point at the body's lower-left corner, where the grid lines start.
+  const double x0 = f.min_x_m + (b.x - f.left_px) / f.px_per_m;
+  const double y0 = f.min_y_m - (b.bottom() - f.bottom_px) / f.px_per_m;
+  for (double x = std::ceil(x0 / step) * step; f.toX(x) <= b.right(); x += step)
+    p.drawLine(QPointF(f.toX(x), b.y), QPointF(f.toX(x), b.bottom()));
+  for (double y = std::ceil(y0 / step) * step; f.toY(y) >= b.y; y += step)
+    p.drawLine(QPointF(b.x, f.toY(y)), QPointF(b.right(), f.toY(y)));
   p.setPen(QPen(kLabelBorder, 1.0));
   p.setBrush(Qt::NoBrush);
   p.drawRect(QRectF(b.x, b.y, b.w, b.h));

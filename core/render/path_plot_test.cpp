@@ -33,7 +33,8 @@ std::vector<Pose2D> odometryOf(const std::string& log) {
   auto reader = CarmenReader::open(log, {}, {});
   if (!reader) return poses;
   while (auto m = reader->next()) {
-    if (const auto* scan = std::get_if<LaserScan>(&*m); scan && scan->has_odometry) poses.push_back(scan->odometry_pose);
+    const auto* scan = std::get_if<LaserScan>(&*m);
+    if (scan && scan->has_odometry) poses.push_back(scan->odometry_pose);
   }
   return poses;
 }

@@ -38,7 +38,8 @@ std::optional<CellBox> knownCellBox(const GridSnapshot& grid, const std::vector<
     const double col = std::floor((p.x_m - grid.origin_x_m) / grid.resolution_m);
     const double row = std::floor((p.y_m - grid.origin_y_m) / grid.resolution_m);
     // Only points on the grid: a stray pose kilometres away must not shrink the map to a dot.
-    if (col >= 0 && row >= 0 && col < grid.width_cells && row < grid.height_cells) include(box, any, int(col), int(row));
+    const bool on_grid = col >= 0 && row >= 0 && col < grid.width_cells && row < grid.height_cells;
+    if (on_grid) include(box, any, int(col), int(row));
   }
   if (!any) return std::nullopt;
   const int margin = std::max(0, int(std::ceil(margin_m / grid.resolution_m - 1e-9)));

@@ -97,7 +97,8 @@ class LiveAgreementTest : public QObject {
     QVERIFY2(live.has_value(), live ? "" : live.error().message.c_str());
     QCOMPARE(live->ground_truth.size(), live->trajectory.size());
     QCOMPARE(live->ground_truth.front().time_s, live->trajectory.front().time_s);
-    QCOMPARE(live->ground_truth.front().pose, live->trajectory.front().pose);
+    const Pose2D first_gap = relativePose(live->trajectory.front().pose, live->ground_truth.front().pose);
+    QVERIFY(first_gap.translationNorm_m() < 1e-9 && std::abs(first_gap.heading_rad) < 1e-9);
     std::vector<Pose2D> estimate, truth;
     for (std::size_t i = 0; i < live->trajectory.size(); ++i) {
       estimate.push_back(live->trajectory[i].pose);

@@ -62,20 +62,24 @@ int runLiveCommand(const Args& words) {
   if (!max_time || !(*max_time > 0.0)) return fail("--max-time must be positive (seconds)");
   options.max_sim_s = *max_time;
 
-  int argc = 1;
-  char name[] = "slamr";
-  char* argv[] = {name, nullptr};
-  QCoreApplication app(argc, argv);
   const bool quiet = args->has("-q");
-  auto result = runLive(options, [quiet](double sim_s, const WorkerStats& stats) {
-    if (quiet) return;
-    std::fprintf(stderr, "\rslamr live: %.1f s simulated, %llu scans, queue %zu, dropped %llu   ", sim_s,
-                 static_cast<unsigned long long>(stats.scans), stats.queued,
-                 static_cast<unsigned long long>(stats.dropped));
-  });
+  Result<LiveResult> result = makeError("not run");
+  {
+    int argc = 1;
+    char name[] = "slamr";
+    char* argv[] = {name, nullptr};
+    QCoreApplication app(argc, argv);  // the drivers' and the worker's event loops; gone before the pictures
+    result = runLive(options, [quiet](double sim_s, const WorkerStats& stats) {
+      if (quiet) return;
+      std::fprintf(stderr, "\rslamr live: %.1f s simulated, %llu scans, queue %zu, dropped %llu   ", sim_s,
+                   static_cast<unsigned long long>(stats.scans), stats.queued,
+                   static_cast<unsigned long long>(stats.dropped));
+    });
+  }
   if (!quiet) std::fprintf(stderr, "\n");
   if (!result) return fail(result.error().message);
   if (auto w = writeLiveOutputs(*out_dir, *result, options.slam); !w) return fail(w.error().message);
+  if (auto w = writeLivePictures(*out_dir, *result, options.world + ": live map"); !w) return fail(w.error().message);
   std::printf("live run: %zu poses over %.1f s simulated in %.1f s wall; %llu measurements, %llu dropped by the "
               "worker's queue\n",
               result->trajectory.size(), result->sim_s, result->wall_s,

@@ -15,6 +15,7 @@
 #include "core/io/carmen_writer.h"
 #include "core/io/map_export.h"
 #include "core/io/session/session_writer.h"
+#include "core/io/tag_csv.h"
 #include "core/runtime/device_feed.h"
 #include "core/runtime/slam_worker_host.h"
 #include "core/sim/emulators/sim_device_server.h"
@@ -200,7 +201,11 @@ Result<void> writeLiveOutputs(const std::string& dir, const LiveResult& r, const
   if (auto w = (*session)->setOptions(options); !w) return w;
   if (auto w = (*session)->close(); !w) return w;
   if (tags.empty()) return {};
-  return writeTagOutputs(dir, r.map, r.trajectory, tags);
+  return writeWholeFile(sinks, (base / "tags.csv").string(), formatTagCsv(tags));
+}
+
+Result<void> writeLivePictures(const std::string& dir, const LiveResult& r, const std::string& title) {
+  return writeMapPictures(dir, r.map, r.trajectory, tagTable(r.landmarks, r.names), title);
 }
 
 }  // namespace slamr::cli

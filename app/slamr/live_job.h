@@ -48,7 +48,9 @@ using LiveProgress = std::function<void(double sim_s, const WorkerStats& stats)>
 // Needs a QCoreApplication; runs its event loop until the drive ends.
 Result<LiveResult> runLive(const LiveOptions& options, const LiveProgress& progress = {});
 
-// DIR/trajectory.txt, ground_truth.txt, recording.clf, session.slamr, map.pgm/.yaml/.png, tags.csv.
+// DIR/trajectory.txt, ground_truth.txt, recording.clf, session.slamr, map.pgm/.yaml, a grey map.png, tags.csv.
 Result<void> writeLiveOutputs(const std::string& dir, const LiveResult& result, const SlamOptions& options);
+// DIR/map.png and map.svg labelled (the renderer needs its own Gui application: call with no Qt application alive).
+Result<void> writeLivePictures(const std::string& dir, const LiveResult& result, const std::string& title);
 
 }  // namespace slamr::cli

@@ -60,9 +60,10 @@ struct WorkerView {
   TrajectoryPtr trajectory;
 };
 
-// Processes everything queued and waits for the published snapshots to reach this thread.
+// The stream fed so far has ended: everything queued and held for pairing is processed, then the published
+// snapshots reach this thread.
 void settle(SlamWorker& worker) {
-  QMetaObject::invokeMethod(&worker, &SlamWorker::flush, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(&worker, &SlamWorker::finishInput, Qt::BlockingQueuedConnection);
   QTest::qWait(300);  // queued signals and the 100 ms snapshot timer
 }
 

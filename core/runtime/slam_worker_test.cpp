@@ -6,6 +6,7 @@
 #include "tests/support/qt_core_test_main.h"
 #include <QThread>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -119,6 +120,8 @@ class SlamWorkerTest : public QObject {
     collector.connectTo(host.worker());
     host.start();
     for (int i = 0; i < 10; ++i) host.worker()->addScan(scanAt(i));
+    // The runner holds the newest scans until no earlier tag read can come (estimator_runner.h): the input ends here.
+    QMetaObject::invokeMethod(host.worker(), &SlamWorker::finishInput, Qt::QueuedConnection);
 
     QTRY_COMPARE_WITH_TIMEOUT(collector.pose_times_s.size(), std::size_t{10}, 10000);
     QTRY_VERIFY_WITH_TIMEOUT(!collector.maps.empty(), 10000);
@@ -142,7 +145,7 @@ class SlamWorkerTest : public QObject {
     for (int i = 0; i < 10; ++i) worker.addScan(scanAt(i));
     QCOMPARE(worker.stats().dropped, std::uint64_t{6});
     QCOMPARE(worker.stats().queued, std::size_t{4});
-    worker.flush();
+    worker.finishInput();
     QCOMPARE(shared.scan_times_s, (std::vector<double>{6, 7, 8, 9}));
     QCOMPARE(worker.stats().queued, std::size_t{0});
     QCOMPARE(worker.stats().scans, std::uint64_t{4});
@@ -172,7 +175,7 @@ class SlamWorkerTest : public QObject {
     collector.connectTo(host.worker());
     host.start();
     for (int i = 0; i < 20; ++i) host.worker()->addScan(roomScan(0.1 * i, 0.02 * i));
-    QMetaObject::invokeMethod(host.worker(), &SlamWorker::flush, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(host.worker(), &SlamWorker::finishInput, Qt::QueuedConnection);
     QTRY_COMPARE_WITH_TIMEOUT(collector.pose_times_s.size(), std::size_t{20}, 20000);
     QTRY_VERIFY_WITH_TIMEOUT(!collector.maps.empty(), 20000);
     const GridSnapshot& map = *collector.maps.back();
@@ -212,14 +215,19 @@ class SlamWorkerTest : public QObject {
         host.worker()->addOdometry({0.56, {std::numeric_limits<double>::infinity(), 0.0, 0.0}, 0.0, 0.0});
       }
     }
-    QMetaObject::invokeMethod(host.worker(), &SlamWorker::flush, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(host.worker(), &SlamWorker::finishInput, Qt::QueuedConnection);
     QTRY_COMPARE_WITH_TIMEOUT(collector.pose_times_s.size(), std::size_t{12}, 20000);  // none for the refused scan
     // The last snapshot (published by flush) is the reference map; earlier ones are partial.
     const std::vector<std::uint16_t> expected = reference->mapSnapshot().cells;
     QTRY_VERIFY_WITH_TIMEOUT(!collector.maps.empty() && collector.maps.back()->cells == expected, 20000);
     QTRY_COMPARE_WITH_TIMEOUT(warnings.size(), 2, 10000);
-    QVERIFY2(warnings[0].contains("dropped"), qPrintable(warnings[0]));
-    QVERIFY2(warnings[1].contains("odometry"), qPrintable(warnings[1]));
+    // Odometry reaches the estimator as it arrives, a scan once the runner releases it: the odometry warning may
+    // come first. One of each.
+    const auto count = [&](const char* word) {
+      return std::count_if(warnings.begin(), warnings.end(), [&](const QString& w) { return w.contains(word); });
+    };
+    QVERIFY2(count("dropped") == 1, qPrintable(warnings.join(" | ")));
+    QVERIFY2(count("odometry at") == 1, qPrintable(warnings.join(" | ")));
     QCOMPARE(host.worker()->stats().bad_inputs, std::uint64_t{2});
     host.stop();
   }

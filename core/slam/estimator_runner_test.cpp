@@ -135,6 +135,20 @@ TEST(EstimatorRunner, WithoutTheRunnerTheNewestReadingPairingDependsOnArrival) {
   EXPECT_NE(a, b);
 }
 
+// What a recorder writes: one stream in time order, odometry included, whatever the interleaving on arrival.
+TEST(MeasurementPairing, HandsOnOneTimeOrderOdometryIncluded) {
+  const LiveData data = liveData();
+  for (unsigned seed : {5u, 6u}) {
+    std::vector<Measurement> out;
+    MeasurementPairing pairing([&](const Measurement& m) { out.push_back(m); });
+    for (const auto& m : arrivalOrder(data, seed, 0.12)) pairing.push(m);
+    pairing.finish();
+    ASSERT_EQ(out.size(), data.scans.size() + data.odometry.size() + data.tags.size());
+    for (std::size_t i = 1; i < out.size(); ++i)
+      ASSERT_LE(measurementTime_s(out[i - 1]), measurementTime_s(out[i])) << "item " << i << ", seed " << seed;
+  }
+}
+
 TEST(EstimatorRunner, ALaserWithoutABaseIsNotHeldBack) {
   const LiveData data = liveData(1.0);
   EstimatorRunner runner(createSlamEstimator(SlamOptions{}));

@@ -1,5 +1,6 @@
 #include "core/slam/measurement_pairing.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamr {
@@ -28,11 +29,34 @@ void MeasurementPairing::push(const Measurement& measurement) {
 void MeasurementPairing::finish() { release(true); }
 
 void MeasurementPairing::addOdometry(const OdometryReading& reading) {
-  m_sink(reading);  // the estimator's guard counts and reports bad readings; only good ones are paired
-  if (!std::isfinite(reading.time_s) || !finitePose(reading.pose)) return;
+  // A bad reading goes straight on (the estimator's guard counts and reports it); good ones are paired at once
+  // and handed on in time order.
+  if (!std::isfinite(reading.time_s) || !finitePose(reading.pose)) return m_sink(reading);
   const double key = keyOf(reading.time_s);
-  if (!m_odometry.add(key, reading)) ++m_stats.odometry_out_of_order;
+  if (!m_odometry.add(key, reading)) {
+    ++m_stats.odometry_out_of_order;
+    return m_sink(reading);
+  }
   m_merge.noteKey(key);
+  m_pending_odometry.emplace_back(key, reading);
+}
+
+// `next` is the scan or tag read that goes on now (nothing earlier can still arrive), or null.
+void MeasurementPairing::releaseOdometry(bool end_of_data, const KeyedMeasurement* next) {
+  const double latency_s = std::max(m_options.merge.scan_latency_s, m_options.merge.tag_latency_s);
+  const KeyedMeasurement* queued = m_merge.peekAny();
+  while (!m_pending_odometry.empty()) {
+    const double key = m_pending_odometry.front().first;
+    if (next) {
+      if (key > next->key) return;  // the scan or tag read goes first
+    } else if (!end_of_data) {
+      // Nothing goes on now: a reading may, once no scan or tag read before it can still come.
+      if ((queued && queued->key <= key) || m_merge.horizon() < key + latency_s) return;
+    }
+    const OdometryReading reading = m_pending_odometry.front().second;
+    m_pending_odometry.pop_front();
+    m_sink(reading);
+  }
 }
 
 // A scan without odometry waits for the reading after it, or for the first reading at all (the base may start
@@ -47,8 +71,9 @@ bool MeasurementPairing::scanMayGo(const KeyedMeasurement& item) const {
 void MeasurementPairing::release(bool end_of_data) {
   for (;;) {
     const KeyedMeasurement* item = end_of_data ? m_merge.peekAny() : m_merge.peekReleasable();
-    if (!item) return;
-    if (!end_of_data && std::holds_alternative<LaserScan>(item->measurement) && !scanMayGo(*item)) return;
+    const bool go = item && (end_of_data || !std::holds_alternative<LaserScan>(item->measurement) || scanMayGo(*item));
+    releaseOdometry(end_of_data, go ? item : nullptr);
+    if (!go) return;
     Measurement measurement = item->measurement;
     const double key = item->key;
     m_merge.pop();

@@ -5,7 +5,9 @@
 // measurements in any arrival interleaving come out the same. Used by the estimator runner and by the recorders
 // that write a live run as a log (so the log holds exactly the scans the estimator saw).
 #include <cstdint>
+#include <deque>
 #include <functional>
+#include <utility>
 
 #include "core/slam/measurement_merge.h"
 #include "core/slam/odometry_track.h"
@@ -30,7 +32,7 @@ struct MeasurementPairingStats {
 
 class MeasurementPairing {
  public:
-  // Receives every measurement in the order to process it: odometry as it arrives, scans and tag reads merged.
+  // Receives every measurement in one time order, odometry included (a recorder's log is then in order too).
   using Sink = std::function<void(const Measurement&)>;
 
   explicit MeasurementPairing(Sink sink, const MeasurementPairingOptions& options = {});
@@ -42,6 +44,9 @@ class MeasurementPairing {
   double keyOf(double time_s) const { return m_options.reversed ? -time_s : time_s; }
   void addOdometry(const OdometryReading& reading);
   void release(bool end_of_data);
+  // Odometry goes on once nothing earlier can still come: before the first scan or tag read later than it, or
+  // when the data has moved past it by the latency bound.
+  void releaseOdometry(bool end_of_data, const KeyedMeasurement* next);
   bool scanMayGo(const KeyedMeasurement& item) const;
   void handOn(Measurement measurement, double key);
 
@@ -49,6 +54,7 @@ class MeasurementPairing {
   MeasurementPairingOptions m_options;
   MeasurementMerge m_merge;
   OdometryTrack m_odometry;
+  std::deque<std::pair<double, OdometryReading>> m_pending_odometry;  // paired already, handed on in order
   MeasurementPairingStats m_stats;
 };
 

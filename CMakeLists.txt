@@ -12,6 +12,12 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SlamrWarnings)
 include(SlamrTesting)
+include(GNUInstallDirs)
+
+# The version is written once, in project(VERSION); the binaries read it from this generated header.
+configure_file(cmake/slamr_version.h.in ${CMAKE_BINARY_DIR}/generated/app/slamr_version.h @ONLY)
+add_library(slamr_version INTERFACE)
+target_include_directories(slamr_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
 # Where the public benchmark data lives: beside the clone, never inside it.
 set(SLAMR_DATASETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/datasets"
@@ -33,3 +39,5 @@ foreach(dir ${SLAMR_TOP_DIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+# Install rules, desktop integration and the Debian package (after the programs they install).
+add_subdirectory(packaging)

@@ -15,7 +15,7 @@ add_library(slamr_cli STATIC
   closure_command.cpp
   cli_main.cpp)
 target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_io slamr_eval slamr_sim_world slamr_sim_emulators PRIVATE slamr_devices Qt6::Core Qt6::SerialPort slamr_warnings)
-target_compile_definitions(slamr_cli PRIVATE SLAMR_VERSION="${PROJECT_VERSION}")
+target_link_libraries(slamr_cli PRIVATE slamr_version)  # app/slamr_version.h, from project(VERSION)
 
 add_executable(slamr main.cpp)
 target_link_libraries(slamr PRIVATE slamr_cli slamr_warnings)

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/slamr/commands.h"
+#include "app/slamr_version.h"
 
 namespace slamr::cli {
 
@@ -33,7 +34,7 @@ int runCli(int argc, char** argv) {
     return 0;
   }
   if (command == "--version") {
-    std::cout << "slamr " SLAMR_VERSION "\n";
+    std::cout << "slamr " << kVersion << "\n";
     return 0;
   }
   if (command == "map") return runMapCommand(rest);

@@ -18,14 +18,20 @@ add_library(slamr_workstation_ui STATIC
   session_prompts.cpp
   session_controller.cpp
   recent_files.cpp
-  session_menu.cpp)
+  session_menu.cpp
+  app_icon.cpp
+  command_line.cpp)
 set_target_properties(slamr_workstation_ui PROPERTIES AUTOMOC ON)
+# The window icon, the same SVG the package installs into the icon theme.
+set(slamr_icon_svg ${PROJECT_SOURCE_DIR}/packaging/org.slamr.workstation.svg)
+set_source_files_properties(${slamr_icon_svg} PROPERTIES QT_RESOURCE_ALIAS org.slamr.workstation.svg)
+qt_add_resources(slamr_workstation_ui slamr_icons PREFIX /icons FILES ${slamr_icon_svg})
 target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_slam slamr_io slamr_session slamr_devices slamr_sim_world PRIVATE slamr_warnings)
 # Evaluate ▸ Cycle-closure test reuses `slamr closure`'s job.
 target_link_libraries(slamr_workstation_ui PUBLIC slamr_cli)
 
 add_executable(slamr-workstation main.cpp)
-target_link_libraries(slamr-workstation PRIVATE slamr_workstation_ui slamr_warnings)
+target_link_libraries(slamr-workstation PRIVATE slamr_workstation_ui slamr_version slamr_warnings)
 if(SLAMR_TSAN_QT_SHIM)  # a TSan build of the workstation runs on the same uninstrumented Qt
   target_link_libraries(slamr-workstation PRIVATE slamr_tsan_qt_shim)
 endif()
@@ -72,3 +78,7 @@ add_dependencies(session_controller_test session_record_helper)
 slamr_add_qtest(session_save_kill_test SOURCES session_save_kill_test.cpp LIBS slamr_session_test_support)
 target_compile_definitions(session_save_kill_test PRIVATE SLAMR_SESSION_HELPER="$<TARGET_FILE:session_record_helper>")
 add_dependencies(session_save_kill_test session_record_helper)
+
+# --help and --version without a display (issue 19): answered before the QApplication exists.
+add_test(NAME workstation_no_display
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_display_test.sh $<TARGET_FILE:slamr-workstation> ${PROJECT_VERSION})

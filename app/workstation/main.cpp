@@ -2,62 +2,70 @@
 // Usage: slamr-workstation [--tags table.csv] [--simulate [WORLD] [--drive NAME] [--sim-speed X]]
 //                          [CARMEN log to replay at start | session.slamr to open]
 #include <QApplication>
-#include <QCommandLineParser>
 #include <QLocale>
 #include <QSettings>
+#include <optional>
 
+#include "app/slamr_version.h"
+#include "app/workstation/app_icon.h"
+#include "app/workstation/command_line.h"
 #include "app/workstation/language.h"
 #include "app/workstation/main_window.h"
 #include "app/workstation/session_controller.h"
 #include "app/workstation/sim_launcher.h"
-#include "app/workstation/world_tags.h"
 #include "core/runtime/runtime_types.h"
 
-int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("slamr"));
-  QApplication::setApplicationName(QStringLiteral("workstation"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+namespace {
+
+void setIdentity() {  // static: valid before and across the two application objects
+  QCoreApplication::setOrganizationName(QStringLiteral("slamr"));
+  QCoreApplication::setApplicationName(QStringLiteral("workstation"));
+  QCoreApplication::setApplicationVersion(QString::fromLatin1(slamr::kVersion));
+}
+
+void translate(QCoreApplication& app) {
   QSettings settings;
   slamr::installTranslations(
       app, slamr::effectiveLanguage(settings.value(QLatin1String(slamr::kLanguageKey)).toString(), QLocale::system().name()));
+}
+
+// --help and --version are answered without a display (a QApplication would abort without one).
+std::optional<int> answerBeforeTheWindow(int argc, char** argv) {
+  QCoreApplication core(argc, argv);
+  translate(core);
+  slamr::WorkstationCommandLine command_line;
+  return slamr::answerWithoutDisplay(command_line, QCoreApplication::arguments());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setIdentity();
+  if (const auto exit_code = answerBeforeTheWindow(argc, argv)) return *exit_code;
+
+  QApplication app(argc, argv);
+  QGuiApplication::setDesktopFileName(QLatin1String(slamr::kAppIconName));  // the installed .desktop's id
+  QApplication::setWindowIcon(slamr::applicationIcon());
+  translate(app);
   slamr::registerRuntimeMetaTypes();
+  slamr::WorkstationCommandLine command_line;
+  command_line.process(QCoreApplication::arguments());  // a wrong option: message and exit 1
+  const QCommandLineParser& parser = command_line.parser;
 
-  QCommandLineParser parser;
-  parser.setApplicationDescription(QCoreApplication::translate("main", "SLAM-R mapping workstation"));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("log"), QCoreApplication::translate("main", "CARMEN log to replay, or a session (.slamr) to open"));
-  const QCommandLineOption tags(QStringLiteral("tags"), QCoreApplication::translate("main", "Tag table (CSV) to load"),
-                                QStringLiteral("csv"));
-  parser.addOption(tags);
-  const QString default_world = QStringLiteral("square_8_objects");
-  const QCommandLineOption simulate(
-      QStringLiteral("simulate"),
-      QCoreApplication::translate("main", "Start the built-in simulator on a shipped world (default %1)").arg(default_world),
-      QStringLiteral("world"));
-  const QCommandLineOption drive(QStringLiteral("drive"),
-                                 QCoreApplication::translate("main", "With --simulate: drive script the robot follows"),
-                                 QStringLiteral("name"));
-  const QCommandLineOption sim_speed(QStringLiteral("sim-speed"),
-                                     QCoreApplication::translate("main", "With --simulate: simulator speed (default 1)"),
-                                     QStringLiteral("x"), QStringLiteral("1"));
-  parser.addOptions({simulate, drive, sim_speed});
-  parser.process(slamr::normalizeSimulateArgument(QCoreApplication::arguments(), slamr::shippedWorlds(), default_world));
-
+  QSettings settings;
   slamr::MainWindow window(settings);
   window.show();
   window.offerSessionRecovery();  // before anything starts recording into the new session
-  if (parser.isSet(simulate)) {
+  if (parser.isSet(command_line.simulate)) {
     slamr::SimulationRequest request;
-    request.world = parser.value(simulate);
-    request.drive = parser.value(drive);
-    request.speed = parser.value(sim_speed).toDouble();
+    request.world = parser.value(command_line.simulate);
+    request.drive = parser.value(command_line.drive);
+    request.speed = parser.value(command_line.sim_speed).toDouble();
     if (!(request.speed > 0.0)) request.speed = 1.0;
     window.startSimulation(request);
   }
   // After the world's suggested names, so the user's table wins.
-  if (parser.isSet(tags)) window.importTags(parser.value(tags));
+  if (parser.isSet(command_line.tags)) window.importTags(parser.value(command_line.tags));
   if (!parser.positionalArguments().isEmpty()) {
     const QString path = parser.positionalArguments().front();
     if (path.endsWith(QStringLiteral(".slamr"))) window.sessions()->open(path);

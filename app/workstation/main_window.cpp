@@ -19,6 +19,7 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include "app/workstation/app_icon.h"
 #include "app/workstation/device_controller.h"
 #include "app/workstation/evaluate_controller.h"
 #include "app/workstation/export_controller.h"
@@ -42,6 +43,7 @@ namespace slamr {
 
 MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(parent), m_settings(settings) {
   setWindowTitle(tr("SLAM-R Workstation"));
+  setWindowIcon(applicationIcon());
   QStringList problems;
 
   m_canvas = new MapCanvas(this);

@@ -86,6 +86,16 @@ class MainWindowTest : public QObject {
     QVERIFY(window.sessions()->closeSession());
   }
 
+  // The window icon is the embedded SVG (packaging/), drawn: a missing resource or SVG icon engine gives none.
+  void windowHasTheApplicationIcon() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    MainWindow window(settings);
+    const QImage icon = window.windowIcon().pixmap(QSize(64, 64)).toImage();
+    QVERIFY(!icon.isNull());
+    QCOMPARE(icon.pixelColor(32, 4), QColor(0x1f, 0x3a, 0x5f));  // the icon's frame colour
+  }
+
   void dockLayoutIsRemembered() {
     QTemporaryDir dir;
     const QString ini = dir.filePath("settings.ini");

@@ -61,6 +61,15 @@ class TagCsvTest : public QObject {
     QCOMPARE(parsed.entries[0].name, QStringLiteral("B"));
     QVERIFY(!parsed.entries[0].has_position);
   }
+
+  // The tag panel reads the file as QString::fromUtf8(bytes): a spreadsheet's byte-order mark must not become a tag.
+  void spreadsheetByteOrderMarkIsIgnored() {
+    const TagCsvParse parsed = parseTagCsv(QString::fromUtf8("\xEF\xBB\xBFid,name\r\nA1,caj\xC3\xB3n\r\n"), "excel.csv");
+    QVERIFY2(parsed.errors.isEmpty(), qPrintable(parsed.errors.join('\n')));
+    QCOMPARE(parsed.entries.size(), std::size_t{1});
+    QCOMPARE(parsed.entries[0].tag_id, QStringLiteral("A1"));
+    QCOMPARE(parsed.entries[0].name, QString::fromUtf8("caj\xC3\xB3n"));
+  }
 };
 
 }  // namespace slamr

@@ -13,6 +13,8 @@ namespace {
 constexpr std::string_view kHeader = "# slamr tags v";
 constexpr std::string_view kColumns = "id,name,x_m,y_m,reads,last_seen_s";
 constexpr std::size_t kMaxTagFileBytes = 16u << 20;
+// Spreadsheets' "CSV UTF-8" starts the file with a byte-order mark; read as text it would prefix the first tag's ID.
+constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 
 std::string quoted(const std::string& field) {
   // A leading '#' is quoted too, or a row starting with that tag ID would read back as a comment (found by fuzzing).
@@ -99,10 +101,14 @@ Result<std::vector<TagRecord>> parseTagCsv(std::string_view text, const std::str
   std::vector<TagRecord> records;
   std::map<std::string, std::size_t> index;
   std::size_t line_number = 0;
+  if (text.starts_with(kUtf8Bom)) text.remove_prefix(kUtf8Bom.size());
   while (!text.empty()) {
     const auto nl = text.find('\n');
-    const std::string_view line = text.substr(0, nl);
+    std::string_view line = text.substr(0, nl);
     text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+    // CRLF (a spreadsheet's line ending) is one line end: its '\r' is not the last field's. The writer quotes a
+    // field holding '\r', so a written line never ends in one.
+    if (line.ends_with('\r')) line.remove_suffix(1);
     ++line_number;
     const std::string t = trimmed(line);
     if (t.rfind(kHeader, 0) == 0) {

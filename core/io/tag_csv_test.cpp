@@ -33,6 +33,21 @@ TEST(TagCsv, BadRowIsReportedWithItsLineAndSkipped) {
   EXPECT_NE(collect[0].find("t.csv:4"), std::string::npos);
 }
 
+// A spreadsheet's "CSV UTF-8" (Excel, LibreOffice) starts with a byte-order mark and ends lines with CRLF.
+TEST(TagCsv, ByteOrderMarkOfASpreadsheetIsNotPartOfTheFirstRow) {
+  collect.clear();
+  TagCsvStats stats;
+  auto t = parseTagCsv("\xEF\xBB\xBFid,name\r\n0C000621A5,caj\xC3\xB3n\r\n", "excel.csv", kLog, &stats);
+  ASSERT_TRUE(t);
+  ASSERT_EQ(t->size(), 1u);
+  EXPECT_EQ((*t)[0].tag_id, "0C000621A5");
+  EXPECT_EQ((*t)[0].name, "caj\xC3\xB3n");
+  EXPECT_EQ(stats.rows, 1u);
+  // Before our own header too: the version line is still recognised.
+  auto ours = parseTagCsv("\xEF\xBB\xBF# slamr tags v9\nAA,uno\n", "t.csv", kLog);
+  EXPECT_FALSE(ours);
+}
+
 TEST(TagCsv, NewerVersionIsRefused) {
   EXPECT_FALSE(parseTagCsv("# slamr tags v9\nAA,uno\n", "t.csv", kLog));
 }

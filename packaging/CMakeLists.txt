@@ -20,6 +20,9 @@ if(TARGET slamr-workstation)
   install(FILES ${slamr_app_id}.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 endif()
 
+# Stable names and dialout access for the laser and USB-serial adapters (docs/devices.md, "udev rules").
+install(FILES 60-slamr-devices.rules DESTINATION ${SLAMR_UDEV_RULES_DIR})
+
 # The validators run when installed (desktop-file-utils, appstream) and skip with a message otherwise.
 foreach(check "desktop|desktop-file-validate|${CMAKE_CURRENT_SOURCE_DIR}/${slamr_app_id}.desktop"
               "appstream|appstreamcli|${CMAKE_CURRENT_BINARY_DIR}/${slamr_app_id}.metainfo.xml")

@@ -11,6 +11,9 @@ set_tests_properties(layering_qt_free_detects_offender PROPERTIES WILL_FAIL TRUE
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+if(TARGET slamr AND TARGET slamr-workstation)
+  add_subdirectory(package)
+endif()
 
 # The TSan shim for Qt is itself tested (only in a -fsanitize=thread build, see cmake/SlamrTsanQtShim.cmake):
 # clean with the shim, each hand-off reported without it, a write after the post reported with it.

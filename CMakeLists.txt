@@ -27,6 +27,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets SerialPort Test LinguistTools)
 find_package(GTest REQUIRED)
+find_package(yaml-cpp REQUIRED)  # Debian libyaml-cpp-dev
 
 # Include paths are written from the repository root so layering shows in every include.
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})

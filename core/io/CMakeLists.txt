@@ -17,7 +17,8 @@ add_library(slamr_io STATIC
   tag_csv.cpp
   path_plot.cpp
 )
-target_link_libraries(slamr_io PUBLIC slamr_common ${OpenCV_LIBS} PRIVATE slamr_warnings)
+# yaml-cpp reads map_server YAML as YAML (comments, block and flow lists), not line by line.
+target_link_libraries(slamr_io PUBLIC slamr_common ${OpenCV_LIBS} PRIVATE yaml-cpp slamr_warnings)
 
 slamr_add_gtest(io_test
   SOURCES

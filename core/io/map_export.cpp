@@ -30,6 +30,30 @@ Result<void> writePng(const cv::Mat& image, const std::string& path, const FileS
   return writeWholeFile(sinks, path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
+// map_server reads any image SDL_image can (other tools save PNG); ours are binary PGM, read by our own decoder.
+Result<cv::Mat> decodeMapImage(const std::string& bytes, const std::string& path) {
+  if (bytes.starts_with("P5")) return decodePgm(bytes, path);
+  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
+  cv::Mat grey;
+  try {
+    grey = cv::imdecode(raw, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    grey.release();  // a broken file is reported below like an unknown format
+  }
+  if (grey.empty()) return makeError(path + ": not a PGM, PNG or other image format this program reads");
+  return grey;
+}
+
+// Another tool's image is read as map_server reads it (trinary mode): p = (255 - grey) / 255 above occupied_thresh
+// is a wall, below free_thresh free space, the rest unknown. Ours keep the grid's shades, so they are left as they are.
+void applyMapServerThresholds(cv::Mat& grey, const MapYaml& yaml) {
+  const std::uint8_t unknown = greyOfCell(GridSnapshot::kUnknown);
+  grey.forEach<std::uint8_t>([&](std::uint8_t& g, const int*) {
+    const double p = (255.0 - g) / 255.0;
+    g = p > yaml.occupied_thresh ? 0 : p < yaml.free_thresh ? 255 : unknown;
+  });
+}
+
 }  // namespace
 
 std::string yamlPathFor(const std::string& pgm_path) {
@@ -69,9 +93,10 @@ Result<LoadedMap> loadMapYaml(const std::string& yaml_path) {
   if (image.is_relative()) image = std::filesystem::path(yaml_path).parent_path() / image;
   auto bytes = readFileBytes(image.string(), kMaxPgmBytes);
   if (!bytes) return std::unexpected(bytes.error());
-  auto grey = decodePgm(*bytes, image.string());
+  auto grey = decodeMapImage(*bytes, image.string());
   if (!grey) return std::unexpected(grey.error());
   if (yaml->negate == 1) *grey = 255 - *grey;
+  if (yaml->slamr_version == 0) applyMapServerThresholds(*grey, *yaml);
   const MapGeometry geometry{grey->cols, grey->rows, yaml->resolution_m, yaml->origin_x_m, yaml->origin_y_m};
   return LoadedMap{greyToGrid(*grey, geometry), *yaml};
 }

@@ -27,7 +27,8 @@ struct LoadedMap {
   MapYaml yaml;
 };
 
-// Reads a map_server YAML and the PGM it names (relative to the YAML's folder). Origin yaw must be 0.
+// Reads a map_server YAML (ours or another tool's) and the image it names, relative to the YAML's folder: a PGM, or a
+// PNG/BMP/... as map_server accepts. Origin yaw must be 0.
 Result<LoadedMap> loadMapYaml(const std::string& yaml_path);
 
 }  // namespace slamr

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/io/pgm.h"
@@ -101,6 +103,46 @@ TEST(MapExport, LoadFromDiskGivesTheGridBack) {
   EXPECT_EQ(grid.at(3, 1), GridSnapshot::kOccupied);
   EXPECT_EQ(grid.at(0, 3), GridSnapshot::kFree);
   EXPECT_NEAR(grid.occupancy(2, 2), 0.5, 0.01);
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// A map another tool wrote: map_saver's PGM header comment, a YAML with comments and a block-list origin.
+TEST(MapExport, LoadsAMapServerPairWrittenByAnotherTool) {
+  testing::TempDir dir;
+  std::string pgm = "P5\n# CREATOR: map_saver.cpp 0.100 m/pix\n3 2\n255\n";
+  pgm += std::string{'\0', '\xfe', '\xcd'} + std::string{'\xfe', '\xfe', '\xfe'};  // top row first
+  writeText(dir.file("office.pgm"), pgm);
+  writeText(dir.file("office.yaml"), "image: office.pgm  # beside this file\nresolution: 0.1\n"
+                                     "origin:\n- -3.0\n- 1.5\n- 0.0\nnegate: 0\noccupied_thresh: 0.65\n"
+                                     "free_thresh: 0.196\nmode: trinary\n");
+  auto loaded = loadMapYaml(dir.file("office.yaml"));
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  EXPECT_EQ(loaded->grid.width_cells, 3);
+  EXPECT_EQ(loaded->grid.height_cells, 2);
+  EXPECT_DOUBLE_EQ(loaded->grid.origin_x_m, -3.0);
+  EXPECT_DOUBLE_EQ(loaded->grid.origin_y_m, 1.5);
+  EXPECT_EQ(loaded->grid.at(0, 1), GridSnapshot::kOccupied);  // the image's top-left pixel is the top row
+  EXPECT_EQ(loaded->grid.at(1, 0), GridSnapshot::kFree);
+}
+
+// map_server reads PNG images too, and a flow-mapping YAML is still YAML.
+TEST(MapExport, LoadsAMapServerYamlNamingAPng) {
+  testing::TempDir dir;
+  cv::Mat grey(2, 2, CV_8UC1, cv::Scalar(254));
+  grey.at<unsigned char>(1, 1) = 0;  // bottom-right: occupied
+  ASSERT_TRUE(cv::imwrite(dir.file("lab.png"), grey));
+  writeText(dir.file("lab.yaml"), "{image: lab.png, resolution: 0.5, origin: [0, 0, 0], negate: 0}\n");
+  auto loaded = loadMapYaml(dir.file("lab.yaml"));
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  EXPECT_EQ(loaded->grid.at(1, 0), GridSnapshot::kOccupied);
+  EXPECT_EQ(loaded->grid.at(0, 1), GridSnapshot::kFree);
+  writeText(dir.file("lab.png"), "not an image");
+  auto broken = loadMapYaml(dir.file("lab.yaml"));
+  ASSERT_FALSE(broken);
+  EXPECT_NE(broken.error().message.find("lab.png"), std::string::npos) << broken.error().message;
 }
 
 TEST(MapExport, PngHasTheSamePixels) {

@@ -12,7 +12,7 @@ const char* kUsage =
     "usage: slamr COMMAND [options]\n"
     "SLAM-R Workstation's command line.\n"
     "commands:\n"
-    "  map LOG -o DIR              map a CARMEN log, write map.pgm/.yaml/.png and trajectory.txt\n"
+    "  map LOG -o DIR              map a CARMEN log, write map.pgm/.yaml/.png and trajectory.txt/.tum\n"
     "  eval --relations FILE TRAJ  Kuemmerle et al. relation metric of a trajectory\n"
     "  sim --world FILE|NAME       simulated laser, RFID reader and base on pseudo-terminals\n"
     "  record --laser P --rfid P --base P -o FILE   record a live run as a CARMEN log\n"

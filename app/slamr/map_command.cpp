@@ -12,7 +12,8 @@ namespace {
 
 const char* kMapUsage =
     "usage: slamr map LOG -o DIR [options]\n"
-    "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png and DIR/trajectory.txt.\n"
+    "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png, DIR/trajectory.txt and\n"
+    "DIR/trajectory.tum (the same poses as t x y z qx qy qz qw, for evo and other TUM-format tools).\n"
     "  -o DIR\toutput folder (created)\n"
     "  -q\tno progress on stderr\n"
     "  --range-max X\ttreat readings at or above X m as no-return (default: from the log, at most 80)\n"

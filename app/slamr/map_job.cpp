@@ -68,6 +68,9 @@ Result<void> writeMapOutputs(const std::string& dir, const MapJobResult& result,
   if (auto r = exportMapPgmYaml(result.map, (base / "map.pgm").string(), sinks); !r) return r;
   if (auto r = exportMapPng(result.map, (base / "map.png").string(), sinks); !r) return r;
   if (auto r = exportTrajectory(result.trajectory, (base / "trajectory.txt").string(), sinks); !r) return r;
+  // The same poses for evo and the other tools that read the TUM format.
+  if (auto r = exportTrajectory(result.trajectory, (base / "trajectory.tum").string(), sinks, TrajectoryFormat::Tum); !r)
+    return r;
   if (result.landmarks.empty() && names.empty()) return {};
   return writeTagOutputs(dir, result.map, result.trajectory, tagTable(result.landmarks, names));
 }

@@ -43,7 +43,7 @@ struct MapJobOptions {
 Result<MapJobResult> runMapJob(const std::string& log_path, const MapJobOptions& options, const LogSink& log,
                                const MapJobProgress& progress);
 
-// Writes DIR/map.pgm, DIR/map.yaml, DIR/map.png and DIR/trajectory.txt (creating DIR); with tags (read or named)
+// Writes DIR/map.pgm, DIR/map.yaml, DIR/map.png, DIR/trajectory.txt and DIR/trajectory.tum (TUM format; creating DIR); with tags (read or named)
 // also DIR/tags.csv, and map.png then shows the trajectory and the labelled tags.
 Result<void> writeMapOutputs(const std::string& dir, const MapJobResult& result, const TagNames& names = {});
 

@@ -104,11 +104,15 @@ bool ExportController::exportMapPgmYaml(const QString& path) {
 }
 
 bool ExportController::exportTrajectory(const QString& path) {
+  return exportTrajectory(path, trajectoryFormatOfPath(path.toStdString()));
+}
+
+bool ExportController::exportTrajectory(const QString& path, TrajectoryFormat format) {
   if (!m_trajectory || m_trajectory->empty()) return refuse(tr("Export: there is no trajectory yet"));
   const TrajectoryPtr trajectory = m_trajectory;
   const std::string target = path.toStdString();
   const FileSinkFactory sinks = m_sinks;
-  return start(path, tr("trajectory"), [=] { return writeTrajectoryText(*trajectory, target, sinks); });
+  return start(path, tr("trajectory"), [=] { return writeTrajectoryText(*trajectory, target, sinks, format); });
 }
 
 bool ExportController::exportTags(const QString& path) {
@@ -169,9 +173,11 @@ void ExportController::onThreadFinished() {
   emit exportFinished(m_path, false, error);
 }
 
-QString ExportController::askPath(const QString& title, const QString& file_name, const QString& filter) {
+QString ExportController::askPath(const QString& title, const QString& file_name, const QString& filter,
+                                  QString* selected_filter) {
   const QString dir = m_settings.value(QLatin1String(kLastDirKey), QDir::homePath()).toString();
-  const QString path = QFileDialog::getSaveFileName(m_window, title, QDir(dir).filePath(file_name), filter);
+  const QString path =
+      QFileDialog::getSaveFileName(m_window, title, QDir(dir).filePath(file_name), filter, selected_filter);
   if (!path.isEmpty()) m_settings.setValue(QLatin1String(kLastDirKey), QFileInfo(path).absolutePath());
   return path;
 }
@@ -195,9 +201,15 @@ void ExportController::exportMapPgmYamlWithDialog() {
 void ExportController::exportTrajectoryWithDialog() {
   const AskingScope asking(m_asked);
   if (!m_trajectory || m_trajectory->empty()) return void(refuse(tr("Export: there is no trajectory yet")));
+  // Ours keeps the scan timestamps for `slamr eval`; TUM (t x y z qx qy qz qw) is what evo and similar tools read.
+  const QString ours = tr("SLAM-R trajectories (*.txt)");
+  const QString tum = tr("TUM trajectories, for evo (*.tum)");
+  QString chosen = ours;
   const QString path = askPath(tr("Export trajectory"), QStringLiteral("trajectory.txt"),
-                               tr("Trajectories (*.txt);;All files (*)"));
-  if (!path.isEmpty()) exportTrajectory(path);
+                               ours + QStringLiteral(";;") + tum + QStringLiteral(";;") + tr("All files (*)"), &chosen);
+  if (path.isEmpty()) return;
+  const bool as_tum = chosen == tum || path.endsWith(QStringLiteral(".tum"));
+  exportTrajectory(path, as_tum ? TrajectoryFormat::Tum : TrajectoryFormat::Slamr);
 }
 
 void ExportController::exportTagsWithDialog() {

@@ -40,7 +40,8 @@ class ExportController : public QObject {
   // nothing to export or an export is still running. exportFinished tells how it ended.
   bool exportMapPng(const QString& path, const MapPngOptions& options);
   bool exportMapPgmYaml(const QString& path);  // and the .yaml beside it
-  bool exportTrajectory(const QString& path);
+  bool exportTrajectory(const QString& path);  // TUM for a .tum path, ours otherwise
+  bool exportTrajectory(const QString& path, TrajectoryFormat format);
   bool exportTags(const QString& path);
   bool isBusy() const { return m_thread != nullptr; }
   bool hasMap() const { return m_map != nullptr; }
@@ -65,7 +66,8 @@ class ExportController : public QObject {
   bool start(const QString& path, const QString& what, Work work);
   void onThreadFinished();
   bool refuse(const QString& text);
-  QString askPath(const QString& title, const QString& file_name, const QString& filter);
+  QString askPath(const QString& title, const QString& file_name, const QString& filter,
+                  QString* selected_filter = nullptr);
 
   TagTableModel& m_tags;
   QSettings& m_settings;

@@ -5,6 +5,7 @@
 #include <QFileDialog>
 #include <QFile>
 #include <QImage>
+#include <QRegularExpression>
 #include <QMenu>
 #include <QSettings>
 #include <QSignalSpy>
@@ -142,6 +143,31 @@ class ExportControllerTest : public QObject {
         coloured = qRed(p) != qGreen(p) || qGreen(p) != qBlue(p);
       }
     QVERIFY(coloured);
+  }
+
+  // File > Export trajectory offers TUM beside ours: a .tum path (or the TUM filter) writes t x y z qx qy qz qw.
+  void trajectoryExportsInTumFormat() {
+    const QString path = m_dir.filePath("trajectory.tum");
+    QSignalSpy done(m_exporter.get(), &ExportController::exportFinished);
+    QVERIFY(m_exporter->exportTrajectory(path));
+    QVERIFY(waitFinished(done));
+    QVERIFY(done.at(0).at(1).toBool());
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts);
+    QVERIFY(lines.first().startsWith("# slamr tum v1"));
+    const TrajectoryPtr want = testTrajectory();
+    QStringList poses = lines.filter(QRegularExpression("^[^#]"));
+    QCOMPARE(poses.size(), qsizetype(want->size()));
+    const QStringList f = poses.first().split(' ');
+    QCOMPARE(f.size(), 8);
+    QCOMPARE(f[1].toDouble(), want->front().pose.x_m);
+    QVERIFY(std::abs(2.0 * std::atan2(f[6].toDouble(), f[7].toDouble()) - want->front().pose.heading_rad) < 1e-8);
+    // The same path with the format asked for explicitly: ours.
+    done.clear();
+    QVERIFY(m_exporter->exportTrajectory(path, TrajectoryFormat::Slamr));
+    QVERIFY(waitFinished(done));
+    QVERIFY(readTrajectoryFile(path.toStdString(), {}).has_value());
   }
 
   void trajectoryReadsBackToTheSamePoses() {

@@ -67,9 +67,9 @@ Result<void> writeMapPgmYaml(const GridSnapshot& map, const std::string& path, c
 }
 
 Result<void> writeTrajectoryText(const std::vector<TrajectoryPoint>& trajectory, const std::string& path,
-                                 const FileSinkFactory& sinks) {
+                                 const FileSinkFactory& sinks, TrajectoryFormat format) {
   if (trajectory.empty()) return makeError(path + ": there is no trajectory yet");
-  return exportTrajectory(timedPosesOf(trajectory), path, sinks);
+  return exportTrajectory(timedPosesOf(trajectory), path, sinks, format);
 }
 
 Result<void> writeTagTable(const std::vector<TagRecord>& tags, const std::string& path, const FileSinkFactory& sinks) {

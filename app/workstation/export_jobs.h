@@ -29,7 +29,7 @@ Result<void> writeMapPng(const GridSnapshot& map, const std::vector<TrajectoryPo
 // path is the PGM; the map_server YAML goes beside it (same name, .yaml). Both appear, or neither.
 Result<void> writeMapPgmYaml(const GridSnapshot& map, const std::string& path, const FileSinkFactory& sinks);
 Result<void> writeTrajectoryText(const std::vector<TrajectoryPoint>& trajectory, const std::string& path,
-                                 const FileSinkFactory& sinks);
+                                 const FileSinkFactory& sinks, TrajectoryFormat format = TrajectoryFormat::Slamr);
 Result<void> writeTagTable(const std::vector<TagRecord>& tags, const std::string& path, const FileSinkFactory& sinks);
 
 }  // namespace slamr

@@ -1,5 +1,7 @@
 #include "core/io/trajectory_io.h"
 
+#include <cmath>
+
 #include "core/io/file_read.h"
 #include "core/io/text_parse.h"
 
@@ -35,8 +37,27 @@ std::string formatTrajectory(const std::vector<TimedPose>& trajectory) {
   return out;
 }
 
-Result<void> exportTrajectory(const std::vector<TimedPose>& trajectory, const std::string& path, const FileSinkFactory& sinks) {
-  return writeWholeFile(sinks, path, formatTrajectory(trajectory));
+std::string formatTrajectoryTum(const std::vector<TimedPose>& trajectory) {
+  std::string out = "# slamr tum v" + std::to_string(kTumTrajectoryVersion) + "\n# timestamp tx ty tz qx qy qz qw\n";
+  out.reserve(out.size() + trajectory.size() * 96);
+  for (const auto& p : trajectory) {
+    // A rotation by theta about z is the quaternion (0, 0, sin(theta/2), cos(theta/2)).
+    const double half_rad = 0.5 * p.pose.heading_rad;
+    out += formatFixed(p.time_s, 6) + " " + formatFixed(p.pose.x_m, 6) + " " + formatFixed(p.pose.y_m, 6) +
+           " 0.000000 0.000000 0.000000 " + formatFixed(std::sin(half_rad), 9) + " " + formatFixed(std::cos(half_rad), 9) +
+           "\n";
+  }
+  return out;
+}
+
+Result<void> exportTrajectory(const std::vector<TimedPose>& trajectory, const std::string& path, const FileSinkFactory& sinks,
+                              TrajectoryFormat format) {
+  return writeWholeFile(sinks, path,
+                        format == TrajectoryFormat::Tum ? formatTrajectoryTum(trajectory) : formatTrajectory(trajectory));
+}
+
+TrajectoryFormat trajectoryFormatOfPath(std::string_view path) {
+  return path.ends_with(".tum") ? TrajectoryFormat::Tum : TrajectoryFormat::Slamr;
 }
 
 Result<std::vector<TimedPose>> parseTrajectory(std::string_view text, const std::string& source, const LogSink& log,

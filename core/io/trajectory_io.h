@@ -20,8 +20,18 @@ struct TimedPose {
   Pose2D pose;
 };
 
+// Ours ("timestamp x y theta"), or the TUM RGB-D benchmark's "t x y z qx qy qz qw" that evo and most SLAM
+// evaluation tools read (z = 0, the heading as a unit quaternion about z; a "# slamr tum v1" comment line first).
+enum class TrajectoryFormat { Slamr, Tum };
+
+inline constexpr int kTumTrajectoryVersion = 1;
+
 std::string formatTrajectory(const std::vector<TimedPose>& trajectory);
-Result<void> exportTrajectory(const std::vector<TimedPose>& trajectory, const std::string& path, const FileSinkFactory& sinks);
+std::string formatTrajectoryTum(const std::vector<TimedPose>& trajectory);
+Result<void> exportTrajectory(const std::vector<TimedPose>& trajectory, const std::string& path, const FileSinkFactory& sinks,
+                              TrajectoryFormat format = TrajectoryFormat::Slamr);
+// TUM for a path ending in ".tum", ours otherwise.
+TrajectoryFormat trajectoryFormatOfPath(std::string_view path);
 
 struct TrajectoryReadStats {
   std::size_t lines = 0;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <sstream>
+
 #include "core/io/test_files.h"
 
 namespace slamr {
@@ -74,6 +77,46 @@ TEST(TrajectoryIo, ExportThroughSinkAndReadFile) {
   ASSERT_EQ(out->size(), 1u);
   EXPECT_DOUBLE_EQ((*out)[0].pose.y_m, 2.0);
   EXPECT_FALSE(readTrajectoryFile(dir.file("missing.txt"), {}));
+}
+
+// TUM: "t x y z qx qy qz qw", the heading as a rotation about z, as evo reads it ('#' lines are comments there).
+TEST(TrajectoryIo, TumFormatHasTheHeadingAsAQuaternionAboutZ) {
+  const std::string text = formatTrajectoryTum({{976052857.3375301, {1.0, -2.5, 0.5}}, {2.0, {0, 0, -3.0}}});
+  EXPECT_TRUE(text.starts_with("# slamr tum v1\n# timestamp tx ty tz qx qy qz qw\n")) << text;
+  std::istringstream lines(text);
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(lines, line)) {
+    if (line.starts_with("#")) continue;
+    std::istringstream fields(line);
+    std::vector<double> row;
+    for (double v; fields >> v;) row.push_back(v);
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_EQ(rows[0].size(), 8u);
+  EXPECT_NEAR(rows[0][0], 976052857.337530, 1e-6);
+  EXPECT_DOUBLE_EQ(rows[0][1], 1.0);
+  EXPECT_DOUBLE_EQ(rows[0][2], -2.5);
+  EXPECT_DOUBLE_EQ(rows[0][3], 0.0);
+  EXPECT_DOUBLE_EQ(rows[0][4], 0.0);
+  EXPECT_DOUBLE_EQ(rows[0][5], 0.0);
+  EXPECT_NEAR(rows[0][6], std::sin(0.25), 1e-9);
+  EXPECT_NEAR(rows[0][7], std::cos(0.25), 1e-9);
+  // The heading comes back from the quaternion: 2·atan2(qz, qw).
+  EXPECT_NEAR(2.0 * std::atan2(rows[1][6], rows[1][7]), -3.0, 1e-8);
+}
+
+TEST(TrajectoryIo, FormatFollowsTheExtensionThroughTheSink) {
+  MemoryFileStore store;
+  const std::vector<TimedPose> in = {{10.0, {1, 2, 0.5}}};
+  EXPECT_EQ(trajectoryFormatOfPath("out/trajectory.tum"), TrajectoryFormat::Tum);
+  EXPECT_EQ(trajectoryFormatOfPath("out/trajectory.txt"), TrajectoryFormat::Slamr);
+  ASSERT_TRUE(exportTrajectory(in, "t.tum", memorySinkFactory(store), TrajectoryFormat::Tum));
+  ASSERT_TRUE(store.find("t.tum"));
+  EXPECT_NE(store.find("t.tum")->find("\n10.000000 1.000000 2.000000 0.000000 0.000000 0.000000 0.247403959 0.968912422\n"),
+            std::string::npos)
+      << *store.find("t.tum");
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ head -n 6000 "$data/intel.clf" > "$work/slice.clf"
 scans=$(grep -c '^FLASER' "$work/slice.clf")
 
 "$slamr" map "$work/slice.clf" -o "$work/out" -q
-for f in map.pgm map.yaml map.png trajectory.txt; do
+for f in map.pgm map.yaml map.png trajectory.txt trajectory.tum; do
   [ -s "$work/out/$f" ] || { echo "FAIL: $f missing or empty"; exit 1; }
 done
 [ "$(head -c 2 "$work/out/map.pgm")" = "P5" ] || { echo "FAIL: map.pgm is not a P5 PGM"; exit 1; }
@@ -19,6 +19,12 @@ grep -q '^origin: \[' "$work/out/map.yaml" || { echo "FAIL: map.yaml has no orig
 grep -q '^image: map.pgm' "$work/out/map.yaml" || { echo "FAIL: map.yaml does not name map.pgm"; exit 1; }
 poses=$(grep -vc '^#' "$work/out/trajectory.txt")
 [ "$poses" -eq "$scans" ] || { echo "FAIL: $poses poses for $scans scans"; exit 1; }
+# The TUM copy: the same poses, eight fields each, and the same timestamps as ours.
+tum_bad=$(grep -v '^#' "$work/out/trajectory.tum" | awk 'NF != 8' | wc -l)
+[ "$tum_bad" -eq 0 ] || { echo "FAIL: $tum_bad trajectory.tum lines are not t x y z qx qy qz qw"; exit 1; }
+cmp -s <(grep -v '^#' "$work/out/trajectory.txt" | awk '{ print $1, $2, $3 }') \
+       <(grep -v '^#' "$work/out/trajectory.tum" | awk '{ print $1, $2, $3 }') ||
+  { echo "FAIL: trajectory.tum's t x y differ from trajectory.txt's"; exit 1; }
 
 # Relations whose two timestamps both fall in the slice.
 last=$(grep '^FLASER' "$work/slice.clf" | tail -1 | awk '{ print $(NF-2) }')

@@ -10,6 +10,7 @@ add_library(slamr_widgets
   tag_table_model.cpp
   tag_canvas_controller.cpp
   log_console.cpp
+  qt_message_forwarder.cpp
   teleop_pad.cpp
   device_panel.cpp
   replay_bar.cpp
@@ -27,4 +28,5 @@ slamr_add_qtest(teleop_pad_test SOURCES teleop_pad_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(replay_bar_test SOURCES replay_bar_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(device_panel_test SOURCES device_panel_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(log_console_test SOURCES log_console_test.cpp LIBS slamr_widgets)
+slamr_add_qtest(qt_message_forwarder_test SOURCES qt_message_forwarder_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(tag_panel_test SOURCES tag_panel_test.cpp LIBS slamr_widgets)

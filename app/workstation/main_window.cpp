@@ -32,6 +32,7 @@
 #include "core/runtime/slam_worker_host.h"
 #include "widgets/device_panel.h"
 #include "widgets/log_console.h"
+#include "widgets/qt_message_forwarder.h"
 #include "widgets/map_canvas.h"
 #include "widgets/replay_bar.h"
 #include "widgets/tag_canvas_controller.h"
@@ -124,6 +125,7 @@ void MainWindow::createDocks() {
 
   m_log = new LogConsole(this);
   addDockWidget(Qt::BottomDockWidgetArea, m_log);
+  m_qt_messages = std::make_unique<QtMessageForwarder>(m_log->sink());  // e.g. QSerialPort's, from the device thread
   connect(m_tag_panel, &TagPanel::message, m_log, &LogConsole::appendLine);
 }
 

@@ -19,6 +19,7 @@ class EvaluateController;
 class ExportController;
 class TeleopPad;
 class LogConsole;
+class QtMessageForwarder;
 class MapCanvas;
 class ReplayBar;
 class ReplayController;
@@ -78,6 +79,7 @@ class MainWindow : public QMainWindow {
   TagTableModel* m_tags = nullptr;
   TagPanel* m_tag_panel = nullptr;
   LogConsole* m_log = nullptr;
+  std::unique_ptr<QtMessageForwarder> m_qt_messages;  // Qt's own warnings into m_log, while the window lives
   StatusBarController* m_status = nullptr;
   TagCanvasController* m_tag_canvas = nullptr;
   DeviceController* m_devices = nullptr;

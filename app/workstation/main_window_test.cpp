@@ -14,6 +14,7 @@
 #include "app/workstation/main_window.h"
 #include "app/workstation/replay_controller.h"
 #include "widgets/device_panel.h"
+#include "widgets/log_console.h"
 #include "app/workstation/session_controller.h"
 #include "app/workstation/synthetic_log_test_util.h"
 #include "widgets/map_canvas.h"
@@ -94,6 +95,18 @@ class MainWindowTest : public QObject {
     const QImage icon = window.windowIcon().pixmap(QSize(64, 64)).toImage();
     QVERIFY(!icon.isNull());
     QCOMPARE(icon.pixelColor(32, 4), QColor(0x1f, 0x3a, 0x5f));  // the icon's frame colour
+  }
+
+  // Qt's own warnings (here QFile's) show in the window's log console.
+  void qtWarningsReachTheLogConsole() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    MainWindow window(settings);
+    QFile nameless;
+    QVERIFY(!nameless.open(QIODevice::ReadOnly));
+    auto* console = window.findChild<LogConsole*>();
+    QVERIFY(console);
+    QTRY_VERIFY2(console->text().contains("Qt: QFSFileEngine::open: No file name specified"), qPrintable(console->text()));
   }
 
   void dockLayoutIsRemembered() {

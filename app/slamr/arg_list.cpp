@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace slamr::cli {
 
@@ -22,11 +23,63 @@ Result<double> ArgList::number(const std::string& name, double fallback) const {
   return v;
 }
 
+namespace {
+
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+template <typename T>
+bool readWhole(const std::string& text, T& value) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+}  // namespace
+
+Result<double> ArgList::number(const std::string& name, double fallback, double min, double max,
+                               const std::string& unit) const {
+  auto v = number(name, fallback);
+  if (!v) return v;
+  if (*v < min || *v > max) {
+    const std::string u = unit.empty() ? "" : " " + unit;
+    return makeError(name + " must be between " + shortNumber(min) + " and " + shortNumber(max) + u + ", got " +
+                     *value(name));
+  }
+  return v;
+}
+
+Result<long long> ArgList::integer(const std::string& name, long long fallback, long long min, long long max) const {
+  const auto text = value(name);
+  if (!text) return fallback;
+  long long v = 0;
+  if (!readWhole(*text, v)) return makeError(name + " expects a whole number, got '" + *text + "'");
+  if (v < min || v > max)
+    return makeError(name + " must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " +
+                     *text);
+  return v;
+}
+
+Result<std::uint64_t> ArgList::seed(const std::string& name, std::uint64_t fallback) const {
+  const auto text = value(name);
+  if (!text) return fallback;
+  std::uint64_t v = 0;
+  if (text->empty() || (*text)[0] == '-' || !readWhole(*text, v))
+    return makeError(name + " expects a whole number from 0 to 18446744073709551615, got '" + *text + "'");
+  return v;
+}
+
 Result<ArgList> parseArgs(const std::vector<std::string>& args, const ArgSpec& spec) {
   ArgList out;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a.size() < 2 || a[0] != '-' || a == "--") {
+    if (a == "--") {  // the end of the options: the rest is positional, even when it starts with '-'
+      out.positional.insert(out.positional.end(), args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
+      break;
+    }
+    if (a.size() < 2 || a[0] != '-') {
       out.positional.push_back(a);
       continue;
     }

@@ -68,7 +68,7 @@ int runClosureCommand(const Args& words) {
   if (!out_dir) return fail("needs -o DIR");
   auto options = slamOptionsFromArgs(*args);
   if (!options) return fail(options.error().message);
-  auto seed = args->number("--sim-seed", 1.0);
+  auto seed = args->seed("--sim-seed", 1);
   if (!seed) return fail(seed.error().message);
 
   TagNames names;

@@ -42,7 +42,7 @@ int runMapCommand(const Args& words) {
   auto slam_options = slamOptionsFromArgs(*args);
   if (!slam_options) return fail(slam_options.error().message);
   MapJobOptions options{*slam_options, {}, args->has("--odometry-only")};
-  auto range_max = args->number("--range-max", 0.0);
+  auto range_max = args->number("--range-max", 0.0, 0.0, 200.0, "m (0 = from the log)");
   if (!range_max) return fail(range_max.error().message);
   options.read.range_max_override_m = *range_max;
 

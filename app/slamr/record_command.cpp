@@ -126,12 +126,12 @@ Result<RecordOptions> parseRecordOptions(const ArgList& args) {
   if (!out) return makeError("needs -o FILE");
   o.output = *out;
   if (!o.laser && !o.rfid && !o.base) return makeError("needs at least one of --laser, --rfid, --base");
-  if (auto d = args.number("--duration", 0.0); d && *d >= 0.0) o.duration_s = *d;
-  else return makeError(d ? "--duration must be positive" : d.error().message);
-  if (auto x = args.number("--laser-offset", 0.0)) o.laser_offset_m = *x;
-  else return makeError(x.error().message);
-  if (auto k = args.number("--time-scale", 1.0); k && *k > 0.0) o.time_scale = *k;
-  else return makeError(k ? "--time-scale must be positive" : k.error().message);
+  if (auto d = args.number("--duration", 0.0, 0.0, 1e7, "s (0 = until stopped)")) o.duration_s = *d;
+  else return std::unexpected(d.error());
+  if (auto x = args.number("--laser-offset", 0.0, -5.0, 5.0, "m")) o.laser_offset_m = *x;
+  else return std::unexpected(x.error());
+  if (auto k = args.number("--time-scale", 1.0, 0.01, 1000.0)) o.time_scale = *k;
+  else return std::unexpected(k.error());
   if (const auto start = args.value("--start")) {
     auto pose = parsePose(*start);
     if (!pose) return std::unexpected(pose.error());

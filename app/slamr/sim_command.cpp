@@ -43,17 +43,14 @@ Result<sim::SimServerOptions> serverOptions(const ArgList& args) {
   sim::SimServerOptions options;
   if (auto robot = args.value("--robot"); robot && !sim::parseRobotModel(*robot, options.robot))
     return makeError("--robot must be p3at or p3dx, got '" + *robot + "'");
-  auto speed = args.number("--speed", 1.0);
+  auto speed = args.number("--speed", 1.0, 0.01, 1000.0, "times real time");
   if (!speed) return std::unexpected(speed.error());
-  if (!(*speed > 0.0)) return makeError("--speed must be positive");
   options.time_scale = *speed;
-  auto seed = args.number("--seed", 1.0);
+  auto seed = args.seed("--seed", 1);
   if (!seed) return std::unexpected(seed.error());
-  if (*seed < 0.0) return makeError("--seed must not be negative");
-  options.seed = static_cast<std::uint64_t>(*seed);
-  auto range = args.number("--rfid-range", options.rfid_read_range_m);
+  options.seed = *seed;
+  auto range = args.number("--rfid-range", options.rfid_read_range_m, 0.01, 10.0, "m");
   if (!range) return std::unexpected(range.error());
-  if (!(*range > 0.0)) return makeError("--rfid-range must be positive (metres)");
   options.rfid_read_range_m = *range;
   if (auto dir = args.value("--symlinks")) options.symlink_dir = *dir;
   if (auto truth = args.value("--ground-truth")) options.ground_truth_path = *truth;

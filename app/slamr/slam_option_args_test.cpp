@@ -54,5 +54,46 @@ TEST(SlamOptionArgs, ZeroEdgeSigmaIsRefused) {
   EXPECT_FALSE(optionsFrom({"--loop-sigma-xy", "-0.1"}));
 }
 
+// --quality 1e9 overflowed an int in the grid blend; --max-range 0 mapped nothing and exited 0.
+TEST(SlamOptionArgs, ValuesOutsideTheirRangeAreRefusedWithTheRange) {
+  const auto quality = optionsFrom({"--quality", "1000000000"});
+  ASSERT_FALSE(quality);
+  EXPECT_EQ(quality.error().message, "--quality must be between 1 and 256, got 1000000000");
+  const auto range = optionsFrom({"--max-range", "0"});
+  ASSERT_FALSE(range);
+  EXPECT_EQ(range.error().message, "--max-range must be between 0.5 and 200 m, got 0");
+  EXPECT_FALSE(optionsFrom({"--quality", "50.5"}));
+  EXPECT_TRUE(optionsFrom({"--quality", "256", "--max-range", "0.5"}));
+}
+
+// Every valued option has an upper bound, and the defaults are inside every range.
+TEST(SlamOptionArgs, EveryOptionIsRangeChecked) {
+  ArgSpec spec;
+  addSlamOptionArgs(spec);
+  for (const std::string& name : spec.valued) {
+    const std::string too_big = name == "--seed" ? "18446744073709551616" : "2000000000";
+    const auto o = optionsFrom({name, too_big});
+    EXPECT_FALSE(o) << name << " accepted " << too_big;
+    if (!o) {
+      EXPECT_NE(o.error().message.find(name), std::string::npos) << o.error().message;
+    }
+    EXPECT_FALSE(optionsFrom({name, "-1"})) << name << " accepted -1";
+  }
+  EXPECT_TRUE(optionsFrom({}));
+}
+
+TEST(SlamOptionArgs, SeedIsReadExactly) {
+  const auto o = optionsFrom({"--seed", "9007199254740993"});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->seed, 9007199254740993ull);
+}
+
+TEST(SlamOptionArgs, HelpShowsTheRanges) {
+  const std::string help = slamOptionsHelp();
+  EXPECT_NE(help.find("--quality N\tmap blend weight of a hit, out of 256 (1..256, default 50)"), std::string::npos)
+      << help;
+  EXPECT_NE(help.find("--max-range X\tignore hits beyond, m (0.5..200, default"), std::string::npos) << help;
+}
+
 }  // namespace
 }  // namespace slamr::cli

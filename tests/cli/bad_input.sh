@@ -53,6 +53,22 @@ grep -q "odometry jumps 2000.0 m" "$work/jump2000.err" || { echo "FAIL: no odome
 cmp -s <(head -n 3 "$work/jump0/map.pgm") <(head -n 3 "$work/jump2000/map.pgm") ||  # P5, comment, width height
   { echo "FAIL: the odometry jump changed the map size"; failures=$((failures + 1)); }
 
+# On a log that maps (above), every option is range-checked (issue 19): an int overflowed in the grid blend, a zero range mapped nothing.
+expect_fail "quality overflow" map "$work/jump0.clf" -o "$work/o" --quality 1000000000
+expect_fail "zero max range" map "$work/jump0.clf" -o "$work/o" --max-range 0
+expect_fail "fractional integer" map "$work/jump0.clf" -o "$work/o" --search-failures 2.5
+expect_fail "fractional seed" map "$work/jump0.clf" -o "$work/o" --seed 1.5
+expect_fail "negative range-max" map "$work/jump0.clf" -o "$work/o" --range-max -3
+expect_fail "zero sim speed" sim --world semi_rectangular --speed 0
+expect_fail "huge rfid range" sim --world semi_rectangular --rfid-range 1e9
+expect_fail "zero record time scale" record --laser /dev/null -o "$work/r.clf" --time-scale 0
+"$slamr" map "$work/jump0.clf" -o "$work/o" --quality 1000000000 2> "$work/quality.err"
+grep -q "between 1 and 256, got 1000000000" "$work/quality.err" ||
+  { echo "FAIL: the range message does not give the range"; failures=$((failures + 1)); }
+# `--` ends the options: a log whose name starts with '-' is read as the log, not refused as an option.
+(cd "$work" && "$slamr" map -o o -q -- -missing.clf 2> dash.err)
+grep -q -- "-missing.clf" "$work/dash.err" && ! grep -q "unknown option" "$work/dash.err" ||
+  { echo "FAIL: -- did not end the options:"; cat "$work/dash.err"; failures=$((failures + 1)); }
 "$slamr" --help | grep -q "usage: slamr" || { echo "FAIL: --help"; failures=$((failures + 1)); }
 "$slamr" --version | grep -Eq "^slamr [0-9]+\.[0-9]+" || { echo "FAIL: --version"; failures=$((failures + 1)); }
 "$slamr" map --help | grep -q -- "--resolution" || { echo "FAIL: map --help lists options"; failures=$((failures + 1)); }

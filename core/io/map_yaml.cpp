@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <exception>
 #include <optional>
 
 #include "core/io/text_parse.h"
@@ -196,6 +197,8 @@ Result<YAML::Node> parseDocument(std::string_view text, const std::string& sourc
     return root;
   } catch (const YAML::Exception& e) {
     return makeError(placeOf(source, static_cast<std::size_t>(e.mark.line + 1)) + ": " + e.msg);
+  } catch (const std::exception& e) {  // whatever else the library throws on outside data is still an error
+    return makeError(source + ": not readable as YAML (" + e.what() + ")");
   }
 }
 
@@ -232,6 +235,8 @@ Result<MapYaml> parseMapYaml(std::string_view text, const std::string& source) {
     }
   } catch (const YAML::Exception& e) {  // yaml-cpp throws on some malformed documents only when they are read
     return makeError(placeOf(source, static_cast<std::size_t>(e.mark.line + 1)) + ": " + e.msg);
+  } catch (const std::exception& e) {
+    return makeError(source + ": not readable as YAML (" + e.what() + ")");
   }
   if (!have_image || !have_resolution || !have_origin)
     return makeError(source + ": map YAML needs image, resolution and origin");

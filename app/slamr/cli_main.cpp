@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/slamr/commands.h"
+#include "app/slamr_version.h"
 
 namespace slamr::cli {
 
@@ -11,7 +12,7 @@ const char* kUsage =
     "usage: slamr COMMAND [options]\n"
     "SLAM-R Workstation's command line.\n"
     "commands:\n"
-    "  map LOG -o DIR              map a CARMEN log, write map.pgm/.yaml/.png and trajectory.txt\n"
+    "  map LOG -o DIR              map a CARMEN log, write map.pgm/.yaml/.png and trajectory.txt/.tum\n"
     "  eval --relations FILE TRAJ  Kuemmerle et al. relation metric of a trajectory\n"
     "  sim --world FILE|NAME       simulated laser, RFID reader and base on pseudo-terminals\n"
     "  record --laser P --rfid P --base P -o FILE   record a live run as a CARMEN log\n"
@@ -34,7 +35,7 @@ int runCli(int argc, char** argv) {
     return 0;
   }
   if (command == "--version") {
-    std::cout << "slamr " SLAMR_VERSION "\n";
+    std::cout << "slamr " << kVersion << "\n";
     return 0;
   }
   if (command == "map") return runMapCommand(rest);

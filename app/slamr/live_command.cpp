@@ -51,15 +51,14 @@ int runLiveCommand(const Args& words) {
   options.world = *world;
   options.drive = *drive;
   options.slam = *slam;
-  auto seed = args->number("--sim-seed", 1.0);
-  if (!seed || *seed < 0.0 || *seed != static_cast<double>(static_cast<std::uint64_t>(*seed)))
-    return fail("--sim-seed must be a whole number >= 0");
-  options.sim_seed = static_cast<std::uint64_t>(*seed);
-  auto scale = args->number("--time-scale", 1.0);
-  if (!scale || !(*scale > 0.0) || *scale > 100.0) return fail("--time-scale must be in (0, 100]");
+  auto seed = args->seed("--sim-seed", 1);
+  if (!seed) return fail(seed.error().message);
+  options.sim_seed = *seed;
+  auto scale = args->number("--time-scale", 1.0, 0.01, 100.0);
+  if (!scale) return fail(scale.error().message);
   options.time_scale = *scale;
-  auto max_time = args->number("--max-time", options.max_sim_s);
-  if (!max_time || !(*max_time > 0.0)) return fail("--max-time must be positive (seconds)");
+  auto max_time = args->number("--max-time", options.max_sim_s, 1.0, 1e6, "s");
+  if (!max_time) return fail(max_time.error().message);
   options.max_sim_s = *max_time;
 
   const bool quiet = args->has("-q");

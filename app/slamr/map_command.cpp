@@ -13,7 +13,8 @@ namespace {
 
 const char* kMapUsage =
     "usage: slamr map LOG -o DIR [options]\n"
-    "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png, DIR/map.svg and DIR/trajectory.txt.\n"
+    "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png, DIR/map.svg, DIR/trajectory.txt and\n"
+    "DIR/trajectory.tum (the same poses as t x y z qx qy qz qw, for evo and other TUM-format tools).\n"
     "  -o DIR\toutput folder (created)\n"
     "  -q\tno progress on stderr\n"
     "  --range-max X\ttreat readings at or above X m as no-return (default: from the log, at most 80)\n"
@@ -47,7 +48,7 @@ int runMapCommand(const Args& words) {
   auto slam_options = slamOptionsFromArgs(*args);
   if (!slam_options) return fail(slam_options.error().message);
   MapJobOptions options{*slam_options, {}, args->has("--odometry-only")};
-  auto range_max = args->number("--range-max", 0.0);
+  auto range_max = args->number("--range-max", 0.0, 0.0, 200.0, "m (0 = from the log)");
   if (!range_max) return fail(range_max.error().message);
   options.read.range_max_override_m = *range_max;
 

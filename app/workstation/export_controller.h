@@ -40,7 +40,8 @@ class ExportController : public QObject {
   // nothing to export or an export is still running. exportFinished tells how it ended.
   bool exportMapPng(const QString& path, const MapPngOptions& options);  // SVG when path ends in .svg
   bool exportMapPgmYaml(const QString& path);  // and the .yaml beside it
-  bool exportTrajectory(const QString& path);
+  bool exportTrajectory(const QString& path);  // TUM for a .tum path, ours otherwise
+  bool exportTrajectory(const QString& path, TrajectoryFormat format);
   bool exportTags(const QString& path);
   bool hasMap() const { return m_map != nullptr; }
 

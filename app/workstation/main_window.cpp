@@ -21,6 +21,7 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include "app/workstation/app_icon.h"
 #include "app/workstation/device_controller.h"
 #include "app/workstation/evaluate_controller.h"
 #include "app/workstation/export_controller.h"
@@ -33,6 +34,7 @@
 #include "core/runtime/slam_worker_host.h"
 #include "widgets/device_panel.h"
 #include "widgets/log_console.h"
+#include "widgets/qt_message_forwarder.h"
 #include "widgets/map_canvas.h"
 #include "widgets/replay_bar.h"
 #include "widgets/tag_canvas_controller.h"
@@ -44,6 +46,7 @@ namespace slamr {
 
 MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(parent), m_settings(settings) {
   setWindowTitle(tr("SLAM-R Workstation"));
+  setWindowIcon(applicationIcon());
   QStringList problems;
 
   m_canvas = new MapCanvas(this);
@@ -124,6 +127,7 @@ void MainWindow::createDocks() {
 
   m_log = new LogConsole(this);
   addDockWidget(Qt::BottomDockWidgetArea, m_log);
+  m_qt_messages = std::make_unique<QtMessageForwarder>(m_log->sink());  // e.g. QSerialPort's, from the device thread
   connect(m_tag_panel, &TagPanel::message, m_log, &LogConsole::appendLine);
 }
 

@@ -1,6 +1,6 @@
 # Fails when a Qt-free folder includes a Qt header (layering rule of docs/architecture.md).
 # Run as: cmake -DSOURCE_DIR=... -P check_qt_free.cmake
-set(qt_free_dirs core/common core/slam core/io core/eval core/devices/protocol core/sim)
+set(qt_free_dirs core/common core/slam core/nav core/io core/eval core/devices/protocol core/sim)
 # The simulator's pseudo-terminal side may use Qt Core; its world, models and runner may not.
 set(qt_allowed_regex "/core/sim/emulators/")
 set(offenders "")

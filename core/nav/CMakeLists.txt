@@ -1,0 +1,12 @@
+# Navigation, Qt-free: cost map, planner, path follower, laser safety layer, frontiers, tag goals, navigator.
+# It reads the grid snapshot and measurement types of core/slam (header-only) and links no SLAM code.
+add_library(slamr_nav
+  cost_map.cpp
+  global_planner.cpp)
+target_link_libraries(slamr_nav PUBLIC slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
+
+slamr_add_gtest(nav_test
+  SOURCES
+    cost_map_test.cpp
+    global_planner_test.cpp
+  LIBS slamr_nav)

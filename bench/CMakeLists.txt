@@ -21,3 +21,12 @@ target_link_libraries(pipeline_load PRIVATE slamr_workstation_ui slamr_warnings)
 # File → Save / Open on long sessions.
 add_executable(session_io_bench session_io_bench.cpp)
 target_link_libraries(session_io_bench PRIVATE slamr_session slamr_warnings)
+
+# Issue 17: the navigation planner on a 4000 x 4000 office map (Google Benchmark, libbenchmark-dev).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(nav_planner_bench nav_planner_bench.cpp office_grid.cpp)
+  target_link_libraries(nav_planner_bench PRIVATE slamr_nav benchmark::benchmark slamr_warnings)
+else()
+  message(STATUS "Google Benchmark not found: nav_planner_bench is not built (apt-get install libbenchmark-dev)")
+endif()

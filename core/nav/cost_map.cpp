@@ -28,6 +28,7 @@ Result<CostMap> CostMap::build(const GridSnapshot& grid, const CostMapOptions& o
   map.classify(grid);
   map.computeClearance();
   map.computeCosts();
+  map.computeCoarse();
   return map;
 }
 
@@ -76,6 +77,21 @@ void CostMap::computeCosts() {
     if (m_class[i] == unknown && c != kLethal)
       c = m_options.allow_unknown ? std::max(c, m_options.unknown_cost) : kLethal;
     m_cost[i] = c;
+  }
+}
+
+void CostMap::computeCoarse() {
+  m_coarse_cells = std::max(m_options.coarse_cells, 1);
+  m_coarse_width = (m_width + m_coarse_cells - 1) / m_coarse_cells;
+  m_coarse_height = (m_height + m_coarse_cells - 1) / m_coarse_cells;
+  m_coarse_cost.assign(static_cast<std::size_t>(m_coarse_width) * static_cast<std::size_t>(m_coarse_height), kLethal);
+  for (int row = 0; row < m_height; ++row) {
+    const std::uint8_t* cost = &m_cost[index(0, row)];
+    std::uint8_t* block = &m_coarse_cost[static_cast<std::size_t>(row / m_coarse_cells) * static_cast<std::size_t>(m_coarse_width)];
+    for (int col = 0; col < m_width; ++col) {
+      std::uint8_t& least = block[col / m_coarse_cells];
+      least = std::min(least, cost[col]);
+    }
   }
 }
 

@@ -21,6 +21,8 @@ struct CostMapOptions {
   std::uint16_t free_above = 36000;
   bool allow_unknown = false;        // exploring: unknown cells may be crossed (at unknown_cost)
   std::uint8_t unknown_cost = 120;
+  // The planner's heuristic runs on blocks of coarse_cells x coarse_cells cells (see global_planner.h).
+  int coarse_cells = 8;
 };
 
 class CostMap {
@@ -57,6 +59,14 @@ class CostMap {
   double clearanceAt_m(double x_m, double y_m) const;
 
   const std::vector<std::uint8_t>& costs() const { return m_cost; }
+
+  // Blocks of coarse_cells x coarse_cells cells, each holding the least cost of its cells (kLethal when none
+  // is traversable). Crossing blocks at their least cost relaxes the real map: no path between open blocks ⇒
+  // no path between their cells, and a coarse distance is (within a block) a lower bound of the real cost.
+  int coarseCells() const { return m_coarse_cells; }
+  int coarseWidth() const { return m_coarse_width; }
+  int coarseHeight() const { return m_coarse_height; }
+  const std::vector<std::uint8_t>& coarseCost() const { return m_coarse_cost; }
   const std::vector<float>& clearanceCells() const { return m_clearance_cells; }
 
  private:
@@ -64,6 +74,7 @@ class CostMap {
   void classify(const GridSnapshot& grid);
   void computeClearance();
   void computeCosts();
+  void computeCoarse();
 
   CostMapOptions m_options;
   int m_width = 0;
@@ -74,6 +85,10 @@ class CostMap {
   std::vector<std::uint8_t> m_class;  // CellClass per cell
   std::vector<std::uint8_t> m_cost;   // 0 far from obstacles .. kMaxTraversable at the inflation edge, kLethal
   std::vector<float> m_clearance_cells;
+  int m_coarse_cells = 8;
+  int m_coarse_width = 0;
+  int m_coarse_height = 0;
+  std::vector<std::uint8_t> m_coarse_cost;
 };
 
 }  // namespace slamr::nav

@@ -79,13 +79,19 @@ TEST(GlobalPlanner, MatchesAReferenceDijkstraAroundObstacles) {
   paintBox(grid, 0.2, 0.2, 0.9, 0.9, GridSnapshot::kFree);  // keep start and goal corners open
   paintBox(grid, 5.1, 5.1, 5.8, 5.8, GridSnapshot::kFree);
   const CostMap map = build(grid);
-  GlobalPlanner planner(PlannerOptions{.cost_weight = 0.0});
-  const auto path = planner.plan(map, centre(12, 0.05), centre(12, 0.05), centre(108, 0.05), centre(108, 0.05));
+  GlobalPlanner optimal(PlannerOptions{.cost_weight = 0.0, .coarse_heuristic = false, .heuristic_weight = 1.0});
+  const auto path = optimal.plan(map, centre(12, 0.05), centre(12, 0.05), centre(108, 0.05), centre(108, 0.05));
   ASSERT_TRUE(path) << describe(path.error());
   const double reference = referenceShortest_cells(map, 12, 12, 108, 108);
   ASSERT_LT(reference, 1e17);
   EXPECT_NEAR(path->length_m(), reference * 0.05, 1e-6);
   for (const PathPoint& p : path->points) EXPECT_TRUE(map.traversableAt(p.x_m, p.y_m));
+  // The defaults (coarse heuristic, weight 1.2) trade exactness for speed: within 3 % here.
+  GlobalPlanner fast(PlannerOptions{.cost_weight = 0.0});
+  const auto near = fast.plan(map, centre(12, 0.05), centre(12, 0.05), centre(108, 0.05), centre(108, 0.05));
+  ASSERT_TRUE(near) << describe(near.error());
+  EXPECT_GE(near->length_m(), reference * 0.05 - 1e-6);
+  EXPECT_LE(near->length_m(), 1.03 * reference * 0.05);
 }
 
 TEST(GlobalPlanner, GoesThroughTheGapInAWall) {
@@ -102,10 +108,11 @@ TEST(GlobalPlanner, GoesThroughTheGapInAWall) {
     if (std::abs(p.x_m - 5.05) < 0.01) through_gap = p.y_m > 3.3 && p.y_m < 6.7;
   }
   EXPECT_TRUE(through_gap);
-  // At least the straight lines to the inflated gap's corner, at most a little more (cost and 8 directions).
+  // At least the straight lines to the inflated gap's corner; the cost keeps the path off that corner, towards
+  // the middle of the gap, for a little more.
   const double lower = 2.0 * std::hypot(3.0, 3.36 - 1.05);
   EXPECT_GT(path->length_m(), lower);
-  EXPECT_LT(path->length_m(), 1.15 * lower);
+  EXPECT_LT(path->length_m(), 1.2 * lower);
 }
 
 TEST(GlobalPlanner, NoPathThroughAClosedWall) {
@@ -160,7 +167,7 @@ TEST(GlobalPlanner, NeverCutsACorner) {
   bare.robot_radius_m = 0.0;
   bare.inflation_margin_m = 0.0;
   const CostMap map = build(grid, bare);
-  GlobalPlanner planner(PlannerOptions{.cost_weight = 0.0});
+  GlobalPlanner planner(PlannerOptions{.cost_weight = 0.0, .heuristic_weight = 1.0});
   const auto path = planner.plan(map, centre(5, 0.1), centre(6, 0.1), centre(6, 0.1), centre(5, 0.1));
   ASSERT_TRUE(path) << describe(path.error());
   EXPECT_GT(path->length_m(), std::numbers::sqrt2 * 0.1 + 1e-6);

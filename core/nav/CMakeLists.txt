@@ -2,11 +2,13 @@
 # It reads the grid snapshot and measurement types of core/slam (header-only) and links no SLAM code.
 add_library(slamr_nav
   cost_map.cpp
-  global_planner.cpp)
+  global_planner.cpp
+  path_follower.cpp)
 target_link_libraries(slamr_nav PUBLIC slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
 
 slamr_add_gtest(nav_test
   SOURCES
     cost_map_test.cpp
     global_planner_test.cpp
+    path_follower_test.cpp
   LIBS slamr_nav)

@@ -3,7 +3,8 @@
 add_library(slamr_nav
   cost_map.cpp
   global_planner.cpp
-  path_follower.cpp)
+  path_follower.cpp
+  safety_layer.cpp)
 target_link_libraries(slamr_nav PUBLIC slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
 
 slamr_add_gtest(nav_test
@@ -11,4 +12,5 @@ slamr_add_gtest(nav_test
     cost_map_test.cpp
     global_planner_test.cpp
     path_follower_test.cpp
+    safety_layer_test.cpp
   LIBS slamr_nav)

@@ -1,0 +1,94 @@
+#include "core/nav/safety_layer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace slamr::nav {
+namespace {
+
+constexpr double kFar_m = std::numeric_limits<double>::infinity();
+constexpr double kStraightRadius_m = 100.0;  // arcs wider than this are driven as straight lines
+
+}  // namespace
+
+SafetyLayer::SafetyLayer(const SafetyOptions& options) : m_options(options) {}
+
+SafetyVerdict SafetyLayer::apply(const VelocityCommand& command, const LaserScan* scan, double time_s) const {
+  SafetyVerdict verdict{command, false, false, kFar_m};
+  if (command.linear_mps == 0.0) return verdict;
+  const bool fresh = scan && std::abs(time_s - scan->time_s) <= m_options.max_scan_age_s && !scan->ranges_m.empty();
+  if (!fresh) {
+    verdict.command.linear_mps = 0.0;
+    verdict.stopped = verdict.limited = true;
+    verdict.free_distance_m = 0.0;
+    return verdict;
+  }
+  verdict.free_distance_m = freeDistance_m(*scan, command.linear_mps, command.angular_radps);
+  // The fastest speed from which the base still stops with the margin left: v² / 2a + margin = free.
+  double allowed = std::sqrt(2.0 * m_options.decel_mps2 * std::max(0.0, verdict.free_distance_m - m_options.stop_margin_m));
+  if (command.linear_mps < 0.0 && !seesBehind(*scan)) allowed = std::min(allowed, m_options.blind_reverse_mps);
+  if (std::abs(command.linear_mps) <= allowed) return verdict;
+  verdict.limited = true;
+  if (allowed < m_options.min_speed_mps) {
+    verdict.command.linear_mps = 0.0;  // turning on the spot stays allowed
+    verdict.stopped = true;
+    return verdict;
+  }
+  // Same arc, slower: the angular rate scales with the linear one.
+  const double scale = allowed / std::abs(command.linear_mps);
+  verdict.command = {command.linear_mps * scale, command.angular_radps * scale};
+  return verdict;
+}
+
+double SafetyLayer::freeDistance_m(const LaserScan& scan, double linear_mps, double angular_radps) const {
+  const double direction = linear_mps >= 0.0 ? 1.0 : -1.0;
+  const bool straight = std::abs(angular_radps) < 1e-9 || std::abs(linear_mps / angular_radps) > kStraightRadius_m;
+  const double radius_m = straight ? 0.0 : linear_mps / angular_radps;  // signed: > 0 turns left of the motion
+  double free_m = kFar_m;
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    if (!scan.isHit(i)) continue;
+    double x = 0.0, y = 0.0;
+    const double r = scan.ranges_m[i], b = scan.bearing_rad(i);
+    scan.laser_offset.transformPoint(r * std::cos(b), r * std::sin(b), x, y);
+    const double d = straight ? clearanceStraight_m(x, y, direction)
+                              : clearanceOnArc_m(x, y, radius_m, angular_radps >= 0.0 ? 1.0 : -1.0);
+    free_m = std::min(free_m, d);
+  }
+  return free_m;
+}
+
+// A point in the robot frame against the band the body sweeps driving straight (forwards or back).
+double SafetyLayer::clearanceStraight_m(double x_m, double y_m, double direction) const {
+  const double half_width = m_options.robot_radius_m + m_options.lateral_margin_m;
+  const double ahead = direction * x_m;
+  if (ahead <= 0.0 || std::abs(y_m) >= half_width) return kFar_m;
+  // The body's leading edge meets the point when the centre is this far short of it.
+  return std::max(0.0, ahead - std::sqrt(half_width * half_width - y_m * y_m));
+}
+
+// The centre drives a circle of radius |radius_m| round (0, radius_m); every point of the body turns about it at
+// the same rate, so a hit inside the swept annulus is met after the angle between the robot and the hit.
+double SafetyLayer::clearanceOnArc_m(double x_m, double y_m, double radius_m, double angular_sign) const {
+  const double half_width = m_options.robot_radius_m + m_options.lateral_margin_m;
+  const double cy = radius_m;
+  const double from_centre = std::hypot(x_m, y_m - cy);
+  const double off_track = from_centre - std::abs(radius_m);
+  if (std::abs(off_track) >= half_width) return kFar_m;
+  const double robot_angle = std::atan2(-cy, 0.0);
+  const double point_angle = std::atan2(y_m - cy, x_m);
+  double swept = angular_sign * (point_angle - robot_angle);
+  swept = std::fmod(swept + 4.0 * std::numbers::pi, 2.0 * std::numbers::pi);
+  if (swept > std::numbers::pi) return kFar_m;  // behind on the circle: the robot moves away from it
+  const double arc_m = std::abs(radius_m) * swept;
+  return std::max(0.0, arc_m - std::sqrt(half_width * half_width - off_track * off_track));
+}
+
+// Whether the scan covers the rear (a full-circle laser): otherwise backing off is blind.
+bool SafetyLayer::seesBehind(const LaserScan& scan) const {
+  const double first = scan.angle_min_rad, last = scan.bearing_rad(scan.ranges_m.size() - 1);
+  return std::abs(last - first) >= 2.0 * std::numbers::pi - 0.1;
+}
+
+}  // namespace slamr::nav

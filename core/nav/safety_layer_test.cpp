@@ -1,0 +1,103 @@
+#include "core/nav/safety_layer.h"
+
+#include <gtest/gtest.h>
+
+#include "core/nav/testing/fake_scan.h"
+#include "core/nav/testing/unicycle.h"
+
+namespace slamr::nav {
+namespace {
+
+using testing::fakeScan;
+using testing::Segment;
+
+// A wall across the robot's path at x = wall_x (robot at the origin heading +x).
+LaserScan wallAhead(double wall_x, double time_s = 0.0) {
+  return fakeScan({0.0, 0.0, 0.0}, {{wall_x, -2.0, wall_x, 2.0}}, time_s);
+}
+
+TEST(SafetyLayer, LeavesACommandAloneInTheOpen) {
+  const SafetyLayer safety;
+  const LaserScan scan = fakeScan({}, {}, 0.0);
+  const SafetyVerdict v = safety.apply({0.6, 0.2}, &scan, 0.0);
+  EXPECT_FALSE(v.limited);
+  EXPECT_DOUBLE_EQ(v.command.linear_mps, 0.6);
+  EXPECT_DOUBLE_EQ(v.command.angular_radps, 0.2);
+}
+
+TEST(SafetyLayer, IgnoresAnObstacleBeyondTheStoppingDistance) {
+  const SafetyLayer safety;
+  const LaserScan scan = wallAhead(2.0);  // stopping from 0.6 m/s takes 0.6 m + 0.1 m margin
+  const SafetyVerdict v = safety.apply({0.6, 0.0}, &scan, 0.0);
+  EXPECT_FALSE(v.limited);
+  EXPECT_NEAR(v.free_distance_m, 2.0 - 0.31, 0.02);
+}
+
+TEST(SafetyLayer, SlowsDownInsideTheStoppingDistance) {
+  const SafetyLayer safety;
+  const LaserScan scan = wallAhead(0.8);
+  const SafetyVerdict v = safety.apply({0.6, 0.3}, &scan, 0.0);
+  ASSERT_TRUE(v.limited);
+  EXPECT_FALSE(v.stopped);
+  EXPECT_LT(v.command.linear_mps, 0.6);
+  EXPECT_GT(v.command.linear_mps, 0.0);
+  EXPECT_NEAR(v.command.angular_radps / v.command.linear_mps, 0.5, 1e-9);  // the same arc
+}
+
+TEST(SafetyLayer, StopsForAnObstacleJustAhead) {
+  const SafetyLayer safety;
+  const LaserScan scan = wallAhead(0.40);
+  const SafetyVerdict v = safety.apply({0.3, 0.4}, &scan, 0.0);
+  EXPECT_TRUE(v.stopped);
+  EXPECT_EQ(v.command.linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(v.command.angular_radps, 0.4);  // it may still turn away on the spot
+}
+
+TEST(SafetyLayer, AnObstacleBesideTheStraightPathDoesNotSlowItButOneOnTheArcDoes) {
+  const SafetyLayer safety;
+  const LaserScan scan = fakeScan({}, {{0.4, 0.45, 0.9, 0.45}}, 0.0);  // a shelf edge to the left
+  EXPECT_FALSE(safety.apply({0.5, 0.0}, &scan, 0.0).limited);
+  const SafetyVerdict turning_left = safety.apply({0.5, 0.75}, &scan, 0.0);
+  EXPECT_TRUE(turning_left.limited);
+  EXPECT_FALSE(safety.apply({0.5, -0.75}, &scan, 0.0).limited);
+}
+
+TEST(SafetyLayer, BackingOffIgnoresWhatIsAheadButStaysSlowWhereBlind) {
+  const SafetyLayer safety;
+  const LaserScan scan = wallAhead(0.40);
+  const SafetyVerdict v = safety.apply({-0.3, 0.0}, &scan, 0.0);
+  EXPECT_FALSE(v.stopped);
+  EXPECT_NEAR(v.command.linear_mps, -SafetyOptions{}.blind_reverse_mps, 1e-9);
+}
+
+TEST(SafetyLayer, WithoutARecentScanOnlyTurning) {
+  const SafetyLayer safety;
+  const LaserScan old = fakeScan({}, {}, 0.0);
+  EXPECT_TRUE(safety.apply({0.4, 0.1}, &old, 2.0).stopped);
+  EXPECT_TRUE(safety.apply({0.4, 0.1}, nullptr, 2.0).stopped);
+  EXPECT_FALSE(safety.apply({0.0, 0.5}, nullptr, 2.0).stopped);
+}
+
+// The test the issue asks for: the map is empty, the planner and follower would drive on at full speed, and a
+// box that is on no map stands in the way. The robot stops short of it.
+TEST(SafetyLayer, AnObstacleThatIsNotOnTheMapStopsTheRobot) {
+  const SafetyLayer safety;
+  const std::vector<Segment> box{{3.0, -0.3, 3.0, 0.3}, {3.0, 0.3, 3.4, 0.3}, {3.4, 0.3, 3.4, -0.3}, {3.4, -0.3, 3.0, -0.3}};
+  Pose2D pose{0.0, 0.0, 0.0};
+  VelocityCommand actual;
+  const double dt = 0.05, decel = SafetyOptions{}.decel_mps2;
+  for (double t = 0.0; t < 20.0; t += dt) {
+    const LaserScan scan = fakeScan(pose, box, t);
+    const SafetyVerdict v = safety.apply({0.6, 0.0}, &scan, t);  // the navigator insists on full speed
+    // The base ramps towards the command within its deceleration, as the Pioneer does.
+    actual.linear_mps = std::clamp(v.command.linear_mps, actual.linear_mps - decel * dt, actual.linear_mps + 0.3 * dt);
+    pose = testing::integrate(pose, actual, dt);
+  }
+  EXPECT_EQ(actual.linear_mps, 0.0);
+  const double gap_m = 3.0 - pose.x_m - SafetyOptions{}.robot_radius_m;
+  EXPECT_GT(gap_m, 0.0);   // no contact
+  EXPECT_LT(gap_m, 0.25);  // and it did drive up to the box rather than stop at the start
+}
+
+}  // namespace
+}  // namespace slamr::nav

@@ -4,7 +4,10 @@ add_library(slamr_nav
   cost_map.cpp
   global_planner.cpp
   path_follower.cpp
-  safety_layer.cpp)
+  safety_layer.cpp
+  distance_field.cpp
+  frontiers.cpp
+  tag_goal.cpp)
 target_link_libraries(slamr_nav PUBLIC slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
 
 slamr_add_gtest(nav_test
@@ -13,4 +16,6 @@ slamr_add_gtest(nav_test
     global_planner_test.cpp
     path_follower_test.cpp
     safety_layer_test.cpp
+    frontiers_test.cpp
+    tag_goal_test.cpp
   LIBS slamr_nav)

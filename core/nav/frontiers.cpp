@@ -1,0 +1,103 @@
+#include "core/nav/frontiers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "core/nav/distance_field.h"
+
+namespace slamr::nav {
+namespace {
+
+bool isFrontier(const CostMap& map, int col, int row) {
+  if (map.cellClass(col, row) != CellClass::Free) return false;
+  constexpr int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+  for (int k = 0; k < 4; ++k) {
+    const int c = col + dx[k], r = row + dy[k];
+    if (map.contains(c, r) && map.cellClass(c, r) == CellClass::Unknown) return true;
+  }
+  return false;
+}
+
+struct Cluster {
+  std::vector<std::pair<int, int>> cells;
+};
+
+std::vector<Cluster> clusterFrontierCells(const CostMap& map) {
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(map.width()) * static_cast<std::size_t>(map.height()), 0);
+  for (int row = 0; row < map.height(); ++row)
+    for (int col = 0; col < map.width(); ++col)
+      if (isFrontier(map, col, row)) state[map.index(col, row)] = 1;
+  std::vector<Cluster> clusters;
+  for (int row = 0; row < map.height(); ++row)
+    for (int col = 0; col < map.width(); ++col) {
+      if (state[map.index(col, row)] != 1) continue;
+      Cluster cluster;
+      std::deque<std::pair<int, int>> open{{col, row}};
+      state[map.index(col, row)] = 2;
+      while (!open.empty()) {
+        const auto [c, r] = open.front();
+        open.pop_front();
+        cluster.cells.push_back({c, r});
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (map.contains(c + dx, r + dy) && state[map.index(c + dx, r + dy)] == 1) {
+              state[map.index(c + dx, r + dy)] = 2;
+              open.push_back({c + dx, r + dy});
+            }
+      }
+      clusters.push_back(std::move(cluster));
+    }
+  return clusters;
+}
+
+// The reached cell nearest the centroid among the cluster's cells and the cells within the search radius of
+// them (frontier cells beside a wall lie in its inflation).
+bool chooseGoal(const CostMap& map, const DistanceField& field, const Cluster& cluster, double radius_m, Frontier& f) {
+  const int reach = static_cast<int>(std::ceil(radius_m / map.resolution_m()));
+  double best = 1e300;
+  const int step = std::max(1, static_cast<int>(cluster.cells.size() / 64));  // a long frontier: sample it
+  for (std::size_t k = 0; k < cluster.cells.size(); k += static_cast<std::size_t>(step)) {
+    const auto [c0, r0] = cluster.cells[k];
+    for (int r = r0 - reach; r <= r0 + reach; ++r)
+      for (int c = c0 - reach; c <= c0 + reach; ++c) {
+        if (!map.contains(c, r) || !field.reached(c, r) || std::hypot(c - c0, r - r0) > reach) continue;
+        double x = 0.0, y = 0.0;
+        map.cellCentre(c, r, x, y);
+        const double d = std::hypot(x - f.centroid_x_m, y - f.centroid_y_m);
+        if (d < best) {
+          best = d;
+          f.goal_x_m = x;
+          f.goal_y_m = y;
+          f.path_distance_m = field.distance_m(c, r);
+        }
+      }
+  }
+  return best < 1e300;
+}
+
+}  // namespace
+
+std::vector<Frontier> findFrontiers(const CostMap& map, const Pose2D& robot, const FrontierOptions& options) {
+  const DistanceField field = pathDistances(map, robot.x_m, robot.y_m);
+  std::vector<Frontier> out;
+  for (const Cluster& cluster : clusterFrontierCells(map)) {
+    if (static_cast<int>(cluster.cells.size()) < options.min_cells) continue;
+    Frontier f;
+    f.cells = static_cast<int>(cluster.cells.size());
+    f.size_m = f.cells * map.resolution_m();
+    for (const auto& [c, r] : cluster.cells) {
+      double x = 0.0, y = 0.0;
+      map.cellCentre(c, r, x, y);
+      f.centroid_x_m += x / f.cells;
+      f.centroid_y_m += y / f.cells;
+    }
+    if (!chooseGoal(map, field, cluster, options.goal_search_radius_m, f)) continue;
+    f.score = options.size_weight * f.size_m - options.distance_weight * f.path_distance_m;
+    out.push_back(f);
+  }
+  std::sort(out.begin(), out.end(), [](const Frontier& a, const Frontier& b) { return a.score > b.score; });
+  return out;
+}
+
+}  // namespace slamr::nav

@@ -1,0 +1,76 @@
+#include "core/nav/frontiers.h"
+
+#include <gtest/gtest.h>
+
+#include "core/nav/distance_field.h"
+#include "core/nav/testing/synthetic_grid.h"
+
+namespace slamr::nav {
+namespace {
+
+using testing::makeGrid;
+using testing::paintBox;
+using testing::paintOccupied;
+
+CostMap build(const GridSnapshot& grid) {
+  auto map = CostMap::build(grid, {});
+  EXPECT_TRUE(map) << map.error().message;
+  return std::move(*map);
+}
+
+TEST(DistanceField, MeasuresAroundWalls) {
+  GridSnapshot grid = makeGrid(100, 100, 0.1);
+  paintOccupied(grid, 5.0, 0.0, 5.0, 8.0);  // a wall with the way round at the top
+  const CostMap map = build(grid);
+  const DistanceField field = pathDistances(map, 2.05, 2.05);
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.worldToCell(8.05, 2.05, col, row));
+  ASSERT_TRUE(field.reached(col, row));
+  EXPECT_GT(field.distance_m(col, row), 2.0 * 6.0);  // up past y = 8.36 and back down
+  ASSERT_TRUE(map.worldToCell(2.05, 6.05, col, row));
+  EXPECT_NEAR(field.distance_m(col, row), 4.0, 1e-4);
+}
+
+TEST(Frontiers, FindsTheOpeningsOfAPartlyMappedRoom) {
+  // Known free on the left half, unknown on the right; a wall with a doorway between them at x = 5.
+  GridSnapshot grid = makeGrid(100, 100, 0.1, GridSnapshot::kUnknown);
+  paintBox(grid, 0.0, 0.0, 5.0, 10.0, GridSnapshot::kFree);
+  testing::paintBorderWalls(grid);
+  paintOccupied(grid, 5.0, 0.0, 5.0, 4.0);
+  paintOccupied(grid, 5.0, 6.0, 5.0, 10.0);
+  const CostMap map = build(grid);
+  const auto frontiers = findFrontiers(map, {2.0, 5.0, 0.0});
+  ASSERT_EQ(frontiers.size(), 1u);
+  const Frontier& f = frontiers.front();
+  EXPECT_NEAR(f.centroid_x_m, 5.05, 0.11);
+  EXPECT_NEAR(f.centroid_y_m, 5.0, 0.2);
+  EXPECT_GT(f.size_m, 1.5);
+  EXPECT_TRUE(map.traversableAt(f.goal_x_m, f.goal_y_m));
+  EXPECT_NEAR(f.path_distance_m, std::hypot(f.goal_x_m - 2.0, f.goal_y_m - 5.0), 0.3);
+}
+
+TEST(Frontiers, PrefersTheLargeNearOneAndDropsTheUnreachable) {
+  GridSnapshot grid = makeGrid(200, 100, 0.1, GridSnapshot::kUnknown);
+  paintBox(grid, 0.0, 0.0, 12.0, 10.0, GridSnapshot::kFree);
+  testing::paintBorderWalls(grid);
+  // A sealed pocket of free space with its own frontier: the robot cannot get there.
+  paintOccupied(grid, 8.0, 0.0, 8.0, 10.0);
+  // The robot's side opens to unknown space on the left wall through a wide gap, and through a small one.
+  paintBox(grid, 0.0, 2.0, 0.1, 6.0, GridSnapshot::kUnknown);
+  paintBox(grid, 3.0, 9.9, 3.6, 10.0, GridSnapshot::kUnknown);
+  const CostMap map = build(grid);
+  const auto frontiers = findFrontiers(map, {4.0, 4.0, 0.0});
+  ASSERT_GE(frontiers.size(), 1u);
+  EXPECT_LT(frontiers.front().centroid_x_m, 0.5);  // the wide opening on the left
+  for (const Frontier& f : frontiers) EXPECT_LT(f.goal_x_m, 8.0);  // never the sealed pocket's
+  for (std::size_t i = 1; i < frontiers.size(); ++i) EXPECT_GE(frontiers[i - 1].score, frontiers[i].score);
+}
+
+TEST(Frontiers, NoneOnAFullyMappedRoom) {
+  GridSnapshot grid = makeGrid(60, 60, 0.1);
+  testing::paintBorderWalls(grid);
+  EXPECT_TRUE(findFrontiers(build(grid), {3.0, 3.0, 0.0}).empty());
+}
+
+}  // namespace
+}  // namespace slamr::nav

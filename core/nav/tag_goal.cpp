@@ -1,0 +1,101 @@
+#include "core/nav/tag_goal.h"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace slamr::nav {
+namespace {
+
+std::string where(double x_m, double y_m) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "(%.2f, %.2f)", x_m, y_m);
+  return buffer;
+}
+
+// The distance from the centre to the object's outer surface along the bearing: the end of the first run of
+// occupied cells (unknown cells inside it are the object's unseen interior), so a wall behind a gap is not
+// taken for the object. 0 when the ray meets nothing occupied within the search radius (the estimate lies off
+// the object on that side).
+double surfaceDistance_m(const CostMap& map, double cx, double cy, double bearing_rad, double max_radius_m) {
+  const double step = 0.5 * map.resolution_m();
+  double surface = 0.0;
+  bool seen_occupied = false;
+  for (double d = 0.0; d <= max_radius_m; d += step) {
+    const CellClass c = map.classAt(cx + d * std::cos(bearing_rad), cy + d * std::sin(bearing_rad));
+    if (c == CellClass::Occupied) {
+      seen_occupied = true;
+      surface = d;
+    } else if (c == CellClass::Free && seen_occupied) {
+      break;
+    }
+  }
+  return surface;
+}
+
+// Whether the stretch from the surface out to the standoff point is known ground (free, or the object itself):
+// a standoff point beyond unknown space or beyond another obstacle is not on this object's free side.
+bool openStretch(const CostMap& map, double cx, double cy, double bearing_rad, double from_m, double to_m) {
+  const double step = 0.5 * map.resolution_m();
+  for (double d = from_m + step; d <= to_m; d += step)
+    if (map.classAt(cx + d * std::cos(bearing_rad), cy + d * std::sin(bearing_rad)) != CellClass::Free) return false;
+  return true;
+}
+
+// The robot's centre on this bearing, or none when it cannot stand there.
+std::optional<double> standoffOnBearing(const CostMap& map, double cx, double cy, double bearing_rad,
+                                        const TagGoalOptions& options) {
+  const double surface = surfaceDistance_m(map, cx, cy, bearing_rad, options.max_object_radius_m);
+  for (double extra = 0.0; extra <= options.standoff_slack_m + 1e-9; extra += map.resolution_m()) {
+    const double d = surface + options.standoff_m + extra;
+    const double x = cx + d * std::cos(bearing_rad), y = cy + d * std::sin(bearing_rad);
+    if (!openStretch(map, cx, cy, bearing_rad, surface, d)) return std::nullopt;
+    if (map.traversableAt(x, y)) return d;
+  }
+  return std::nullopt;
+}
+
+// The widest run of consecutive valid bearings (wrapping round), as its first index and length.
+std::pair<int, int> widestRun(const std::vector<bool>& valid) {
+  const int n = static_cast<int>(valid.size());
+  int best_start = -1, best_length = 0;
+  for (int start = 0; start < n; ++start) {
+    if (!valid[static_cast<std::size_t>(start)] || valid[static_cast<std::size_t>((start + n - 1) % n)]) continue;
+    int length = 0;
+    while (length < n && valid[static_cast<std::size_t>((start + length) % n)]) ++length;
+    if (length > best_length) best_start = start, best_length = length;
+  }
+  if (best_start < 0 && n > 0 && valid[0]) return {0, n};  // every bearing is open
+  return {best_start, best_length};
+}
+
+}  // namespace
+
+Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_m, const TagGoalOptions& options) {
+  int col = 0, row = 0;
+  if (!map.worldToCell(tag_x_m, tag_y_m, col, row))
+    return makeError("tag goal: the tag at " + where(tag_x_m, tag_y_m) + " lies outside the map");
+  const int n = std::max(options.bearings, 4);
+  std::vector<bool> valid(static_cast<std::size_t>(n));
+  std::vector<double> distance(static_cast<std::size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double bearing = 2.0 * std::numbers::pi * i / n;
+    if (const auto d = standoffOnBearing(map, tag_x_m, tag_y_m, bearing, options)) {
+      valid[static_cast<std::size_t>(i)] = true;
+      distance[static_cast<std::size_t>(i)] = *d;
+    }
+  }
+  const auto [start, length] = widestRun(valid);
+  if (length == 0)
+    return makeError("tag goal: no free side to stand on beside the tagged object at " + where(tag_x_m, tag_y_m));
+  const int middle = (start + length / 2) % n;
+  const double bearing = 2.0 * std::numbers::pi * middle / n;
+  const double d = distance[static_cast<std::size_t>(middle)];
+  const double x = tag_x_m + d * std::cos(bearing), y = tag_y_m + d * std::sin(bearing);
+  return Pose2D{x, y, normalizeAngle(bearing + std::numbers::pi)};  // facing the object
+}
+
+}  // namespace slamr::nav

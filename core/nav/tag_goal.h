@@ -1,0 +1,22 @@
+#pragma once
+// Where to send the robot for a tagged object: on the object's free side, facing it, a standoff from its
+// surface. The landmark is the object's estimated centre (docs/rfid.md); rays from it find the surface on each
+// bearing, and the approach is the middle of the widest run of bearings whose standoff point the robot can
+// stand on — the open side, away from walls and neighbours.
+#include "core/common/pose2d.h"
+#include "core/common/result.h"
+#include "core/nav/cost_map.h"
+
+namespace slamr::nav {
+
+struct TagGoalOptions {
+  double standoff_m = 0.4;            // from the object's surface to the robot's centre
+  double standoff_slack_m = 0.2;      // pushed out up to this much further when the exact standoff is blocked
+  double max_object_radius_m = 0.6;   // the surface is searched this far from the centre
+  int bearings = 72;                  // every 5°
+};
+
+// Fails, naming the tag position, when it lies outside the map or no side of the object can be stood on.
+Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_m, const TagGoalOptions& options = {});
+
+}  // namespace slamr::nav

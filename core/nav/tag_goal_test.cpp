@@ -1,0 +1,76 @@
+#include "core/nav/tag_goal.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/nav/testing/synthetic_grid.h"
+
+namespace slamr::nav {
+namespace {
+
+using testing::makeGrid;
+using testing::paintOccupied;
+
+CostMap build(const GridSnapshot& grid) {
+  auto map = CostMap::build(grid, {});
+  EXPECT_TRUE(map) << map.error().message;
+  return std::move(*map);
+}
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TEST(TagGoal, ApproachesAFreeStandingObjectFacingIt) {
+  GridSnapshot grid = makeGrid(80, 80, 0.05);
+  paintOccupied(grid, 1.8, 1.8, 2.2, 2.2);  // a 0.4 m box at (2, 2)
+  const CostMap map = build(grid);
+  const auto pose = tagApproachPose(map, 2.0, 2.0);
+  ASSERT_TRUE(pose) << pose.error().message;
+  EXPECT_TRUE(map.traversableAt(pose->x_m, pose->y_m));
+  const double bearing_to_object = std::atan2(2.0 - pose->y_m, 2.0 - pose->x_m);
+  EXPECT_LT(std::abs(normalizeAngle(pose->heading_rad - bearing_to_object)), 1.0 * kDeg);
+  // About 0.4 m from the surface: centre distance between 0.2 + 0.4 and the box's half diagonal + 0.4 + slack.
+  const double d = std::hypot(pose->x_m - 2.0, pose->y_m - 2.0);
+  EXPECT_GT(d, 0.55);
+  EXPECT_LT(d, 0.95);
+}
+
+TEST(TagGoal, ChoosesTheOpenSideOfAnObjectAgainstAWall) {
+  // As obj1 of square_8_objects: a box 0.52 m from the south wall; the robot fits only on its north side.
+  GridSnapshot grid = makeGrid(80, 80, 0.05);
+  testing::paintBorderWalls(grid);
+  paintOccupied(grid, 1.4, 0.52, 1.8, 0.88);
+  const CostMap map = build(grid);
+  const auto pose = tagApproachPose(map, 1.6, 0.7);
+  ASSERT_TRUE(pose) << pose.error().message;
+  EXPECT_GT(pose->y_m, 0.88 + 0.35);                                           // north of the box...
+  EXPECT_NEAR(pose->x_m, 1.6, 0.15);                                           // ...in front of it
+  EXPECT_LT(std::abs(normalizeAngle(pose->heading_rad + 90.0 * kDeg)), 10.0 * kDeg);  // facing south
+  EXPECT_NEAR(pose->y_m - 0.88, 0.4, 0.1);
+}
+
+TEST(TagGoal, FailsWhenNoSideCanBeStoodOn) {
+  // A box in a closet 1 m square: 0.4 m round it, too little for the robot anywhere.
+  GridSnapshot grid = makeGrid(80, 80, 0.05);
+  paintOccupied(grid, 1.5, 1.5, 2.5, 1.5);
+  paintOccupied(grid, 1.5, 1.5, 1.5, 2.5);
+  paintOccupied(grid, 2.5, 1.5, 2.5, 2.5);
+  paintOccupied(grid, 1.5, 2.5, 2.5, 2.5);
+  paintOccupied(grid, 1.9, 1.9, 2.1, 2.1);
+  const CostMap map = build(grid);
+  const auto pose = tagApproachPose(map, 2.0, 2.0);
+  ASSERT_FALSE(pose);
+  EXPECT_NE(pose.error().message.find("no free side"), std::string::npos);
+  EXPECT_NE(pose.error().message.find("(2.00, 2.00)"), std::string::npos);
+}
+
+TEST(TagGoal, FailsOutsideTheMap) {
+  const CostMap map = build(makeGrid(20, 20, 0.05));
+  const auto pose = tagApproachPose(map, 5.0, 5.0);
+  ASSERT_FALSE(pose);
+  EXPECT_NE(pose.error().message.find("outside the map"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace slamr::nav

@@ -7,7 +7,9 @@ add_library(slamr_nav
   safety_layer.cpp
   distance_field.cpp
   frontiers.cpp
-  tag_goal.cpp)
+  tag_goal.cpp
+  recovery.cpp
+  navigator.cpp)
 target_link_libraries(slamr_nav PUBLIC slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
 
 slamr_add_gtest(nav_test
@@ -18,4 +20,5 @@ slamr_add_gtest(nav_test
     safety_layer_test.cpp
     frontiers_test.cpp
     tag_goal_test.cpp
+    navigator_test.cpp
   LIBS slamr_nav)

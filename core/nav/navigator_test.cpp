@@ -1,0 +1,210 @@
+#include "core/nav/navigator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "core/nav/testing/fake_scan.h"
+#include "core/nav/testing/synthetic_grid.h"
+#include "core/nav/testing/unicycle.h"
+
+namespace slamr::nav {
+namespace {
+
+using testing::Segment;
+
+constexpr double kDt_s = 0.05;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A little world for the navigator: boxes that are on the map and/or seen by the laser, a base that ramps
+// towards its command within the Pioneer's accelerations, and the navigator stepped at 20 Hz.
+class Harness {
+ public:
+  explicit Harness(Pose2D start, double side_m = 8.0) : m_pose(start) {
+    auto grid = testing::makeGrid(static_cast<int>(side_m / 0.05), static_cast<int>(side_m / 0.05), 0.05);
+    testing::paintBorderWalls(grid);
+    m_grid = std::make_shared<GridSnapshot>(std::move(grid));
+    const double s = side_m - 0.025;
+    m_seen = {{0.025, 0.025, s, 0.025}, {s, 0.025, s, s}, {s, s, 0.025, s}, {0.025, s, 0.025, 0.025}};
+  }
+
+  void addBox(double x0, double y0, double x1, double y1, bool on_map, bool seen) {
+    if (on_map) {
+      auto grid = std::make_shared<GridSnapshot>(*m_grid);  // a new snapshot: the map changed
+      testing::paintOccupied(*grid, x0, y0, x1, y1);
+      m_grid = std::move(grid);
+    }
+    if (seen) {
+      m_seen.push_back({x0, y0, x1, y0});
+      m_seen.push_back({x1, y0, x1, y1});
+      m_seen.push_back({x1, y1, x0, y1});
+      m_seen.push_back({x0, y1, x0, y0});
+      m_boxes.push_back({x0, y0, x1, y1});
+    }
+  }
+  void paintUnknown(double x0, double y0, double x1, double y1) {
+    auto grid = std::make_shared<GridSnapshot>(*m_grid);
+    testing::paintBox(*grid, x0, y0, x1, y1, GridSnapshot::kUnknown);
+    m_grid = std::move(grid);
+  }
+
+  NavOutput stepOnce() {
+    const LaserScan scan = testing::fakeScan(m_pose, m_seen, m_time_s);
+    const NavOutput out = m_navigator.step({m_time_s, m_pose, &scan, m_grid});
+    const auto towards = [](double from, double to, double rate) { return std::clamp(to, from - rate * kDt_s, from + rate * kDt_s); };
+    m_velocity = {towards(m_velocity.linear_mps, out.command.linear_mps, 0.3),
+                  towards(m_velocity.angular_radps, out.command.angular_radps, 100.0 * kDeg)};
+    m_pose = testing::integrate(m_pose, m_velocity, kDt_s);
+    m_time_s += kDt_s;
+    for (const Segment& b : m_boxes) m_min_gap_m = std::min(m_min_gap_m, gapToBox(b));
+    m_last = out;
+    return out;
+  }
+
+  // Steps until the navigator is done (Reached, Failed, Idle) and the base has stopped, or max_time_s passes.
+  NavOutput run(double max_time_s = 120.0) {
+    const double end = m_time_s + max_time_s;
+    while (m_time_s < end) {
+      const NavOutput out = stepOnce();
+      const bool done = out.state == NavState::Reached || out.state == NavState::Failed || out.state == NavState::Idle;
+      if (done && m_velocity.isStop()) return out;
+    }
+    return m_last;
+  }
+  void runFor(double seconds) {
+    for (double t = 0.0; t < seconds; t += kDt_s) stepOnce();
+  }
+
+  Navigator& navigator() { return m_navigator; }
+  const Pose2D& pose() const { return m_pose; }
+  const VelocityCommand& velocity() const { return m_velocity; }
+  double minGapToBoxes_m() const { return m_min_gap_m; }
+  double time_s() const { return m_time_s; }
+
+ private:
+  // Distance from the robot's body to a box given as its corners (x0, y0, x1, y1).
+  double gapToBox(const Segment& b) const {
+    const double dx = std::max({b.x0_m - m_pose.x_m, 0.0, m_pose.x_m - b.x1_m});
+    const double dy = std::max({b.y0_m - m_pose.y_m, 0.0, m_pose.y_m - b.y1_m});
+    return std::hypot(dx, dy) - SafetyOptions{}.robot_radius_m;
+  }
+
+  Navigator m_navigator;
+  std::shared_ptr<const GridSnapshot> m_grid;
+  std::vector<Segment> m_seen;
+  std::vector<Segment> m_boxes;
+  Pose2D m_pose;
+  VelocityCommand m_velocity;
+  double m_time_s = 0.0;
+  double m_min_gap_m = 1e9;
+  NavOutput m_last;
+};
+
+TEST(Navigator, GoesAroundAWallToAPointAndTurnsToTheHeading) {
+  Harness h({1.0, 1.0, 0.0});
+  h.addBox(3.5, 0.0, 3.7, 5.5, true, true);
+  h.navigator().setGoal(NavGoal::point(6.0, 1.0, 90.0 * kDeg));
+  const NavOutput out = h.run();
+  ASSERT_EQ(out.state, NavState::Reached) << out.reason;
+  EXPECT_LT(std::hypot(h.pose().x_m - 6.0, h.pose().y_m - 1.0), 0.15);
+  EXPECT_LT(std::abs(normalizeAngle(h.pose().heading_rad - 90.0 * kDeg)), 10.0 * kDeg);
+  EXPECT_GT(h.minGapToBoxes_m(), 0.0);
+}
+
+TEST(Navigator, FailsAtOnceForAGoalInUnknownSpace) {
+  Harness h({1.0, 1.0, 0.0});
+  h.paintUnknown(5.0, 5.0, 7.9, 7.9);
+  h.navigator().setGoal(NavGoal::point(6.5, 6.5));
+  const NavOutput out = h.run(5.0);
+  EXPECT_EQ(out.state, NavState::Failed);
+  EXPECT_EQ(out.reason, "no path: the goal is in unknown space");
+}
+
+TEST(Navigator, FailsForATagNotOnTheMapYet) {
+  Harness h({1.0, 1.0, 0.0});
+  h.navigator().setGoal(NavGoal::tag("planta", std::nullopt));
+  const NavOutput out = h.run(5.0);
+  EXPECT_EQ(out.state, NavState::Failed);
+  EXPECT_EQ(out.reason, "tag not on the map yet: planta");
+}
+
+TEST(Navigator, DrivesToATagsApproachPoseFacingTheObject) {
+  Harness h({1.0, 1.0, 0.0});
+  h.addBox(5.8, 5.8, 6.2, 6.2, true, true);  // the tagged object, its landmark at the centre
+  h.navigator().setGoal(NavGoal::tag("planta", std::pair{6.0, 6.0}));
+  const NavOutput out = h.run();
+  ASSERT_EQ(out.state, NavState::Reached) << out.reason;
+  const Pose2D target = *h.navigator().target();
+  EXPECT_LT(std::hypot(h.pose().x_m - target.x_m, h.pose().y_m - target.y_m), 0.15);
+  EXPECT_LT(std::abs(normalizeAngle(h.pose().heading_rad - target.heading_rad)), 10.0 * kDeg);
+  const double to_object = std::atan2(6.0 - h.pose().y_m, 6.0 - h.pose().x_m);
+  EXPECT_LT(std::abs(normalizeAngle(h.pose().heading_rad - to_object)), 10.0 * kDeg);
+  EXPECT_GT(h.minGapToBoxes_m(), 0.0);
+}
+
+TEST(Navigator, CancelMidPathStopsAndForgetsTheGoal) {
+  Harness h({1.0, 1.0, 0.0});
+  h.navigator().setGoal(NavGoal::point(7.0, 7.0));
+  h.runFor(4.0);
+  ASSERT_EQ(h.navigator().state(), NavState::Following);
+  ASSERT_GT(h.velocity().linear_mps, 0.2);
+  h.navigator().cancel();
+  const NavOutput out = h.stepOnce();
+  EXPECT_EQ(out.state, NavState::Idle);
+  EXPECT_TRUE(out.command.isStop());
+  EXPECT_FALSE(h.navigator().goal().has_value());
+  h.runFor(3.0);
+  EXPECT_TRUE(h.velocity().isStop());
+}
+
+TEST(Navigator, EmergencyStopMidPathHoldsUntilANewGoal) {
+  Harness h({1.0, 1.0, 0.0});
+  h.navigator().setGoal(NavGoal::point(7.0, 7.0));
+  h.runFor(4.0);
+  ASSERT_EQ(h.navigator().state(), NavState::Following);
+  h.navigator().emergencyStop();
+  const NavOutput out = h.stepOnce();
+  EXPECT_EQ(out.state, NavState::Failed);
+  EXPECT_EQ(out.reason, "emergency stop");
+  EXPECT_TRUE(out.command.isStop());
+  h.runFor(5.0);
+  EXPECT_TRUE(h.velocity().isStop());
+  const Pose2D stopped = h.pose();
+  h.runFor(2.0);
+  EXPECT_EQ(h.pose().x_m, stopped.x_m);
+  h.navigator().setGoal(NavGoal::point(7.0, 7.0));
+  const NavOutput resumed = h.run();
+  EXPECT_EQ(resumed.state, NavState::Reached) << resumed.reason;
+}
+
+TEST(Navigator, AnObstacleOnlyTheLaserSeesStopsTheRobotThenItFailsBlocked) {
+  // A corridor 1.2 m wide, blocked by something the map does not have (a person, a box put down since).
+  Harness h({1.0, 4.0, 0.0});
+  h.addBox(0.0, 0.0, 7.95, 3.4, true, true);
+  h.addBox(0.0, 4.6, 7.95, 7.95, true, true);
+  h.addBox(4.0, 3.4, 4.3, 4.6, false, true);
+  h.navigator().setGoal(NavGoal::point(7.0, 4.0));
+  const NavOutput out = h.run(60.0);
+  EXPECT_EQ(out.state, NavState::Failed);
+  EXPECT_EQ(out.reason, "blocked for 10 s");
+  EXPECT_LT(h.pose().x_m, 4.0 - 0.26);
+  EXPECT_GT(h.minGapToBoxes_m(), 0.0);  // never touched it
+}
+
+TEST(Navigator, ReplansWhenTheMapShowsANewWall) {
+  Harness h({1.0, 4.0, 0.0});
+  h.navigator().setGoal(NavGoal::point(7.0, 4.0));
+  h.runFor(2.0);
+  ASSERT_EQ(h.navigator().state(), NavState::Following);
+  // The map now shows a wall across the straight line, with a way round to the north.
+  h.addBox(4.0, 0.0, 4.2, 5.5, true, true);
+  const NavOutput out = h.run();
+  ASSERT_EQ(out.state, NavState::Reached) << out.reason;
+  EXPECT_GT(h.minGapToBoxes_m(), 0.0);
+}
+
+}  // namespace
+}  // namespace slamr::nav

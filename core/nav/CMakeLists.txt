@@ -22,3 +22,9 @@ slamr_add_gtest(nav_test
     tag_goal_test.cpp
     navigator_test.cpp
   LIBS slamr_nav)
+
+# End to end on the in-process simulator with the SLAM-R estimator: links the simulator and SLAM (the library
+# itself links neither).
+slamr_add_gtest(nav_sim_test
+  SOURCES nav_sim_end_to_end_test.cpp
+  LIBS slamr_nav slamr_sim_world slamr_slam)

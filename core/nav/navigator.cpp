@@ -163,6 +163,9 @@ std::optional<Navigator::Target> Navigator::resolveTarget(const NavInput& input)
         fail("tag not on the map yet: " + goal.label);
         return std::nullopt;
       }
+      // Chosen once and kept while the robot can still stand there: a map that fills in moves the best
+      // approach about, and chasing it would never arrive.
+      if (m_target && m_cost_map->traversableAt(m_target->x_m, m_target->y_m)) return Target{*m_target, true};
       auto pose = tagApproachPose(*m_cost_map, goal.x_m, goal.y_m, m_options.tag_goal);
       if (!pose) {
         fail(pose.error().message);
@@ -222,7 +225,10 @@ NavOutput Navigator::stepFollowing(const NavInput& input, bool map_changed) {
   }
   if (!m_stopped_since_s) m_stopped_since_s = input.time_s;
   if (blockedTooLong(input)) return giveUp(input, blockedFor(m_options.blocked_timeout_s));
-  if (input.time_s - *m_stopped_since_s >= m_options.stop_before_recovery_s) startRecovery(input);
+  // Stopped short of a goal right beside an obstacle (a tag's standoff) is arriving, not being stuck: the
+  // follower settles for its tolerance there.
+  const bool at_goal = follow.distance_to_goal_m <= m_options.follower.goal_tolerance_m;
+  if (!at_goal && input.time_s - *m_stopped_since_s >= m_options.stop_before_recovery_s) startRecovery(input);
   return out;
 }
 

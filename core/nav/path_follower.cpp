@@ -27,6 +27,7 @@ void PathFollower::setPath(const NavPath& path, std::optional<double> final_head
   m_progress = 0;
   m_aligning = false;
   m_done = false;
+  m_within_since_s.reset();
 }
 
 void PathFollower::clear() {
@@ -48,11 +49,16 @@ FollowStep PathFollower::step(double time_s, const Pose2D& pose) {
   updateProgress(pose);
   out.distance_to_goal_m = distance(pose, m_path.points.back());
   if (!m_aligning && !m_done) {
-    // Reached when within the aim, or inside the tolerance with the goal already behind (passing it).
+    // Reached within the aim, or on passing the goal close by; a robot that circles inside the tolerance
+    // without getting closer (a goal abeam of it) settles for the tolerance after a while.
     const PathPoint& goal = m_path.points.back();
     const double ahead_m = std::cos(pose.heading_rad) * (goal.x_m - pose.x_m) + std::sin(pose.heading_rad) * (goal.y_m - pose.y_m);
+    const bool within = out.distance_to_goal_m <= m_options.goal_tolerance_m;
+    if (!within) m_within_since_s.reset();
+    else if (!m_within_since_s) m_within_since_s = time_s;
     m_aligning = out.distance_to_goal_m <= m_options.arrive_distance_m ||
-                 (out.distance_to_goal_m <= m_options.goal_tolerance_m && ahead_m <= 0.0);
+                 (out.distance_to_goal_m <= 2.0 * m_options.arrive_distance_m && ahead_m <= 0.0) ||
+                 (within && time_s - *m_within_since_s >= m_options.settle_within_tolerance_s);
   }
   VelocityCommand target;
   if (m_aligning && !m_done) {

@@ -17,8 +17,9 @@ struct PathFollowerOptions {
   BaseLimits limits;
   double min_lookahead_m = 0.35;
   double lookahead_per_mps = 0.8;           // the carrot moves out with speed: lookahead = max(min, k·v)
-  double goal_tolerance_m = 0.15;           // the goal counts as reached this close (when passing it)...
-  double arrive_distance_m = 0.04;          // ...and the follower aims to stop within this
+  double arrive_distance_m = 0.04;          // the follower aims to stop within this of the goal...
+  double goal_tolerance_m = 0.15;           // ...and settles for this when it cannot get closer:
+  double settle_within_tolerance_s = 4.0;   // after this long inside the tolerance
   double heading_tolerance_rad = 10.0 * std::numbers::pi / 180.0;
   double turn_in_place_above_rad = 0.8;     // carrot bearing beyond which the robot turns before driving
   double heading_gain = 2.0;                // rad/s per rad of heading error when turning
@@ -65,6 +66,7 @@ class PathFollower {
   std::optional<double> m_final_heading_rad;
   std::size_t m_progress = 0;
   bool m_aligning = false;
+  std::optional<double> m_within_since_s;
   bool m_done = false;
   VelocityCommand m_last;
   std::optional<double> m_last_time_s;

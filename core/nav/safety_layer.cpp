@@ -59,13 +59,18 @@ double SafetyLayer::freeDistance_m(const LaserScan& scan, double linear_mps, dou
   return free_m;
 }
 
+// The body's leading edge meets a point at lateral offset y when the centre is sqrt(r² - y²) short of it; a
+// point in the lateral margin (just outside the body's width) is met, grazing, at its own distance.
+double contactSetback_m(double radius_m, double lateral_m) {
+  return std::abs(lateral_m) < radius_m ? std::sqrt(radius_m * radius_m - lateral_m * lateral_m) : 0.0;
+}
+
 // A point in the robot frame against the band the body sweeps driving straight (forwards or back).
 double SafetyLayer::clearanceStraight_m(double x_m, double y_m, double direction) const {
   const double half_width = m_options.robot_radius_m + m_options.lateral_margin_m;
   const double ahead = direction * x_m;
   if (ahead <= 0.0 || std::abs(y_m) >= half_width) return kFar_m;
-  // The body's leading edge meets the point when the centre is this far short of it.
-  return std::max(0.0, ahead - std::sqrt(half_width * half_width - y_m * y_m));
+  return std::max(0.0, ahead - contactSetback_m(m_options.robot_radius_m, y_m));
 }
 
 // The centre drives a circle of radius |radius_m| round (0, radius_m); every point of the body turns about it at
@@ -82,7 +87,7 @@ double SafetyLayer::clearanceOnArc_m(double x_m, double y_m, double radius_m, do
   swept = std::fmod(swept + 4.0 * std::numbers::pi, 2.0 * std::numbers::pi);
   if (swept > std::numbers::pi) return kFar_m;  // behind on the circle: the robot moves away from it
   const double arc_m = std::abs(radius_m) * swept;
-  return std::max(0.0, arc_m - std::sqrt(half_width * half_width - off_track * off_track));
+  return std::max(0.0, arc_m - contactSetback_m(m_options.robot_radius_m, off_track));
 }
 
 // Whether the scan covers the rear (a full-circle laser): otherwise backing off is blind.

@@ -30,7 +30,7 @@ TEST(SafetyLayer, IgnoresAnObstacleBeyondTheStoppingDistance) {
   const LaserScan scan = wallAhead(2.0);  // stopping from 0.6 m/s takes 0.6 m + 0.1 m margin
   const SafetyVerdict v = safety.apply({0.6, 0.0}, &scan, 0.0);
   EXPECT_FALSE(v.limited);
-  EXPECT_NEAR(v.free_distance_m, 2.0 - 0.31, 0.02);
+  EXPECT_NEAR(v.free_distance_m, 2.0 - 0.26, 0.02);  // the body's front touches the wall after this
 }
 
 TEST(SafetyLayer, SlowsDownInsideTheStoppingDistance) {
@@ -46,7 +46,7 @@ TEST(SafetyLayer, SlowsDownInsideTheStoppingDistance) {
 
 TEST(SafetyLayer, StopsForAnObstacleJustAhead) {
   const SafetyLayer safety;
-  const LaserScan scan = wallAhead(0.40);
+  const LaserScan scan = wallAhead(0.33);  // 7 cm in front of the body: less than the stop margin
   const SafetyVerdict v = safety.apply({0.3, 0.4}, &scan, 0.0);
   EXPECT_TRUE(v.stopped);
   EXPECT_EQ(v.command.linear_mps, 0.0);
@@ -55,11 +55,13 @@ TEST(SafetyLayer, StopsForAnObstacleJustAhead) {
 
 TEST(SafetyLayer, AnObstacleBesideTheStraightPathDoesNotSlowItButOneOnTheArcDoes) {
   const SafetyLayer safety;
-  const LaserScan scan = fakeScan({}, {{0.4, 0.45, 0.9, 0.45}}, 0.0);  // a shelf edge to the left
-  EXPECT_FALSE(safety.apply({0.5, 0.0}, &scan, 0.0).limited);
-  const SafetyVerdict turning_left = safety.apply({0.5, 0.75}, &scan, 0.0);
+  // A shelf edge along the left side, 9 cm clear of the body: straight on passes it, a left turn does not.
+  const LaserScan scan = fakeScan({}, {{0.0, 0.35, 1.5, 0.35}}, 0.0);
+  EXPECT_FALSE(safety.apply({0.6, 0.0}, &scan, 0.0).limited);
+  const SafetyVerdict turning_left = safety.apply({0.6, 0.75}, &scan, 0.0);
   EXPECT_TRUE(turning_left.limited);
-  EXPECT_FALSE(safety.apply({0.5, -0.75}, &scan, 0.0).limited);
+  EXPECT_LT(turning_left.free_distance_m, 0.6);
+  EXPECT_FALSE(safety.apply({0.6, -0.75}, &scan, 0.0).limited);
 }
 
 TEST(SafetyLayer, BackingOffIgnoresWhatIsAheadButStaysSlowWhereBlind) {

@@ -1,5 +1,6 @@
 #include "core/nav/tag_goal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -58,6 +59,16 @@ std::optional<double> standoffOnBearing(const CostMap& map, double cx, double cy
   return std::nullopt;
 }
 
+// How far the free space goes on along the bearing past the standoff point, up to cap_m.
+double freeView_m(const CostMap& map, double cx, double cy, double bearing_rad, double from_m, double cap_m) {
+  const double step = 0.5 * map.resolution_m();
+  double d = 0.0;
+  for (; d < cap_m; d += step)
+    if (map.classAt(cx + (from_m + d) * std::cos(bearing_rad), cy + (from_m + d) * std::sin(bearing_rad)) != CellClass::Free)
+      break;
+  return std::min(d, cap_m);
+}
+
 // The widest run of consecutive valid bearings (wrapping round), as its first index and length.
 std::pair<int, int> widestRun(const std::vector<bool>& valid) {
   const int n = static_cast<int>(valid.size());
@@ -80,9 +91,10 @@ Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_
     return makeError("tag goal: the tag at " + where(tag_x_m, tag_y_m) + " lies outside the map");
   const int n = std::max(options.bearings, 4);
   std::vector<bool> valid(static_cast<std::size_t>(n));
-  std::vector<double> distance(static_cast<std::size_t>(n), 0.0);
+  std::vector<double> distance(static_cast<std::size_t>(n), 0.0), surface(static_cast<std::size_t>(n), 0.0);
   for (int i = 0; i < n; ++i) {
     const double bearing = 2.0 * std::numbers::pi * i / n;
+    surface[static_cast<std::size_t>(i)] = surfaceDistance_m(map, tag_x_m, tag_y_m, bearing, options.max_object_radius_m);
     if (const auto d = standoffOnBearing(map, tag_x_m, tag_y_m, bearing, options)) {
       valid[static_cast<std::size_t>(i)] = true;
       distance[static_cast<std::size_t>(i)] = *d;
@@ -91,9 +103,22 @@ Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_
   const auto [start, length] = widestRun(valid);
   if (length == 0)
     return makeError("tag goal: no free side to stand on beside the tagged object at " + where(tag_x_m, tag_y_m));
-  const int middle = (start + length / 2) % n;
-  const double bearing = 2.0 * std::numbers::pi * middle / n;
-  const double d = distance[static_cast<std::size_t>(middle)];
+  // Within that side: the bearing that looks out into the open room (a long free view past the standoff
+  // point, where a robot driving by reads the tag), square to a face rather than at a corner (the surface is
+  // nearest the centre there); among equal ones the nearest the side's middle.
+  int best = (start + length / 2) % n;
+  double best_score = -1e300;
+  for (int k = 0; k < length; ++k) {
+    const int i = (start + k) % n;
+    const double bearing_i = 2.0 * std::numbers::pi * i / n;
+    const double d_i = distance[static_cast<std::size_t>(i)];
+    const double view_m = freeView_m(map, tag_x_m, tag_y_m, bearing_i, d_i, options.view_cap_m);
+    const double score = view_m - options.corner_penalty * surface[static_cast<std::size_t>(i)] -
+                         1e-4 * std::abs(k - length / 2);
+    if (score > best_score) best_score = score, best = i;
+  }
+  const double bearing = 2.0 * std::numbers::pi * best / n;
+  const double d = distance[static_cast<std::size_t>(best)];
   const double x = tag_x_m + d * std::cos(bearing), y = tag_y_m + d * std::sin(bearing);
   return Pose2D{x, y, normalizeAngle(bearing + std::numbers::pi)};  // facing the object
 }

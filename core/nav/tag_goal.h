@@ -1,8 +1,8 @@
 #pragma once
 // Where to send the robot for a tagged object: on the object's free side, facing it, a standoff from its
 // surface. The landmark is the object's estimated centre (docs/rfid.md); rays from it find the surface on each
-// bearing, and the approach is the middle of the widest run of bearings whose standoff point the robot can
-// stand on — the open side, away from walls and neighbours.
+// bearing; the free side is the widest run of bearings whose standoff point the robot can stand on, and the
+// approach is the bearing of that side that looks out into the open room, square to a face.
 #include "core/common/pose2d.h"
 #include "core/common/result.h"
 #include "core/nav/cost_map.h"
@@ -14,6 +14,8 @@ struct TagGoalOptions {
   double standoff_slack_m = 0.2;      // pushed out up to this much further when the exact standoff is blocked
   double max_object_radius_m = 0.6;   // the surface is searched this far from the centre
   int bearings = 72;                  // every 5°
+  double view_cap_m = 1.5;            // a free view past the standoff point longer than this counts the same
+  double corner_penalty = 2.0;        // metres of view given up per metre of surface distance (corners)
 };
 
 // Fails, naming the tag position, when it lies outside the map or no side of the object can be stood on.

@@ -22,6 +22,13 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+// From the robot's centre to the object's surface (the shipped objects are axis-aligned boxes and cylinders).
+double surfaceDistance_m(const sim::WorldObject& object, const Pose2D& robot) {
+  const double dx = robot.x_m - object.centre.x_m, dy = robot.y_m - object.centre.y_m;
+  if (object.shape == sim::ShapeKind::Cylinder) return std::hypot(dx, dy) - object.radius_m;
+  return std::hypot(std::max(std::abs(dx) - 0.5 * object.width_m, 0.0), std::max(std::abs(dy) - 0.5 * object.height_m, 0.0));
+}
+
 class SimSession {
  public:
   explicit SimSession(sim::World world)
@@ -81,7 +88,11 @@ class SimSession {
   bool m_was_stalled = false;
 };
 
-TEST(NavigatorInSimulator, DrivesToATagOfSquare8ObjectsOnTheMapItBuilt) {
+// Every tag of the world the lap reads (tag 8 faces the wall in a gap the robot cannot enter).
+class NavigatorInSimulator : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(NavigatorInSimulator, DrivesToATagOfSquare8ObjectsOnTheMapItBuilt) {
+  const std::string label = GetParam();
   auto world = sim::loadWorldByName("square_8_objects");
   ASSERT_TRUE(world) << world.error().message;
   auto drive = sim::loadDriveByName("square_8_objects");
@@ -95,11 +106,10 @@ TEST(NavigatorInSimulator, DrivesToATagOfSquare8ObjectsOnTheMapItBuilt) {
   session.runner().setAutopilot(nullptr);
   for (int i = 0; i < 20; ++i) session.advance();  // coast to a stop, a fresh snapshot
 
-  // Object 3 stands on the east leg; its tag faces the room (-x).
-  const auto landmark = session.landmarkOf("3");
-  ASSERT_TRUE(landmark) << "tag 3 was not read during the lap";
+  const auto landmark = session.landmarkOf(label);
+  ASSERT_TRUE(landmark) << "tag " << label << " was not read during the lap";
   Navigator navigator;
-  navigator.setGoal(NavGoal::tag("3", landmark));
+  navigator.setGoal(NavGoal::tag(label, landmark));
   NavOutput out;
   const double deadline_s = session.runner().time_s() + 120.0;
   while (session.runner().time_s() < deadline_s) {
@@ -117,14 +127,13 @@ TEST(NavigatorInSimulator, DrivesToATagOfSquare8ObjectsOnTheMapItBuilt) {
   EXPECT_LT(std::hypot(truth.x_m - approach.x_m, truth.y_m - approach.y_m), 0.15);
   EXPECT_LT(std::abs(normalizeAngle(truth.heading_rad - approach.heading_rad)), 10.0 * kDeg);
   // ...which is on the true object's free side, about 0.4 m off its surface, facing it.
-  const sim::WorldObject* object = sim::findObject(session.world(), "obj3");
+  const sim::WorldObject* object = sim::findObject(session.world(), "obj" + label);
   ASSERT_NE(object, nullptr);
-  const double out_x = std::max(std::abs(truth.x_m - object->centre.x_m) - 0.5 * object->width_m, 0.0);
-  const double out_y = std::max(std::abs(truth.y_m - object->centre.y_m) - 0.5 * object->height_m, 0.0);
-  EXPECT_NEAR(std::hypot(out_x, out_y), 0.4, 0.15);
+  EXPECT_NEAR(surfaceDistance_m(*object, truth), 0.4, 0.15);
   const double to_object = std::atan2(object->centre.y_m - truth.y_m, object->centre.x_m - truth.x_m);
   EXPECT_LT(std::abs(normalizeAngle(truth.heading_rad - to_object)), 15.0 * kDeg);
 }
 
+INSTANTIATE_TEST_SUITE_P(Square8Objects, NavigatorInSimulator, ::testing::Values("1", "2", "3", "4", "5", "6", "7"));
 }  // namespace
 }  // namespace slamr::nav

@@ -166,7 +166,7 @@ std::optional<Navigator::Target> Navigator::resolveTarget(const NavInput& input)
       // Chosen once and kept while the robot can still stand there: a map that fills in moves the best
       // approach about, and chasing it would never arrive.
       if (m_target && m_cost_map->traversableAt(m_target->x_m, m_target->y_m)) return Target{*m_target, true};
-      auto pose = tagApproachPose(*m_cost_map, goal.x_m, goal.y_m, m_options.tag_goal);
+      auto pose = tagApproachPose(*m_cost_map, goal.x_m, goal.y_m, &input.pose, m_options.tag_goal);
       if (!pose) {
         fail(pose.error().message);
         return std::nullopt;

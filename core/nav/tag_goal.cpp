@@ -54,7 +54,9 @@ std::optional<double> standoffOnBearing(const CostMap& map, double cx, double cy
     const double d = surface + options.standoff_m + extra;
     const double x = cx + d * std::cos(bearing_rad), y = cy + d * std::sin(bearing_rad);
     if (!openStretch(map, cx, cy, bearing_rad, surface, d)) return std::nullopt;
-    if (map.traversableAt(x, y)) return d;
+    // A buffer beyond the inflation: as the map sharpens, a point on its very edge turns lethal.
+    const double needed_m = map.options().robot_radius_m + map.options().inflation_margin_m + options.clearance_buffer_m;
+    if (map.traversableAt(x, y) && map.clearanceAt_m(x, y) >= needed_m) return d;
   }
   return std::nullopt;
 }
@@ -85,7 +87,8 @@ std::pair<int, int> widestRun(const std::vector<bool>& valid) {
 
 }  // namespace
 
-Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_m, const TagGoalOptions& options) {
+Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_m, const Pose2D* robot,
+                               const TagGoalOptions& options) {
   int col = 0, row = 0;
   if (!map.worldToCell(tag_x_m, tag_y_m, col, row))
     return makeError("tag goal: the tag at " + where(tag_x_m, tag_y_m) + " lies outside the map");
@@ -105,7 +108,7 @@ Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_
     return makeError("tag goal: no free side to stand on beside the tagged object at " + where(tag_x_m, tag_y_m));
   // Within that side: the bearing that looks out into the open room (a long free view past the standoff
   // point, where a robot driving by reads the tag), square to a face rather than at a corner (the surface is
-  // nearest the centre there); among equal ones the nearest the side's middle.
+  // nearest the centre there), then the one nearest the robot (a round object is the same all round).
   int best = (start + length / 2) % n;
   double best_score = -1e300;
   for (int k = 0; k < length; ++k) {
@@ -113,8 +116,11 @@ Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_
     const double bearing_i = 2.0 * std::numbers::pi * i / n;
     const double d_i = distance[static_cast<std::size_t>(i)];
     const double view_m = freeView_m(map, tag_x_m, tag_y_m, bearing_i, d_i, options.view_cap_m);
+    const double from_robot_m =
+        robot ? std::hypot(tag_x_m + d_i * std::cos(bearing_i) - robot->x_m, tag_y_m + d_i * std::sin(bearing_i) - robot->y_m)
+              : 0.0;
     const double score = view_m - options.corner_penalty * surface[static_cast<std::size_t>(i)] -
-                         1e-4 * std::abs(k - length / 2);
+                         options.robot_distance_weight * from_robot_m - 1e-4 * std::abs(k - length / 2);
     if (score > best_score) best_score = score, best = i;
   }
   const double bearing = 2.0 * std::numbers::pi * best / n;

@@ -16,9 +16,13 @@ struct TagGoalOptions {
   int bearings = 72;                  // every 5°
   double view_cap_m = 1.5;            // a free view past the standoff point longer than this counts the same
   double corner_penalty = 2.0;        // metres of view given up per metre of surface distance (corners)
+  double robot_distance_weight = 0.1; // metres of view given up per metre between the robot and the point
+  double clearance_buffer_m = 0.04;   // the standoff point keeps this much more than the inflation clear
 };
 
 // Fails, naming the tag position, when it lies outside the map or no side of the object can be stood on.
-Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_m, const TagGoalOptions& options = {});
+// robot (may be null) breaks ties towards the side the robot is on.
+Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_m, const Pose2D* robot = nullptr,
+                               const TagGoalOptions& options = {});
 
 }  // namespace slamr::nav

@@ -206,5 +206,75 @@ TEST(Navigator, ReplansWhenTheMapShowsANewWall) {
   EXPECT_GT(h.minGapToBoxes_m(), 0.0);
 }
 
+// Explore on a map that is only known where a 2 m, 360° range sensor has looked (ray-cast on the true grid each
+// second): frontier after frontier, then back to the start; nearly all the reachable floor ends up known.
+constexpr double kRange_m = 2.0;
+
+class RevealedMap {
+ public:
+  explicit RevealedMap(const GridSnapshot& truth) : m_truth(truth), m_known(truth) {
+    std::fill(m_known.cells.begin(), m_known.cells.end(), GridSnapshot::kUnknown);
+  }
+  std::shared_ptr<const GridSnapshot> look(const Pose2D& from) {
+    const double res = m_truth.resolution_m;
+    for (int k = 0; k < 720; ++k) {
+      const double a = k * std::numbers::pi / 360.0;
+      for (double d = 0.0; d < kRange_m; d += 0.5 * res) {
+        const int c = static_cast<int>((from.x_m + d * std::cos(a)) / res), r = static_cast<int>((from.y_m + d * std::sin(a)) / res);
+        if (c < 0 || r < 0 || c >= m_truth.width_cells || r >= m_truth.height_cells) break;
+        const std::size_t i = static_cast<std::size_t>(r * m_truth.width_cells + c);
+        m_known.cells[i] = m_truth.cells[i];
+        if (m_truth.cells[i] == GridSnapshot::kOccupied) break;
+      }
+    }
+    return std::make_shared<const GridSnapshot>(m_known);
+  }
+  const GridSnapshot& known() const { return m_known; }
+
+ private:
+  GridSnapshot m_truth;
+  GridSnapshot m_known;
+};
+
+TEST(Navigator, ExploresTwoRoomsThenReturnsToTheStart) {
+  // Two 4 m x 6 m rooms joined by a 1.2 m door; the robot starts in the left one.
+  GridSnapshot truth = testing::makeGrid(160, 120, 0.05);
+  testing::paintBorderWalls(truth);
+  testing::paintOccupied(truth, 4.0, 0.0, 4.1, 2.4);
+  testing::paintOccupied(truth, 4.0, 3.6, 4.1, 6.0);
+  testing::paintOccupied(truth, 6.0, 4.0, 6.6, 4.6);  // a cabinet in the right room
+  RevealedMap map(truth);
+  Navigator navigator;
+  const Pose2D start{1.0, 1.0, 0.0};
+  Pose2D pose = start;
+  VelocityCommand velocity;
+  auto grid = map.look(pose);
+  navigator.setGoal(NavGoal::explore());
+  NavOutput out;
+  double t = 0.0;
+  for (; t < 600.0; t += kDt_s) {
+    if (std::fmod(t, 1.0) < kDt_s) grid = map.look(pose);
+    const LaserScan scan = testing::fakeScan(pose, {}, t);  // the laser sees nothing unexpected here
+    out = navigator.step({t, pose, &scan, grid});
+    const auto towards = [](double from, double to, double rate) { return std::clamp(to, from - rate * kDt_s, from + rate * kDt_s); };
+    velocity = {towards(velocity.linear_mps, out.command.linear_mps, 0.3), towards(velocity.angular_radps, out.command.angular_radps, 1.7)};
+    pose = testing::integrate(pose, velocity, kDt_s);
+    ASSERT_NE(truth.at(static_cast<int>(pose.x_m / 0.05), static_cast<int>(pose.y_m / 0.05)), GridSnapshot::kOccupied);
+    if (out.state == NavState::Reached || out.state == NavState::Failed) break;
+  }
+  ASSERT_EQ(out.state, NavState::Reached) << out.reason << " at t = " << t;
+  EXPECT_LT(std::hypot(pose.x_m - start.x_m, pose.y_m - start.y_m), 0.15);
+  // Coverage of the floor the robot's centre could reach (free cells 0.3 m or more from the walls).
+  const CostMap reachable = *CostMap::build(truth, {});
+  int known = 0, total = 0;
+  for (int r = 0; r < truth.height_cells; ++r)
+    for (int c = 0; c < truth.width_cells; ++c)
+      if (reachable.traversable(c, r)) {
+        ++total;
+        known += map.known().at(c, r) != GridSnapshot::kUnknown;
+      }
+  EXPECT_GE(known, 0.95 * total) << known << " of " << total;
+}
+
 }  // namespace
 }  // namespace slamr::nav

@@ -69,10 +69,9 @@ void CostMap::computeCosts() {
   for (std::size_t i = 0; i < m_class.size(); ++i) {
     const double beyond = m_clearance_cells[i] - inflation_cells;
     std::uint8_t c = kLethal;
-    if (beyond >= 0.0) {
-      const auto bin = static_cast<std::size_t>(beyond * kBinsPerCell);
-      c = bin < table.size() ? table[bin] : 0;
-    }
+    // Compared as doubles first: with no obstacle at all the transform returns huge distances, and casting
+    // those to an index would overflow.
+    if (beyond >= 0.0) c = beyond * kBinsPerCell < static_cast<double>(table.size()) ? table[static_cast<std::size_t>(beyond * kBinsPerCell)] : 0;
     if (m_class[i] == static_cast<std::uint8_t>(CellClass::Occupied)) c = kLethal;  // even with a zero radius
     if (m_class[i] == unknown && c != kLethal)
       c = m_options.allow_unknown ? std::max(c, m_options.unknown_cost) : kLethal;

@@ -134,6 +134,43 @@ TEST_P(NavigatorInSimulator, DrivesToATagOfSquare8ObjectsOnTheMapItBuilt) {
   EXPECT_LT(std::abs(normalizeAngle(truth.heading_rad - to_object)), 15.0 * kDeg);
 }
 
+// Explore from the start with nothing mapped: frontier after frontier, then back to the start. Coverage is
+// measured on the true world: of the floor the robot's centre can reach (0.36 m or more from every surface), the
+// share the estimator's map has classified (free or occupied, not unknown).
+TEST(NavigatorInSimulatorExplore, MapsSquare8ObjectsAndReturnsToTheStart) {
+  auto world = sim::loadWorldByName("square_8_objects");
+  ASSERT_TRUE(world) << world.error().message;
+  SimSession session(*world);
+  for (int i = 0; i < 5; ++i) session.advance();  // a first scan and snapshot
+  Navigator navigator;
+  navigator.setGoal(NavGoal::explore());
+  NavOutput out;
+  while (session.runner().time_s() < 600.0) {
+    if (!session.advance()) continue;
+    out = navigator.step({session.runner().time_s(), session.estimate(), &session.scan(), session.grid()});
+    session.runner().setVelocityCommand(out.command.linear_mps, out.command.angular_radps);
+    if ((out.state == NavState::Reached || out.state == NavState::Failed) && !session.runner().robot().moving()) break;
+  }
+  ASSERT_EQ(out.state, NavState::Reached) << out.reason;
+  EXPECT_EQ(session.contacts(), 0);
+  const Pose2D truth = session.runner().robot().truePose();
+  EXPECT_LT(std::hypot(truth.x_m - session.world().start.x_m, truth.y_m - session.world().start.y_m), 0.15);
+  const GridSnapshot& map = *session.grid();
+  int known = 0, reachable = 0;
+  for (double x = 0.025; x < 4.0; x += 0.05)
+    for (double y = 0.025; y < 4.0; y += 0.05) {
+      if (session.runner().geometry().clearance_m({x, y}) < 0.36) continue;
+      ++reachable;
+      const Pose2D m = session.world().start.inverse() * Pose2D{x, y, 0.0};  // world → map frame
+      const int col = static_cast<int>(std::floor((m.x_m - map.origin_x_m) / map.resolution_m));
+      const int row = static_cast<int>(std::floor((m.y_m - map.origin_y_m) / map.resolution_m));
+      if (col < 0 || row < 0 || col >= map.width_cells || row >= map.height_cells) continue;
+      const std::uint16_t v = map.at(col, row);
+      known += v > CostMapOptions{}.free_above || v < CostMapOptions{}.occupied_below;
+    }
+  EXPECT_GE(known, 0.95 * reachable) << known << " of " << reachable << " reachable cells known";
+}
+
 INSTANTIATE_TEST_SUITE_P(Square8Objects, NavigatorInSimulator, ::testing::Values("1", "2", "3", "4", "5", "6", "7"));
 }  // namespace
 }  // namespace slamr::nav

@@ -14,7 +14,7 @@ constexpr double kWall_m = 0.15;
 
 class Painter {
  public:
-  Painter(GridSnapshot& grid) : m_grid(grid) {}
+  explicit Painter(GridSnapshot& grid) : m_grid(grid) {}
   int cells(double m) const { return static_cast<int>(m / m_grid.resolution_m + 0.5); }
   void box(int c0, int r0, int c1, int r1, std::uint16_t v) {
     c0 = std::max(c0, 0), r0 = std::max(r0, 0);

@@ -26,6 +26,8 @@ set(layering_rules
   "core/devices/testing    | core/common core/devices/protocol core/sim/emulators QtCore           |"
   "core/sim                | core/common core/slam                                                 |"  # TODO issue 16: types target (core/slam)
   "core/sim/emulators      | core/common core/devices/protocol core/sim                            |"
+  "core/nav                | core/common core/slam                                                 | core/nav/testing core/sim tests/support"  # TODO issue 16: types target (core/slam)
+  "core/nav/testing        | core/common core/slam core/nav                                        |"
   "core/render/layout      | core/common                                                           |"
   "core/render             | core/common core/slam core/io core/render/layout QtCore QtGui QtSvg   | QtTest"  # TODO issue 16: types target (core/slam)
   "core/runtime            | core/common core/slam core/devices QtCore                             | tests/support QtTest"  # TODO issue 16: types target (core/slam)

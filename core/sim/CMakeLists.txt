@@ -29,6 +29,13 @@ add_library(slamr_sim_world STATIC
   drive_follower.cpp
   sim_world_runner.cpp
   sim_recording.cpp
+  noise_profile.cpp
+  floor_outline.cpp
+  generated_layout.cpp
+  generated_names.cpp
+  object_placer.cpp
+  world_validator.cpp
+  world_generator.cpp
   "${SLAMR_SIM_EMBEDDED_CPP}")
 target_link_libraries(slamr_sim_world PUBLIC slamr_common PRIVATE slamr_warnings)
 
@@ -45,5 +52,7 @@ slamr_add_gtest(sim_world_test
     drive_follower_test.cpp
     sim_world_runner_test.cpp
     shipped_worlds_test.cpp
+    noise_profile_test.cpp
   LIBS slamr_sim_world)
+slamr_add_gtest(sim_generator_test SOURCES world_generator_test.cpp world_validator_test.cpp LIBS slamr_sim_world)
 add_subdirectory(emulators)

@@ -19,7 +19,7 @@ DiffDriveOptions pioneer3DxOptions() {
 
 DiffDriveRobot::DiffDriveRobot(const DiffDriveOptions& options, const Pose2D& start, std::uint64_t seed,
                                const WorldGeometry* world)
-    : m_options(options), m_world(world), m_rng(seed), m_true(start) {}
+    : m_options(options), m_world(world), m_rng(seed), m_slip_rng(seed ^ 0x5EEDC0DE5EEDC0DEull), m_true(start) {}
 
 void DiffDriveRobot::command(double linear_mps, double angular_radps) {
   const MotionLimits& l = m_options.limits;
@@ -119,10 +119,22 @@ void DiffDriveRobot::updateOdometry(double distance_m, double turn_rad) {
   std::normal_distribution<double> normal(0.0, 1.0);
   const double d_abs = std::abs(distance_m), t_abs = std::abs(turn_rad);
   const double d = distance_m * n.linear_scale + normal(m_rng) * n.linear_sigma_per_sqrt_m * std::sqrt(d_abs);
-  const double t = turn_rad * n.angular_scale +
+  const double t = turn_rad * n.angular_scale * (1.0 + turnSlip()) +
                    normal(m_rng) * (n.angular_sigma_per_sqrt_rad * std::sqrt(t_abs) +
                                     n.angular_sigma_per_sqrt_m * std::sqrt(d_abs));
   m_odometry = integrate(m_odometry, d, t);
+}
+
+double DiffDriveRobot::turnSlip() {
+  const OdometryNoise& n = m_options.odometry;
+  if (n.turn_slip_mean == 0.0 && n.turn_slip_sigma == 0.0) return 0.0;
+  const bool turning = std::abs(m_angular_radps) >= n.turn_ends_below_radps;
+  if (turning && !m_in_turn) {
+    std::normal_distribution<double> normal(n.turn_slip_mean, n.turn_slip_sigma);
+    m_turn_slip = normal(m_slip_rng);
+  }
+  m_in_turn = turning;
+  return m_turn_slip;
 }
 
 SipOdometry DiffDriveRobot::sipOdometry() const {

@@ -25,6 +25,11 @@ struct OdometryNoise {
   double linear_sigma_per_sqrt_m = 0.005;   // random error per sqrt(metre) travelled
   double angular_sigma_per_sqrt_rad = 0.01; // random heading error per sqrt(radian) turned
   double angular_sigma_per_sqrt_m = 0.002;  // random heading drift per sqrt(metre) travelled
+  // Skid-steer slip per turn (realistic profile; 0 = off, as before): the wheels skid sideways while the body
+  // turns, so the encoders count more rotation than the body made — a fraction drawn afresh for every turn.
+  double turn_slip_mean = 0.0;
+  double turn_slip_sigma = 0.0;
+  double turn_ends_below_radps = 0.05;  // a turn ends when the rotation rate falls below this
 };
 
 struct DiffDriveOptions {
@@ -84,10 +89,14 @@ class DiffDriveRobot {
   Pose2D integrate(const Pose2D& pose, double distance_m, double turn_rad) const;
   void moveTrue(double dt_s, double& distance_m, double& turn_rad);
   void updateOdometry(double distance_m, double turn_rad);
+  double turnSlip();  // this turn's slip fraction; draws a new one when a turn begins
 
   DiffDriveOptions m_options;
   const WorldGeometry* m_world;
   std::mt19937_64 m_rng;
+  std::mt19937_64 m_slip_rng;  // its own stream: with slip off every other draw stays as it was
+  bool m_in_turn = false;
+  double m_turn_slip = 0.0;
   double m_time_s = 0.0;
   double m_last_command_s = 0.0;
   double m_cmd_linear_mps = 0.0;

@@ -4,7 +4,17 @@
 
 namespace slamr::sim {
 
-Id12Model::Id12Model(const Id12Options& options, std::uint64_t seed) : m_options(options), m_rng(seed) {}
+Id12Model::Id12Model(const Id12Options& options, std::uint64_t seed)
+    : m_options(options), m_rng(seed), m_pass_rng(seed ^ 0x1D12BADC0FFEE000ull) {}
+
+bool Id12Model::passMissed(const PlacedTag& tag) {
+  if (tag.id != m_pass_tag) {
+    m_pass_tag = tag.id;
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    m_pass_missed = m_options.pass_miss_probability > 0.0 && uniform(m_pass_rng) < m_options.pass_miss_probability;
+  }
+  return m_pass_missed;
+}
 
 Vec2 Id12Model::readerPosition(const Pose2D& robot_pose) const {
   Vec2 p;
@@ -31,9 +41,10 @@ std::optional<TagDetection> Id12Model::update(const WorldGeometry& world, const 
   const PlacedTag* tag = tagInField(world, readerPosition(robot_pose));
   if (!tag) {
     m_in_field.clear();
+    m_pass_tag.clear();
     return std::nullopt;
   }
-  if (missed) return std::nullopt;
+  if (passMissed(*tag) || missed) return std::nullopt;
   const double since = m_last_report_s ? time_s - *m_last_report_s : std::numeric_limits<double>::infinity();
   if (tag->id == m_in_field) {
     if (!m_options.repeat_while_in_field || since < m_options.repeat_interval_s) return std::nullopt;

@@ -19,6 +19,9 @@ struct Id12Options {
   bool repeat_while_in_field = false;     // some firmware re-sends a tag that stays in the field
   double repeat_interval_s = 0.5;
   double miss_probability = 0.0;          // chance that a poll misses a tag in range
+  // Chance that a whole pass goes unread (realistic profile; the paper: "at times, the reader could not detect
+  // the label"): drawn once when a tag enters the field, on a stream of its own.
+  double pass_miss_probability = 0.0;
 };
 
 struct TagDetection {
@@ -44,7 +47,12 @@ class Id12Model {
   const PlacedTag* tagInField(const WorldGeometry& world, Vec2 reader) const;
 
   Id12Options m_options;
+  bool passMissed(const PlacedTag& tag);
+
   std::mt19937_64 m_rng;
+  std::mt19937_64 m_pass_rng;
+  std::string m_pass_tag;  // the tag in the field at the last poll, read or not
+  bool m_pass_missed = false;
   std::string m_in_field;  // the tag last reported and still in the field; empty when none
   std::optional<double> m_last_report_s;
 };

@@ -1,10 +1,12 @@
 #include "core/sim/urg_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamr::sim {
 
-UrgModel::UrgModel(const UrgOptions& options, std::uint64_t seed) : m_options(options), m_rng(seed) {}
+UrgModel::UrgModel(const UrgOptions& options, std::uint64_t seed)
+    : m_options(options), m_rng(seed), m_extra_rng(seed ^ 0xA5A5F00DD00DF00Dull) {}
 
 UrgRawScan UrgModel::scan(const WorldGeometry& world, const Pose2D& robot_pose, double time_s) {
   const Pose2D laser = robot_pose * m_options.mount;
@@ -33,11 +35,52 @@ std::uint32_t UrgModel::measure(const WorldGeometry& world, Vec2 origin, double 
   const double max_m = m_options.max_range_mm / 1000.0;
   const RayHit hit = world.castRay(origin, angle_rad, max_m * 1.05);
   if (!hit.hit) return m_options.no_return_code;
-  const double sigma = hit.range_m < 1.0 ? m_options.sigma_near_m : m_options.sigma_far_fraction * hit.range_m;
-  const long long mm = std::llround((hit.range_m + sigma * noise) * 1000.0);
+  const std::optional<double> range = realisticRange(world, origin, angle_rad, hit);
+  if (!range) return m_options.no_return_code;
+  const double sigma = *range < 1.0 ? m_options.sigma_near_m : m_options.sigma_far_fraction * *range;
+  const long long mm = std::llround((*range + sigma * noise) * 1000.0);
   if (mm < m_options.min_range_mm) return m_options.too_near_code;
   if (mm > m_options.max_range_mm) return m_options.no_return_code;
   return static_cast<std::uint32_t>(mm);
+}
+
+std::optional<double> UrgModel::realisticRange(const WorldGeometry& world, Vec2 origin, double angle_rad,
+                                               const RayHit& hit) {
+  if (m_options.surface_dropouts && surfaceDropout(hit)) return std::nullopt;
+  if (m_options.mixed_pixels) return mixedPixel(world, origin, angle_rad, hit.range_m);
+  return hit.range_m;
+}
+
+// The footprint's two edges are cast as rays of their own; a depth step between them is an edge in the beam,
+// and the sensor's phase measurement then averages the two returns into a point floating between the faces.
+std::optional<double> UrgModel::mixedPixel(const WorldGeometry& world, Vec2 origin, double angle_rad,
+                                           double range_m) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double mixed = uniform(m_extra_rng);
+  const double blend = uniform(m_extra_rng);
+  const double max_m = m_options.max_range_mm / 1000.0;
+  double near_m = range_m, far_m = range_m;
+  for (double side : {-1.0, 1.0}) {
+    const RayHit edge = world.castRay(origin, angle_rad + side * m_options.beam_half_width_rad, max_m * 1.05);
+    if (!edge.hit) continue;  // nothing behind the edge to blend with: the near face alone answers
+    near_m = std::min(near_m, edge.range_m);
+    far_m = std::max(far_m, edge.range_m);
+  }
+  if (far_m - near_m < m_options.mixed_pixel_min_jump_m || mixed >= m_options.mixed_pixel_probability) return range_m;
+  return near_m + blend * (far_m - near_m);
+}
+
+bool UrgModel::surfaceDropout(const RayHit& hit) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double u = uniform(m_extra_rng);
+  switch (hit.surface) {
+    case Surface::Dark: return u < m_options.dark_dropout_per_m * hit.range_m;
+    case Surface::Shiny:
+      return u < (hit.incidence_cos < m_options.shiny_grazing_cos ? m_options.shiny_grazing_dropout_probability
+                                                                  : m_options.shiny_dropout_probability);
+    case Surface::Matte: break;
+  }
+  return false;
 }
 
 LaserScan toLaserScan(const UrgRawScan& raw, const UrgOptions& options) {

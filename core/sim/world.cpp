@@ -4,6 +4,21 @@
 
 namespace slamr::sim {
 
+std::string_view surfaceName(Surface surface) {
+  switch (surface) {
+    case Surface::Dark: return "dark";
+    case Surface::Shiny: return "shiny";
+    case Surface::Matte: break;
+  }
+  return "matte";
+}
+
+std::optional<Surface> surfaceFromName(std::string_view name) {
+  for (Surface s : {Surface::Matte, Surface::Dark, Surface::Shiny})
+    if (surfaceName(s) == name) return s;
+  return std::nullopt;
+}
+
 const WorldObject* findObject(const World& world, std::string_view name) {
   for (const WorldObject& object : world.objects)
     if (object.name == name) return &object;

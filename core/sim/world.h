@@ -16,9 +16,15 @@ struct Vec2 {
   bool operator==(const Vec2&) const = default;
 };
 
+// How a face returns the laser: matte (white paint, wood) always does; a dark face (black plastic, dark
+// fabric) returns too little light at range, a shiny one (metal, glass) mirrors the beam away at a slant.
+// Only the URG's surface dropouts read it (UrgOptions::surface_dropouts); world format version 2.
+enum class Surface { Matte, Dark, Shiny };
+
 struct Wall {
   Vec2 a;
   Vec2 b;
+  Surface surface = Surface::Matte;
   bool operator==(const Wall&) const = default;
 };
 
@@ -32,6 +38,7 @@ struct WorldObject {
   double height_m = 0.0;  // box: extent along its own y axis
   double angle_rad = 0.0; // box: rotation of its x axis, counter-clockwise
   double radius_m = 0.0;  // cylinder
+  Surface surface = Surface::Matte;
   bool operator==(const WorldObject&) const = default;
 };
 
@@ -44,7 +51,8 @@ struct WorldTag {
 };
 
 struct World {
-  static constexpr int kFormatVersion = 1;
+  static constexpr int kFormatVersion = 2;        // 2 added the surface words (docs/world_format.md)
+  static constexpr int kOldestReadableVersion = 1;  // a version 1 file is a version 2 file without surfaces
   std::string name;
   std::string description;
   Pose2D start;
@@ -53,6 +61,10 @@ struct World {
   std::vector<WorldTag> tags;
   bool operator==(const World&) const = default;
 };
+
+// "matte", "dark", "shiny" as the world format writes them.
+std::string_view surfaceName(Surface surface);
+std::optional<Surface> surfaceFromName(std::string_view name);
 
 const WorldObject* findObject(const World& world, std::string_view name);
 

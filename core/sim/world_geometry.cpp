@@ -43,12 +43,12 @@ double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b) {
 }  // namespace
 
 WorldGeometry::WorldGeometry(const World& world) {
-  for (const Wall& w : world.walls) m_segments.push_back({w.a, w.b, -1});
+  for (const Wall& w : world.walls) m_segments.push_back({w.a, w.b, -1, w.surface});
   for (std::size_t i = 0; i < world.objects.size(); ++i) {
     const WorldObject& o = world.objects[i];
     const int index = static_cast<int>(i);
     if (o.shape == ShapeKind::Cylinder) {
-      m_circles.push_back({o.centre, o.radius_m, index});
+      m_circles.push_back({o.centre, o.radius_m, index, o.surface});
       continue;
     }
     const double c = std::cos(o.angle_rad), s = std::sin(o.angle_rad);
@@ -57,7 +57,7 @@ WorldGeometry::WorldGeometry(const World& world) {
     const double lx[4] = {hw, -hw, -hw, hw}, ly[4] = {hh, hh, -hh, -hh};
     for (int k = 0; k < 4; ++k)
       corners[k] = {o.centre.x_m + c * lx[k] - s * ly[k], o.centre.y_m + s * lx[k] + c * ly[k]};
-    for (int k = 0; k < 4; ++k) m_segments.push_back({corners[k], corners[(k + 1) % 4], index});
+    for (int k = 0; k < 4; ++k) m_segments.push_back({corners[k], corners[(k + 1) % 4], index, o.surface});
     m_boxes.push_back({o.centre, hw, hh, c, s});
   }
   for (const WorldTag& tag : world.tags) {
@@ -73,23 +73,41 @@ WorldGeometry::WorldGeometry(const World& world) {
 RayHit WorldGeometry::castRay(Vec2 origin, double angle_rad, double max_range_m) const {
   const double dx = std::cos(angle_rad), dy = std::sin(angle_rad);
   RayHit best;
+  const Segment* best_segment = nullptr;
+  const Circle* best_circle = nullptr;
   for (const Segment& seg : m_segments) {
     const double t = raySegment(origin, dx, dy, seg.a, seg.b);
     if (t < best.range_m) {
       best.range_m = t;
-      best.object_index = seg.object_index;
+      best_segment = &seg;
     }
   }
   for (const Circle& circle : m_circles) {
     const double t = rayCircle(origin, dx, dy, circle.centre, circle.radius_m);
     if (t < best.range_m) {
       best.range_m = t;
-      best.object_index = circle.object_index;
+      best_circle = &circle;
+      best_segment = nullptr;
     }
   }
   if (!(best.range_m <= max_range_m)) return RayHit{};
   best.hit = true;
   best.point = {origin.x_m + dx * best.range_m, origin.y_m + dy * best.range_m};
+  // The normal only matters for the laser's surface model; |cos| so either side of a wall counts alike.
+  double nx = 0.0, ny = 0.0;
+  if (best_circle) {
+    best.object_index = best_circle->object_index;
+    best.surface = best_circle->surface;
+    nx = best.point.x_m - best_circle->centre.x_m;
+    ny = best.point.y_m - best_circle->centre.y_m;
+  } else {
+    best.object_index = best_segment->object_index;
+    best.surface = best_segment->surface;
+    nx = -(best_segment->b.y_m - best_segment->a.y_m);
+    ny = best_segment->b.x_m - best_segment->a.x_m;
+  }
+  const double norm = std::hypot(nx, ny);
+  best.incidence_cos = norm > 0.0 ? std::abs(nx * dx + ny * dy) / norm : 1.0;
   return best;
 }
 

@@ -14,6 +14,8 @@ struct RayHit {
   double range_m = std::numeric_limits<double>::infinity();
   Vec2 point;
   int object_index = -1;  // index into World::objects, -1 for a wall or no hit
+  Surface surface = Surface::Matte;
+  double incidence_cos = 1.0;  // |cos| of the angle between the ray and the surface normal (1 = head-on)
 };
 
 struct PlacedTag {
@@ -42,11 +44,13 @@ class WorldGeometry {
     Vec2 a;
     Vec2 b;
     int object_index;
+    Surface surface;
   };
   struct Circle {
     Vec2 centre;
     double radius_m;
     int object_index;
+    Surface surface;
   };
   struct SolidBox {  // for the inside test of clearance
     Vec2 centre;

@@ -40,7 +40,7 @@ std::string upper(std::string s) {
 // Parsing one line: returns an error message (without place) or nothing.
 class LineParser {
  public:
-  explicit LineParser(World& world) : m_world(world) {}
+  LineParser(World& world, int version) : m_world(world), m_version(version) {}
 
   Result<void> parse(const Tokens& t) {
     const std::string& key = t[0].text;
@@ -48,14 +48,29 @@ class LineParser {
     if (key == "name") return text(t, m_world.name);
     if (key == "description") return text(t, m_world.description);
     if (key == "start") return start(t);
-    if (key == "wall") return wall(t);
-    if (key == "box") return box(t);
-    if (key == "cylinder") return cylinder(t);
     if (key == "tag") return tag(t);
+    if (key == "wall" || key == "box" || key == "cylinder") return shape(t);
     return makeError("unknown keyword '" + key.substr(0, 40) + "'");
   }
 
  private:
+  // wall/box/cylinder may end with a surface word (version 2); the rest of the line is read without it.
+  Result<void> shape(Tokens t) {
+    Surface surface = Surface::Matte;
+    if (const auto word = t.size() > 1 && !t.back().quoted ? surfaceFromName(t.back().text) : std::nullopt) {
+      if (m_version < 2) return makeError("the surface word '" + t.back().text + "' needs 'slamr-world 2'");
+      surface = *word;
+      t.pop_back();
+    }
+    const std::size_t walls = m_world.walls.size(), objects = m_world.objects.size();
+    const std::string& key = t[0].text;
+    auto ok = key == "wall" ? wall(t) : key == "box" ? box(t) : cylinder(t);
+    if (!ok) return ok;
+    if (m_world.walls.size() > walls) m_world.walls.back().surface = surface;
+    if (m_world.objects.size() > objects) m_world.objects.back().surface = surface;
+    return {};
+  }
+
   static Result<void> count(const Tokens& t, std::size_t lo, std::size_t hi, const char* usage) {
     if (t.size() < lo || t.size() > hi) return makeError(std::string("expected: ") + usage);
     return {};
@@ -166,6 +181,7 @@ class LineParser {
   }
 
   World& m_world;
+  int m_version;
   std::set<std::string> m_names;
   std::set<std::string> m_tag_ids;
   bool m_has_start = false;
@@ -175,18 +191,24 @@ std::string place(std::string_view source, std::size_t line_index) {
   return std::string(source) + ":" + std::to_string(line_index + 1) + ": ";
 }
 
-// The header line: "slamr-world <version>". Returns the index of the first body line.
-Result<std::size_t> parseHeader(const std::vector<std::string_view>& lines, std::string_view source) {
+struct Header {
+  std::size_t body = 0;  // index of the first body line
+  int version = 0;
+};
+
+// The header line: "slamr-world <version>", any version from kOldestReadableVersion to kFormatVersion.
+Result<Header> parseHeader(const std::vector<std::string_view>& lines, std::string_view source) {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].size() > kMaxLineLength) break;
     auto tokens = tokenizeLine(lines[i]);
     if (!tokens) break;
     if (tokens->empty()) continue;
     if ((*tokens)[0].text != kWorldMagic || tokens->size() != 2) break;
-    if ((*tokens)[1].text != std::to_string(World::kFormatVersion))
-      return makeError(place(source, i) + "unsupported world format version '" + (*tokens)[1].text.substr(0, 20) +
-                       "' (this build reads version " + std::to_string(World::kFormatVersion) + ")");
-    return i + 1;
+    for (int v = World::kOldestReadableVersion; v <= World::kFormatVersion; ++v)
+      if ((*tokens)[1].text == std::to_string(v)) return Header{i + 1, v};
+    return makeError(place(source, i) + "unsupported world format version '" + (*tokens)[1].text.substr(0, 20) +
+                     "' (this build reads versions " + std::to_string(World::kOldestReadableVersion) + " to " +
+                     std::to_string(World::kFormatVersion) + ")");
   }
   return makeError(std::string(source) + ": not a world file (the first line must be 'slamr-world " +
                    std::to_string(World::kFormatVersion) + "')");
@@ -198,13 +220,13 @@ Result<World> parseWorld(std::string_view text, std::string_view source_name, Pa
   ParseReport local;
   ParseReport& out = report ? *report : local;
   const auto lines = splitLines(text);
-  auto body = parseHeader(lines, source_name);
-  if (!body) return std::unexpected(body.error());
+  auto header = parseHeader(lines, source_name);
+  if (!header) return std::unexpected(header.error());
 
   World world;
-  LineParser parser(world);
+  LineParser parser(world, header->version);
   std::vector<std::size_t> tag_lines;  // tags may name objects defined later: checked at the end
-  for (std::size_t i = *body; i < lines.size(); ++i) {
+  for (std::size_t i = header->body; i < lines.size(); ++i) {
     if (lines[i].size() > kMaxLineLength) {
       out.addBadLine(place(source_name, i) + "line longer than " + std::to_string(kMaxLineLength) + " characters");
       continue;

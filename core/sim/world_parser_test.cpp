@@ -90,10 +90,40 @@ TEST(WorldParser, BadLinesAreCountedWithTheirPlaceAndSkipped) {
 }
 
 TEST(WorldParser, UnknownVersionIsARefusal) {
-  auto world = parseWorld("# header first\nslamr-world 2\nwall 0 0 1 1\n", "future.world");
+  auto world = parseWorld("# header first\nslamr-world 3\nwall 0 0 1 1\n", "future.world");
   ASSERT_FALSE(world);
   EXPECT_NE(world.error().message.find("future.world:2:"), std::string::npos);
   EXPECT_NE(world.error().message.find("version"), std::string::npos);
+}
+
+TEST(WorldParser, Version2ReadsSurfaceWords) {
+  ParseReport report;
+  auto world = parseWorld("slamr-world 2\nwall 0 0 1 0 shiny\nwall 1 0 1 1\nbox b 0 0 1 1 0.5 dark\n"
+                          "box c 2 2 1 1 dark\ncylinder p 3 3 0.2 shiny\ncylinder q 4 4 0.2 matte\n",
+                          "s.world", &report);
+  ASSERT_TRUE(world) << world.error().message;
+  EXPECT_EQ(report.bad_lines, 0) << (report.messages.empty() ? "" : report.messages[0]);
+  ASSERT_EQ(world->walls.size(), 2u);
+  EXPECT_EQ(world->walls[0].surface, Surface::Shiny);
+  EXPECT_EQ(world->walls[1].surface, Surface::Matte);
+  ASSERT_EQ(world->objects.size(), 4u);
+  EXPECT_EQ(world->objects[0].surface, Surface::Dark);
+  EXPECT_DOUBLE_EQ(world->objects[0].angle_rad, 0.5);
+  EXPECT_EQ(world->objects[1].surface, Surface::Dark);
+  EXPECT_DOUBLE_EQ(world->objects[1].angle_rad, 0.0);
+  EXPECT_EQ(world->objects[2].surface, Surface::Shiny);
+  EXPECT_EQ(world->objects[3].surface, Surface::Matte);
+}
+
+// Migration: a version 1 file reads as before; a surface word in it is a bad line (version 1 never had one).
+TEST(WorldParser, Version1StillReadsButRefusesSurfaceWords) {
+  ParseReport report;
+  auto world = parseWorld("slamr-world 1\nwall 0 0 1 0\nwall 0 0 0 1 dark\n", "old.world", &report);
+  ASSERT_TRUE(world);
+  EXPECT_EQ(world->walls.size(), 1u);
+  EXPECT_EQ(report.bad_lines, 1);
+  ASSERT_FALSE(report.messages.empty());
+  EXPECT_NE(report.messages[0].find("old.world:3:"), std::string::npos);
 }
 
 TEST(WorldParser, MissingHeaderIsARefusal) {

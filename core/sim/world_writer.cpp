@@ -11,11 +11,17 @@ std::string numbers(std::initializer_list<double> values) {
   return out;
 }
 
+// Matte is the default and is not written, so a world without surfaces reads the same in either version.
+std::string surfaceSuffix(Surface surface) {
+  return surface == Surface::Matte ? std::string() : " " + std::string(surfaceName(surface));
+}
+
 std::string objectLine(const WorldObject& o) {
   if (o.shape == ShapeKind::Cylinder)
-    return "cylinder " + quoteIfNeeded(o.name) + numbers({o.centre.x_m, o.centre.y_m, o.radius_m});
-  return "box " + quoteIfNeeded(o.name) +
-         numbers({o.centre.x_m, o.centre.y_m, o.width_m, o.height_m, o.angle_rad});
+    return "cylinder " + quoteIfNeeded(o.name) + numbers({o.centre.x_m, o.centre.y_m, o.radius_m}) +
+           surfaceSuffix(o.surface);
+  return "box " + quoteIfNeeded(o.name) + numbers({o.centre.x_m, o.centre.y_m, o.width_m, o.height_m, o.angle_rad}) +
+         surfaceSuffix(o.surface);
 }
 
 std::string tagLine(const WorldTag& t) {
@@ -34,7 +40,7 @@ std::string writeWorld(const World& world) {
   if (!world.name.empty()) out += "name " + quoteIfNeeded(world.name) + "\n";
   if (!world.description.empty()) out += "description " + quoteIfNeeded(world.description) + "\n";
   out += "start" + numbers({world.start.x_m, world.start.y_m, world.start.heading_rad}) + "\n";
-  for (const Wall& w : world.walls) out += "wall" + numbers({w.a.x_m, w.a.y_m, w.b.x_m, w.b.y_m}) + "\n";
+  for (const Wall& w : world.walls) out += "wall" + numbers({w.a.x_m, w.a.y_m, w.b.x_m, w.b.y_m}) + surfaceSuffix(w.surface) + "\n";
   for (const WorldObject& o : world.objects) out += objectLine(o) + "\n";
   for (const WorldTag& t : world.tags) out += tagLine(t) + "\n";
   return out;

@@ -45,7 +45,29 @@ TEST(WorldWriter, ShippedWorldsRoundTrip) {
 }
 
 TEST(WorldWriter, StartsWithTheVersionLine) {
-  EXPECT_EQ(writeWorld(World{}).rfind("slamr-world 1\n", 0), 0u);
+  EXPECT_EQ(writeWorld(World{}).rfind("slamr-world 2\n", 0), 0u);
+}
+
+TEST(WorldWriter, SurfacesRoundTrip) {
+  World w;
+  w.walls = {{{0, 0}, {1, 0}, Surface::Shiny}, {{1, 0}, {1, 1}}};
+  WorldObject box;
+  box.name = "b";
+  box.centre = {0.5, 0.5};
+  box.width_m = box.height_m = 0.3;
+  box.surface = Surface::Dark;
+  WorldObject pot = box;
+  pot.name = "p";
+  pot.shape = ShapeKind::Cylinder;
+  pot.width_m = pot.height_m = 0.0;
+  pot.radius_m = 0.2;
+  pot.surface = Surface::Shiny;
+  w.objects = {box, pot};
+  const std::string text = writeWorld(w);
+  EXPECT_NE(text.find(" dark\n"), std::string::npos);
+  auto back = parseWorld(text, "w");
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, w);
 }
 
 }  // namespace

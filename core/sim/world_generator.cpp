@@ -92,12 +92,12 @@ std::uint64_t attemptSeed(std::uint64_t seed, int attempt) {
   return attempt == 0 ? seed : mixSeed(seed, static_cast<std::uint64_t>(attempt)) % 1000000000ull;
 }
 
-Result<GeneratedWorld> generateWorld(std::uint64_t seed, WorldKind kind, int max_attempts) {
+Result<GeneratedWorld> generateWorld(std::uint64_t seed, WorldKind kind, int max_attempts, const WorldCheck& check) {
   std::string last_failure;
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
     const std::uint64_t used = attemptSeed(seed, attempt);
     WorldCandidate c = generateCandidate(used, kind);
-    ValidationReport report = validateWorld(c.world, c.drive);
+    ValidationReport report = check ? check(c.world, c.drive) : validateWorld(c.world, c.drive);
     if (!report.ok()) {
       last_failure = report.summary();
       continue;

@@ -3,6 +3,7 @@
 // closed-cycle drive script that passes every tag on the reader's side, checked by validateWorld. A seed
 // whose world fails the check is replaced by derived seeds, deterministically, until one passes.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,6 +40,10 @@ struct GeneratedWorld {
 // attempt 0 uses seed itself, attempt k > 0 the derived seed mixSeed(seed, k).
 std::uint64_t attemptSeed(std::uint64_t seed, int attempt);
 
-Result<GeneratedWorld> generateWorld(std::uint64_t seed, WorldKind kind, int max_attempts = 12);
+using WorldCheck = std::function<ValidationReport(const World&, const DriveScript&)>;
+
+// check defaults to validateWorld with its default options.
+Result<GeneratedWorld> generateWorld(std::uint64_t seed, WorldKind kind, int max_attempts = 12,
+                                     const WorldCheck& check = {});
 
 }  // namespace slamr::sim

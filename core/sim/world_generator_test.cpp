@@ -45,6 +45,29 @@ TEST(WorldGenerator, FilesReadBackAsWrittenWithAccentedLabels) {
   EXPECT_TRUE(accented);
 }
 
+TEST(WorldGenerator, AFailedSeedIsRegeneratedFromDerivedSeeds) {
+  // A check that refuses the first two candidates (named after the seed they came from).
+  const WorldCheck refuse_two = [](const World& w, const DriveScript& d) {
+    ValidationReport r = validateWorld(w, d);
+    if (w.name == "gen_room_5" || w.name == "gen_room_" + std::to_string(attemptSeed(5, 1))) r.stalled = true;
+    return r;
+  };
+  auto a = generateWorld(5, WorldKind::Room, 12, refuse_two), b = generateWorld(5, WorldKind::Room, 12, refuse_two);
+  ASSERT_TRUE(a && b) << (a ? "" : a.error().message);
+  EXPECT_EQ(a->attempts, 3);
+  EXPECT_EQ(a->used_seed, attemptSeed(5, 2));
+  EXPECT_NE(a->used_seed, attemptSeed(5, 1));
+  EXPECT_EQ(a->name, "gen_room_5");  // files keep the asked seed's name
+  EXPECT_EQ(writeWorld(a->world), writeWorld(b->world));
+  EXPECT_EQ(a->world.name, "gen_room_5");
+  EXPECT_EQ(a->drive.world, "gen_room_5");
+  // Giving up is an error naming the seed and the last failure.
+  auto none = generateWorld(5, WorldKind::Room, 2, refuse_two);
+  ASSERT_FALSE(none);
+  EXPECT_NE(none.error().message.find("seed 5"), std::string::npos);
+  EXPECT_NE(none.error().message.find("collision-free: NO"), std::string::npos);
+}
+
 class EveryKind : public ::testing::TestWithParam<WorldKind> {};
 
 TEST_P(EveryKind, SeedsOneToTwentyGenerateAndValidate) {
@@ -58,10 +81,6 @@ TEST_P(EveryKind, SeedsOneToTwentyGenerateAndValidate) {
     EXPECT_LE(g->world.tags.size(), 12u);
     tags += static_cast<int>(g->world.tags.size());
     regenerated += g->attempts > 1;
-    // Regeneration is deterministic too.
-    auto again = generateWorld(seed, GetParam());
-    ASSERT_TRUE(again);
-    EXPECT_EQ(writeWorld(again->world), writeWorld(g->world));
   }
   EXPECT_GT(tags, 20) << "the kind should carry tags on most seeds";
   EXPECT_LT(regenerated, 10) << "most seeds should pass at the first attempt";

@@ -18,13 +18,27 @@ SimRunnerOptions checkingOptions() {
   o.laser.dropout_probability = 0.0;
   o.rfid.miss_probability = 0.0;
   o.rfid.pass_miss_probability = 0.0;
+  o.laser_enabled = false;  // scans are cast here, stopping once a scan has proved enough hits
   return o;
 }
 
-double hitFraction(const UrgRawScan& scan) {
-  if (scan.ranges_mm.empty()) return 0.0;
-  const auto hits = std::count_if(scan.ranges_mm.begin(), scan.ranges_mm.end(), [](std::uint32_t r) { return r >= 20; });
-  return static_cast<double>(hits) / static_cast<double>(scan.ranges_mm.size());
+// The fraction of the URG's rays that return from pose, or (once that is certain) at least `enough`. Rays go
+// in a strided order so that an early stop has still looked all round; ray casting is what validation costs.
+double hitFraction(const WorldGeometry& g, const UrgOptions& urg, const Pose2D& robot, double enough) {
+  const Pose2D laser = robot * urg.mount;
+  const int n = static_cast<int>(urgStepCount(urg));
+  const double max_m = urg.max_range_mm / 1000.0, min_m = urg.min_range_mm / 1000.0;
+  constexpr int kStride = 7;
+  int hits = 0;
+  for (int phase = 0; phase < kStride; ++phase) {
+    for (int k = phase; k < n; k += kStride) {
+      const RayHit hit = g.castRay({laser.x_m, laser.y_m},
+                                   laser.heading_rad + urgStepAngle_rad(urg, urg.first_step + k), max_m);
+      hits += hit.hit && hit.range_m >= min_m;
+      if (hits >= enough * n) return enough;
+    }
+  }
+  return static_cast<double>(hits) / n;
 }
 
 class DriveCheck {
@@ -43,9 +57,15 @@ class DriveCheck {
   ValidationReport run() {
     const Pose2D start = m_runner.robot().truePose();
     const double dt = m_runner.options().physics_dt_s;
+    const double scan_period = m_runner.options().scan_period_s;
+    double next_scan_s = scan_period;
     while (m_runner.time_s() < m_report.options.max_time_s && !m_runner.autopilotFinished()) {
       for (const SimOutput& out : m_runner.advance(dt)) record(out);
       checkPose();
+      if (m_runner.time_s() + 1e-9 >= next_scan_s) {
+        next_scan_s += scan_period;
+        checkScan();
+      }
     }
     m_report.finished = m_runner.autopilotFinished();
     const Pose2D end = m_runner.robot().truePose();
@@ -55,12 +75,15 @@ class DriveCheck {
 
  private:
   void record(const SimOutput& out) {
-    if (const auto* scan = std::get_if<SimScanOutput>(&out)) {
-      ++m_report.scans;
-      m_report.min_hit_fraction = std::min(m_report.min_hit_fraction, hitFraction(scan->raw));
-    } else if (const auto* tag = std::get_if<SimTagOutput>(&out)) {
+    if (const auto* tag = std::get_if<SimTagOutput>(&out))
       for (TagCheck& t : m_report.tags) t.read |= t.tag_id == tag->read.tag_id;
-    }
+  }
+
+  void checkScan() {
+    ++m_report.scans;
+    const double f = hitFraction(m_runner.geometry(), m_runner.options().laser, m_runner.robot().truePose(),
+                                 m_report.options.min_hit_fraction);
+    m_report.min_hit_fraction = std::min(m_report.min_hit_fraction, f);
   }
 
   void checkPose() {
@@ -121,7 +144,7 @@ std::string ValidationReport::summary() const {
                   t.closest_m, t.read ? "read" : "never read");
     out += buf;
   }
-  std::snprintf(buf, sizeof buf, "every scan has hits: %s (%zu scans, fewest %.0f %% of rays)\n", yesNo(scansHit()),
+  std::snprintf(buf, sizeof buf, "every scan has hits: %s (%zu scans, each with at least %.0f %% of its rays returning)\n", yesNo(scansHit()),
                 scans, 100.0 * min_hit_fraction);
   out += buf;
   std::snprintf(buf, sizeof buf, "ends where it started: %s (%.3f m)\n", yesNo(closed()), end_gap_m);

@@ -13,6 +13,7 @@ add_library(slamr_cli STATIC
   sim_command.cpp
   record_command.cpp
   closure_command.cpp
+  world_command.cpp
   cli_main.cpp)
 target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_io slamr_eval slamr_sim_world slamr_sim_emulators PRIVATE slamr_devices Qt6::Core Qt6::SerialPort slamr_warnings)
 target_compile_definitions(slamr_cli PRIVATE SLAMR_VERSION="${PROJECT_VERSION}")

@@ -16,6 +16,7 @@ const char* kUsage =
     "  sim --world FILE|NAME       simulated laser, RFID reader and base on pseudo-terminals\n"
     "  record --laser P --rfid P --base P -o FILE   record a live run as a CARMEN log\n"
     "  closure LOG -o DIR          cycle-closure test: forward and reversed replay\n"
+    "  world generate --seed N -o DIR   a generated world and its closed drive, checked\n"
     "options: --help, --version; `slamr COMMAND --help` for a command's options\n";
 
 }  // namespace
@@ -41,6 +42,7 @@ int runCli(int argc, char** argv) {
   if (command == "sim") return runSimCommand(rest);
   if (command == "record") return runRecordCommand(rest);
   if (command == "closure") return runClosureCommand(rest);
+  if (command == "world") return runWorldCommand(rest);
   std::fprintf(stderr, "slamr: unknown command '%s' (see slamr --help)\n", command.c_str());
   return 2;
 }

@@ -23,7 +23,9 @@ const char* kClosureUsage =
     "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml/.png and tags.csv.\n"
     "With --world the run is simulated in-process and scored against ground truth (ATE of the forward and backward\n"
     "runs and of the raw odometry, tag position error).\n"
-    "  --sim-seed N\tnoise seed of the simulated run (default 1)\n";
+    "  --sim-seed N\tnoise seed of the simulated run (default 1)\n"
+    "  --noise P\tthe simulator's noise profile: ideal (default, the simulator as it always was) or realistic\n"
+    "\t\t(mixed pixels, dark/shiny dropouts, skid-steer turn slip, missed tag passes; docs/simulator.md)\n";
 
 int fail(const std::string& reason) {
   std::fprintf(stderr, "slamr closure: %s\n", reason.c_str());
@@ -56,7 +58,7 @@ Result<void> writeOutputs(const std::string& dir, const ClosureResult& r, const 
 }  // namespace
 
 int runClosureCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed"}, {"-h", "--help"}};
+  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed", "--noise"}, {"-h", "--help"}};
   addSlamOptionArgs(spec);
   auto args = parseArgs(words, spec);
   if (!args) return fail(args.error().message + " (see slamr closure --help)");
@@ -70,6 +72,9 @@ int runClosureCommand(const Args& words) {
   if (!options) return fail(options.error().message);
   auto seed = args->number("--sim-seed", 1.0);
   if (!seed) return fail(seed.error().message);
+  const std::string noise_name = args->value("--noise").value_or("ideal");
+  const auto noise = sim::noiseProfileFromName(noise_name);
+  if (!noise) return fail("--noise must be ideal or realistic, got '" + noise_name + "'");
 
   TagNames names;
   const auto world = args->value("--world");
@@ -78,7 +83,7 @@ int runClosureCommand(const Args& words) {
   if (world) {
     const auto drive = args->value("--drive");
     if (!drive) return fail("--world needs --drive NAME|FILE");
-    input = simulatedClosureInput(*world, *drive, static_cast<std::uint64_t>(*seed), &names);
+    input = simulatedClosureInput(*world, *drive, static_cast<std::uint64_t>(*seed), &names, *noise);
     title = *world;
   } else if (args->positional.size() == 1) {
     input = loggedClosureInput(args->positional[0], [](LogLevel level, const std::string& m) {

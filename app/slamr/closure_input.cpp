@@ -24,13 +24,14 @@ Result<sim::DriveScript> loadDrive(const std::string& name_or_path) {
 }  // namespace
 
 Result<ClosureInput> simulatedClosureInput(const std::string& world_arg, const std::string& drive_arg,
-                                           std::uint64_t seed, TagNames* names) {
+                                           std::uint64_t seed, TagNames* names, sim::NoiseProfile noise) {
   auto world = loadWorld(world_arg);
   if (!world) return std::unexpected(world.error());
   auto drive = loadDrive(drive_arg);
   if (!drive) return std::unexpected(drive.error());
   sim::SimRunnerOptions options;
   options.seed = seed;
+  sim::applyNoiseProfile(noise, options);
   const sim::SimRecording rec = sim::recordDrive(*world, *drive, options);
   if (!rec.finished) return makeError("the drive script did not finish within the time limit");
   ClosureInput input;

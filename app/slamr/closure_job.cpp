@@ -82,6 +82,10 @@ std::vector<Pose2D> scanOdometry(const std::vector<Measurement>& measurements) {
 
 double distance(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
+double headingError(const Pose2D& a, const Pose2D& b) { return std::abs(normalizeAngle(a.heading_rad - b.heading_rad)); }
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
 std::vector<TagError> scoreTags(const std::vector<Landmark>& landmarks, const std::vector<TrueTag>& truth,
                                 const Pose2D& alignment) {
   std::vector<TagError> out;
@@ -116,12 +120,17 @@ Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& o
   for (const auto& p : bwd.poses) r.backward.push_back({p.time_s, anchor * p.pose});
   r.closure_error_m = distance(r.backward.front().pose, r.forward.front().pose);
   r.forward_loop_gap_m = distance(r.forward.back().pose, r.forward.front().pose);
+  r.closure_heading_error_rad = headingError(r.backward.front().pose, r.forward.front().pose);
   if (input.true_path.size() == r.readings) {
     r.forward_ate = absoluteTrajectoryError(posesOf(r.forward), input.true_path);
     r.backward_ate = absoluteTrajectoryError(posesOf(r.backward), input.true_path);
     const std::vector<Pose2D> odometry = scanOdometry(input.measurements);
     if (odometry.size() == r.readings) r.odometry_ate = absoluteTrajectoryError(odometry, input.true_path);
     r.tag_errors = scoreTags(fwd.landmarks, input.true_tags, r.forward_ate->alignment);
+    r.forward_final_heading_error_rad =
+        headingError(r.forward_ate->alignment * r.forward.back().pose, input.true_path.back());
+    r.backward_final_heading_error_rad =
+        headingError(r.backward_ate->alignment * r.backward.front().pose, input.true_path.front());
   }
   r.landmarks = fwd.landmarks;
   r.map = fwd.map;
@@ -153,6 +162,20 @@ std::string describeClosure(const ClosureResult& r) {
   ate("forward", r.forward_ate);
   ate("backward", r.backward_ate);
   ate("odometry", r.odometry_ate);
+  std::snprintf(buf, sizeof buf, "cycle closure heading error %.3f deg\n", kDegPerRad * r.closure_heading_error_rad);
+  out += buf;
+  if (r.forward_final_heading_error_rad && r.backward_final_heading_error_rad) {
+    std::snprintf(buf, sizeof buf, "final heading error forward %.3f deg backward %.3f deg\n",
+                  kDegPerRad * *r.forward_final_heading_error_rad, kDegPerRad * *r.backward_final_heading_error_rad);
+    out += buf;
+  }
+  if (!r.tag_errors.empty()) {
+    double sum = 0.0, worst = 0.0;
+    for (const TagError& t : r.tag_errors) sum += t.error_m, worst = std::max(worst, t.error_m);
+    std::snprintf(buf, sizeof buf, "tags scored %zu error mean %.1f mm max %.1f mm\n", r.tag_errors.size(),
+                  1000.0 * sum / static_cast<double>(r.tag_errors.size()), 1000.0 * worst);
+    out += buf;
+  }
   if (const auto& c = r.forward_closures) {
     std::snprintf(buf, sizeof buf, "loop closures (forward run): %d accepted, %d consistent with the optimised graph",
                   c->accepted, c->consistent);

@@ -44,6 +44,11 @@ struct ClosureResult {
   std::vector<TimedPose> backward;      // in forward order, expressed in the forward run's frame
   double closure_error_m = 0.0;         // backward run's end vs the forward run's start (Table 2)
   double forward_loop_gap_m = 0.0;      // forward end vs forward start (a closed circuit returns to its start)
+  double closure_heading_error_rad = 0.0;  // backward run's end vs the forward run's start, in heading
+  // Against ground truth, after each run's ATE alignment: the forward run's last pose and the backward run's
+  // last pose (scan 0), in heading.
+  std::optional<double> forward_final_heading_error_rad;
+  std::optional<double> backward_final_heading_error_rad;
   std::optional<AbsoluteTrajectoryError> forward_ate;
   std::optional<AbsoluteTrajectoryError> backward_ate;
   std::optional<AbsoluteTrajectoryError> odometry_ate;  // the scans' raw odometry: the floor SLAM must beat

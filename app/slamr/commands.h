@@ -13,6 +13,7 @@ int runEvalCommand(const Args& args);
 int runSimCommand(const Args& args);      // sim_command.cpp: the device simulator on pseudo-terminals
 int runRecordCommand(const Args& args);   // record_command.cpp: record a live run to a CARMEN log
 int runClosureCommand(const Args& args);  // closure_command.cpp: the paper's cycle-closure test
+int runWorldCommand(const Args& args);    // world_command.cpp: generated worlds and drives
 
 // Entry point: dispatches on the first word.
 int runCli(int argc, char** argv);

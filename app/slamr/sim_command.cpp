@@ -55,6 +55,11 @@ Result<sim::SimServerOptions> serverOptions(const ArgList& args) {
   if (!range) return std::unexpected(range.error());
   if (!(*range > 0.0)) return makeError("--rfid-range must be positive (metres)");
   options.rfid_read_range_m = *range;
+  if (auto noise = args.value("--noise")) {
+    const auto profile = sim::noiseProfileFromName(*noise);
+    if (!profile) return makeError("--noise must be ideal or realistic, got '" + *noise + "'");
+    options.noise = *profile;
+  }
   if (auto dir = args.value("--symlinks")) options.symlink_dir = *dir;
   if (auto truth = args.value("--ground-truth")) options.ground_truth_path = *truth;
   if (auto drive = args.value("--drive")) {
@@ -83,7 +88,7 @@ void waitForStopSignal() {
 
 int runSimCommand(const Args& raw_args) {
   const ArgSpec spec{{"--world", "--robot", "--speed", "--seed", "--symlinks", "--ground-truth", "--rfid-range",
-                      "--drive"},
+                      "--drive", "--noise"},
                      {"--scip11", "--verbose"}};
   auto args = parseArgs(raw_args, spec);
   if (!args) return fail(args.error().message);
@@ -91,7 +96,8 @@ int runSimCommand(const Args& raw_args) {
   const auto world_arg = args->value("--world");
   if (!world_arg)
     return fail("usage: slamr sim --world FILE|NAME [--robot p3at|p3dx] [--speed X] [--seed N] "
-                "[--symlinks DIR] [--ground-truth FILE] [--rfid-range M] [--drive FILE|NAME]");
+                "[--symlinks DIR] [--ground-truth FILE] [--rfid-range M] [--drive FILE|NAME] "
+                "[--noise ideal|realistic]");
   auto world = loadWorld(*world_arg);
   if (!world) return fail(world.error().message);
   auto options = serverOptions(*args);

@@ -17,7 +17,7 @@ constexpr std::array<std::pair<WorldKind, std::string_view>, 6> kKindNames = {{{
                                                                               {WorldKind::Mixed, "mixed"}}};
 
 // Round to the millimetre so the files read cleanly; the geometry keeps its margins at that scale.
-double mm(double v) { return std::round(v * 1000.0) / 1000.0; }
+double mm(double v) { return std::round(v * 1000.0) / 1000.0 + 0.0; }  // + 0.0: never "-0"
 
 // Counter-clockwise round the loop from the middle of its first leg and back: the walls on the right.
 DriveScript loopDrive(const FloorOutline& outline, const Pose2D& start, double speed_mps, const std::string& world) {

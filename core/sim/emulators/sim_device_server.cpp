@@ -35,6 +35,7 @@ SimRunnerOptions runnerOptions(const SimServerOptions& options) {
   r.rfid.read_range_m = options.rfid_read_range_m;
   r.rfid.repeat_while_in_field = options.rfid_repeat_while_in_field;
   r.seed = options.seed;
+  applyNoiseProfile(options.noise, r);
   return r;
 }
 

@@ -17,6 +17,7 @@
 #include "core/sim/drive_script.h"
 #include "core/sim/emulators/frame_fate.h"
 #include "core/sim/emulators/robot_model.h"
+#include "core/sim/noise_profile.h"
 #include "core/sim/world.h"
 
 namespace slamr::sim {
@@ -34,6 +35,7 @@ struct FaultOptions {
 struct SimServerOptions {
   double time_scale = 1.0;   // sim seconds per wall second: 1 = real time, 10 = ten times faster
   std::uint64_t seed = 1;
+  NoiseProfile noise = NoiseProfile::Ideal;  // the sensor and odometry noise (noise_profile.h)
   RobotModel robot = RobotModel::P3AT;
   double rfid_read_range_m = 0.12;         // ID-12LA with an ISO card
   bool rfid_repeat_while_in_field = false;  // firmware that re-sends a tag every 0.5 s while it stays in the field

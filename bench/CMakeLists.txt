@@ -21,3 +21,7 @@ target_link_libraries(pipeline_load PRIVATE slamr_workstation_ui slamr_warnings)
 # File → Save / Open on long sessions.
 add_executable(session_io_bench session_io_bench.cpp)
 target_link_libraries(session_io_bench PRIVATE slamr_session slamr_warnings)
+
+# bench/generalisation.sh's PNG of the distributions (OpenCV, which the project links already).
+add_executable(distribution_plot distribution_plot.cpp)
+target_link_libraries(distribution_plot PRIVATE ${OpenCV_LIBS} slamr_warnings)

@@ -142,9 +142,16 @@ class WallFiller {
   std::vector<Taggable> m_taggable;
 };
 
-void chooseTags(std::vector<Taggable> candidates, GeneratorRandom& rng, int tag_target, std::uint64_t tag_seed,
-                World& world) {
+// Returns the s of the chosen tag on the first wall, if any (a candidate there goes first).
+std::optional<double> chooseTags(std::vector<Taggable> candidates, GeneratorRandom& rng, int tag_target,
+                                 std::uint64_t tag_seed, double first_wall_m, World& world) {
   for (std::size_t i = candidates.size(); i > 1; --i) std::swap(candidates[i - 1], candidates[rng.bits() % i]);
+  const auto on_first = std::find_if(candidates.begin(), candidates.end(), [&](const Taggable& c) { return c.loop_s < first_wall_m; });
+  std::optional<double> start_s;
+  if (on_first != candidates.end() && tag_target > 0) {
+    std::rotate(candidates.begin(), on_first, on_first + 1);
+    start_s = candidates.front().loop_s;
+  }
   std::vector<double> used_s;
   std::set<std::string> ids;
   int index = 0;
@@ -164,6 +171,7 @@ void chooseTags(std::vector<Taggable> candidates, GeneratorRandom& rng, int tag_
     tag.offset = c.offset;
     world.tags.push_back(tag);
   }
+  return start_s;
 }
 
 bool insideAny(const std::vector<std::vector<Vec2>>& polygons, Vec2 p) {
@@ -181,11 +189,11 @@ double loopArea(const std::vector<Vec2>& loop) {
 
 }  // namespace
 
-void placeWallObjects(const FloorLayout& layout, GeneratorRandom& rng, int tag_target, std::uint64_t tag_seed,
-                      World& world) {
+std::optional<double> placeWallObjects(const FloorLayout& layout, GeneratorRandom& rng, int tag_target,
+                                       std::uint64_t tag_seed, World& world) {
   WallFiller filler(layout, world);
   filler.fill(rng);
-  chooseTags(filler.taggable(), rng, tag_target, tag_seed, world);
+  return chooseTags(filler.taggable(), rng, tag_target, tag_seed, layout.outline.edges[0].length_m, world);
 }
 
 void placeClutter(const FloorLayout& layout, GeneratorRandom& rng, World& world) {

@@ -19,7 +19,7 @@ constexpr std::array<std::pair<WorldKind, std::string_view>, 6> kKindNames = {{{
 // Round to the millimetre so the files read cleanly; the geometry keeps its margins at that scale.
 double mm(double v) { return std::round(v * 1000.0) / 1000.0 + 0.0; }  // + 0.0: never "-0"
 
-// Counter-clockwise round the loop from the middle of its first leg and back: the walls on the right.
+// Counter-clockwise round the loop from a point on its first leg and back to it: the walls on the right.
 DriveScript loopDrive(const FloorOutline& outline, const Pose2D& start, double speed_mps, const std::string& world) {
   DriveScript d;
   d.name = world + " loop";
@@ -72,7 +72,7 @@ WorldCandidate generateCandidate(std::uint64_t seed, WorldKind kind) {
     wall.surface = u < 0.08 ? Surface::Dark : u < 0.16 ? Surface::Shiny : Surface::Matte;
   }
   w.objects = layout.furniture;
-  placeWallObjects(layout, rng, rng.integer(0, 12), seed, w);
+  const std::optional<double> tag_s = placeWallObjects(layout, rng, rng.integer(0, 12), seed, w);
   placeClutter(layout, rng, w);
   for (WorldObject& o : w.objects) {
     o.centre = {mm(o.centre.x_m), mm(o.centre.y_m)};
@@ -80,7 +80,8 @@ WorldCandidate generateCandidate(std::uint64_t seed, WorldKind kind) {
   }
   for (WorldTag& t : w.tags) t.offset = Vec2{mm(t.offset->x_m), mm(t.offset->y_m)};
   const OutlineEdge& first = layout.outline.edges[0];
-  const Vec2 mid = first.at((first.leg_start_s + first.leg_end_s) / 2.0, layout.outline.inset_m);
+  // Beside the first wall's tag (the reader reads it at the start and again on arrival), else mid-leg.
+  const Vec2 mid = first.at(tag_s.value_or((first.leg_start_s + first.leg_end_s) / 2.0), layout.outline.inset_m);
   w.start = Pose2D{mm(mid.x_m), mm(mid.y_m), normalizeAngle(std::atan2(first.direction.y_m, first.direction.x_m))};
   w.description = describe(layout, seed, w);
   w.name = "gen_" + std::string(worldKindName(kind)) + "_" + std::to_string(seed);

@@ -34,6 +34,30 @@ TEST(Closure, TaggedRoomReversedReplayBeatsThePaper) {
   EXPECT_LT(r->forward_ate->rms_m, r->odometry_ate->rms_m);
 }
 
+// The heading figures: the reversed replay's end against the forward start, and each run's last pose against the
+// truth (0.5 degrees is well above what this lap gives and far below a lost run).
+TEST(Closure, ReportsHeadingErrorsAndATagSummary) {
+  ClosureInput input = simulated("square_8_objects", "square_8_objects_cycle");
+  input.true_tags.push_back({"0C000621A5", "1", 1.6, 0.7});
+  auto r = runClosure(input, SlamOptions{});
+  ASSERT_TRUE(r);
+  ASSERT_TRUE(r->forward_final_heading_error_rad && r->backward_final_heading_error_rad);
+  EXPECT_LT(*r->forward_final_heading_error_rad, 0.5 * 3.14159 / 180.0);
+  EXPECT_LT(*r->backward_final_heading_error_rad, 0.5 * 3.14159 / 180.0);
+  EXPECT_GT(r->closure_heading_error_rad, 0.0);
+  EXPECT_LT(r->closure_heading_error_rad, 2.0 * 3.14159 / 180.0);  // 1.05 deg on this lap, seed 1
+  const std::string text = describeClosure(*r);
+  EXPECT_NE(text.find("cycle closure heading error"), std::string::npos);
+  EXPECT_NE(text.find("final heading error forward"), std::string::npos);
+  EXPECT_NE(text.find("tags scored 1 error mean"), std::string::npos);
+  // Without ground truth there is no final heading error to report.
+  input.true_path.clear();
+  auto logged = runClosure(input, SlamOptions{});
+  ASSERT_TRUE(logged);
+  EXPECT_FALSE(logged->forward_final_heading_error_rad);
+  EXPECT_EQ(describeClosure(*logged).find("final heading error"), std::string::npos);
+}
+
 TEST(Closure, ReversedReplayComesBackToTheStart) {
   const ClosureInput input = simulated("empty_square", "empty_square");
   auto r = runClosure(input, SlamOptions{});

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -39,6 +40,32 @@ std::vector<double> fingerprint(const SimRecording& rec) {
     }
   }
   return out;
+}
+
+// Integer sums of a recording: ranges and odometry in mm (headings in µrad), the tag reads, the measurements.
+std::array<long long, 4> checksum(const SimRecording& rec) {
+  std::array<long long, 4> sum{0, 0, 0, static_cast<long long>(rec.measurements.size())};
+  for (const Measurement& m : rec.measurements) {
+    if (const auto* s = std::get_if<LaserScan>(&m)) {
+      for (float r : s->ranges_m) sum[0] += std::llround(r * 1000.0);
+      sum[1] += std::llround(s->odometry_pose.heading_rad * 1e6);
+    } else if (const auto* o = std::get_if<OdometryReading>(&m)) {
+      sum[1] += std::llround(o->pose.x_m * 1000.0) + std::llround(o->pose.y_m * 1000.0);
+    } else {
+      ++sum[2];
+    }
+  }
+  return sum;
+}
+
+// The default options (the ideal profile) give exactly the recording the simulator gave before the realistic
+// extras existed: the sums below were taken from the simulator of commit 8e1572e on this lap.
+TEST(NoiseProfile, DefaultsGiveTheSimulatorAsItWas) {
+  auto world = loadWorldByName("square_8_objects");
+  auto drive = loadDriveByName("square_8_objects_cycle");
+  ASSERT_TRUE(world && drive);
+  const std::array<long long, 4> before{264613336, 32064644, 8, 486};
+  EXPECT_EQ(checksum(recordDrive(*world, *drive, SimRunnerOptions{})), before);
 }
 
 TEST(NoiseProfile, NamesReadBack) {

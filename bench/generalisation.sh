@@ -8,6 +8,7 @@
 #     NOISE   the simulator's noise profile: realistic (default) or ideal (docs/simulator.md)
 #     JOBS    closure runs at once (default 2; the machine's cores are shared, keep it at 2 or less)
 #     WORLDS  run only the split's first WORLDS worlds (a quick look; default all)
+# Runs already in OUT_DIR are kept, so an interrupted run resumes; delete OUT_DIR to start afresh.
 #
 # The two splits. Options of the estimator may be chosen by looking at the TUNING split only. The REPORTING split
 # is never used to choose an option: it is run once, at the end, with the options already fixed, and its numbers
@@ -54,8 +55,9 @@ for s in $seeds; do
     for t in tags notags; do echo "gen_${kind}_$s $n $t" >> "$runs"; done
   done
 done
-run_one() {  # NAME NOISE_SEED tags|notags
+run_one() {  # NAME NOISE_SEED tags|notags; a run whose figures are already there is kept (resume)
   local name=$1 n=$2 t=$3 extra=()
+  grep -q '^cycle closure error' "$OUT/runs/$name-s$n-$t.txt" 2>/dev/null && return 0
   [ "$t" = notags ] && extra=(--no-tags)
   "$SLAMR" closure --world "$OUT/worlds/$name.world" --drive "$OUT/worlds/$name.drive" --sim-seed "$n" \
     --noise "$NOISE" "${extra[@]}" -o "$OUT/runs/$name-s$n-$t" > "$OUT/runs/$name-s$n-$t.txt" 2>&1 ||

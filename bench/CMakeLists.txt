@@ -30,3 +30,6 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark not found: nav_planner_bench is not built (apt-get install libbenchmark-dev)")
 endif()
+# bench/generalisation.sh's PNG of the distributions (OpenCV, which the project links already).
+add_executable(distribution_plot distribution_plot.cpp)
+target_link_libraries(distribution_plot PRIVATE ${OpenCV_LIBS} slamr_warnings)

@@ -18,6 +18,7 @@ const char* kUsage =
     "  record --laser P --rfid P --base P -o FILE   record a live run as a CARMEN log\n"
     "  closure LOG -o DIR          cycle-closure test: forward and reversed replay\n"
     "  live --world W --drive D -o DIR   the workstation's live path headless: simulator, drivers, worker\n"
+    "  world generate --seed N -o DIR   a generated world and its closed drive, checked\n"
     "options: --help, --version; `slamr COMMAND --help` for a command's options\n";
 
 }  // namespace
@@ -44,6 +45,7 @@ int runCli(int argc, char** argv) {
   if (command == "record") return runRecordCommand(rest);
   if (command == "closure") return runClosureCommand(rest);
   if (command == "live") return runLiveCommand(rest);
+  if (command == "world") return runWorldCommand(rest);
   std::fprintf(stderr, "slamr: unknown command '%s' (see slamr --help)\n", command.c_str());
   return 2;
 }

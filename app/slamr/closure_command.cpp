@@ -28,10 +28,13 @@ const char* kClosureUsage =
     "  --sim-seed N\tnoise seed of the simulated run (default 1)\n"
     "  --ground-truth FILE\twith a LOG: the true trajectory on the log's clock (`timestamp x y theta`, as `slamr live`\n"
     "\twrites it): the runs are scored against it as a simulated one is (ATE, heading error, final pose)\n"
-    "  --tags FILE\ttag table (CSV: id,name,...) naming the tags in DIR/tags.csv and the map (over a world's names)\n";
+    "  --tags FILE\ttag table (CSV: id,name,...) naming the tags in DIR/tags.csv and the map (over a world's names)\n"
+    "  --noise P\tthe simulator's noise profile: ideal (default, the simulator as it always was) or realistic\n"
+    "\t\t(mixed pixels, dark/shiny dropouts, skid-steer turn slip, missed tag passes; docs/simulator.md)\n";
 
 // closure.png is for printing: larger than the workstation's on-screen plot.
 constexpr int kPrintedPlotPx = 1400;
+
 
 int fail(const std::string& reason) {
   std::fprintf(stderr, "slamr closure: %s\n", reason.c_str());
@@ -64,7 +67,7 @@ Result<void> writeOutputs(const std::string& dir, const ClosureResult& r, const 
 }  // namespace
 
 int runClosureCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed", "--ground-truth", "--tags"}, {"-h", "--help"}};
+  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed", "--ground-truth", "--tags", "--noise"}, {"-h", "--help"}};
   addSlamOptionArgs(spec);
   auto args = parseArgs(words, spec);
   if (!args) return fail(args.error().message + " (see slamr closure --help)");
@@ -78,6 +81,9 @@ int runClosureCommand(const Args& words) {
   if (!options) return fail(options.error().message);
   auto seed = args->seed("--sim-seed", 1);
   if (!seed) return fail(seed.error().message);
+  const std::string noise_name = args->value("--noise").value_or("ideal");
+  const auto noise = sim::noiseProfileFromName(noise_name);
+  if (!noise) return fail("--noise must be ideal or realistic, got '" + noise_name + "'");
 
   TagNames names;
   const auto world = args->value("--world");
@@ -86,7 +92,7 @@ int runClosureCommand(const Args& words) {
   if (world) {
     const auto drive = args->value("--drive");
     if (!drive) return fail("--world needs --drive NAME|FILE");
-    input = simulatedClosureInput(*world, *drive, static_cast<std::uint64_t>(*seed), &names);
+    input = simulatedClosureInput(*world, *drive, static_cast<std::uint64_t>(*seed), &names, *noise);
     title = std::filesystem::path(*world).stem().string();  // a world given as a file: its name, not its folder
   } else if (args->positional.size() == 1) {
     input = loggedClosureInput(args->positional[0], [](LogLevel level, const std::string& m) {

@@ -14,6 +14,7 @@ int runSimCommand(const Args& args);      // sim_command.cpp: the device simulat
 int runRecordCommand(const Args& args);   // record_command.cpp: record a live run to a CARMEN log
 int runClosureCommand(const Args& args);  // closure_command.cpp: the paper's cycle-closure test
 int runLiveCommand(const Args& args);     // live_command.cpp: the live path headless (simulator, drivers, worker)
+int runWorldCommand(const Args& args);    // world_command.cpp: generated worlds and drives
 
 // Entry point: dispatches on the first word.
 int runCli(int argc, char** argv);

@@ -25,7 +25,6 @@ struct Run {
 };
 
 constexpr std::size_t kProgressEvery = 256;  // measurements between progress reports
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 // Reports `offset + share * done / total`; false once the caller cancelled.
 template <typename It>

@@ -196,6 +196,63 @@ class SessionControllerTest : public QObject {
   // Save runs on the recorder's thread: the copy below waits until the GUI thread has delivered an event
   // posted after Save returned, which it could not do if Save blocked it (the copy then fails and says so).
   // Measurements recorded meanwhile go into the live file after the copy: none lost, none in two places.
+  // A session whose stored map and trajectory its measurements do not give back (written by another version of the
+  // estimator, say): the operator is told by how much, and the saved map stays on screen, never silently replaced.
+  void aRebuildThatDiffersKeepsTheSavedMapAndSaysSo() {
+    QTemporaryDir dir;
+    ScriptedPrompts answers;
+    const std::vector<Measurement> stream = testing::roomStream(120);
+    const QString path = dir.filePath("other.slamr");
+    std::vector<TimedPose> stored;
+    for (const Measurement& m : stream)
+      if (const auto* scan = std::get_if<LaserScan>(&m)) stored.push_back({scan->time_s, {0.25, -0.1, 0.2}});
+    {
+      auto writer = SessionWriter::create(path.toStdString());
+      QVERIFY(writer.has_value());
+      for (const Measurement& m : stream) QVERIFY((*writer)->append(m).has_value());
+      QVERIFY((*writer)->setTrajectory(stored).has_value());
+      QVERIFY((*writer)->setOptions(testOptions()).has_value());
+      QVERIFY((*writer)->close().has_value());
+    }
+    SessionRig rig(dir.filePath("live"), answers.prompts());
+    QVERIFY(rig.sessions->start());
+    QSignalSpy checked(rig.sessions.get(), &SessionController::rebuildChecked);
+    QVERIFY(openAndWait(*rig.sessions, path));
+    QVERIFY(checked.wait(60000));
+    QCOMPARE(checked.at(0).at(0).toBool(), false);
+    QVERIFY(checked.at(0).at(1).toDouble() > 0.1);  // metres: the stored poses were 0.27 m off
+    QVERIFY(checked.at(0).at(3).toULongLong() == stored.size());
+    QTest::qWait(300);
+    QVERIFY(rig.sessions->holdsStoredView());
+    // Mapping on takes over from the rebuilt estimate, and the view with it.
+    QVERIFY(rig.sessions->continueMapping());
+    QVERIFY(!rig.sessions->holdsStoredView());
+  }
+
+  // The same session reopened: the rebuild agrees, and says so.
+  void aRebuildThatAgreesIsShownAndSaysSo() {
+    QTemporaryDir dir;
+    ScriptedPrompts answers;
+    const std::vector<Measurement> stream = testing::roomStream(120);
+    const QString saved = dir.filePath("same.slamr");
+    {
+      SessionRig rig(dir.filePath("live1"), answers.prompts(), testOptions());
+      QVERIFY(rig.sessions->start());
+      for (const Measurement& m : stream) rig.feed(m);
+      settle(*rig.host->worker());
+      QVERIFY(saveAndWait(*rig.sessions, saved));
+      QVERIFY(rig.sessions->closeSession());
+    }
+    SessionRig rig(dir.filePath("live2"), answers.prompts());
+    QVERIFY(rig.sessions->start());
+    QSignalSpy checked(rig.sessions.get(), &SessionController::rebuildChecked);
+    QVERIFY(openAndWait(*rig.sessions, saved));
+    QVERIFY(checked.wait(60000));
+    QVERIFY2(checked.at(0).at(0).toBool(), qPrintable(QString::number(checked.at(0).at(1).toDouble())));
+    QVERIFY(checked.at(0).at(3).toULongLong() > 50);
+    QTRY_VERIFY_WITH_TIMEOUT(!rig.sessions->holdsStoredView(), 10000);
+  }
+
   void saveRunsOffTheGuiThreadWhileRecordingGoesOn() {
     QTemporaryDir dir;
     ScriptedPrompts answers;

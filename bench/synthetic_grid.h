@@ -3,7 +3,7 @@
 // cut into rooms by walls with doors, speckled free-space values as tinySLAM leaves them.
 #include <memory>
 
-#include "core/slam/grid_snapshot.h"
+#include "core/types/grid_snapshot.h"
 
 namespace slamr::bench {
 

@@ -10,33 +10,32 @@
 # folder needs its row), and so does a tree with no source files at all (a wrong SOURCE_DIR).
 #
 # Where today's code breaks the intended layering the row allows it with "TODO issue 16": the debt, named.
-#   types target: core/slam's shared headers (measurements.h, grid_snapshot.h, landmark.h, slam_estimator.h,
-#                 slam_options.h) are included by folders whose targets do not link slamr_slam.
 #   tests/: core/devices/sim_end_to_end_test.cpp is a cross-layer test that belongs in tests/.
 cmake_minimum_required(VERSION 3.25)  # policies of a script run with -P (empty list elements kept)
 set(layering_rules
   # folder                 | may include                                                           | tests may also include
-  "core/common             |                                                                       |"
-  "core/slam               | core/common                                                           | tests/support"
-  "core/io                 | core/common core/slam                                                 |"  # TODO issue 16: types target (core/slam)
-  "core/io/session         | core/common core/io core/slam                                         |"  # TODO issue 16: types target (core/slam)
-  "core/eval               | core/common core/io                                                   |"
-  "core/devices/protocol   | core/common                                                           |"
-  "core/devices            | core/common core/devices/protocol core/slam QtCore QtSerialPort       | core/devices/testing tests/support QtTest core/eval core/io core/sim core/sim/emulators"  # TODO issue 16: types target (core/slam); tests/ (sim_end_to_end_test.cpp)
-  "core/devices/testing    | core/common core/devices/protocol core/sim/emulators QtCore           |"
-  "core/sim                | core/common core/slam                                                 |"  # TODO issue 16: types target (core/slam)
-  "core/sim/emulators      | core/common core/devices/protocol core/sim                            |"
-  "core/nav                | core/common core/slam                                                 | core/nav/testing core/sim tests/support"  # TODO issue 16: types target (core/slam)
-  "core/nav/testing        | core/common core/slam core/nav                                        |"
-  "core/render/layout      | core/common                                                           |"
-  "core/render             | core/common core/slam core/io core/render/layout QtCore QtGui QtSvg   | QtTest"  # TODO issue 16: types target (core/slam)
-  "core/runtime            | core/common core/slam core/devices QtCore                             | tests/support QtTest"  # TODO issue 16: types target (core/slam)
-  "widgets                 | core/common core/slam core/io core/runtime QtCore QtGui QtWidgets QtSerialPort | QtTest"  # TODO issue 16: types target (core/slam)
-  "app/slamr               | core/common core/slam core/io core/io/session core/eval core/render core/sim core/sim/emulators core/devices core/runtime QtCore QtGui | QtTest"
-  "app/workstation         | core/common core/slam core/io core/io/session core/devices core/eval core/render core/sim core/runtime widgets app/slamr QtCore QtGui QtWidgets | tests/support QtTest"
-  "fuzz                    | core/common core/slam core/io core/io/session core/eval core/devices/protocol core/sim |"
-  "bench                   | core/common core/slam core/io core/io/session core/runtime widgets app/workstation QtCore QtGui QtWidgets |"
-  "tests/support           | core/common core/slam QtCore                                          | QtTest"
+  "core/common            |                                                                      |"
+  "core/types             | core/common                                                          |"
+  "core/slam              | core/common core/types                                               | tests/support"
+  "core/io                | core/common core/types                                               |"
+  "core/io/session        | core/common core/types core/io                                       |"
+  "core/eval              | core/common core/io                                                  |"
+  "core/devices/protocol  | core/common                                                          |"
+  "core/devices           | core/common core/types core/devices/protocol QtCore QtSerialPort     | core/devices/testing tests/support QtTest core/eval core/io core/sim core/sim/emulators core/slam"  # TODO issue 16: tests/ (sim_end_to_end_test.cpp is a cross-layer test)
+  "core/devices/testing   | core/common core/devices/protocol core/sim/emulators QtCore          |"
+  "core/sim               | core/common core/types                                               |"
+  "core/sim/emulators     | core/common core/devices/protocol core/sim                           |"
+  "core/nav               | core/common core/types                                               | core/nav/testing core/sim core/slam tests/support"
+  "core/nav/testing       | core/common core/types core/nav                                      |"
+  "core/render/layout     | core/common core/types                                               |"
+  "core/render            | core/common core/types core/io core/render/layout QtCore QtGui QtSvg | QtTest"
+  "core/runtime           | core/common core/types core/slam core/devices QtCore                 | tests/support QtTest"
+  "widgets                | core/common core/types core/io core/runtime QtCore QtGui QtWidgets QtSerialPort| QtTest"
+  "app/slamr               | core/common core/types core/slam core/io core/io/session core/eval core/render core/sim core/sim/emulators core/devices core/runtime QtCore QtGui | QtTest"
+  "app/workstation         | core/common core/types core/slam core/io core/io/session core/devices core/eval core/render core/sim core/runtime widgets app/slamr QtCore QtGui QtWidgets | tests/support QtTest"
+  "fuzz                    | core/common core/types core/slam core/io core/io/session core/eval core/devices/protocol core/sim |"
+  "bench                   | core/common core/types core/slam core/io core/io/session core/runtime widgets app/workstation QtCore QtGui QtWidgets |"
+  "tests/support           | core/common core/types QtCore                                         | QtTest"
 )
 set(scanned_roots core widgets app fuzz bench tests)
 

@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/slam/grid_snapshot.h"
+#include "core/types/grid_snapshot.h"
 
 namespace slamr {
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/slam/landmark.h"
+#include "core/types/landmark.h"
 #include "widgets/map_canvas.h"
 #include "widgets/tag_entry.h"
 

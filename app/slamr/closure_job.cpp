@@ -10,7 +10,7 @@
 #include "app/slamr/estimator_feed.h"
 #include "core/render/path_plot.h"
 #include "core/slam/estimator_runner.h"
-#include "core/slam/slam_estimator.h"
+#include "core/types/slam_estimator.h"
 #include "core/slam/slam_r_estimator.h"
 
 namespace slamr::cli {

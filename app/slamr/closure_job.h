@@ -11,10 +11,10 @@
 #include "core/eval/trajectory_error.h"
 #include "core/io/trajectory_io.h"
 #include "core/slam/loop_closure_report.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/landmark.h"
-#include "core/slam/measurements.h"
-#include "core/slam/slam_options.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/landmark.h"
+#include "core/types/measurements.h"
+#include "core/types/slam_options.h"
 
 namespace slamr::cli {
 

@@ -113,3 +113,4 @@ class LiveAgreementTest : public QObject {
 
 QTEST_GUILESS_MAIN(slamr::LiveAgreementTest)
 #include "live_agreement_test.moc"
+#include "core/slam/estimator_factory.h"

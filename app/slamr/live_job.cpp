@@ -21,6 +21,7 @@
 #include "core/sim/emulators/sim_device_server.h"
 #include "core/slam/measurement_pairing.h"
 #include "core/slam/odometry_track.h"
+#include "core/slam/estimator_factory.h"
 
 namespace slamr::cli {
 

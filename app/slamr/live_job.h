@@ -11,10 +11,10 @@
 #include "core/common/result.h"
 #include "core/io/trajectory_io.h"
 #include "core/runtime/runtime_types.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/landmark.h"
-#include "core/slam/measurements.h"
-#include "core/slam/slam_options.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/landmark.h"
+#include "core/types/measurements.h"
+#include "core/types/slam_options.h"
 #include "app/slamr/tag_outputs.h"
 
 namespace slamr::cli {

@@ -8,7 +8,7 @@
 #include "core/io/map_export.h"
 #include "app/slamr/estimator_feed.h"
 #include "core/slam/estimator_runner.h"
-#include "core/slam/slam_estimator.h"
+#include "core/types/slam_estimator.h"
 #include "core/slam/slam_r_estimator.h"
 
 namespace slamr::cli {

@@ -11,9 +11,9 @@
 #include "core/io/carmen_reader.h"
 #include "core/io/trajectory_io.h"
 #include "core/slam/loop_closure_report.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/landmark.h"
-#include "core/slam/slam_options.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/landmark.h"
+#include "core/types/slam_options.h"
 #include "app/slamr/tag_outputs.h"
 
 namespace slamr::cli {

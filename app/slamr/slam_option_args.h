@@ -3,7 +3,7 @@
 #include <string>
 
 #include "app/slamr/arg_list.h"
-#include "core/slam/slam_options.h"
+#include "core/types/slam_options.h"
 
 namespace slamr::cli {
 

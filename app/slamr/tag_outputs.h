@@ -8,8 +8,8 @@
 #include "core/common/result.h"
 #include "core/io/tag_csv.h"
 #include "core/io/trajectory_io.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/landmark.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/landmark.h"
 
 namespace slamr::cli {
 

@@ -14,7 +14,7 @@
 #include "core/common/log_sink.h"
 #include "core/devices/device_types.h"
 #include "core/runtime/device_feed.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 #include "widgets/device_status.h"
 
 namespace slamr {

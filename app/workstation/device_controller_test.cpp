@@ -16,7 +16,7 @@
 #include "app/workstation/world_tags.h"
 #include "core/runtime/runtime_types.h"
 #include "core/runtime/slam_worker_host.h"
-#include "core/slam/slam_estimator.h"
+#include "core/types/slam_estimator.h"
 #include "widgets/tag_table_model.h"
 
 using namespace slamr;
@@ -208,3 +208,4 @@ class DeviceControllerTest : public QObject {
 
 QTEST_MAIN(DeviceControllerTest)
 #include "device_controller_test.moc"
+#include "core/slam/estimator_factory.h"

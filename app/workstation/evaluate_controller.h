@@ -13,7 +13,7 @@
 #include "app/workstation/closure_source.h"
 #include "core/common/log_sink.h"
 #include "core/common/result.h"
-#include "core/slam/slam_options.h"
+#include "core/types/slam_options.h"
 
 class QMenuBar;
 class QProgressDialog;

@@ -41,6 +41,7 @@
 #include "widgets/tag_panel.h"
 #include "widgets/tag_table_model.h"
 #include "widgets/teleop_pad.h"
+#include "core/slam/estimator_factory.h"
 
 namespace slamr {
 

@@ -7,7 +7,7 @@
 
 #include "app/workstation/preferences.h"
 #include "app/workstation/sim_launcher.h"
-#include "core/slam/slam_options.h"
+#include "core/types/slam_options.h"
 
 class QSettings;
 

@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "core/slam/slam_options.h"
+#include "core/types/slam_options.h"
 
 namespace slamr {
 

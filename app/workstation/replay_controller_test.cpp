@@ -187,3 +187,4 @@ class ReplayControllerTest : public QObject {
 
 QTEST_MAIN(slamr::ReplayControllerTest)
 #include "replay_controller_test.moc"
+#include "core/slam/estimator_factory.h"

@@ -17,7 +17,7 @@
 #include "core/common/log_sink.h"
 #include "core/io/session/session_writer.h"
 #include "core/runtime/runtime_types.h"
-#include "core/slam/slam_options.h"
+#include "core/types/slam_options.h"
 
 class QLockFile;
 class QThread;

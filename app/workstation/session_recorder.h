@@ -18,7 +18,7 @@
 
 #include "core/common/log_sink.h"
 #include "core/io/session/session_writer.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr {
 

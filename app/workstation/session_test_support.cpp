@@ -3,6 +3,7 @@
 #include <string>
 
 #include "tests/support/synthetic_room.h"
+#include "core/slam/estimator_factory.h"
 
 namespace slamr::testing {
 

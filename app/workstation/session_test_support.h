@@ -8,7 +8,7 @@
 
 #include "app/workstation/session_controller.h"
 #include "core/runtime/slam_worker_host.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 #include "widgets/tag_table_model.h"
 
 namespace slamr::testing {

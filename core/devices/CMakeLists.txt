@@ -10,7 +10,7 @@ add_library(slamr_devices STATIC
   pioneer_driver.cpp
   device_hub.cpp)
 set_target_properties(slamr_devices PROPERTIES AUTOMOC ON)
-target_link_libraries(slamr_devices PUBLIC slamr_protocol slamr_common Qt6::Core Qt6::SerialPort
+target_link_libraries(slamr_devices PUBLIC slamr_types slamr_protocol slamr_common Qt6::Core Qt6::SerialPort
                       PRIVATE slamr_warnings)
 
 # In-test fake devices on pseudo-terminals, answering with the device-side codecs; the pseudo-terminal pair is

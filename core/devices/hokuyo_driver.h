@@ -7,7 +7,7 @@
 #include "core/devices/device_driver.h"
 #include "core/devices/protocol/scip2_host.h"
 #include "core/devices/timestamp_unwrapper.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr::devices {
 

@@ -5,7 +5,7 @@
 #include "core/devices/device_driver.h"
 #include "core/devices/protocol/id12.h"
 #include "core/devices/protocol/id12_reread_filter.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr::devices {
 

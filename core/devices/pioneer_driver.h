@@ -9,7 +9,7 @@
 #include "core/devices/device_driver.h"
 #include "core/devices/protocol/p2os.h"
 #include "core/devices/protocol/p2os_config.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr::devices {
 

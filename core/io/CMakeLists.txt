@@ -17,7 +17,7 @@ add_library(slamr_io STATIC
   tag_csv.cpp
 )
 # yaml-cpp reads map_server YAML as YAML (comments, block and flow lists), not line by line.
-target_link_libraries(slamr_io PUBLIC slamr_common ${OpenCV_LIBS} PRIVATE yaml-cpp slamr_warnings)
+target_link_libraries(slamr_io PUBLIC slamr_types slamr_common ${OpenCV_LIBS} PRIVATE yaml-cpp slamr_warnings)
 
 slamr_add_gtest(io_test
   SOURCES

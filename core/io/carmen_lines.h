@@ -9,7 +9,7 @@
 
 #include "core/common/pose2d.h"
 #include "core/common/result.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr {
 

@@ -14,7 +14,7 @@
 #include "core/io/carmen_version.h"
 #include "core/io/laser_offset_tracker.h"
 #include "core/io/line_reader.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr {
 

@@ -8,7 +8,7 @@
 
 #include "core/common/result.h"
 #include "core/io/file_sink.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr {
 

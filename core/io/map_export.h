@@ -7,7 +7,7 @@
 #include "core/io/file_sink.h"
 #include "core/io/map_image.h"
 #include "core/io/map_yaml.h"
-#include "core/slam/grid_snapshot.h"
+#include "core/types/grid_snapshot.h"
 
 namespace slamr {
 

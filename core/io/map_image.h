@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/common/pose2d.h"
-#include "core/slam/grid_snapshot.h"
+#include "core/types/grid_snapshot.h"
 
 namespace slamr {
 

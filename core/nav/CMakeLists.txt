@@ -10,7 +10,7 @@ add_library(slamr_nav
   tag_goal.cpp
   recovery.cpp
   navigator.cpp)
-target_link_libraries(slamr_nav PUBLIC slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
+target_link_libraries(slamr_nav PUBLIC slamr_types slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
 
 slamr_add_gtest(nav_test
   SOURCES

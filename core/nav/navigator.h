@@ -22,8 +22,8 @@
 #include "core/nav/recovery.h"
 #include "core/nav/safety_layer.h"
 #include "core/nav/tag_goal.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/measurements.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/measurements.h"
 
 namespace slamr::nav {
 

@@ -4,7 +4,7 @@
 // and stopped when that is too close. Turning on the spot is left alone: the body is taken as a circle. The
 // scan must be recent; without one the robot may only turn.
 #include "core/nav/velocity_command.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr::nav {
 

@@ -5,7 +5,7 @@ add_library(slamr_render_layout STATIC
   layout/label_placement.cpp
   layout/page_layout.cpp
   layout/scale_bar.cpp)
-target_link_libraries(slamr_render_layout PUBLIC slamr_common PRIVATE slamr_warnings)
+target_link_libraries(slamr_render_layout PUBLIC slamr_types slamr_common PRIVATE slamr_warnings)
 slamr_add_gtest(render_layout_test SOURCES layout/layout_test.cpp LIBS slamr_render_layout)
 
 # Qt Gui only (QImage, QPainter, fonts) and Qt Svg's generator: no widgets, works on the offscreen platform.

@@ -8,7 +8,7 @@
 #include "core/common/pose2d.h"
 #include "core/common/result.h"
 #include "core/io/file_sink.h"
-#include "core/slam/grid_snapshot.h"
+#include "core/types/grid_snapshot.h"
 
 namespace slamr::render {
 

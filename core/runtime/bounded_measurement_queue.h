@@ -7,7 +7,7 @@
 #include <mutex>
 #include <optional>
 
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr {
 

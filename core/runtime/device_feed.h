@@ -4,7 +4,7 @@
 // the tap (the session recorder), so the raw stream is recorded even when SLAM's bounded queue drops one.
 #include <functional>
 
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr {
 

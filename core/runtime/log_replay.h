@@ -11,7 +11,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 class QThread;
 

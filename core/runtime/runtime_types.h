@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "core/common/pose2d.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/landmark.h"
-#include "core/slam/measurements.h"
-#include "core/slam/slam_estimator.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/landmark.h"
+#include "core/types/measurements.h"
+#include "core/types/slam_estimator.h"
 
 namespace slamr {
 

@@ -9,7 +9,7 @@
 #include <span>
 #include <variant>
 
-#include "core/slam/slam_options.h"
+#include "core/types/slam_options.h"
 
 namespace slamr {
 

@@ -13,7 +13,7 @@
 #include "core/runtime/bounded_measurement_queue.h"
 #include "core/runtime/runtime_types.h"
 #include "core/slam/estimator_runner.h"
-#include "core/slam/slam_estimator.h"
+#include "core/types/slam_estimator.h"
 
 class QTimer;
 

@@ -237,3 +237,4 @@ class SlamWorkerTest : public QObject {
 
 SLAMR_CORE_TEST_MAIN(slamr::SlamWorkerTest)
 #include "slam_worker_test.moc"
+#include "core/slam/estimator_factory.h"

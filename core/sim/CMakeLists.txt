@@ -37,7 +37,7 @@ add_library(slamr_sim_world STATIC
   world_validator.cpp
   world_generator.cpp
   "${SLAMR_SIM_EMBEDDED_CPP}")
-target_link_libraries(slamr_sim_world PUBLIC slamr_common PRIVATE slamr_warnings)
+target_link_libraries(slamr_sim_world PUBLIC slamr_types slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(sim_world_test
   SOURCES

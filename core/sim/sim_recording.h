@@ -3,7 +3,7 @@
 // measurements (the same types CARMEN logs and live devices give), plus the true path for evaluation.
 #include <vector>
 
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 #include "core/sim/drive_script.h"
 #include "core/sim/sim_world_runner.h"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/common/pose2d.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 #include "core/sim/world_geometry.h"
 
 namespace slamr::sim {

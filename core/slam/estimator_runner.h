@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/slam/measurement_pairing.h"
-#include "core/slam/slam_estimator.h"
+#include "core/types/slam_estimator.h"
 
 namespace slamr {
 

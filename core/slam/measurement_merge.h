@@ -10,7 +10,7 @@
 #include <deque>
 #include <optional>
 
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr {
 

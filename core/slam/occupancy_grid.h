@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/slam/grid_snapshot.h"
+#include "core/types/grid_snapshot.h"
 
 namespace slamr {
 

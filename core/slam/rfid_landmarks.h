@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "core/common/pose2d.h"
-#include "core/slam/landmark.h"
-#include "core/slam/measurements.h"
+#include "core/types/landmark.h"
+#include "core/types/measurements.h"
 #include "core/slam/object_centre.h"
 #include "core/slam/occupancy_grid.h"
 #include "core/slam/pose_graph.h"
 #include "core/slam/scan_points.h"
-#include "core/slam/slam_options.h"
+#include "core/types/slam_options.h"
 
 namespace slamr {
 

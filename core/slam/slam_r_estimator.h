@@ -18,7 +18,8 @@
 #include "core/slam/read_time_motion.h"
 #include "core/slam/scan_history.h"
 #include "core/slam/scan_matcher.h"
-#include "core/slam/slam_estimator.h"
+#include "core/slam/estimator_factory.h"
+#include "core/types/slam_estimator.h"
 #include "core/slam/tag_edges.h"
 
 namespace slamr {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/common/pose2d.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 #include "core/slam/pose_graph.h"
 
 namespace slamr {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/common/result.h"
-#include "core/slam/grid_snapshot.h"
+#include "core/types/grid_snapshot.h"
 
 namespace slamr {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/common/result.h"
-#include "core/slam/measurements.h"
+#include "core/types/measurements.h"
 
 namespace slamr {
 

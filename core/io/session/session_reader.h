@@ -10,9 +10,9 @@
 #include "core/io/session/slam_options_text.h"
 #include "core/io/tag_csv.h"
 #include "core/io/trajectory_io.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/measurements.h"
-#include "core/slam/slam_options.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/measurements.h"
+#include "core/types/slam_options.h"
 
 namespace slamr {
 

@@ -2,8 +2,8 @@
 // Sample data for the session tests, and a comparison that treats NaN fields as equal to themselves.
 #include <vector>
 
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/measurements.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/measurements.h"
 
 namespace slamr::testing {
 

@@ -17,9 +17,9 @@
 #include "core/io/session/sqlite_db.h"
 #include "core/io/tag_csv.h"
 #include "core/io/trajectory_io.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/measurements.h"
-#include "core/slam/slam_options.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/measurements.h"
+#include "core/types/slam_options.h"
 
 namespace slamr {
 

@@ -9,7 +9,7 @@
 
 #include "core/common/log_sink.h"
 #include "core/common/result.h"
-#include "core/slam/slam_options.h"
+#include "core/types/slam_options.h"
 
 namespace slamr {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/slam/grid_snapshot.h"
+#include "core/types/grid_snapshot.h"
 
 namespace slamr::nav::testing {
 

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "core/common/log_sink.h"
-#include "core/slam/grid_snapshot.h"
-#include "core/slam/input_guard.h"
-#include "core/slam/landmark.h"
-#include "core/slam/measurements.h"
-#include "core/slam/slam_options.h"
+#include "core/types/grid_snapshot.h"
+#include "core/types/bad_input_stats.h"
+#include "core/types/landmark.h"
+#include "core/types/measurements.h"
+#include "core/types/slam_options.h"
 
 namespace slamr {
 
@@ -44,7 +44,5 @@ class SlamEstimator {
   virtual void setLogSink(LogSink /*sink*/) {}
   virtual BadInputStats badInputs() const { return {}; }
 };
-
-std::unique_ptr<SlamEstimator> createSlamEstimator(const SlamOptions& options);
 
 }  // namespace slamr

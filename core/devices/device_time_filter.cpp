@@ -38,13 +38,16 @@ void DeviceTimeFilter::reset() {
   m_last_host_s = -1e300;
 }
 
-double CycleClock::update(double arrival_s) {
+double CycleClock::update(double arrival_s, bool bytes_lost) {
   if (m_cycle < 0) {
     m_cycle = 0;
+  } else if (!bytes_lost) {
+    ++m_cycle;
   } else {
-    // The cycle this SIP belongs to, as the filtered clock places its arrival; at least the one after the last.
+    // Some SIPs may be gone: the cycle the filtered clock places this arrival in, at least the one after the last.
+    // Arrivals are late, never early, so a delay of up to 0.9 cycle still counts as this cycle.
     const double cycles = (arrival_s - m_filter.hostTime(0.0)) / m_cycle_s;
-    m_cycle = std::max<std::int64_t>(m_cycle + 1, std::llround(cycles));
+    m_cycle = std::max<std::int64_t>(m_cycle + 1, static_cast<std::int64_t>(std::floor(cycles + 0.1)));
   }
   return m_filter.update(static_cast<double>(m_cycle) * m_cycle_s, arrival_s);
 }

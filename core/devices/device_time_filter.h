@@ -49,13 +49,16 @@ class DeviceTimeFilter {
 };
 
 // The Pioneer's SIPs carry no time, but the robot sends one every SIP cycle (100 ms by default) on its own clock:
-// the device time of a SIP is its cycle number times the cycle, the number read off the filtered arrival (so a
-// SIP that arrives late, or two that arrive together, still get their own cycles; a lost SIP leaves a gap).
+// the device time of a SIP is its cycle number times the cycle. A serial port delivers what the robot sent, late
+// or in a burst after a stall of the reading thread, but in full: so each SIP is the cycle after the previous one,
+// unless bytes were lost since (`bytes_lost`: the decoder skipped or refused some), when the cycles that went
+// missing are read off the filtered arrival. Reading every cycle off the arrival instead would give a SIP delayed
+// by more than half a cycle (50 ms; 5 ms of wall time against a simulator ten times faster) the next one's time.
 class CycleClock {
  public:
   explicit CycleClock(double cycle_s = 0.1, const DeviceTimeFilterOptions& options = {})
       : m_cycle_s(cycle_s), m_filter(options) {}
-  double update(double arrival_s);
+  double update(double arrival_s, bool bytes_lost = false);
   const DeviceTimeFilter& filter() const { return m_filter; }
   void reset();
 

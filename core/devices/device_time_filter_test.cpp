@@ -46,10 +46,24 @@ TEST(DeviceTimeFilter, NeverRunsBackwards) {
 
 TEST(CycleClock, GivesLateAndBunchedSipsTheirOwnCycles) {
   CycleClock clock(0.1);
-  // True cycles at 0.0, 0.1, ... ; the SIP of 0.3 arrives 45 ms late, right before the one of 0.4.
-  const double arrivals[] = {5.000, 5.101, 5.200, 5.345, 5.401, 5.500, 5.700 /* 0.6 lost */};
+  // True cycles at 0.0, 0.1, ... ; the SIP of 0.3 arrives 45 ms late, right before the one of 0.4; the one of 0.6
+  // is lost to a damaged frame, which the decoder reported.
+  const double arrivals[] = {5.000, 5.101, 5.200, 5.345, 5.401, 5.500, 5.700};
+  const bool lost_before[] = {false, false, false, false, false, false, true};
   const double expected[] = {5.000, 5.100, 5.200, 5.300, 5.400, 5.500, 5.700};
-  for (int i = 0; i < 7; ++i) EXPECT_NEAR(clock.update(arrivals[i]), expected[i], 0.0015) << "SIP " << i;
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(clock.update(arrivals[i], lost_before[i]), expected[i], 0.0015) << "SIP " << i;
+}
+
+// The reading thread stalls for 1.2 s (ten cycles of a simulator running ten times faster than real time is only
+// 120 ms of wall time): the SIPs wait in the port and come in a burst, each still its own cycle.
+TEST(CycleClock, KeepsEachSipItsCycleThroughAStall) {
+  CycleClock clock(0.1);
+  for (int i = 0; i < 50; ++i) clock.update(10.0 + 0.1 * i + 0.002);
+  double last = 0.0;
+  for (int i = 50; i < 62; ++i) last = clock.update(16.2 + 0.0002 * (i - 50));  // all delayed, then in a burst
+  EXPECT_NEAR(last, 10.0 + 0.1 * 61 + 0.002, 0.003);
+  for (int i = 62; i < 70; ++i) last = clock.update(10.0 + 0.1 * i + 0.003);
+  EXPECT_NEAR(last, 10.0 + 0.1 * 69 + 0.002, 0.003);
 }
 
 TEST(CycleClock, StartsAfreshAfterAReset) {

@@ -190,7 +190,11 @@ void PioneerDriver::onSip(const p2os::Bytes& payload) {
   }
   if (m_step == Step::Open) setState(DeviceState::Streaming);
   OdometryReading reading;
-  reading.time_s = m_time.update(now_s());
+  // Bytes skipped or refused since the last SIP: a SIP may be lost, so its cycle is read off the arrival.
+  const protocol::CodecCounters c = m_decoder.counters();
+  const std::uint64_t damaged = c.skipped_bytes + c.bad_checksum + c.malformed + c.overflows;
+  reading.time_s = m_time.update(now_s(), damaged != m_damaged_at_last_sip);
+  m_damaged_at_last_sip = damaged;
   reading.pose = m_session_frame * session_pose;
   reading.pose.heading_rad = normalizeAngle(reading.pose.heading_rad);
   m_last_pose = reading.pose;

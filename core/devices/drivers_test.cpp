@@ -175,6 +175,29 @@ class DriversTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(robot.closes(), 1, 5000);
   }
 
+  // An ARCOS robot configured slower than its class (a vendor simulator caps a P3-AT at 0.6 m/s, 43 deg/s): the
+  // driver keeps commands within the robot's own CONFIG maxima.
+  void pioneerTakesItsSpeedLimitsFromConfig() {
+    PtyPort port(portPath("p3at-slow"));
+    QVERIFY(port.plug());
+    FakePioneerOptions fake;
+    fake.config.trans_vel_max = 600;
+    fake.config.rot_vel_max = 43;
+    FakePioneer robot(port, fake);
+    PioneerOptions options;
+    options.link = link(port.path());
+    PioneerDriver driver(options);
+    driver.connectDevice();
+    QTRY_COMPARE_WITH_TIMEOUT(driver.state(), DeviceState::Streaming, 10000);
+    QVERIFY(std::abs(driver.limits().max_linear_mps - 0.6) < 1e-9);
+    QVERIFY(std::abs(driver.limits().max_angular_radps - 43.0 * std::numbers::pi / 180.0) < 1e-9);
+    driver.setVelocity(5.0, 10.0);
+    QTRY_VERIFY_WITH_TIMEOUT(robot.linear_mps() > 0.5, 5000);
+    QVERIFY(std::abs(robot.linear_mps() - 0.6) < 1e-9);
+    QVERIFY(std::abs(robot.angular_radps() - 43.0 * std::numbers::pi / 180.0) < 0.01);
+    driver.disconnectDevice();
+  }
+
   void pioneerDxLimitsAndPositionWrap() {
     PtyPort port(portPath("p3dx"));
     QVERIFY(port.plug());

@@ -21,6 +21,12 @@ std::string lower(std::string_view text) {
 
 }  // namespace
 
+PioneerLimits limitsWithConfig(PioneerLimits limits, const p2os::ConfigPacket& config) {
+  if (config.trans_vel_max > 0) limits.max_linear_mps = std::min(limits.max_linear_mps, config.trans_vel_max * 1e-3);
+  if (config.rot_vel_max > 0) limits.max_angular_radps = std::min(limits.max_angular_radps, config.rot_vel_max / kRadToDeg);
+  return limits;
+}
+
 PioneerLimits limitsForSubclass(std::string_view subclass) {
   PioneerLimits limits;  // P3-AT
   if (lower(subclass).starts_with("p3dx")) {
@@ -131,8 +137,13 @@ void PioneerDriver::onPacket(const p2os::Bytes& payload) {
   if (m_step == Step::Open || m_step == Step::Config) {
     if (type == p2os::RobotPacketType::StandardSip) return onSip(payload);
     if (type == p2os::RobotPacketType::Config && m_step == Step::Config) {
-      if (auto config = p2os::decodeConfig(payload)) m_config = *config;
-      else emit logMessage(QStringLiteral("base: CONFIG: %1").arg(qs(config.error().message)));
+      if (auto config = p2os::decodeConfig(payload)) {
+        m_config = *config;
+        m_limits = limitsWithConfig(m_limits, *config);
+        emit logMessage(QStringLiteral("base: the robot's speed limits %1 m/s, %2 deg/s")
+                            .arg(m_limits.max_linear_mps, 0, 'f', 2)
+                            .arg(m_limits.max_angular_radps * kRadToDeg, 0, 'f', 0));
+      } else emit logMessage(QStringLiteral("base: CONFIG: %1").arg(qs(config.error().message)));
       return finishHandshake();
     }
     return;

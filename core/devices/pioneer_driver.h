@@ -20,6 +20,10 @@ struct PioneerLimits {
 
 // From the SYNC2 subclass: "p3dx*" gives 2.2 m/s and 500 °/s, anything else the P3-AT's 1.2 m/s, 300 °/s.
 PioneerLimits limitsForSubclass(std::string_view subclass);
+// The robot's own configured maxima (CONFIG's TRANSVELMAX mm/s, ROTVELMAX deg/s) cap the subclass' limits: the
+// firmware would cap a command there anyway, and a controller (teleop, navigation) must plan within them. A zero
+// field (not configured) leaves that limit as it was.
+PioneerLimits limitsWithConfig(PioneerLimits limits, const p2os::ConfigPacket& config);
 
 struct PioneerOptions {
   LinkOptions link = {QString(), 9600, 0.5, 2.0};

@@ -168,7 +168,7 @@ void FakePioneer::onCommand(const p2os::ClientCommand& c) {
     case cmd::kEStop: ++m_estops; m_v_mps = m_w_radps = 0.0; return;
     case cmd::kConfig:
       if (m_options.offer_config) {
-        p2os::ConfigPacket config;
+        p2os::ConfigPacket config = m_options.config;
         config.subtype = m_options.identity.subclass;
         send(p2os::encodeConfig(config));
       }

@@ -8,6 +8,7 @@
 
 #include "core/common/pose2d.h"
 #include "core/devices/protocol/p2os.h"
+#include "core/devices/protocol/p2os_config.h"
 #include "core/devices/protocol/scip2_device.h"
 #include "core/devices/testing/pty_port.h"
 
@@ -71,6 +72,7 @@ struct FakePioneerOptions {
   int sip_period_ms = 100;
   int watchdog_ms = 2000;
   bool offer_config = true;
+  p2os::ConfigPacket config;  // what CONFIG answers (its subtype follows identity)
   Pose2D start;  // odometry at power-up
 };
 

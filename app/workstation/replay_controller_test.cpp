@@ -126,9 +126,11 @@ class ReplayControllerTest : public QObject {
     controller.seek(0.5 * controller.duration_s());
     QCOMPARE(seek_started.count(), 1);
     QCOMPARE(registry.count(), runs_before_seek + 1);  // the worker was reset: a new estimator
-    QTRY_VERIFY_WITH_TIMEOUT(registry.latest()->scans.load() >= kScans / 2 - 1, 60000);
+    // Delivered to the worker (its runner holds the newest quarter second of data back for ordering).
+    const auto delivered = [&] { return static_cast<int>(host.worker()->stats().scans); };
+    QTRY_VERIFY_WITH_TIMEOUT(delivered() >= kScans / 2 - 1, 60000);
     QTest::qWait(100);
-    const int held = registry.latest()->scans.load();
+    const int held = delivered();
     QVERIFY2(held < kScans / 2 + 2, qPrintable(QString::number(held)));
     QCOMPARE(finished.count(), 0);  // the run the seek cut short is not reported as stopped
 

@@ -249,7 +249,9 @@ class SessionControllerTest : public QObject {
     QVERIFY(openAndWait(*rig.sessions, saved));
     QVERIFY(checked.wait(60000));
     QVERIFY2(checked.at(0).at(0).toBool(), qPrintable(QString::number(checked.at(0).at(1).toDouble())));
-    QVERIFY(checked.at(0).at(3).toULongLong() > 50);
+    const auto scans = std::count_if(stream.begin(), stream.end(),
+                                     [](const Measurement& m) { return std::holds_alternative<LaserScan>(m); });
+    QCOMPARE(checked.at(0).at(3).toULongLong(), static_cast<qulonglong>(scans));  // every pose compared
     QTRY_VERIFY_WITH_TIMEOUT(!rig.sessions->holdsStoredView(), 10000);
   }
 

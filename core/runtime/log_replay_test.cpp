@@ -127,13 +127,17 @@ class LogReplayTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(scans.load() > 10, 30000);
     replay.setPaused(true);
     QVERIFY(replay.isPaused());
-    // Paused, the replay thread holds the one measurement it has read: produced = delivered + 1.
-    QTRY_VERIFY_WITH_TIMEOUT(host.worker()->stats().queued == 0 && produced.load() == scans.load() + 1, 30000);
+    // Paused, the replay thread holds the one measurement it has read: produced = delivered + 1. (Delivered: taken
+    // by the worker; its runner holds the newest quarter second for ordering, so the estimator has a few fewer.)
+    const auto delivered = [&] { return static_cast<int>(host.worker()->stats().scans); };
+    QTRY_VERIFY_WITH_TIMEOUT(host.worker()->stats().queued == 0 && produced.load() == delivered() + 1, 30000);
     QVERIFY(!done);
-    const int held_at = scans.load();
+    const int held_at = delivered();
+    const int estimated_at = scans.load();
     for (int turn = 0; turn < 10; ++turn) {
       QTest::qWait(20);
-      QCOMPARE(scans.load(), held_at);
+      QCOMPARE(delivered(), held_at);
+      QCOMPARE(scans.load(), estimated_at);
       QCOMPARE(produced.load(), held_at + 1);
     }
     QVERIFY(held_at < kTotal);
@@ -159,10 +163,11 @@ class LogReplayTest : public QObject {
     connect(&replay, &LogReplay::finished, this, [&](quint64, bool) { done = true; });
     replay.setPaused(true);
     QVERIFY(replay.start(countingSource(1000, produced)));
-    QTRY_COMPARE_WITH_TIMEOUT(scans.load(), 500, 30000);
+    const auto delivered = [&] { return static_cast<int>(host.worker()->stats().scans); };
+    QTRY_COMPARE_WITH_TIMEOUT(delivered(), 500, 30000);
     QTRY_COMPARE_WITH_TIMEOUT(produced.load(), 501, 30000);
     QTest::qWait(50);
-    QCOMPARE(scans.load(), 500);  // the pause holds once caught up
+    QCOMPARE(delivered(), 500);  // the pause holds once caught up
     replay.setSpeed(0.0);         // the rest as fast as possible (real time would be another 5 s)
     replay.setPaused(false);
     QTRY_VERIFY_WITH_TIMEOUT(done, 30000);
@@ -183,9 +188,10 @@ class LogReplayTest : public QObject {
     bool done = false;
     connect(&replay, &LogReplay::finished, this, [&](quint64, bool) { done = true; });
     QVERIFY(replay.start(jumpingBackSource(10, 1000)));
-    QTRY_VERIFY_WITH_TIMEOUT(scans.load() > 10, 30000);  // the first scan after the jump has arrived
+    const auto delivered = [&] { return static_cast<int>(host.worker()->stats().scans); };
+    QTRY_VERIFY_WITH_TIMEOUT(delivered() > 10, 30000);  // the first scan after the jump has arrived
     QTest::qWait(300);
-    QVERIFY2(scans.load() < 10 + 500, qPrintable(QString::number(scans.load())));
+    QVERIFY2(delivered() < 10 + 500, qPrintable(QString::number(delivered())));
     QVERIFY(!done);
     replay.setSpeed(0.0);  // the rest at once
     QTRY_VERIFY_WITH_TIMEOUT(done, 30000);

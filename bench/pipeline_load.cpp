@@ -20,8 +20,8 @@
 #include "app/workstation/device_controller.h"
 #include "core/runtime/slam_worker.h"
 #include "core/runtime/slam_worker_host.h"
-#include "core/types/slam_estimator.h"
 #include "core/slam/estimator_factory.h"
+#include "core/types/slam_estimator.h"
 
 namespace {
 

@@ -12,6 +12,7 @@
 #include "core/eval/trajectory_error.h"
 #include "core/io/session/session_reader.h"
 #include "core/runtime/slam_worker_host.h"
+#include "core/slam/estimator_factory.h"
 
 namespace slamr {
 namespace {
@@ -113,4 +114,3 @@ class LiveAgreementTest : public QObject {
 
 QTEST_GUILESS_MAIN(slamr::LiveAgreementTest)
 #include "live_agreement_test.moc"
-#include "core/slam/estimator_factory.h"

@@ -19,9 +19,9 @@
 #include "core/runtime/device_feed.h"
 #include "core/runtime/slam_worker_host.h"
 #include "core/sim/emulators/sim_device_server.h"
+#include "core/slam/estimator_factory.h"
 #include "core/slam/measurement_pairing.h"
 #include "core/slam/odometry_track.h"
-#include "core/slam/estimator_factory.h"
 
 namespace slamr::cli {
 

@@ -16,6 +16,7 @@
 #include "app/workstation/world_tags.h"
 #include "core/runtime/runtime_types.h"
 #include "core/runtime/slam_worker_host.h"
+#include "core/slam/estimator_factory.h"
 #include "core/types/slam_estimator.h"
 #include "widgets/tag_table_model.h"
 
@@ -208,4 +209,3 @@ class DeviceControllerTest : public QObject {
 
 QTEST_MAIN(DeviceControllerTest)
 #include "device_controller_test.moc"
-#include "core/slam/estimator_factory.h"

@@ -32,6 +32,7 @@
 #include "app/workstation/status_bar_controller.h"
 #include "app/workstation/world_tags.h"
 #include "core/runtime/slam_worker_host.h"
+#include "core/slam/estimator_factory.h"
 #include "widgets/device_panel.h"
 #include "widgets/log_console.h"
 #include "widgets/qt_message_forwarder.h"
@@ -41,7 +42,6 @@
 #include "widgets/tag_panel.h"
 #include "widgets/tag_table_model.h"
 #include "widgets/teleop_pad.h"
-#include "core/slam/estimator_factory.h"
 
 namespace slamr {
 

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "app/workstation/replay_controller.h"
+#include "core/slam/estimator_factory.h"
 #include "tests/support/synthetic_room.h"
 
 namespace slamr {
@@ -189,4 +190,3 @@ class ReplayControllerTest : public QObject {
 
 QTEST_MAIN(slamr::ReplayControllerTest)
 #include "replay_controller_test.moc"
-#include "core/slam/estimator_factory.h"

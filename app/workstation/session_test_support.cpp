@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "tests/support/synthetic_room.h"
 #include "core/slam/estimator_factory.h"
+#include "tests/support/synthetic_room.h"
 
 namespace slamr::testing {
 

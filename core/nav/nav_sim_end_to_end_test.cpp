@@ -15,8 +15,8 @@
 #include "core/sim/sim_recording.h"
 #include "core/sim/sim_world_runner.h"
 #include "core/sim/world_catalog.h"
-#include "core/types/slam_estimator.h"
 #include "core/slam/estimator_factory.h"
+#include "core/types/slam_estimator.h"
 
 namespace slamr::nav {
 namespace {

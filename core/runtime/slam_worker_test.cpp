@@ -3,6 +3,7 @@
 #include <QStandardPaths>
 #include <QTest>
 
+#include "core/slam/estimator_factory.h"
 #include "tests/support/qt_core_test_main.h"
 #include <QThread>
 
@@ -237,4 +238,3 @@ class SlamWorkerTest : public QObject {
 
 SLAMR_CORE_TEST_MAIN(slamr::SlamWorkerTest)
 #include "slam_worker_test.moc"
-#include "core/slam/estimator_factory.h"

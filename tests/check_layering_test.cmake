@@ -56,8 +56,8 @@ expect_check(test_only "core/slam/e.cpp: core/slam may not include tests/support
 plant(test_allowed "tests/support/s.h=#pragma once" "core/slam/e_test.cpp=#include \"tests/support/s.h\"")
 expect_check(test_allowed PASS)
 
-plant(no_row "core/types/t.h=#pragma once")
-expect_check(no_row "core/types/t.h: its folder has no row")
+plant(no_row "core/nowhere/t.h=#pragma once")
+expect_check(no_row "core/nowhere/t.h: its folder has no row")
 
 plant(empty "README=no sources here")
 expect_check(empty "no source files under")

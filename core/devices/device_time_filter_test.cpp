@@ -51,7 +51,8 @@ TEST(CycleClock, GivesLateAndBunchedSipsTheirOwnCycles) {
   const double arrivals[] = {5.000, 5.101, 5.200, 5.345, 5.401, 5.500, 5.700};
   const bool lost_before[] = {false, false, false, false, false, false, true};
   const double expected[] = {5.000, 5.100, 5.200, 5.300, 5.400, 5.500, 5.700};
-  for (int i = 0; i < 7; ++i) EXPECT_NEAR(clock.update(arrivals[i], lost_before[i]), expected[i], 0.0015) << "SIP " << i;
+  for (int i = 0; i < 7; ++i)
+    EXPECT_NEAR(clock.update(arrivals[i], lost_before[i]), expected[i], 0.0015) << "SIP " << i;
 }
 
 // The reading thread stalls for 1.2 s (ten cycles of a simulator running ten times faster than real time is only

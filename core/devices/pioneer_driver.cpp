@@ -23,7 +23,8 @@ std::string lower(std::string_view text) {
 
 PioneerLimits limitsWithConfig(PioneerLimits limits, const p2os::ConfigPacket& config) {
   if (config.trans_vel_max > 0) limits.max_linear_mps = std::min(limits.max_linear_mps, config.trans_vel_max * 1e-3);
-  if (config.rot_vel_max > 0) limits.max_angular_radps = std::min(limits.max_angular_radps, config.rot_vel_max / kRadToDeg);
+  if (config.rot_vel_max > 0)
+    limits.max_angular_radps = std::min(limits.max_angular_radps, config.rot_vel_max / kRadToDeg);
   return limits;
 }
 

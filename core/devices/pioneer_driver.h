@@ -90,7 +90,8 @@ class PioneerDriver final : public DeviceDriver {
   std::int64_t m_y_offset_mm = 0;
   bool m_have_sip = false;
   CycleClock m_time;
-  std::uint64_t m_damaged_at_last_sip = 0;  // the decoder's damage counters at the previous SIP  // SIPs come one per SIP cycle of the robot's clock (device_time_filter.h)
+  std::uint64_t m_damaged_at_last_sip = 0;  // the decoder's damage counters at the previous SIP  // SIPs come one per
+                                            // SIP cycle of the robot's clock (device_time_filter.h)
   Pose2D m_session_frame;                 // this session's odometry origin in the continuous frame
   std::optional<Pose2D> m_last_pose;      // the last reading emitted, continuous frame
   Step m_step = Step::Idle;

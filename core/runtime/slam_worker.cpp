@@ -1,5 +1,6 @@
 #include "core/runtime/slam_worker.h"
 
+#include <QThread>
 #include <QTimer>
 
 namespace slamr {
@@ -77,6 +78,14 @@ void SlamWorker::reset(const SlamOptions& options) {
   m_tags_published = 0;
   m_map_dirty = m_view_dirty = m_landmarks_dirty = true;
   flush();
+}
+
+void SlamWorker::resetAndWait(const SlamOptions& options) {
+  if (QThread::currentThread() == thread()) {
+    reset(options);
+    return;
+  }
+  QMetaObject::invokeMethod(this, [this, options] { reset(options); }, Qt::BlockingQueuedConnection);
 }
 
 void SlamWorker::flush() {

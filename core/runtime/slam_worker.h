@@ -42,6 +42,10 @@ class SlamWorker : public QObject {
   void submit(Measurement measurement);
   // Thread-safe counters (queue part is live, processing part as of the last processed item).
   WorkerStats stats() const;
+  // reset() on the worker's thread, returning once it is done: what is submitted afterwards is kept (a reset
+  // queued behind it would throw it away). It blocks the caller for one estimator construction, so the worker's
+  // thread must be running and must never be waiting on the caller; on the worker's own thread it resets at once.
+  void resetAndWait(const SlamOptions& options);
 
  public slots:
   // Thread-safe; call directly or through a Qt::DirectConnection so the bound applies.

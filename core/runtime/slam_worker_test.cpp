@@ -166,6 +166,33 @@ class SlamWorkerTest : public QObject {
     host.stop();
   }
 
+  // The reset is done when resetAndWait returns: a scan submitted right after it is processed, not thrown away
+  // by a reset still queued behind it (which is what a plain queued reset does).
+  void resetAndWaitKeepsWhatIsSubmittedAfterIt() {
+    FakeEstimator::Shared shared;
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); },
+                        SlamOptions{});
+    host.start();
+    for (int i = 0; i < 3; ++i) host.worker()->addScan(scanAt(i));
+    QTRY_COMPARE_WITH_TIMEOUT(host.worker()->stats().scans, std::uint64_t{3}, 10000);
+    host.worker()->resetAndWait(SlamOptions{});
+    QCOMPARE(host.worker()->stats().scans, std::uint64_t{0});  // already reset, no waiting
+    host.worker()->addScan(scanAt(7));
+    QTRY_COMPARE_WITH_TIMEOUT(host.worker()->stats().scans, std::uint64_t{1}, 10000);
+    host.stop();
+  }
+
+  void resetAndWaitOnTheWorkersThreadResetsAtOnce() {
+    FakeEstimator::Shared shared;
+    // Not started: this thread is the worker's, where a blocking queued call would deadlock.
+    SlamWorker worker([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); }, SlamOptions{});
+    worker.addScan(scanAt(0));
+    worker.flush();
+    QCOMPARE(worker.stats().scans, std::uint64_t{1});
+    worker.resetAndWait(SlamOptions{});
+    QCOMPARE(worker.stats().scans, std::uint64_t{0});
+  }
+
   void realEstimatorMapsASyntheticRoom() {
     SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
     Collector collector;

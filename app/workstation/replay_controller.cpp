@@ -60,7 +60,7 @@ bool ReplayController::open(const QString& path, const SlamOptions& options, dou
 bool ReplayController::openSource(const QString& name, MeasurementSourceFactory factory, const SlamOptions& options,
                                   double speed) {
   if (!factory) return false;
-  stopReplay();
+  cancelAndWait();
   m_name = name;
   m_factory = std::move(factory);
   m_options = options;
@@ -85,23 +85,19 @@ void ReplayController::setSpeed(double speed) { m_replay.setSpeed(speed); }
 
 void ReplayController::seek(double target_s) {
   if (!m_factory) return;
-  stopReplay();
+  cancelAndWait();
   resetWorker();
   startRun(std::max(0.0, target_s));
   emit seekStarted(target_s);
 }
 
-void ReplayController::stopReplay() {
+void ReplayController::cancelAndWait() {
   m_replay.cancel();
   m_replay.wait();  // the replay thread notices the cancel within a wait step
 }
 
 // Before the first measurement is queued, or the reset would throw it away.
-void ReplayController::resetWorker() {
-  SlamWorker* worker = m_host.worker();
-  const SlamOptions options = m_options;
-  QMetaObject::invokeMethod(worker, [worker, options] { worker->reset(options); }, Qt::BlockingQueuedConnection);
-}
+void ReplayController::resetWorker() { m_host.worker()->resetAndWait(m_options); }
 
 void ReplayController::startRun(double catch_up_to_s) {
   ReplayOptions replay_options;

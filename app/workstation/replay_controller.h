@@ -30,6 +30,10 @@ class ReplayController : public QObject {
   // to measure the length. A new replay starts playing (not paused).
   bool openSource(const QString& name, MeasurementSourceFactory factory, const SlamOptions& options, double speed);
   void cancel();
+  // cancel(), then joins the replay thread, so that whoever takes the worker next (the devices, a new session)
+  // is not fed by it. It may block the caller for one wait step of the replay (a few ms): the replay thread
+  // never waits on the GUI thread, so this cannot deadlock.
+  void cancelAndWait();
   bool isRunning() const { return m_replay.isRunning(); }
   bool hasSource() const { return static_cast<bool>(m_factory); }
 
@@ -53,7 +57,6 @@ class ReplayController : public QObject {
   void finished(const QString& name, quint64 measurements, bool cancelled);
 
  private:
-  void stopReplay();
   void resetWorker();
   void startRun(double catch_up_to_s);
   void measureDuration();

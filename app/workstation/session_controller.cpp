@@ -428,7 +428,7 @@ void SessionController::checkRebuild() {
 void SessionController::cancelRebuild() {
   if (!m_rebuild->isRunning()) return;
   m_rebuild->cancel();
-  while (m_rebuild->isRunning()) QThread::msleep(1);  // the replay thread notices within one step
+  m_rebuild->wait();  // the replay thread notices within one step and never waits on this thread
   m_rebuilding = false;
 }
 
@@ -592,10 +592,7 @@ void SessionController::setModified(bool modified) {
   emit stateChanged();
 }
 
-void SessionController::resetWorker(const SlamOptions& options) {
-  SlamWorker* worker = &m_worker;
-  QMetaObject::invokeMethod(worker, [worker, options] { worker->reset(options); }, Qt::BlockingQueuedConnection);
-}
+void SessionController::resetWorker(const SlamOptions& options) { m_worker.resetAndWait(options); }
 
 void SessionController::fail(const QString& message) {
   logTo(m_log, LogLevel::Error, utf8(message));

@@ -44,7 +44,7 @@ class SessionController : public QObject {
   Q_OBJECT
 
  public:
-  // `worker` must live on its own thread (it is reset with a blocking queued call).
+  // `worker` must live on its own, running thread (it is reset with SlamWorker::resetAndWait).
   SessionController(SlamWorker& worker, TagTableModel& tags, SessionPrompts prompts, LogSink log,
                     SessionControllerOptions options = {}, QObject* parent = nullptr);
   ~SessionController() override;  // closes the live file; an unmodified one is removed

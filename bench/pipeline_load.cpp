@@ -1,6 +1,6 @@
 // Load test of the workstation's live pipeline (issue 7): `slamr sim` at k x real time drives the real
-// drivers over pseudo-terminals into the SLAM worker, as the workstation runs them, for a stretch of simulated
-// time. Every few seconds it prints the worker's queue depth, the measurements dropped, the scans processed and
+// drivers over pseudo-terminals into the SLAM worker and the session recorder, through the Workstation the window
+// uses (without the window), for a stretch of simulated time. Every few seconds it prints the worker's queue depth, the measurements dropped, the scans processed and
 // this process' resident memory, so a reader can see that the queue stays bounded, drops are counted, and memory
 // stays flat. Not a test: the numbers go to BENCHMARKS.md.
 //   pipeline_load [--world NAME] [--speed K] [--sim-minutes M] [--laps N] [--csv FILE]
@@ -8,6 +8,7 @@
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QTimer>
@@ -18,9 +19,8 @@
 #include <string>
 
 #include "app/workstation/device_controller.h"
+#include "app/workstation/workstation_app.h"
 #include "core/runtime/slam_worker.h"
-#include "core/runtime/slam_worker_host.h"
-#include "core/slam/slam_estimator.h"
 
 namespace {
 
@@ -77,25 +77,30 @@ int main(int argc, char** argv) {
                             ? writeLapsDrive(scratch.path(), parser.value("laps").toInt())
                             : parser.value("world");
 
-  slamr::SlamWorkerHost host(&slamr::createSlamEstimator, slamr::SlamOptions{});
+  QSettings settings(scratch.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+  slamr::WorkstationOptions options;
+  options.session.autosave_dir = scratch.filePath(QStringLiteral("sessions"));  // the live recording, thrown away
+  slamr::Workstation workstation(settings, slamr::SessionPrompts{}, options);
+  slamr::DeviceController& devices = *workstation.devices();
+  slamr::SlamWorker* worker = &workstation.worker();
   std::uint64_t warnings = 0;
-  slamr::DeviceController devices(*host.worker(), [&warnings](slamr::LogLevel level, const std::string& message) {
-    if (level >= slamr::LogLevel::Warning) {
+  QObject::connect(&workstation, &slamr::Workstation::message, &app, [&warnings](int level, const QString& message) {
+    if (level >= static_cast<int>(slamr::LogLevel::Warning)) {
       ++warnings;
-      std::fprintf(stderr, "  log: %s\n", message.c_str());
+      std::fprintf(stderr, "  log: %s\n", qPrintable(message));
     }
   });
   slamr::WorkerStats latest;
   double first_time_s = -1.0;  // the measurements' own (simulated) clock, from the first processed one
   std::size_t max_queued = 0;
   double max_rss_mb = 0.0;
-  QObject::connect(host.worker(), &slamr::SlamWorker::statsUpdated, &app,
+  QObject::connect(worker, &slamr::SlamWorker::statsUpdated, &app,
                    [&](slamr::WorkerStats stats) {
                      latest = stats;
                      if (first_time_s < 0.0 && stats.last_time_s > 0.0) first_time_s = stats.last_time_s;
                      max_queued = std::max(max_queued, stats.queued);
                    }, Qt::QueuedConnection);
-  host.start();
+  workstation.start();
 
   FILE* csv = nullptr;
   if (parser.isSet("csv")) csv = std::fopen(parser.value("csv").toLocal8Bit().constData(), "w");
@@ -147,7 +152,6 @@ int main(int argc, char** argv) {
               max_queued, latest.queue_capacity, static_cast<unsigned long long>(latest.dropped),
               static_cast<unsigned long long>(latest.scans), max_rss_mb);
   devices.disconnectAll();
-  host.stop();
   if (csv) std::fclose(csv);
   std::printf("warnings logged: %llu\n", static_cast<unsigned long long>(warnings));
   return rc;

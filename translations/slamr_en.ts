@@ -618,14 +618,6 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Simulate: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 tag name(s) suggested by world %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Simulate</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1126,6 +1118,17 @@ Recover the session from %2?</source>
     <name>slamr::TimeText</name>
     <message>
         <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::Workstation</name>
+    <message>
+        <source>Simulate: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 tag name(s) suggested by world %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -621,14 +621,6 @@ Recover the session from %2?</source>
         <translation>Sesión reconstruida a partir de %1 medida(s)%2</translation>
     </message>
     <message>
-        <source>Simulate: %1</source>
-        <translation>Simular: %1</translation>
-    </message>
-    <message>
-        <source>%1 tag name(s) suggested by world %2</source>
-        <translation>%1 nombre(s) de etiqueta sugerido(s) por el mundo %2</translation>
-    </message>
-    <message>
         <source>Simulate</source>
         <translation>Simular</translation>
     </message>
@@ -1130,6 +1122,17 @@ Recover the session from %2?</source>
     <message>
         <source>%1 s</source>
         <translation>%1 s</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::Workstation</name>
+    <message>
+        <source>Simulate: %1</source>
+        <translation>Simular: %1</translation>
+    </message>
+    <message>
+        <source>%1 tag name(s) suggested by world %2</source>
+        <translation>%1 nombre(s) de etiqueta sugerido(s) por el mundo %2</translation>
     </message>
 </context>
 </TS>

@@ -1,5 +1,6 @@
 # slamr-workstation: the desktop GUI. main.cpp only wires; behaviour lives in widgets/ and controllers.
 add_library(slamr_workstation_ui STATIC
+  workstation_app.cpp
   main_window.cpp
   status_bar_controller.cpp
   replay_controller.cpp
@@ -49,6 +50,7 @@ slamr_add_qtest(evaluate_controller_test SOURCES evaluate_controller_test.cpp sy
 slamr_add_qtest(preferences_test SOURCES preferences_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(preferences_dialog_test SOURCES preferences_dialog_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(replay_controller_test SOURCES replay_controller_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(workstation_app_test SOURCES workstation_app_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 
 # End to end against `slamr sim` (found beside this folder as ../slamr/slamr, like the application does).
 slamr_add_qtest(device_controller_test SOURCES device_controller_test.cpp LIBS slamr_workstation_ui)
@@ -57,7 +59,7 @@ if(TARGET slamr)
 endif()
 
 # Sessions: save → reopen identical, unsaved-changes prompts, and recovery of a helper process killed
-# with SIGKILL while it records (the helper is the controller as the window assembles it).
+# with SIGKILL while it records (the helper is the Workstation the window uses, without the window).
 add_library(slamr_session_test_support STATIC session_test_support.cpp ${PROJECT_SOURCE_DIR}/core/io/session/session_test_util.cpp)
 target_link_libraries(slamr_session_test_support PUBLIC slamr_workstation_ui PRIVATE slamr_warnings)
 add_executable(session_record_helper session_record_helper.cpp)

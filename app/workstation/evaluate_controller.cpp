@@ -49,6 +49,8 @@ Result<ClosureReport> runClosureReport(const ClosureSource& source, const SlamOp
 EvaluateController::EvaluateController(OptionsFn options, LogSink log, QWidget* window)
     : QObject(window), m_options(std::move(options)), m_log(std::move(log)), m_window(window) {}
 
+void EvaluateController::setWindow(QWidget* window) { m_window = window; }
+
 EvaluateController::~EvaluateController() {
   m_cancel = true;
   if (m_thread) m_thread->wait();

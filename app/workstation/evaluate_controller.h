@@ -38,6 +38,7 @@ class EvaluateController : public QObject {
   ~EvaluateController() override;  // cancels a running test and waits for it
 
   void addMenu(QMenuBar& menu_bar);  // an "Evaluate" menu
+  void setWindow(QWidget* window);   // parents the dialogs from now on (null: none)
   void setSource(ClosureSource source) { m_source = std::move(source); }
   const ClosureSource& source() const { return m_source; }
 

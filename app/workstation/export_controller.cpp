@@ -73,6 +73,8 @@ bool isSvgPath(const QString& path) { return path.endsWith(QLatin1String(".svg")
 ExportController::ExportController(TagTableModel& tags, QSettings& settings, QWidget* window)
     : QObject(window), m_tags(tags), m_settings(settings), m_window(window), m_sinks(diskSinkFactory()) {}
 
+void ExportController::setWindow(QWidget* window) { m_window = window; }
+
 ExportController::~ExportController() {
   if (m_thread) m_thread->wait();  // the work holds copies only, but its result is ours
   delete m_thread;

@@ -18,7 +18,6 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTableView>
-#include <QThread>
 #include <QVBoxLayout>
 
 #include "app/workstation/device_controller.h"
@@ -30,7 +29,7 @@
 #include "app/workstation/session_menu.h"
 #include "app/workstation/status_bar_controller.h"
 #include "app/workstation/world_tags.h"
-#include "core/runtime/slam_worker_host.h"
+#include "app/workstation/workstation_app.h"
 #include "widgets/device_panel.h"
 #include "widgets/log_console.h"
 #include "widgets/map_canvas.h"
@@ -45,47 +44,44 @@ namespace slamr {
 MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(parent), m_settings(settings) {
   setWindowTitle(tr("SLAM-R Workstation"));
   QStringList problems;
+  const Preferences preferences = loadPreferences(m_settings, deviceChoices(), &problems);
+  WorkstationOptions options;
+  options.slam = preferences.slam;
+  m_app = new Workstation(m_settings, dialogSessionPrompts(*this, m_settings), options, this);
+  m_app->setDialogParent(this);
+  m_tags = m_app->tags();
+  m_devices = m_app->devices();
+  m_replay = m_app->replay();
+  m_session = m_app->sessions();
+  m_export = m_app->exporter();
+  m_evaluate = m_app->evaluator();
 
   m_canvas = new MapCanvas(this);
   setCentralWidget(m_canvas);
-  m_tags = new TagTableModel(this);
   m_status = new StatusBarController(*statusBar(), this);
   createDocks();
-  applyPreferences(loadPreferences(m_settings, deviceChoices(), &problems));
-  m_host = std::make_unique<SlamWorkerHost>(&createSlamEstimator, m_options);
-  m_devices = new DeviceController(*m_host->worker(), m_log->sink(), this);
+  connect(m_app, &Workstation::message, m_log, &LogConsole::appendLine);
+  applyPreferences(preferences);
   m_devices->addPanel(*m_device_panels[0], DeviceRole::Laser);
   m_devices->addPanel(*m_device_panels[1], DeviceRole::Rfid);
   m_devices->addPanel(*m_device_panels[2], DeviceRole::Base);
   m_devices->attachTeleop(*m_teleop);
-  m_replay = new ReplayController(*m_host, m_log->sink(), this);
-  m_session = new SessionController(*m_host->worker(), *m_tags, dialogSessionPrompts(*this, m_settings), m_log->sink(),
-                                    {}, this);
-  m_session->setSlamOptions(m_options);
-  m_devices->setMeasurementTap(m_session->measurementTap());
   m_tag_canvas = new TagCanvasController(*m_tags, *m_tag_panel->view()->selectionModel(), *m_canvas,
                                          m_tag_panel->view(), this);
-  m_export = new ExportController(*m_tags, m_settings, this);
-  m_evaluate = new EvaluateController([this] { return m_options; }, m_log->sink(), this);
   connectWorker();
   connectDevices();
   connectReplayBar();
   connectSession();
   createMenus();
   restoreLayout();
-  m_host->start();
-  m_session->start();
+  m_app->start();
   for (const QString& problem : problems) log(int(LogLevel::Warning), tr("settings: %1").arg(problem));
   log(int(LogLevel::Info), tr("Ready. File → Open CARMEN log… replays a log through the SLAM worker."));
 }
 
 MainWindow::~MainWindow() {
-  // The replay thread feeds the worker: join it before m_host (a member) outlives the children.
-  delete m_replay;
-  m_replay = nullptr;
-  // The device threads submit straight into the worker: stop them (and the simulator) first too.
-  delete m_devices;
-  m_devices = nullptr;
+  // Its threads (worker, replay, devices, session) stop here, before the widgets they report to are deleted.
+  delete m_app;
 }
 
 void MainWindow::createDocks() {
@@ -189,8 +185,7 @@ void MainWindow::editPreferences() {
 // The worker keeps the options it runs with: new ones reach it at the next replay or device session (a seek
 // keeps the options of the run it seeks in, so its map stays comparable).
 void MainWindow::applyPreferences(const Preferences& preferences) {
-  m_options = preferences.slam;
-  if (m_session) m_session->setSlamOptions(m_options);  // a session records the options its run used
+  m_app->setSlamOptions(preferences.slam);
   m_replay_speed = preferences.replay_speed;
   for (std::size_t i = 0; i < preferences.devices.size() && i < std::size(m_device_panels); ++i) {
     DevicePanel* panel = m_device_panels[i];
@@ -233,7 +228,7 @@ void MainWindow::connectReplayBar() {
 }
 
 void MainWindow::connectWorker() {
-  SlamWorker* worker = m_host->worker();
+  SlamWorker* worker = &m_app->worker();
   constexpr auto queued = Qt::QueuedConnection;  // the worker lives on its own thread
   // While a session's stored map is shown (its measurements being replayed), the worker's partial maps wait.
   connect(worker, &SlamWorker::mapUpdated, m_canvas, [this](GridSnapshotPtr map) {
@@ -244,7 +239,6 @@ void MainWindow::connectWorker() {
     if (!m_session->holdsStoredView()) m_canvas->setTrajectory(std::move(trajectory));
   }, queued);
   connect(worker, &SlamWorker::laserScanUpdated, m_canvas, &MapCanvas::setLaserScan, queued);
-  connect(worker, &SlamWorker::landmarksUpdated, m_tags, [this](LandmarksPtr l) { if (l) m_tags->mergeLandmarks(*l); }, queued);
   connect(worker, &SlamWorker::poseUpdated, m_status, &StatusBarController::onPose, queued);
   connect(worker, &SlamWorker::mapUpdated, m_status, &StatusBarController::onMap, queued);
   connect(worker, &SlamWorker::statsUpdated, m_status, &StatusBarController::onStats, queued);
@@ -257,12 +251,8 @@ void MainWindow::connectWorker() {
   connect(worker, &SlamWorker::warning, this, [this](const QString& message) { log(int(LogLevel::Warning), message); },
           queued);
   connect(m_canvas, &MapCanvas::cursorWorldPositionChanged, m_status, &StatusBarController::onCursor);
-  m_export->connectWorker(*worker);
   connect(m_export, &ExportController::message, m_log, &LogConsole::appendLine);
   connect(m_evaluate, &EvaluateController::message, m_log, &LogConsole::appendLine);
-  connect(m_replay, &ReplayController::started, m_evaluate,
-          [this](const QString& path) { m_evaluate->setSource(ClosureSource::carmenLog(path.toStdString())); });
-
   connect(m_replay, &ReplayController::started, this, [this](const QString& path) {
     m_canvas->clear();
     m_status->resetRun();
@@ -281,30 +271,22 @@ void MainWindow::connectWorker() {
 }
 
 void MainWindow::connectDevices() {
-  connect(m_devices, &DeviceController::sessionStarting, this, [this](const QString& description) {
-    m_replay->cancel();
-    while (m_replay->isRunning()) QThread::msleep(1);
+  // The replay has ended and the worker is reset (or goes on with the open session) by now.
+  connect(m_app, &Workstation::liveSessionStarting, this, [this](const QString& description, bool continues) {
     m_replay_bar->hide();  // its seek would reset the worker under the live session
     m_status->setSessionState(description);
-    // A live run is evaluated from its own recording (the session's autosave file); a simulation is re-run.
-    if (!m_devices->isSimulating()) m_evaluate->setSource(ClosureSource::session(m_session->livePath().toStdString()));
-    // A session with measurements (opened, recovered or recorded) keeps its map: mapping continues.
-    if (m_session->continueMapping()) {
+    if (continues) {
       log(int(LogLevel::Info), tr("Mapping continues in session %1 (File → New session starts a fresh map)")
                                    .arg(m_session->displayName()));
       return;
     }
-    // Reset before the first live measurement is queued, or the reset would throw it away.
-    SlamWorker* worker = m_host->worker();
-    const SlamOptions options = m_options;
-    QMetaObject::invokeMethod(worker, [worker, options] { worker->reset(options); }, Qt::BlockingQueuedConnection);
     m_canvas->clear();
     m_status->resetRun();
     m_reported_drops = 0;
   });
   // A simulated room is a few metres wide in a 20 m grid: once its first map is drawn, follow the
   // robot at a closer zoom. Connected after the canvas' own setMap so the fit happens first.
-  connect(m_host->worker(), &SlamWorker::mapUpdated, this, [this] {
+  connect(&m_app->worker(), &SlamWorker::mapUpdated, this, [this] {
     if (!m_zoom_on_next_map) return;
     m_zoom_on_next_map = false;
     m_canvas->fitToContent();
@@ -319,21 +301,11 @@ void MainWindow::connectDevices() {
 }
 
 void MainWindow::connectSession() {
-  connect(m_session, &SessionController::aboutToReplace, this, [this] {
-    m_replay->cancel();
-    while (m_replay->isRunning()) QThread::msleep(1);
-    m_devices->disconnectAll();
-  });
   connect(m_session, &SessionController::openStarted, this, [this](const QString& path) {
     m_status->setSessionState(tr("opening %1…").arg(QFileInfo(path).fileName()));
   });
   connect(m_session, &SessionController::openFinished, this, [this](const QString& path, bool ok) {
-    if (!ok) {
-      m_status->setSessionState(tr("could not open %1").arg(QFileInfo(path).fileName()));
-      return;
-    }
-    // Evaluate ▸ Cycle-closure test replays the opened session's own measurements.
-    m_evaluate->setSource(ClosureSource::session(m_session->livePath().toStdString()));
+    if (!ok) m_status->setSessionState(tr("could not open %1").arg(QFileInfo(path).fileName()));
   });
   connect(m_session, &SessionController::cleared, this, [this] {
     m_canvas->clear();
@@ -382,25 +354,7 @@ void MainWindow::connectSession() {
 
 void MainWindow::offerSessionRecovery() { m_session->offerRecovery(); }
 
-void MainWindow::startSimulation(const SimulationRequest& request) {
-  // A simulated robot starts over at the world's start pose: that is a new session, not a continuation.
-  if (m_session->hasMeasurements() && !m_session->newSession()) return;
-  QString error;
-  const int named = preloadWorldTagNames(*m_tags, request.world, &error);
-  if (named < 0) {
-    log(int(LogLevel::Error), tr("Simulate: %1").arg(error));
-    return;
-  }
-  if (named > 0) log(int(LogLevel::Info), tr("%1 tag name(s) suggested by world %2").arg(named).arg(request.world));
-  // Evaluate scores this very run: its live recording against the simulator's truth of it.
-  SimulationRequest with_truth = request;
-  with_truth.ground_truth_path = m_session->livePath() + QStringLiteral(".truth.txt");
-  m_evaluate->setSource(request.drive.isEmpty()
-                            ? ClosureSource{}
-                            : ClosureSource::simulation(m_session->livePath().toStdString(), request.world.toStdString(),
-                                                        with_truth.ground_truth_path.toStdString()));
-  m_devices->startSimulation(with_truth);
-}
+void MainWindow::startSimulation(const SimulationRequest& request) { m_app->startSimulation(request); }
 
 void MainWindow::startSimulationWithDialog() {
   QDialog dialog(this);
@@ -444,7 +398,7 @@ void MainWindow::stopDevices() {
 
 void MainWindow::openLog(const QString& path) {
   m_session->yieldWorker();
-  if (!m_replay->open(path, m_options, m_replay_speed)) {
+  if (!m_replay->open(path, m_app->slamOptions(), m_replay_speed)) {
     statusBar()->showMessage(tr("Could not open %1 (see the log)").arg(path), 5000);
   }
 }

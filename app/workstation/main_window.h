@@ -1,13 +1,13 @@
 #pragma once
 // The workstation window: map in the middle, docks for devices, teleop, tags and log, and a status
-// bar. It builds and connects; the behaviour lives in the widgets and controllers it owns.
+// bar. It owns a Workstation (the worker, devices, session, replay, Evaluate, Export, tags) and only builds
+// the widgets and connects them to it; the behaviour lives in the widgets and controllers.
 #include <QMainWindow>
 
-#include <memory>
+#include <vector>
 
 #include "app/workstation/preferences.h"
 #include "app/workstation/sim_launcher.h"
-#include "core/slam/slam_options.h"
 
 class QSettings;
 
@@ -23,24 +23,24 @@ class MapCanvas;
 class ReplayBar;
 class ReplayController;
 class SessionController;
-class SlamWorkerHost;
 class StatusBarController;
 class TagCanvasController;
 class TagPanel;
 class TagTableModel;
+class Workstation;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
   explicit MainWindow(QSettings& settings, QWidget* parent = nullptr);
-  ~MainWindow() override;
+  ~MainWindow() override;  // the Workstation goes first, while the widgets it logs to are still there
 
  public slots:
   void openLog(const QString& path);
   void openLogWithDialog();
   void importTags(const QString& path);
-  // Pre-loads the world's tag names, starts `slamr sim` and connects every device to it.
+  // Workstation::startSimulation: the world's tag names, `slamr sim`, every device connected to it.
   void startSimulation(const slamr::SimulationRequest& request);
   void startSimulationWithDialog();
   void stopDevices();
@@ -50,6 +50,7 @@ class MainWindow : public QMainWindow {
   void offerSessionRecovery();
 
  public:
+  Workstation* workstation() const { return m_app; }
   DeviceController* devices() const { return m_devices; }
   TagTableModel* tags() const { return m_tags; }
   ExportController* exporter() const { return m_export; }
@@ -72,22 +73,22 @@ class MainWindow : public QMainWindow {
   void log(int level, const QString& message);
 
   QSettings& m_settings;
-  SlamOptions m_options;
-  std::unique_ptr<SlamWorkerHost> m_host;
-  MapCanvas* m_canvas = nullptr;
+  Workstation* m_app = nullptr;  // a child, deleted first by ~MainWindow
+  // Borrowed from m_app.
   TagTableModel* m_tags = nullptr;
+  DeviceController* m_devices = nullptr;
+  ReplayController* m_replay = nullptr;
+  ExportController* m_export = nullptr;      // File ▸ Export
+  EvaluateController* m_evaluate = nullptr;  // Evaluate ▸ Cycle-closure test
+  SessionController* m_session = nullptr;
+  MapCanvas* m_canvas = nullptr;
   TagPanel* m_tag_panel = nullptr;
   LogConsole* m_log = nullptr;
   StatusBarController* m_status = nullptr;
   TagCanvasController* m_tag_canvas = nullptr;
-  DeviceController* m_devices = nullptr;
   DevicePanel* m_device_panels[3] = {nullptr, nullptr, nullptr};
   TeleopPad* m_teleop = nullptr;
-  ReplayController* m_replay = nullptr;
-  ExportController* m_export = nullptr;      // File ▸ Export
-  EvaluateController* m_evaluate = nullptr;  // Evaluate ▸ Cycle-closure test
   ReplayBar* m_replay_bar = nullptr;
-  SessionController* m_session = nullptr;
   double m_replay_speed = 0.0;
   quint64 m_reported_drops = 0;
   bool m_zoom_on_next_map = false;  // the first map of a simulation: zoom in on the room

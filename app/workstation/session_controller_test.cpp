@@ -155,8 +155,8 @@ class SessionControllerTest : public QObject {
     SessionRig rig(dir.filePath("live2"), answers.prompts());
     WorkerView view(*rig.host->worker());
     QVERIFY(rig.sessions->start());
-    QSignalSpy restored(rig.sessions.get(), &SessionController::restored);
-    QSignalSpy rebuilt(rig.sessions.get(), &SessionController::rebuildFinished);
+    QSignalSpy restored(rig.sessions, &SessionController::restored);
+    QSignalSpy rebuilt(rig.sessions, &SessionController::rebuildFinished);
     QVERIFY(openAndWait(*rig.sessions, saved));
     QCOMPARE(rig.sessions->documentPath(), saved);
     QVERIFY(!rig.sessions->isModified());
@@ -215,8 +215,8 @@ class SessionControllerTest : public QObject {
     const std::vector<Measurement> stream = testing::roomStream(300);
     for (int i = 0; i < 200; ++i) rig.feed(stream[i]);
     QVERIFY(rig.tags->addNamedTag("TAG1", "Kitchen door"));
-    QSignalSpy finished(rig.sessions.get(), &SessionController::saveFinished);
-    QSignalSpy started(rig.sessions.get(), &SessionController::saveStarted);
+    QSignalSpy finished(rig.sessions, &SessionController::saveFinished);
+    QSignalSpy started(rig.sessions, &SessionController::saveStarted);
     const QString saved = dir.filePath("held.slamr"), second = dir.filePath("second.slamr");
     QVERIFY(rig.sessions->saveAs(saved));
     QCOMPARE(started.count(), 1);
@@ -226,7 +226,7 @@ class SessionControllerTest : public QObject {
     QCOMPARE(answers.errors.size(), 1);
     for (int i = 200; i < 300; ++i) rig.feed(stream[i]);  // recording goes on
     bool saving_when_delivered = false;
-    QMetaObject::invokeMethod(rig.sessions.get(), [&] {
+    QMetaObject::invokeMethod(rig.sessions, [&] {
       saving_when_delivered = rig.sessions->isSaving();
       std::lock_guard lock(mutex);
       gui_delivered = true;
@@ -321,7 +321,7 @@ class SessionControllerTest : public QObject {
     ScriptedPrompts answers;
     SessionRig rig(live_dir, answers.prompts());
     QVERIFY(rig.sessions->start());
-    QSignalSpy rebuilt(rig.sessions.get(), &SessionController::rebuildFinished);
+    QSignalSpy rebuilt(rig.sessions, &SessionController::rebuildFinished);
     QVERIFY(rig.sessions->offerRecovery());
     QCOMPARE(answers.recover_asked, 1);
     QCOMPARE(rig.sessions->livePath(), QFileInfo(left_path).absoluteFilePath());

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   QSocketNotifier commands(STDIN_FILENO, QSocketNotifier::Read);
   const QString save_path = argc == 3 ? QString::fromLocal8Bit(argv[2]) : QString();
   if (argc == 3) {
-    QObject::connect(rig.sessions.get(), &slamr::SessionController::fileUsed, [&] { say("saved", saving); });
+    QObject::connect(rig.sessions, &slamr::SessionController::fileUsed, [&] { say("saved", saving); });
     QObject::connect(&commands, &QSocketNotifier::activated, [&] {
       char line[64];
       if (::read(STDIN_FILENO, line, sizeof line) <= 0) {

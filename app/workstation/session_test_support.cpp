@@ -24,31 +24,24 @@ std::vector<Measurement> roomStream(int count) {
 }
 
 SessionRig::SessionRig(const QString& autosave_dir, SessionPrompts prompts, const SlamOptions& options,
-                       std::function<Result<void>(SessionWriter&, const std::string&)> save_copy) {
-  registerRuntimeMetaTypes();
-  SlamWorkerConfig config;
-  config.map_interval_ms = 50;
-  config.view_interval_ms = 50;
-  host = std::make_unique<SlamWorkerHost>(&createSlamEstimator, options, config);
-  tags = std::make_unique<TagTableModel>();
-  SessionControllerOptions session_options;
-  session_options.autosave_dir = autosave_dir;
-  session_options.snapshot_interval_ms = 100;
-  session_options.save_copy = std::move(save_copy);
-  sessions = std::make_unique<SessionController>(*host->worker(), *tags, std::move(prompts), LogSink{}, session_options);
-  sessions->setSlamOptions(options);
+                       std::function<Result<void>(SessionWriter&, const std::string&)> save_copy)
+    : settings(autosave_dir + QStringLiteral(".settings.ini"), QSettings::IniFormat) {
+  WorkstationOptions app_options;
+  app_options.slam = options;
+  app_options.worker.map_interval_ms = 50;
+  app_options.worker.view_interval_ms = 50;
+  app_options.session.autosave_dir = autosave_dir;
+  app_options.session.snapshot_interval_ms = 100;
+  app_options.session.save_copy = std::move(save_copy);
+  app = std::make_unique<Workstation>(settings, std::move(prompts), std::move(app_options));
+  host = &app->host();
+  tags = app->tags();
+  sessions = app->sessions();
   tap = sessions->measurementTap();
-  TagTableModel* model = tags.get();
-  QObject::connect(host->worker(), &SlamWorker::landmarksUpdated, model,
-                   [model](LandmarksPtr landmarks) { if (landmarks) model->mergeLandmarks(*landmarks); },
-                   Qt::QueuedConnection);
   host->start();
 }
 
-SessionRig::~SessionRig() {
-  sessions.reset();  // joins its rebuild before the worker goes
-  host.reset();
-}
+SessionRig::~SessionRig() = default;  // the Workstation joins the session's rebuild before the worker goes
 
 void SessionRig::feed(const Measurement& measurement) {
   tap(measurement);

@@ -1,12 +1,14 @@
 #pragma once
 // Shared by the session tests and their recording helper: the measurement stream a session records, and
-// a controller assembled the way the window assembles it (worker thread, tag table, landmark merges).
+// the Workstation the window uses (worker thread, tag table, landmark merges), without the window.
+#include <QSettings>
 #include <QString>
 
 #include <memory>
 #include <vector>
 
 #include "app/workstation/session_controller.h"
+#include "app/workstation/workstation_app.h"
 #include "core/runtime/slam_worker_host.h"
 #include "core/slam/measurements.h"
 #include "widgets/tag_table_model.h"
@@ -26,9 +28,12 @@ struct SessionRig {
   // Into the session (as the devices' tap does) and into the worker.
   void feed(const Measurement& measurement);
 
-  std::unique_ptr<SlamWorkerHost> host;
-  std::unique_ptr<TagTableModel> tags;
-  std::unique_ptr<SessionController> sessions;
+  QSettings settings;  // beside the autosave folder; written only if a test exports
+  std::unique_ptr<Workstation> app;  // its worker is started, its session is not (the tests start it)
+  // Borrowed from app.
+  SlamWorkerHost* host = nullptr;
+  TagTableModel* tags = nullptr;
+  SessionController* sessions = nullptr;
   std::function<void(const Measurement&)> tap;
 };
 

@@ -1,0 +1,127 @@
+#include "app/workstation/workstation_app.h"
+
+#include <QPointer>
+
+#include "app/workstation/closure_source.h"
+#include "app/workstation/device_controller.h"
+#include "app/workstation/evaluate_controller.h"
+#include "app/workstation/export_controller.h"
+#include "app/workstation/replay_controller.h"
+#include "app/workstation/world_tags.h"
+#include "core/runtime/slam_worker_host.h"
+#include "widgets/tag_table_model.h"
+
+namespace slamr {
+
+Workstation::Workstation(QSettings& settings, SessionPrompts prompts, WorkstationOptions options, QObject* parent)
+    : QObject(parent), m_options(options.slam) {
+  registerRuntimeMetaTypes();
+  m_host = std::make_unique<SlamWorkerHost>(&createSlamEstimator, m_options, options.worker);
+  m_tags = new TagTableModel(this);
+  m_devices = new DeviceController(worker(), logSink(), this);
+  m_replay = new ReplayController(*m_host, logSink(), this);
+  m_session = new SessionController(worker(), *m_tags, std::move(prompts), logSink(), std::move(options.session), this);
+  m_session->setSlamOptions(m_options);
+  m_devices->setMeasurementTap(m_session->measurementTap());
+  m_export = new ExportController(*m_tags, settings, nullptr);
+  m_export->setParent(this);
+  m_evaluate = new EvaluateController([this] { return m_options; }, logSink(), nullptr);
+  m_evaluate->setParent(this);
+  connectControllers();
+}
+
+Workstation::~Workstation() {
+  // The replay thread and the device threads submit straight into the worker: join them first. Then the
+  // session (it joins its rebuild, which feeds the worker too, and writes the tags), then the jobs.
+  delete m_replay;
+  delete m_devices;
+  delete m_session;
+  delete m_evaluate;
+  delete m_export;
+  delete m_tags;
+  m_host.reset();
+}
+
+void Workstation::start() {
+  m_host->start();
+  m_session->start();
+}
+
+LogSink Workstation::logSink() {
+  QPointer<Workstation> self(this);
+  return [self](LogLevel level, const std::string& text) {
+    if (!self) return;
+    // Queued with this object as context: a line still posted when it goes is dropped with it.
+    QMetaObject::invokeMethod(self.data(), [self, level, line = QString::fromStdString(text)] {
+      emit self->message(static_cast<int>(level), line);
+    }, Qt::QueuedConnection);
+  };
+}
+
+void Workstation::setDialogParent(QWidget* window) {
+  m_export->setWindow(window);
+  m_evaluate->setWindow(window);
+}
+
+void Workstation::setSlamOptions(const SlamOptions& options) {
+  m_options = options;
+  m_session->setSlamOptions(options);  // a session records the options its run used
+}
+
+SlamWorker& Workstation::worker() const { return *m_host->worker(); }
+
+void Workstation::connectControllers() {
+  // Tags the estimator saw join the table (names the user gave are kept).
+  connect(&worker(), &SlamWorker::landmarksUpdated, m_tags, [this](LandmarksPtr landmarks) {
+    if (landmarks) m_tags->mergeLandmarks(*landmarks);
+  }, Qt::QueuedConnection);
+  m_export->connectWorker(worker());
+  // Evaluate ▸ Cycle-closure test re-runs what was last fed to the worker: a replayed log, an opened session.
+  connect(m_replay, &ReplayController::started, m_evaluate,
+          [this](const QString& path) { m_evaluate->setSource(ClosureSource::carmenLog(path.toStdString())); });
+  connect(m_session, &SessionController::openFinished, m_evaluate, [this](const QString&, bool ok) {
+    if (ok) m_evaluate->setSource(ClosureSource::session(m_session->livePath().toStdString()));
+  });
+  // The worker is about to be reset for another session: nothing may feed it meanwhile.
+  connect(m_session, &SessionController::aboutToReplace, this, [this] {
+    m_replay->cancelAndWait();
+    m_devices->disconnectAll();
+  });
+  connect(m_devices, &DeviceController::sessionStarting, this, &Workstation::onDeviceSessionStarting);
+}
+
+// Emitted (direct) before the first device of the session starts streaming.
+void Workstation::onDeviceSessionStarting(const QString& description) {
+  m_replay->cancelAndWait();
+  // A live run is evaluated from its own recording (the session's autosave file); a simulation is re-run.
+  if (!m_devices->isSimulating()) m_evaluate->setSource(ClosureSource::session(m_session->livePath().toStdString()));
+  // A session with measurements (opened, recovered or recorded) keeps its map: mapping continues.
+  const bool continues = m_session->continueMapping();
+  // Reset before the first live measurement is queued, or the reset would throw it away.
+  if (!continues) worker().resetAndWait(m_options);
+  emit liveSessionStarting(description, continues);
+}
+
+void Workstation::startSimulation(const SimulationRequest& request) {
+  // A simulated robot starts over at the world's start pose: that is a new session, not a continuation.
+  if (m_session->hasMeasurements() && !m_session->newSession()) return;
+  QString error;
+  const int named = preloadWorldTagNames(*m_tags, request.world, &error);
+  if (named < 0) {
+    emit message(static_cast<int>(LogLevel::Error), tr("Simulate: %1").arg(error));
+    return;
+  }
+  if (named > 0) {
+    emit message(static_cast<int>(LogLevel::Info), tr("%1 tag name(s) suggested by world %2").arg(named).arg(request.world));
+  }
+  // Evaluate scores this very run: its live recording against the simulator's truth of it.
+  SimulationRequest with_truth = request;
+  with_truth.ground_truth_path = m_session->livePath() + QStringLiteral(".truth.txt");
+  m_evaluate->setSource(request.drive.isEmpty()
+                            ? ClosureSource{}
+                            : ClosureSource::simulation(m_session->livePath().toStdString(), request.world.toStdString(),
+                                                        with_truth.ground_truth_path.toStdString()));
+  m_devices->startSimulation(with_truth);
+}
+
+}  // namespace slamr

@@ -193,12 +193,20 @@ class Recorder {
         if (auto world = sim::loadWorldByName(m_options.drive->world)) m_start = world->start;
       }
     }
-    QObject::connect(m_hub.get(), &devices::DeviceHub::scanReceived, &m_context,
-                     [this](const LaserScan& s) { onScan(s); });
-    QObject::connect(m_hub.get(), &devices::DeviceHub::odometryReceived, &m_context,
-                     [this](const OdometryReading& o) { onOdometry(o); });
-    QObject::connect(m_hub.get(), &devices::DeviceHub::tagRead, &m_context,
-                     [this](const TagRead& t) { m_pairing.push(t); });
+    // The measurements come queued from the drivers on the device thread, in the order they were emitted.
+    constexpr auto queued = Qt::QueuedConnection;
+    if (m_hub->laser()) {
+      QObject::connect(m_hub->laser(), &devices::HokuyoDriver::scanReceived, &m_context,
+                       [this](const LaserScan& s) { onScan(s); }, queued);
+    }
+    if (m_hub->base()) {
+      QObject::connect(m_hub->base(), &devices::PioneerDriver::odometryReceived, &m_context,
+                       [this](const OdometryReading& o) { onOdometry(o); }, queued);
+    }
+    if (m_hub->rfid()) {
+      QObject::connect(m_hub->rfid(), &devices::Id12Driver::tagRead, &m_context,
+                       [this](const TagRead& t) { m_pairing.push(t); }, queued);
+    }
     QObject::connect(m_hub.get(), &devices::DeviceHub::deviceStateChanged, &m_context,
                      [this](const QString& device, devices::DeviceState state) { onState(device, state); });
     QObject::connect(m_hub.get(), &devices::DeviceHub::statisticsUpdated, &m_context,

@@ -39,7 +39,6 @@ DeviceHub::DeviceHub(DeviceHubOptions options, QObject* parent)
   m_thread.setObjectName(QStringLiteral("slamr-devices"));
   if (options.laser) {
     m_laser = std::make_unique<HokuyoDriver>(*options.laser);
-    connect(m_laser.get(), &HokuyoDriver::scanReceived, this, &DeviceHub::scanReceived, Qt::QueuedConnection);
     // On the device thread, where version() is safe to read; the text reaches the log like the driver's own.
     HokuyoDriver* laser = m_laser.get();
     connect(laser, &HokuyoDriver::parametersRead, laser, [laser](const scip2::SensorParameters& parameters) {
@@ -49,13 +48,10 @@ DeviceHub::DeviceHub(DeviceHubOptions options, QObject* parent)
   }
   if (options.rfid) {
     m_rfid = std::make_unique<Id12Driver>(*options.rfid);
-    connect(m_rfid.get(), &Id12Driver::tagRead, this, &DeviceHub::tagRead, Qt::QueuedConnection);
     wire(m_rfid.get());
   }
   if (options.base) {
     m_base = std::make_unique<PioneerDriver>(*options.base);
-    connect(m_base.get(), &PioneerDriver::odometryReceived, this, &DeviceHub::odometryReceived,
-            Qt::QueuedConnection);
     PioneerDriver* base = m_base.get();
     connect(base, &PioneerDriver::identified, base,
             [base](const p2os::RobotIdentity& identity) { emit base->logMessage(describeBase(identity)); });

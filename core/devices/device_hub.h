@@ -1,7 +1,10 @@
 #pragma once
-// Owns the three drivers on one device thread and forwards their measurements, states and statistics
+// Owns the three drivers on one device thread and forwards their states, statistics, errors and log lines
 // to the thread that created the hub (the GUI, or `slamr record`) through queued signals. Commands to
-// the base are queued the other way. Any device may be left out.
+// the base are queued the other way. Any device may be left out. Measurements are not forwarded: they
+// come out of the drivers' own signals on the device thread, so only a listener pays for a copy to its
+// thread (connect to laser()/rfid()/base() with a receiver on that thread; the SLAM worker and the
+// session recorder take them there directly: core/runtime/device_feed.h).
 #include <memory>
 #include <optional>
 
@@ -47,9 +50,6 @@ class DeviceHub final : public QObject {
   void emergencyStop();
 
  signals:
-  void scanReceived(const slamr::LaserScan& scan);
-  void odometryReceived(const slamr::OdometryReading& reading);
-  void tagRead(const slamr::TagRead& read);
   void deviceStateChanged(const QString& device, slamr::devices::DeviceState state);
   void deviceError(const QString& message);
   void statisticsUpdated(const QString& device, const slamr::devices::DeviceStatistics& statistics);

@@ -330,7 +330,7 @@ class DriversTest : public QObject {
     QCOMPARE(base.state(), DeviceState::Streaming);
   }
 
-  void hubForwardsMeasurementsFromItsThread() {
+  void hubRunsTheDriversOnItsThread() {
     PtyPort laser_port(portPath("hub-laser")), base_port(portPath("hub-base"));
     QVERIFY(laser_port.plug() && base_port.plug());
     FakeUrg urg(laser_port, {});
@@ -342,13 +342,16 @@ class DriversTest : public QObject {
     options.base = base_options;
     DeviceHub hub(options);
     QVERIFY(hub.rfid() == nullptr);
-    QSignalSpy scans(&hub, &DeviceHub::scanReceived);
-    QSignalSpy odometry(&hub, &DeviceHub::odometryReceived);
+    // Measurements come from the drivers themselves (the hub does not copy them to this thread), queued here.
+    int scans = 0, odometry = 0;
+    connect(hub.laser(), &HokuyoDriver::scanReceived, this, [&scans] { ++scans; }, Qt::QueuedConnection);
+    connect(hub.base(), &PioneerDriver::odometryReceived, this, [&odometry] { ++odometry; }, Qt::QueuedConnection);
+    QCOMPARE(DeviceHub::staticMetaObject.indexOfSignal("scanReceived(slamr::LaserScan)"), -1);
     QSignalSpy states(&hub, &DeviceHub::deviceStateChanged);
     QStringList log;
     connect(&hub, &DeviceHub::logMessage, this, [&log](const QString& line) { log << line; });
     hub.start();
-    QTRY_VERIFY_WITH_TIMEOUT(scans.count() >= 3 && odometry.count() >= 3, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(scans >= 3 && odometry >= 3, 10000);
     QVERIFY(states.count() >= 2);
     // What the handshakes learnt is shown (the workstation's log console, `slamr record`'s stderr).
     QVERIFY2(log.contains(QStringLiteral("laser: URG-04LX(Hokuyo Automatic Co.,Ltd.), firmware 3.3.00, 682 steps, "

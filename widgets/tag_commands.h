@@ -1,6 +1,8 @@
 #pragma once
 // The undoable edits of the tag table. Commands hold tag ids, never row numbers alone, because other
-// edits and estimator merges move rows around between redo and undo.
+// edits and estimator merges move rows around between redo and undo. They undo the operator's part of a
+// row (its name, or a row the operator added) and never a detection: a tag the reader has seen keeps its
+// row, position and reads whatever is undone, redone or deleted.
 #include <QUndoCommand>
 
 #include "widgets/tag_entry.h"
@@ -43,6 +45,7 @@ class DeleteTagCommand : public QUndoCommand {
   QString m_tag_id;
   TagEntry m_removed;
   int m_row = -1;
+  bool m_removed_row = false;  // false when only the name went (the tag had been detected)
 };
 
 }  // namespace slamr

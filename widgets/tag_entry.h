@@ -15,6 +15,8 @@ struct TagEntry {
 
   // What the map shows: the name, or the id while the tag has none.
   QString label() const { return name.isEmpty() ? tag_id : name; }
+  // The reader has seen it: its row belongs to the detections, and no undo or delete may remove it.
+  bool detected() const { return has_position || reads > 0; }
   bool operator==(const TagEntry&) const = default;
 };
 

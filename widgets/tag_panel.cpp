@@ -86,7 +86,11 @@ void TagPanel::addNamedTag() {
 
 void TagPanel::deleteSelected() {
   const QModelIndexList rows = m_view->selectionModel()->selectedRows();
-  if (!rows.isEmpty()) m_model.deleteTag(m_model.tagIdAt(rows.front().row()));
+  if (rows.isEmpty()) return;
+  const QString id = m_model.tagIdAt(rows.front().row());
+  if (!m_model.deleteTag(id)) {
+    emit message(int(LogLevel::Info), tr("Tag %1 was read by the reader: it stays on the map (only a name can be deleted)").arg(id));
+  }
 }
 
 void TagPanel::importWithDialog() {

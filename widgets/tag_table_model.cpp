@@ -128,7 +128,10 @@ bool TagTableModel::addNamedTag(const QString& tag_id, const QString& name) {
 }
 
 bool TagTableModel::deleteTag(const QString& tag_id) {
-  if (rowOf(tag_id) < 0) return false;
+  const int row = rowOf(tag_id);
+  if (row < 0) return false;
+  const TagEntry& e = m_entries[static_cast<std::size_t>(row)];
+  if (e.detected() && e.name.isEmpty()) return false;  // nothing of the operator's to delete
   m_undo.push(new DeleteTagCommand(*this, tag_id));
   return true;
 }
@@ -149,6 +152,23 @@ QStringList TagTableModel::importCsv(const QString& text, const QString& source_
   }
   if (macro->childCount() > 0) m_undo.push(macro.release());
   return parsed.errors;
+}
+
+bool TagTableModel::suggestName(const QString& tag_id, const QString& name) {
+  const QString id = tag_id.trimmed();
+  const QString clean = cleanName(name);
+  if (id.isEmpty() || clean.isEmpty()) return false;
+  const int row = rowOf(id);
+  if (row < 0) {
+    TagEntry entry;
+    entry.tag_id = id;
+    entry.name = clean;
+    insertEntry(rowCount(), entry);
+    return true;
+  }
+  if (!m_entries[static_cast<std::size_t>(row)].name.isEmpty()) return false;
+  applyName(id, clean);
+  return true;
 }
 
 QString TagTableModel::exportCsv() const { return writeTagCsv(m_entries); }

@@ -1,6 +1,7 @@
 #pragma once
 // The ID → name table merged with the estimator's landmarks. User edits (rename, add a named tag
-// before it is read, delete, CSV import) go through the model's QUndoStack; estimator merges do not.
+// before it is read, delete, CSV import) go through the model's QUndoStack; estimator merges and names
+// the program suggests do not, and no undo ever removes a detected tag (tag_commands.h).
 #include <QAbstractTableModel>
 #include <QUndoStack>
 
@@ -38,10 +39,15 @@ class TagTableModel : public QAbstractTableModel {
   // Undoable user actions; false (and nothing pushed) when they would change nothing.
   bool renameTag(const QString& tag_id, const QString& name);
   bool addNamedTag(const QString& tag_id, const QString& name);
+  // A detected tag keeps its row: only its name goes (false when it has none).
   bool deleteTag(const QString& tag_id);
   // Adds unknown ids and renames known ones as one undoable step; returns the bad lines.
   QStringList importCsv(const QString& text, const QString& source_name);
   QString exportCsv() const;
+
+  // A name the program suggests (a simulated world's labels): not an operator edit, so not undoable.
+  // Never overrides a name the table has; false when it changes nothing.
+  bool suggestName(const QString& tag_id, const QString& name);
 
   // Positions and read counts from the estimator; new ids get a row without a name.
   void mergeLandmarks(const std::vector<Landmark>& landmarks);

@@ -79,16 +79,69 @@ class TagTableModelTest : public QObject {
     model.undoStack()->redo();
     QCOMPARE(model.rowOf("FF00"), 0);
 
-    model.mergeLandmarks({landmark("0001", 0, 0, 1), landmark("0002", 1, 1, 2)});
-    QCOMPARE(model.rowCount(), 3);
-    QVERIFY(model.deleteTag("0001"));
-    QCOMPARE(model.rowOf("0001"), -1);
-    QCOMPARE(model.rowCount(), 2);
+    QVERIFY(model.addNamedTag("FF01", "Bin"));
+    QVERIFY(model.deleteTag("FF01"));  // never read: the row goes
+    QCOMPARE(model.rowOf("FF01"), -1);
     model.undoStack()->undo();
-    QCOMPARE(model.rowOf("0001"), 1);  // back in its old row, with its data
-    QCOMPARE(model.entries()[1].reads, 1);
+    QCOMPARE(model.rowOf("FF01"), 1);  // back in its old row, with its name
+    QCOMPARE(model.entries()[1].name, QStringLiteral("Bin"));
     model.undoStack()->redo();
-    QCOMPARE(model.rowOf("0001"), -1);
+    QCOMPARE(model.rowOf("FF01"), -1);
+  }
+
+  // A detection is not the operator's to delete: Delete forgets the name and the tag stays on the map.
+  void deletingADetectedTagKeepsTheDetection() {
+    TagTableModel model;
+    model.mergeLandmarks({landmark("0001", 0.5, 0.25, 1), landmark("0002", 1, 1, 2)});
+    QVERIFY(!model.deleteTag("0001"));  // unnamed: nothing of the operator's
+    QVERIFY(model.renameTag("0001", "Door"));
+    QVERIFY(model.deleteTag("0001"));
+    QCOMPARE(model.rowCount(), 2);
+    QCOMPARE(model.entries()[0].name, QString());
+    QCOMPARE(model.entries()[0].x_m, 0.5);
+    model.undoStack()->undo();
+    QCOMPARE(model.entries()[0].name, QStringLiteral("Door"));
+    QCOMPARE(model.markers().size(), std::size_t{2});
+  }
+
+  // Issue 19: a tag named before it was read, then detected, then another renamed; Ctrl+Z twice deleted the
+  // detected tag and Redo brought it back without its position (so the PNG export left it out).
+  void undoNeverRemovesADetection() {
+    TagTableModel model;
+    QVERIFY(model.addNamedTag("A", "Fridge"));
+    model.mergeLandmarks({landmark("A", 3.0, 4.0, 2), landmark("B", 1.0, 1.0, 1)});
+    QVERIFY(model.renameTag("B", "Door"));
+    model.undoStack()->undo();
+    model.undoStack()->undo();
+    QCOMPARE(model.rowCount(), 2);
+    const TagEntry& a = model.entries()[static_cast<std::size_t>(model.rowOf("A"))];
+    QCOMPARE(a.name, QString());  // only the operator's part went
+    QVERIFY(a.has_position);
+    QCOMPARE(a.x_m, 3.0);
+    QCOMPARE(a.reads, 2);
+    model.undoStack()->redo();
+    model.undoStack()->redo();
+    QCOMPARE(model.rowCount(), 2);
+    const TagEntry& back = model.entries()[static_cast<std::size_t>(model.rowOf("A"))];
+    QCOMPARE(back.name, QStringLiteral("Fridge"));
+    QVERIFY(back.has_position);
+    QCOMPARE(back.y_m, 4.0);
+    QCOMPARE(model.markers().size(), std::size_t{2});  // what the PNG export draws
+  }
+
+  // Names the program suggests (a simulated world's) are not operator edits: nothing to undo.
+  void suggestedNamesAreNotUndoable() {
+    TagTableModel model;
+    QVERIFY(model.addNamedTag("A", "mine"));
+    const int before = model.undoStack()->count();
+    QVERIFY(!model.suggestName("A", "world"));  // never over a name the table has
+    QVERIFY(model.suggestName("B", "world"));
+    model.mergeLandmarks({landmark("C", 0, 0, 1)});
+    QVERIFY(model.suggestName("C", "shelf"));
+    QCOMPARE(model.undoStack()->count(), before);
+    QCOMPARE(model.entries()[0].name, QStringLiteral("mine"));
+    QCOMPARE(model.entries()[static_cast<std::size_t>(model.rowOf("B"))].name, QStringLiteral("world"));
+    QCOMPARE(model.entries()[static_cast<std::size_t>(model.rowOf("C"))].name, QStringLiteral("shelf"));
   }
 
   void mergeUpdatesPositionsAndKeepsNames() {

@@ -105,6 +105,7 @@ class DeviceControllerTest : public QObject {
              QStringLiteral("mine"));
     QCOMPARE(model.entries()[static_cast<std::size_t>(model.rowOf(QStringLiteral("0C000621A6")))].name,
              QStringLiteral("2"));
+    QCOMPARE(model.undoStack()->count(), 1);  // only the operator's own add: the world's names are no edit
     QString error;
     QCOMPARE(preloadWorldTagNames(model, QStringLiteral("no_such_world"), &error), -1);
     QVERIFY(!error.isEmpty());

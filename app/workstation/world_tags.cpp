@@ -16,12 +16,9 @@ int preloadWorldTagNames(TagTableModel& model, const QString& world, QString* er
   int named = 0;
   for (const sim::WorldTag& tag : loaded->tags) {
     if (tag.label.empty()) continue;
-    const QString id = QString::fromStdString(tag.id);
-    const QString label = QString::fromStdString(tag.label);
-    // A name the user already gave (e.g. from --tags) wins over the world's suggestion.
-    const int row = model.rowOf(id);
-    if (row >= 0 && !model.entries()[static_cast<std::size_t>(row)].name.isEmpty()) continue;
-    if (row >= 0 ? model.renameTag(id, label) : model.addNamedTag(id, label)) ++named;
+    // A name the user already gave (e.g. from --tags) wins over the world's suggestion, and the
+    // suggestion is no operator edit: Undo never takes it (nor a tag detected since) away.
+    if (model.suggestName(QString::fromStdString(tag.id), QString::fromStdString(tag.label))) ++named;
   }
   return named;
 }

@@ -200,7 +200,7 @@ Result<void> writeLiveOutputs(const std::string& dir, const LiveResult& r, const
   if (auto w = (*session)->setOptions(options); !w) return w;
   if (auto w = (*session)->close(); !w) return w;
   if (tags.empty()) return {};
-  return writeTagOutputs(dir, r.map, r.trajectory, tags);
+  return writeTagOutputs(dir, r.map, r.trajectory, tags, "live run");
 }
 
 }  // namespace slamr::cli

@@ -266,13 +266,14 @@ void MainWindow::connectWorker() {
   connect(m_replay, &ReplayController::started, this, [this](const QString& path) {
     m_canvas->clear();
     m_status->resetRun();
+    m_status->setReplayPaused(m_replay->isPaused());
     m_reported_drops = 0;
     m_status->setSessionState(tr("replaying %1").arg(QFileInfo(path).fileName()));
     log(int(LogLevel::Info), tr("Replaying %1").arg(path));
   });
-  connect(m_replay, &ReplayController::progressChanged, this, [this](double fraction) {
-    m_status->setSessionState(tr("replaying %1%").arg(qRound(fraction * 100.0)));
-  });
+  connect(m_replay, &ReplayController::progressChanged, m_status, &StatusBarController::setReplayProgress);
+  connect(m_replay, &ReplayController::pausedChanged, m_status, &StatusBarController::setReplayPaused);
+  connect(m_replay, &ReplayController::originKnown, m_status, &StatusBarController::setTimeOrigin);
   connect(m_replay, &ReplayController::finished, this, [this](const QString& path, quint64 n, bool cancelled) {
     const QString name = QFileInfo(path).fileName();
     m_status->setSessionState(cancelled ? tr("replay of %1 stopped").arg(name) : tr("replayed %1").arg(name));

@@ -1,6 +1,7 @@
 // The assembled window: File → Open CARMEN log replays through the worker and the map appears;
 // the dock layout is remembered across windows; the title follows the session.
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
 #include <QSettings>
@@ -15,6 +16,7 @@
 #include "app/workstation/replay_controller.h"
 #include "widgets/device_panel.h"
 #include "app/workstation/session_controller.h"
+#include "app/workstation/status_bar_controller.h"
 #include "app/workstation/synthetic_log_test_util.h"
 #include "widgets/map_canvas.h"
 #include "widgets/replay_bar.h"
@@ -28,6 +30,24 @@ QByteArray roomLog(int scans) {
   QByteArray log = "# a tiny synthetic CARMEN log\n";
   for (int k = 0; k < scans; ++k) log += roomFlaserLine(0.03 * k, 100.0 + 0.1 * k);
   return log;
+}
+
+// 20 s of odometry with the robot standing, then the room log: the first scan is 20 s into the log.
+QByteArray odometryFirstLog(int scans) {
+  QByteArray log = "# odometry before the first scan\n";
+  for (int k = 0; k < 200; ++k) {
+    const QByteArray time = QByteArray::number(100.0 + 0.1 * k, 'f', 3);
+    log += "ODOM 0 0 0 0 0 0 " + time + " synth " + time + '\n';
+  }
+  for (int k = 0; k < scans; ++k) log += roomFlaserLine(0.03 * k, 120.0 + 0.1 * k);
+  return log;
+}
+
+QString writeLog(const QTemporaryDir& dir, const QByteArray& text) {
+  QFile file(dir.filePath("room.clf"));
+  if (!file.open(QIODevice::WriteOnly)) return {};
+  file.write(text);
+  return file.fileName();
 }
 
 }  // namespace
@@ -143,6 +163,74 @@ class MainWindowTest : public QObject {
     QCOMPARE(seek.at(0).at(0).toDouble(), 0.0);
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
     QCOMPARE(finished.at(0).at(1).toULongLong(), quint64(40));
+  }
+
+  // Issue 19: the status bar counted from the first pose, the slider from the first measurement (20 s apart
+  // here), and after Play from the end a late pose of the old run made the time negative.
+  void statusBarTimeAgreesWithTheSlider() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    const QString log = writeLog(dir, odometryFirstLog(40));
+    MainWindow window(settings);
+    auto* bar = window.findChild<ReplayBar*>("replayBar");
+    auto* status = window.findChild<StatusBarController*>();
+    auto* replay = window.findChild<ReplayController*>();
+    QVERIFY(bar && status && replay);
+    for (int round = 0; round < 2; ++round) {
+      QSignalSpy finished(replay, &ReplayController::finished);
+      if (round == 0) window.openLog(log);
+      else bar->findChild<QAction*>("replayPlayPause")->trigger();  // again from the start
+      QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+      QTRY_VERIFY_WITH_TIMEOUT(std::abs(bar->position_s() - 23.9) < 1e-6, 20000);
+      QTRY_VERIFY2_WITH_TIMEOUT(status->poseText().startsWith(QLatin1String("t 23.9 s")), qPrintable(status->poseText()), 20000);
+    }
+  }
+
+  // Issue 19: "replaying 60 %" stayed while the replay was paused.
+  void pausedReplayReadsAsPaused() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    settings.setValue("replay/speed", 1.0);  // 24 s of log at 1×: it cannot end before the pause
+    const QString log = writeLog(dir, odometryFirstLog(40));
+    MainWindow window(settings);
+    auto* bar = window.findChild<ReplayBar*>("replayBar");
+    auto* status = window.findChild<StatusBarController*>();
+    window.openLog(log);
+    QTRY_VERIFY_WITH_TIMEOUT(bar->position_s() > 0.0, 20000);
+    bar->findChild<QAction*>("replayPlayPause")->trigger();
+    QVERIFY(bar->isPaused());
+    QTRY_VERIFY2_WITH_TIMEOUT(status->sessionText().startsWith(QLatin1String("paused at")), qPrintable(status->sessionText()), 5000);
+    QTest::qWait(300);  // no progress report brings "replaying" back while paused
+    QVERIFY2(status->sessionText().startsWith(QLatin1String("paused at")), qPrintable(status->sessionText()));
+    bar->findChild<QAction*>("replayPlayPause")->trigger();
+    QTRY_VERIFY2_WITH_TIMEOUT(status->sessionText().startsWith(QLatin1String("replaying")), qPrintable(status->sessionText()), 5000);
+  }
+
+  // Issue 19: a speed chosen after the end is kept for the next Play and starts nothing by itself.
+  void speedAfterTheEndStartsNothing() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    const QString log = writeLog(dir, roomLog(40));
+    MainWindow window(settings);
+    window.show();
+    auto* bar = window.findChild<ReplayBar*>("replayBar");
+    auto* replay = window.findChild<ReplayController*>();
+    QSignalSpy finished(replay, &ReplayController::finished);
+    window.openLog(log);
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(bar->isPaused(), 20000);
+    QSignalSpy seek(replay, &ReplayController::seekStarted);
+    auto* speed = bar->findChild<QComboBox*>("replaySpeed");
+    QVERIFY(speed);
+    speed->setCurrentIndex(speed->count() - 1);
+    emit speed->activated(speed->currentIndex());
+    QTest::qWait(300);
+    QCOMPARE(seek.count(), 0);
+    QVERIFY(!replay->isRunning());
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(replay->speed(), 20.0);
+    QVERIFY(bar->isPaused());
+    QVERIFY(std::abs(bar->position_s() - 3.9) < 1e-6);  // the bar still shows the end
   }
 };
 

@@ -35,6 +35,9 @@ ReplayController::ReplayController(SlamWorkerHost& host, LogSink log, QObject* p
   connect(&m_replay, &LogReplay::positionChanged, this, [this](double elapsed_s) {
     if (isLatestRun()) emit positionChanged(elapsed_s);
   });
+  connect(&m_replay, &LogReplay::originFound, this, [this](double first_time_s) {
+    if (isLatestRun()) emit originKnown(first_time_s);
+  });
   connect(&m_replay, &LogReplay::finished, this, [this](quint64 n, bool cancelled) {
     const bool latest = isLatestRun();
     ++m_runs_finished;

@@ -47,6 +47,7 @@ class ReplayController : public QObject {
   void started(const QString& name);
   void progressChanged(double fraction);
   void positionChanged(double elapsed_s);
+  void originKnown(double first_time_s);  // the log time positions count from (each run, before its poses)
   void durationKnown(double duration_s);
   void seekStarted(double target_s);
   void pausedChanged(bool paused);

@@ -48,12 +48,42 @@ StatusBarController::StatusBarController(QStatusBar& bar, QObject* parent) : QOb
 
 void StatusBarController::onPose(double time_s, Pose2D pose) {
   if (!m_first_time_s) m_first_time_s = time_s;
-  m_pose->setText(tr("t %1 s  x %2 m  y %3 m  θ %4°")
-                      .arg(time_s - *m_first_time_s, 0, 'f', 1)
-                      .arg(pose.x_m, 0, 'f', 2)
-                      .arg(pose.y_m, 0, 'f', 2)
-                      .arg(pose.heading_rad * 180.0 / std::numbers::pi, 0, 'f', 1));
+  m_pose_time_s = time_s;
+  m_last_pose = pose;
+  showPose();
 }
+
+void StatusBarController::showPose() {
+  const double since_start_s = m_first_time_s ? m_pose_time_s - *m_first_time_s : 0.0;
+  m_pose->setText(tr("t %1 s  x %2 m  y %3 m  θ %4°")
+                      .arg(since_start_s, 0, 'f', 1)
+                      .arg(m_last_pose.x_m, 0, 'f', 2)
+                      .arg(m_last_pose.y_m, 0, 'f', 2)
+                      .arg(m_last_pose.heading_rad * 180.0 / std::numbers::pi, 0, 'f', 1));
+}
+
+void StatusBarController::setTimeOrigin(double first_time_s) {
+  m_first_time_s = first_time_s;
+  showPose();
+}
+
+void StatusBarController::setReplayProgress(double fraction) {
+  m_replay_fraction = fraction;
+  showReplayState();
+}
+
+void StatusBarController::setReplayPaused(bool paused) {
+  m_replay_paused = paused;
+  showReplayState();
+}
+
+void StatusBarController::showReplayState() {
+  const int percent = qRound(m_replay_fraction * 100.0);
+  setSessionState(m_replay_paused ? tr("paused at %1 %").arg(percent) : tr("replaying %1 %").arg(percent));
+}
+
+QString StatusBarController::poseText() const { return m_pose->text(); }
+QString StatusBarController::sessionText() const { return m_session->text(); }
 
 void StatusBarController::onStats(WorkerStats stats) {
   // Processing rate in wall time: during a replay it says how fast the estimator keeps up.

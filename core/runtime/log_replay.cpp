@@ -70,7 +70,10 @@ void LogReplay::run(MeasurementSource source) {
     std::optional<Measurement> measurement = source.next();
     if (!measurement) break;
     const double time_s = measurementTime_s(*measurement);
-    if (!origin_s) origin_s = time_s;
+    if (!origin_s) {
+      origin_s = time_s;
+      emit originFound(time_s);
+    }
     elapsed_s = time_s - *origin_s;
     // Catching up is the start of a run only: a clock that later jumps back must not make it unpaced again.
     caught_up = caught_up || elapsed_s >= m_options.catch_up_to_s;

@@ -59,6 +59,9 @@ class LogReplay : public QObject {
   // Emitted from the replay thread; connect with Qt::QueuedConnection (automatic for QObjects elsewhere).
   void progressChanged(double fraction);
   void positionChanged(double elapsed_s);  // log time since the first measurement
+  // Once per run, before the first measurement reaches the worker: the time positions count from, so a
+  // pose's time reads as the same position (the status bar's clock agrees with the seek slider).
+  void originFound(double first_time_s);
   void finished(quint64 measurements, bool cancelled);
 
  private:

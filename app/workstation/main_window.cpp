@@ -443,7 +443,14 @@ void MainWindow::stopDevices() {
   m_status->setSessionState(tr("devices disconnected"));
 }
 
+// A log is a new document: a file that is no log changes nothing; otherwise unsaved changes are asked
+// about, then a new session starts (the old session's tags and map go with it) and the log replays into it.
 void MainWindow::openLog(const QString& path) {
+  if (!m_replay->checkLog(path)) {
+    statusBar()->showMessage(tr("Could not open %1 (see the log)").arg(path), 5000);
+    return;
+  }
+  if (!m_session->newSession()) return;
   m_session->yieldWorker();
   if (!m_replay->open(path, m_options, m_replay_speed)) {
     statusBar()->showMessage(tr("Could not open %1 (see the log)").arg(path), 5000);

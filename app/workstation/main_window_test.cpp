@@ -1,6 +1,10 @@
 // The assembled window: File → Open CARMEN log replays through the worker and the map appears;
 // the dock layout is remembered across windows; the title follows the session.
+#include <QAbstractButton>
 #include <QAction>
+#include <QApplication>
+#include <QMessageBox>
+#include <QTimer>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
@@ -41,6 +45,18 @@ QByteArray odometryFirstLog(int scans) {
   }
   for (int k = 0; k < scans; ++k) log += roomFlaserLine(0.03 * k, 120.0 + 0.1 * k);
   return log;
+}
+
+// Answers the next message box with `button` once it shows; counts the boxes it answered.
+// Gives up after about 5 s (no box came).
+void answerNextMessageBox(QMessageBox::StandardButton button, int* answered, int tries = 100) {
+  QTimer::singleShot(50, [button, answered, tries] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box && tries > 0) return answerNextMessageBox(button, answered, tries - 1);
+    if (!box) return;
+    ++*answered;
+    box->button(button)->click();
+  });
 }
 
 QString writeLog(const QTemporaryDir& dir, const QByteArray& text) {
@@ -163,6 +179,40 @@ class MainWindowTest : public QObject {
     QCOMPARE(seek.at(0).at(0).toDouble(), 0.0);
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
     QCOMPARE(finished.at(0).at(1).toULongLong(), quint64(40));
+  }
+
+  // Issue 19: File > Open CARMEN log after an edited (or recovered) session kept its tags on the map and
+  // did not ask to save: a log is a new document.
+  void openingALogIsANewDocument() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    const QString log = writeLog(dir, roomLog(40));
+    MainWindow window(settings);
+    window.show();
+    auto* replay = window.findChild<ReplayController*>();
+    QSignalSpy started(replay, &ReplayController::started);
+    window.tags()->resetEntries({TagEntry{"OLD1", "Far door", true, 600.0, 600.0, 3, 1.0}});
+    QVERIFY(window.tags()->renameTag("OLD1", "Far door, north"));
+    QVERIFY(window.isWindowModified());
+
+    int answered = 0;
+    answerNextMessageBox(QMessageBox::Cancel, &answered);
+    window.openLog(log);
+    QCOMPARE(answered, 1);  // asked, and Cancel keeps everything
+    QCOMPARE(started.count(), 0);
+    QCOMPARE(window.tags()->rowCount(), 1);
+    QVERIFY(window.isWindowModified());
+
+    answerNextMessageBox(QMessageBox::Discard, &answered);
+    window.openLog(log);
+    QCOMPARE(answered, 2);
+    QCOMPARE(started.count(), 1);
+    QCOMPARE(window.tags()->rowCount(), 0);  // the old session's tags are gone from the table and the map
+    QVERIFY(window.findChild<MapCanvas*>()->tagLabel("OLD1").isEmpty());
+    QVERIFY(!window.isWindowModified());
+
+    window.openLog(dir.filePath("missing.clf"));  // not a log: nothing is asked, nothing changes
+    QCOMPARE(answered, 2);
   }
 
   // Issue 19: the status bar counted from the first pose, the slider from the first measurement (20 s apart

@@ -50,13 +50,15 @@ ReplayController::~ReplayController() {
   if (m_probe) m_probe->wait();
 }
 
+bool ReplayController::checkLog(const QString& path) const {
+  auto reader = CarmenReader::open(path.toStdString(), CarmenReadOptions{}, LogSink{});
+  if (!reader) logTo(m_log, LogLevel::Error, reader.error().message);
+  return reader.has_value();
+}
+
 bool ReplayController::open(const QString& path, const SlamOptions& options, double speed) {
   // Refuse a file that is not a log before anything is stopped or reset.
-  auto reader = CarmenReader::open(path.toStdString(), CarmenReadOptions{}, LogSink{});
-  if (!reader) {
-    logTo(m_log, LogLevel::Error, reader.error().message);
-    return false;
-  }
+  if (!checkLog(path)) return false;
   return openSource(path, carmenFactory(path.toStdString(), m_log), options, speed);
 }
 

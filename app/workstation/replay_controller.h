@@ -26,6 +26,8 @@ class ReplayController : public QObject {
 
   // A CARMEN log. Stops any running replay first. False (with the reason logged) when the file is refused.
   bool open(const QString& path, const SlamOptions& options, double speed);
+  // Whether open() would take the file, without stopping anything; the reason is logged when not.
+  bool checkLog(const QString& path) const;
   // Any stream, named for the status bar and the log; `factory` is called again for every seek and once
   // to measure the length. A new replay starts playing (not paused).
   bool openSource(const QString& name, MeasurementSourceFactory factory, const SlamOptions& options, double speed);

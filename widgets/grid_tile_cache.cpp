@@ -1,6 +1,7 @@
 #include "widgets/grid_tile_cache.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -81,8 +82,14 @@ QRectF GridTileCache::worldRect(const Tile& tile) const {
 
 QRectF GridTileCache::knownWorldBounds() const {
   QRectF bounds;
+  if (!m_grid) return bounds;
+  const double res = m_grid->resolution_m;
   for (const Tile& tile : m_tiles) {
-    if (tile.has_known_cells) bounds = bounds.isNull() ? worldRect(tile) : bounds.united(worldRect(tile));
+    if (!tile.has_known_cells) continue;
+    const QRect& k = tile.known_cells;
+    const QRectF known(m_grid->origin_x_m + (tile.col0 + k.left()) * res, m_grid->origin_y_m + (tile.row0 + k.top()) * res,
+                       k.width() * res, k.height() * res);
+    bounds = bounds.isNull() ? known : bounds.united(known);
   }
   return bounds;
 }
@@ -126,6 +133,7 @@ int GridTileCache::regrow(const GridSnapshot& next, Offset offset) {
     if (same) {
       tile.levels = std::move(old[o].levels);
       tile.has_known_cells = old[o].has_known_cells;
+      tile.known_cells = old[o].known_cells;
       const Tile& before = old[o];
       if (!tileChanged(*m_grid, next, before, offset)) continue;
     }
@@ -200,19 +208,35 @@ void GridTileCache::convert(const GridSnapshot& grid, Tile& tile) {
   QImage& full = tile.levels.front();
   if (full.size() != QSize(tile.cols, tile.rows) || full.format() != QImage::Format_RGB32)
     full = QImage(tile.cols, tile.rows, QImage::Format_RGB32);
-  std::uint32_t known = 0;  // bitwise, not ||, so the loop stays branch-free
+  // Which rows and columns hold a known cell, ORed bitwise (not ||) so the inner loop stays branch-free.
+  std::array<std::uint32_t, kTileCells> column_known{};
+  int first_row = -1, last_row = -1;
   for (int r = 0; r < tile.rows; ++r) {
     auto* line = reinterpret_cast<QRgb*>(tile.levels.front().scanLine(tile.rows - 1 - r));
     const std::uint16_t* cells =
         grid.cells.data() + static_cast<std::size_t>(tile.row0 + r) * static_cast<std::size_t>(grid.width_cells) +
         static_cast<std::size_t>(tile.col0);
+    std::uint32_t row_known = 0;
     for (int c = 0; c < tile.cols; ++c) {
       const std::uint32_t grey = cells[c] >> 8;
       line[c] = 0xff000000u | grey * 0x010101u;  // qRgb(grey, grey, grey)
-      known |= static_cast<std::uint32_t>(cells[c] ^ GridSnapshot::kUnknown);
+      const auto known = static_cast<std::uint32_t>(cells[c] ^ GridSnapshot::kUnknown);
+      row_known |= known;
+      column_known[static_cast<std::size_t>(c)] |= known;
+    }
+    if (row_known != 0) {
+      if (first_row < 0) first_row = r;
+      last_row = r;
     }
   }
-  tile.has_known_cells = known != 0;
+  tile.has_known_cells = first_row >= 0;
+  tile.known_cells = {};
+  if (tile.has_known_cells) {
+    int first_col = 0, last_col = tile.cols - 1;
+    while (column_known[static_cast<std::size_t>(first_col)] == 0) ++first_col;
+    while (column_known[static_cast<std::size_t>(last_col)] == 0) --last_col;
+    tile.known_cells = QRect(QPoint(first_col, first_row), QPoint(last_col, last_row));
+  }
   buildLevels(tile);
 }
 

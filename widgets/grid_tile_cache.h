@@ -28,6 +28,7 @@ class GridTileCache {
     int cols = 0;
     int rows = 0;
     bool has_known_cells = false;  // any cell not at kUnknown
+    QRect known_cells;             // their bounding box in the tile's cells (x: column, y: row from row0)
     // levels[0] has one pixel per cell, image row 0 being the tile's highest grid row (y up on
     // screen); each next level halves both sides, a pixel taking the darkest of its 2×2 (walls win).
     std::vector<QImage> levels;
@@ -44,7 +45,8 @@ class GridTileCache {
   const GridSnapshot* grid() const { return m_grid.get(); }
   // World rectangle of a tile, x/y being the minimum corner (y up).
   QRectF worldRect(const Tile& tile) const;
-  // Union of the tiles that hold known cells; empty when nothing is known.
+  // Bounding box of the known cells (to the cell, not the tile: View ▸ Fit frames what was seen);
+  // empty when nothing is known.
   QRectF knownWorldBounds() const;
 
  private:

@@ -36,6 +36,8 @@ class MapCanvas : public QWidget {
   bool followRobot() const { return m_follow_robot; }
   bool autoFit() const { return m_auto_fit; }
   int lastConvertedTiles() const { return m_last_converted_tiles; }
+  // Tag names the last paint left out because they would cover others (the canvas says so in a corner).
+  int hiddenTagLabels() const { return m_hidden_tag_labels; }
   // Known map, trajectory, robot and tags in world metres (y up); nullopt when there is nothing.
   std::optional<QRectF> contentBounds() const;
   QSize sizeHint() const override { return {800, 600}; }
@@ -73,6 +75,7 @@ class MapCanvas : public QWidget {
   void paintScan(QPainter& painter) const;
   void paintRobot(QPainter& painter) const;
   void paintTags(QPainter& painter) const;
+  void paintHiddenTagsHint(QPainter& painter) const;
   void paintScaleBar(QPainter& painter) const;
   QString tagAt(QPointF screen_px) const;
   void centerOnRobot();
@@ -90,6 +93,7 @@ class MapCanvas : public QWidget {
   std::vector<TagMarker> m_tags;
   QHash<QString, std::size_t> m_tag_index;
   QString m_selected_tag;
+  mutable int m_hidden_tag_labels = 0;  // counted by paintTags()
   bool m_follow_robot = false;
 
   bool m_dragging = false;

@@ -56,6 +56,7 @@ void MapCanvas::paintEvent(QPaintEvent* /*event*/) {
   paintScan(painter);
   paintRobot(painter);
   paintTags(painter);
+  paintHiddenTagsHint(painter);
   paintScaleBar(painter);
 }
 
@@ -150,13 +151,17 @@ void MapCanvas::paintTags(QPainter& painter) const {
     if (selected) order.insert(order.begin(), &tag); else order.push_back(&tag);
   }
   std::vector<QRectF> taken;
+  m_hidden_tag_labels = 0;
   for (const TagMarker* tag : order) {
     const bool selected = tag->tag_id == m_selected_tag;
     const QPointF p = m_view.worldToScreen({tag->x_m, tag->y_m});
     const QRectF text = metrics.boundingRect(tag->label).translated(p + QPointF(11.0, -7.0));
     const QRectF plate = text.adjusted(-3, -1, 3, 1);
     if (!plate.intersects(rect())) continue;
-    if (std::any_of(taken.begin(), taken.end(), [&](const QRectF& t) { return t.intersects(plate); })) continue;
+    if (std::any_of(taken.begin(), taken.end(), [&](const QRectF& t) { return t.intersects(plate); })) {
+      ++m_hidden_tag_labels;
+      continue;
+    }
     taken.push_back(plate);
     // A translucent plate so the label reads over black walls and white floor alike.
     painter.setPen(Qt::NoPen);
@@ -165,6 +170,21 @@ void MapCanvas::paintTags(QPainter& painter) const {
     painter.setPen(selected ? kTagSelected : Qt::black);
     painter.drawText(text.bottomLeft() - QPointF(0, metrics.descent()), tag->label);
   }
+}
+
+// Zoomed out, names that would overlap are left out: say how many, so the operator knows to zoom in.
+void MapCanvas::paintHiddenTagsHint(QPainter& painter) const {
+  if (m_hidden_tag_labels == 0) return;
+  const QString text = tr("%n tag name(s) hidden at this zoom: zoom in to read them", nullptr, m_hidden_tag_labels);
+  QFont font = painter.font();
+  font.setBold(false);
+  painter.setFont(font);
+  const QRectF box = QFontMetricsF(font).boundingRect(text).translated(QPointF(16.0, 24.0)).adjusted(-6, -3, 6, 3);
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(255, 255, 255, 210));
+  painter.drawRoundedRect(box, 4, 4);
+  painter.setPen(Qt::black);
+  painter.drawText(box, Qt::AlignCenter, text);
 }
 
 void MapCanvas::paintScaleBar(QPainter& painter) const {

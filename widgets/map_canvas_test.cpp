@@ -266,6 +266,73 @@ class MapCanvasTest : public QObject {
     QVERIFY(!(qRed(none) > 200 && qGreen(none) < 100));
   }
 
+  // Issue 19: View > Fit framed whole 25.6 m tiles around a 2 m × 1 m room, leaving most of the canvas empty.
+  void fitFramesTheKnownCellsNotTheirTiles() {
+    auto grid = makeGrid(512, 512);
+    std::fill(grid->cells.begin(), grid->cells.end(), GridSnapshot::kUnknown);
+    for (int row = 50; row < 60; ++row) {
+      for (int col = 100; col < 120; ++col) grid->cells[static_cast<std::size_t>(row) * 512 + col] = GridSnapshot::kFree;
+    }
+    MapCanvas canvas;
+    canvas.resize(800, 600);
+    canvas.setMap(grid);
+    const std::optional<QRectF> bounds = canvas.contentBounds();
+    QVERIFY(bounds);
+    QVERIFY2(std::abs(bounds->left() - 5.0) < 1e-9 && std::abs(bounds->width() - 2.0) < 1e-9,
+             qPrintable(QStringLiteral("%1 %2").arg(bounds->left()).arg(bounds->width())));
+    QVERIFY(std::abs(bounds->top() - 3.0) < 1e-9 && std::abs(bounds->height() - 1.0) < 1e-9);
+    canvas.fitToContent();
+    const QRectF shown(canvas.view().worldToScreen(bounds->topLeft()), canvas.view().worldToScreen(bounds->bottomRight()));
+    QVERIFY2(shown.normalized().width() > 0.9 * 800, qPrintable(QString::number(shown.normalized().width())));
+  }
+
+  // Issue 19: zoomed out, names that would overlap were left out with no hint that more tags exist.
+  void hiddenTagNamesAreCountedAndHinted() {
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    std::vector<TagMarker> tags;
+    for (int i = 0; i < 6; ++i) tags.push_back({QStringLiteral("T%1").arg(i), QStringLiteral("Shelf %1").arg(i), 0.01 * i, 0.0});
+    tags.push_back({"FAR", "Door", 30.0, 20.0});
+    canvas.setTagMarkers(tags);
+    canvas.fitToContent();
+    const QImage before = canvas.grab().toImage();
+    QCOMPARE(canvas.hiddenTagLabels(), 5);  // the six close ones share one place: one name shows
+    // The hint sits in the top-left corner, on a light plate over the dark background.
+    QVERIFY(qGray(before.pixel(20, 20)) > 200);
+    canvas.setTagMarkers({tags.back()});
+    canvas.grab();
+    QCOMPARE(canvas.hiddenTagLabels(), 0);
+    QVERIFY(qGray(canvas.grab().toImage().pixel(20, 20)) < 150);
+  }
+
+  // The pose the worker publishes is the base centre: the robot is drawn there, the scan from the laser mount,
+  // so turning in place does not swing the robot sideways.
+  void robotAtTheBaseScanFromTheMount() {
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    canvas.setTrajectory(std::make_shared<std::vector<TrajectoryPoint>>(
+        std::vector<TrajectoryPoint>{{0.0, Pose2D{-2.0, -2.0, 0.0}}, {1.0, Pose2D{2.0, 2.0, 0.0}}}));
+    const Pose2D base{0.0, 0.0, 1.5707963267948966};  // facing +y
+    auto scan = std::make_shared<LaserScan>();
+    scan->angle_min_rad = 0.0;
+    scan->angle_increment_rad = 0.01;
+    scan->range_min_m = 0.02f;
+    scan->range_max_m = 5.6f;
+    scan->ranges_m = {1.0f};
+    scan->laser_offset = Pose2D{0.16, 0.0, 0.0};
+    canvas.setRobotPose(0.0, base);
+    canvas.setLaserScan(scan, base);
+    const QImage shot = canvas.grab().toImage();
+    const QRgb hit = shot.pixel(canvas.view().worldToScreen({0.0, 1.16}).toPoint());
+    QVERIFY2(qRed(hit) > 200 && qGreen(hit) < 100, qPrintable(QString::number(hit, 16)));
+    // The robot's disc is centred on the base: its edge lies as far to the left as to the right.
+    const QPointF centre = canvas.view().worldToScreen({0.0, 0.0});
+    const QRgb left = shot.pixel((centre + QPointF(-5.0, 3.0)).toPoint());
+    const QRgb right = shot.pixel((centre + QPointF(5.0, 3.0)).toPoint());
+    QVERIFY2(qGreen(left) > 120 && qRed(left) < 80, qPrintable(QString::number(left, 16)));
+    QVERIFY2(qGreen(right) > 120 && qRed(right) < 80, qPrintable(QString::number(right, 16)));
+  }
+
   void clickingAMarkerEmitsItsId() {
     MapCanvas canvas;
     canvas.resize(400, 300);

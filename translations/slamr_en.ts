@@ -2,6 +2,57 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>ClosureText</name>
+    <message>
+        <source>%1 ATE mean %2 mm rms %3 mm max %4 mm, heading rms %5° max %6°, final pose %7 mm %8°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cycle closure %2 mm over %3 readings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>backward (reversed replay)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>readings %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cycle closure error %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>forward loop gap %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>backward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>odometry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loop closures (forward run): %1 accepted, %2 consistent with the optimised graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, %1 of %2 correct against ground truth (within 0.10 m, 2°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tag %1 (%2) error %3 mm reads %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Export map as PNG or SVG</source>
@@ -201,6 +252,14 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>messages %1 · checksum errors %2 · dropped bytes %3 · reconnects %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time: host arrival</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time: device clock, offset %1 s · arrival jitter %2 ms rms, %3 ms max</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -518,10 +577,6 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>replaying %1%</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>replay of %1 stopped</source>
         <translation type="unfinished"></translation>
     </message>
@@ -661,6 +716,18 @@ Recover the session from %2?</source>
         <source>could not save %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Session rebuilt: the same map and trajectory as saved (%1 poses)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rebuild of this session differs from the saved map by up to %1 mm and %2° (%3 poses compared). The saved map stays on screen; connecting the devices continues from the rebuilt estimate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session %1: saved map shown (rebuild differs)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>slamr::MapCanvas</name>
@@ -671,6 +738,13 @@ Recover the session from %2?</source>
     <message>
         <source>%1 cm</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n tag name(s) hidden at this zoom: zoom in to read them</source>
+        <translation>
+            <numerusform>%n tag name hidden at this zoom: zoom in to read it</numerusform>
+            <numerusform>%n tag names hidden at this zoom: zoom in to read them</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -970,6 +1044,14 @@ Recover the session from %2?</source>
         <source>cursor %1, %2 m</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>paused at %1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>replaying %1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>slamr::TagPanel</name>
@@ -1041,6 +1123,10 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>Tag tables (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tag %1 was read by the reader: it stays on the map (only a name can be deleted)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2,6 +2,57 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es" sourcelanguage="en">
 <context>
+    <name>ClosureText</name>
+    <message>
+        <source>%1 ATE mean %2 mm rms %3 mm max %4 mm, heading rms %5° max %6°, final pose %7 mm %8°</source>
+        <translation>ATE %1: media %2 mm, rms %3 mm, máx. %4 mm; rumbo rms %5°, máx. %6°; pose final %7 mm %8°</translation>
+    </message>
+    <message>
+        <source>%1: cycle closure %2 mm over %3 readings</source>
+        <translation>%1: cierre del ciclo %2 mm en %3 lecturas</translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation>ida</translation>
+    </message>
+    <message>
+        <source>backward (reversed replay)</source>
+        <translation>vuelta (reproducción invertida)</translation>
+    </message>
+    <message>
+        <source>readings %1</source>
+        <translation>lecturas %1</translation>
+    </message>
+    <message>
+        <source>cycle closure error %1 mm</source>
+        <translation>error de cierre del ciclo %1 mm</translation>
+    </message>
+    <message>
+        <source>forward loop gap %1 mm</source>
+        <translation>hueco del bucle de ida %1 mm</translation>
+    </message>
+    <message>
+        <source>backward</source>
+        <translation>vuelta</translation>
+    </message>
+    <message>
+        <source>odometry</source>
+        <translation>odometría</translation>
+    </message>
+    <message>
+        <source>loop closures (forward run): %1 accepted, %2 consistent with the optimised graph</source>
+        <translation>cierres de bucle (recorrido de ida): %1 aceptados, %2 coherentes con el grafo optimizado</translation>
+    </message>
+    <message>
+        <source>, %1 of %2 correct against ground truth (within 0.10 m, 2°)</source>
+        <translation>, %1 de %2 correctos frente a la verdad del terreno (dentro de 0,10 m y 2°)</translation>
+    </message>
+    <message>
+        <source>tag %1 (%2) error %3 mm reads %4</source>
+        <translation>etiqueta %1 (%2): error %3 mm, lecturas %4</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Export map as PNG or SVG</source>
@@ -203,6 +254,14 @@ Recover the session from %2?</source>
     <message>
         <source>messages %1 · checksum errors %2 · dropped bytes %3 · reconnects %4</source>
         <translation>mensajes %1 · errores de suma %2 · bytes descartados %3 · reconexiones %4</translation>
+    </message>
+    <message>
+        <source>time: host arrival</source>
+        <translation>hora: llegada al ordenador</translation>
+    </message>
+    <message>
+        <source>time: device clock, offset %1 s · arrival jitter %2 ms rms, %3 ms max</source>
+        <translation>hora: reloj del dispositivo, desfase %1 s · variación de llegada %2 ms rms, %3 ms máx.</translation>
     </message>
 </context>
 <context>
@@ -521,10 +580,6 @@ Recover the session from %2?</source>
         <translation>Reproduciendo %1</translation>
     </message>
     <message>
-        <source>replaying %1%</source>
-        <translation>reproduciendo %1%</translation>
-    </message>
-    <message>
         <source>replay of %1 stopped</source>
         <translation>reproducción de %1 detenida</translation>
     </message>
@@ -664,6 +719,18 @@ Recover the session from %2?</source>
         <source>could not save %1</source>
         <translation>no se pudo guardar %1</translation>
     </message>
+    <message>
+        <source>Session rebuilt: the same map and trajectory as saved (%1 poses)</source>
+        <translation>Sesión reconstruida: el mismo mapa y la misma trayectoria que los guardados (%1 poses)</translation>
+    </message>
+    <message>
+        <source>The rebuild of this session differs from the saved map by up to %1 mm and %2° (%3 poses compared). The saved map stays on screen; connecting the devices continues from the rebuilt estimate.</source>
+        <translation>La reconstrucción de esta sesión difiere del mapa guardado hasta %1 mm y %2° (%3 poses comparadas). El mapa guardado sigue en pantalla; al conectar los dispositivos se continúa desde la estimación reconstruida.</translation>
+    </message>
+    <message>
+        <source>session %1: saved map shown (rebuild differs)</source>
+        <translation>sesión %1: se muestra el mapa guardado (la reconstrucción difiere)</translation>
+    </message>
 </context>
 <context>
     <name>slamr::MapCanvas</name>
@@ -674,6 +741,13 @@ Recover the session from %2?</source>
     <message>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n tag name(s) hidden at this zoom: zoom in to read them</source>
+        <translation>
+            <numerusform>%n nombre de etiqueta oculto a este zoom: acerque para leerlo</numerusform>
+            <numerusform>%n nombres de etiquetas ocultos a este zoom: acerque para leerlos</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -973,6 +1047,14 @@ Recover the session from %2?</source>
         <source>cursor %1, %2 m</source>
         <translation>cursor %1, %2 m</translation>
     </message>
+    <message>
+        <source>paused at %1 %</source>
+        <translation>en pausa al %1 %</translation>
+    </message>
+    <message>
+        <source>replaying %1 %</source>
+        <translation>reproduciendo %1 %</translation>
+    </message>
 </context>
 <context>
     <name>slamr::TagPanel</name>
@@ -1045,6 +1127,10 @@ Recover the session from %2?</source>
     <message>
         <source>Tag tables (*.csv)</source>
         <translation>Tablas de etiquetas (*.csv)</translation>
+    </message>
+    <message>
+        <source>Tag %1 was read by the reader: it stays on the map (only a name can be deleted)</source>
+        <translation>El lector leyó la etiqueta %1: sigue en el mapa (solo se puede borrar su nombre)</translation>
     </message>
 </context>
 <context>

@@ -145,6 +145,10 @@ Result<std::string> plotClosurePng(const ClosureResult& r, const std::string& ti
   options.title = heading;
   options.solid_label = "forward";
   options.dotted_label = "backward (reversed replay)";
+  return plotClosurePng(r, options);
+}
+
+Result<std::string> plotClosurePng(const ClosureResult& r, const render::PathPlotOptions& options) {
   return render::plotPathsPng(posesOf(r.forward), posesOf(r.backward), options);
 }
 

@@ -10,6 +10,7 @@
 #include "core/common/result.h"
 #include "core/eval/trajectory_error.h"
 #include "core/io/trajectory_io.h"
+#include "core/render/path_plot.h"
 #include "core/slam/loop_closure_report.h"
 #include "core/slam/grid_snapshot.h"
 #include "core/slam/landmark.h"
@@ -59,6 +60,8 @@ Result<ClosureResult> runClosure(const ClosureInput& input, const SlamOptions& o
 
 // The paper's Figure 9 as PNG bytes: forward solid, backward dotted, the closure error in the heading.
 Result<std::string> plotClosurePng(const ClosureResult& result, const std::string& title, int size_px = 800);
+// The same plot with the caller's words (a translated heading and legend): `options` gives them and the size.
+Result<std::string> plotClosurePng(const ClosureResult& result, const render::PathPlotOptions& options);
 
 // A multi-line human summary (mm, as the paper reports).
 std::string describeClosure(const ClosureResult& result);

@@ -13,6 +13,7 @@ add_library(slamr_workstation_ui STATIC
   export_controller.cpp
   closure_source.cpp
   closure_result_dialog.cpp
+  closure_text.cpp
   evaluate_controller.cpp
   session_recorder.cpp
   session_prompts.cpp
@@ -45,6 +46,10 @@ slamr_add_qtest(language_test SOURCES language_test.cpp language.cpp LIBS Qt6::C
 slamr_add_qtest(status_bar_controller_test SOURCES status_bar_controller_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(main_window_test SOURCES main_window_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(export_controller_test SOURCES export_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
+# Reads the Spanish catalogue lrelease made for the workstation, and the .ts it came from.
+slamr_add_qtest(closure_text_test SOURCES closure_text_test.cpp LIBS slamr_workstation_ui)
+target_compile_definitions(closure_text_test PRIVATE SLAMR_QM_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(closure_text_test slamr-workstation_lrelease)
 slamr_add_qtest(evaluate_controller_test SOURCES evaluate_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(preferences_test SOURCES preferences_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(preferences_dialog_test SOURCES preferences_dialog_test.cpp LIBS slamr_workstation_ui)

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "app/workstation/closure_result_dialog.h"
+#include "app/workstation/closure_text.h"
 
 namespace slamr {
 namespace {
@@ -29,13 +30,13 @@ Result<ClosureReport> runClosureReport(const ClosureSource& source, const SlamOp
   auto result = cli::runClosure(*input, options, scaled);
   if (!result) return std::unexpected(result.error());
   if (!std::isfinite(result->closure_error_m)) return makeError("the cycle-closure error is not finite");
-  auto png = cli::plotClosurePng(*result, source.title());
+  auto png = cli::plotClosurePng(*result, closurePlotOptions(*result, QString::fromStdString(source.title())));
   if (!png) return std::unexpected(png.error());
   ClosureReport report;
   report.title = QString::fromStdString(source.title());
   if (!report.plot.loadFromData(reinterpret_cast<const uchar*>(png->data()), static_cast<int>(png->size()), "PNG"))
     return makeError("the cycle-closure plot could not be decoded");
-  report.summary = QString::fromStdString(cli::describeClosure(*result));
+  report.summary = closureSummary(*result);
   report.readings = result->readings;
   report.closure_error_m = result->closure_error_m;
   if (result->forward_ate) {

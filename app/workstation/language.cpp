@@ -11,14 +11,15 @@ QString effectiveLanguage(const QString& stored_choice, const QString& system_lo
   return system_locale_name.startsWith(QLatin1String("es")) ? QStringLiteral("es") : QStringLiteral("en");
 }
 
-void installTranslations(QCoreApplication& app, const QString& language) {
+LoadedTranslations installTranslations(QCoreApplication& app, const QString& language) {
+  LoadedTranslations loaded;
   // Translators are parented to the application, which keeps them alive as long as it needs them.
   auto* ours = new QTranslator(&app);
-  if (ours->load(QStringLiteral(":/i18n/slamr_%1.qm").arg(language))) app.installTranslator(ours);
+  loaded.ours = ours->load(QStringLiteral(":/i18n/slamr_%1.qm").arg(language)) && app.installTranslator(ours);
   auto* qt = new QTranslator(&app);
-  if (qt->load(QStringLiteral("qtbase_%1").arg(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
-    app.installTranslator(qt);
-  }
+  loaded.qt = qt->load(QStringLiteral("qtbase_%1").arg(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)) &&
+              app.installTranslator(qt);
+  return loaded;
 }
 
 }  // namespace slamr

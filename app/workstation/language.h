@@ -12,7 +12,13 @@ inline constexpr auto kLanguageKey = "ui/language";  // "" = system, "en", "es"
 
 // "en" or "es" for a stored choice and a system locale name such as "es_AR".
 QString effectiveLanguage(const QString& stored_choice, const QString& system_locale_name);
-// Loads our translation (and Qt's own, when installed) for `language` into the application.
-void installTranslations(QCoreApplication& app, const QString& language);
+struct LoadedTranslations {
+  bool ours = false;  // slamr_<language>.qm, embedded
+  bool qt = false;    // qtbase_<language>.qm from Qt's translations folder (Debian: qt6-translations-l10n):
+                      // the standard buttons (Save, Discard, Cancel, Close) and Qt's own dialogs
+};
+
+// Loads our translation and Qt's own for `language` into the application; says which were found.
+LoadedTranslations installTranslations(QCoreApplication& app, const QString& language);
 
 }  // namespace slamr

@@ -110,8 +110,10 @@ void MapCanvas::setFollowRobot(bool follow) {
   update();
 }
 
+// Fit shows everything, so it stops following the robot (which would push the fit off-centre at the next pose).
 void MapCanvas::fitToContent() {
   m_auto_fit = true;
+  setFollowRobot(false);
   const std::optional<QRectF> content = contentBounds();
   if (!content) return;
   const QRectF bounds = *content;

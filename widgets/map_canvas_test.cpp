@@ -286,6 +286,19 @@ class MapCanvasTest : public QObject {
     QVERIFY2(shown.normalized().width() > 0.9 * 800, qPrintable(QString::number(shown.normalized().width())));
   }
 
+  void fitStopsFollowingTheRobot() {
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    canvas.setTrajectory(std::make_shared<std::vector<TrajectoryPoint>>(
+        std::vector<TrajectoryPoint>{{0.0, Pose2D{0.0, 0.0, 0.0}}, {1.0, Pose2D{4.0, 2.0, 0.0}}}));
+    canvas.setFollowRobot(true);
+    canvas.setRobotPose(1.0, Pose2D{0.0, 0.0, 0.0});
+    canvas.fitToContent();
+    QVERIFY(!canvas.followRobot());
+    canvas.setRobotPose(2.0, Pose2D{0.0, 0.0, 0.0});  // the next pose leaves the fitted view alone
+    QVERIFY(near(canvas.view().worldToScreen({2.0, 1.0}), QPointF(200.0, 150.0), 1.0));
+  }
+
   // Issue 19: zoomed out, names that would overlap were left out with no hint that more tags exist.
   void hiddenTagNamesAreCountedAndHinted() {
     MapCanvas canvas;

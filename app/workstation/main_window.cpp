@@ -303,14 +303,12 @@ void MainWindow::connectDevices() {
     m_status->resetRun();
     m_reported_drops = 0;
   });
-  // A simulated room is a few metres wide in a 20 m grid: once its first map is drawn, follow the
-  // robot at a closer zoom. Connected after the canvas' own setMap so the fit happens first.
+  // A simulated room is a few metres wide in a 20 m grid: Fit frames the known cells, so once the first map
+  // with any is drawn the view fits the room and keeps fitting as it grows (the first map is often empty).
   connect(m_host->worker(), &SlamWorker::mapUpdated, this, [this] {
-    if (!m_zoom_on_next_map) return;
+    if (!m_zoom_on_next_map || !m_canvas->contentBounds()) return;
     m_zoom_on_next_map = false;
     m_canvas->fitToContent();
-    for (int step = 0; step < 5; ++step) m_canvas->zoomIn();
-    m_canvas->setFollowRobot(true);
   }, Qt::QueuedConnection);
   connect(m_devices, &DeviceController::simulationStarted, this, [this](const QString& world) {
     m_zoom_on_next_map = true;

@@ -1215,4 +1215,88 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
+<context>
+    <name>slamr::devices::DeviceDriver</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: opened %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no data from %1 for %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>link lost on %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 (ignored)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::devices::HokuyoDriver</name>
+    <message>
+        <source>no valid SCIP 2.0 reply on %1 after %2 attempts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MD stream ended with status %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>laser: VV: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>laser: PP: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>laser reports: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>laser did not switch on (BM status %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>laser: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::devices::Id12Driver</name>
+    <message>
+        <source>rfid: bad checksum in frame for %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::devices::PioneerDriver</name>
+    <message>
+        <source>no SYNC echo on %1 after %2 attempts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>base: connected to %1 (%2 %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the robot controller was reset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>base: CONFIG: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>base: reconnected, odometry continues from the last reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
 </TS>

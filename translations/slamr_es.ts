@@ -1218,4 +1218,88 @@ Recover the session from %2?</source>
         <translation>%1 s</translation>
     </message>
 </context>
+<context>
+    <name>slamr::devices::DeviceDriver</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>no se puede abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>%1: opened %2</source>
+        <translation>%1: %2 abierto</translation>
+    </message>
+    <message>
+        <source>no data from %1 for %2 s</source>
+        <translation>sin datos de %1 durante %2 s</translation>
+    </message>
+    <message>
+        <source>link lost on %1: %2</source>
+        <translation>enlace perdido en %1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 (ignored)</source>
+        <translation>%1: %2 (ignorado)</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::devices::HokuyoDriver</name>
+    <message>
+        <source>no valid SCIP 2.0 reply on %1 after %2 attempts</source>
+        <translation>ninguna respuesta SCIP 2.0 válida en %1 tras %2 intentos</translation>
+    </message>
+    <message>
+        <source>MD stream ended with status %1</source>
+        <translation>el flujo MD terminó con el estado %1</translation>
+    </message>
+    <message>
+        <source>laser: VV: %1</source>
+        <translation>laser: VV: %1</translation>
+    </message>
+    <message>
+        <source>laser: PP: %1</source>
+        <translation>laser: PP: %1</translation>
+    </message>
+    <message>
+        <source>laser reports: %1</source>
+        <translation>el láser informa: %1</translation>
+    </message>
+    <message>
+        <source>laser did not switch on (BM status %1)</source>
+        <translation>el láser no se encendió (estado BM %1)</translation>
+    </message>
+    <message>
+        <source>laser: %1</source>
+        <translation>laser: %1</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::devices::Id12Driver</name>
+    <message>
+        <source>rfid: bad checksum in frame for %1</source>
+        <translation>rfid: suma de comprobación errónea en la trama de %1</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::devices::PioneerDriver</name>
+    <message>
+        <source>no SYNC echo on %1 after %2 attempts</source>
+        <translation>ningún eco SYNC en %1 tras %2 intentos</translation>
+    </message>
+    <message>
+        <source>base: connected to %1 (%2 %3)</source>
+        <translation>base: conectada a %1 (%2 %3)</translation>
+    </message>
+    <message>
+        <source>the robot controller was reset</source>
+        <translation>el controlador del robot se reinició</translation>
+    </message>
+    <message>
+        <source>base: CONFIG: %1</source>
+        <translation>base: CONFIG: %1</translation>
+    </message>
+    <message>
+        <source>base: reconnected, odometry continues from the last reading</source>
+        <translation>base: reconectada, la odometría continúa desde la última lectura</translation>
+    </message>
+</context>
 </TS>

@@ -31,9 +31,10 @@ if(SLAMR_TSAN_QT_SHIM)  # a TSan build of the workstation runs on the same unins
   target_link_libraries(slamr-workstation PRIVATE slamr_tsan_qt_shim)
 endif()
 
-# Translations: lupdate reads the app's and the widgets' sources; the .qm files are embedded under :/i18n.
+# Translations: lupdate reads the app's, the widgets' and the device drivers' sources; the .qm files are embedded under :/i18n.
 file(GLOB slamr_translated_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
+  ${PROJECT_SOURCE_DIR}/core/devices/*.cpp  # the drivers' log lines
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 list(FILTER slamr_translated_sources EXCLUDE REGEX "_test\\.cpp$")
 qt_add_translations(slamr-workstation
@@ -47,9 +48,9 @@ slamr_add_qtest(status_bar_controller_test SOURCES status_bar_controller_test.cp
 slamr_add_qtest(main_window_test SOURCES main_window_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(export_controller_test SOURCES export_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 # Reads the Spanish catalogue lrelease made for the workstation, and the .ts it came from.
-slamr_add_qtest(closure_text_test SOURCES closure_text_test.cpp LIBS slamr_workstation_ui)
-target_compile_definitions(closure_text_test PRIVATE SLAMR_QM_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(closure_text_test slamr-workstation_lrelease)
+slamr_add_qtest(translation_test SOURCES translation_test.cpp LIBS slamr_workstation_ui)
+target_compile_definitions(translation_test PRIVATE SLAMR_QM_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(translation_test slamr-workstation_lrelease)
 slamr_add_qtest(evaluate_controller_test SOURCES evaluate_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(preferences_test SOURCES preferences_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(preferences_dialog_test SOURCES preferences_dialog_test.cpp LIBS slamr_workstation_ui)

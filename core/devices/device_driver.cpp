@@ -89,7 +89,7 @@ void DeviceDriver::tryOpen() {
   m_port->setStopBits(QSerialPort::OneStop);
   m_port->setFlowControl(QSerialPort::NoFlowControl);
   if (!m_port->open(QIODevice::ReadWrite)) {
-    const QString reason = QStringLiteral("cannot open %1: %2").arg(m_link.port, m_port->errorString());
+    const QString reason = tr("cannot open %1: %2").arg(m_link.port, m_port->errorString());
     if (m_error != reason) {
       m_error = reason;
       emit errorOccurred(QStringLiteral("%1: %2").arg(m_device_name, reason));
@@ -101,7 +101,7 @@ void DeviceDriver::tryOpen() {
   m_port->clear();  // stale input from before we opened belongs to nobody
   if (m_ever_opened) ++m_reconnects;
   m_ever_opened = true;
-  emit logMessage(QStringLiteral("%1: opened %2").arg(m_device_name, m_link.port));
+  emit logMessage(tr("%1: opened %2").arg(m_device_name, m_link.port));
   setState(DeviceState::Connecting);
   kickWatchdog();
   onOpened();
@@ -123,7 +123,7 @@ void DeviceDriver::fail(const QString& reason) {
 }
 
 void DeviceDriver::onSilence() {
-  fail(QStringLiteral("no data from %1 for %2 s").arg(m_link.port).arg(m_link.silence_timeout_s));
+  fail(tr("no data from %1 for %2 s").arg(m_link.port).arg(m_link.silence_timeout_s));
 }
 
 void DeviceDriver::kickWatchdog() {
@@ -153,14 +153,14 @@ void DeviceDriver::onPortError(QSerialPort::SerialPortError error) {
   if (isHarmless(error) || !m_port->isOpen()) return;
   if (error == QSerialPort::ResourceError || error == QSerialPort::ReadError ||
       error == QSerialPort::WriteError || error == QSerialPort::NotOpenError) {
-    const QString reason = QStringLiteral("link lost on %1: %2").arg(m_link.port, m_port->errorString());
+    const QString reason = tr("link lost on %1: %2").arg(m_link.port, m_port->errorString());
     // Not from inside QSerialPort's own notification: close once it has returned.
     QTimer::singleShot(0, this, [this, reason] {
       if (m_port->isOpen()) fail(reason);
     });
     return;
   }
-  emit logMessage(QStringLiteral("%1: %2 (ignored)").arg(m_device_name, m_port->errorString()));
+  emit logMessage(tr("%1: %2 (ignored)").arg(m_device_name, m_port->errorString()));
 }
 
 void DeviceDriver::updateRate() {

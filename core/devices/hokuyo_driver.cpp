@@ -84,7 +84,7 @@ void HokuyoDriver::send(Step step) {
 void HokuyoDriver::resend() {
   if (m_step == Step::Idle || m_step == Step::Streaming) return;
   if (m_attempts >= m_options.reply_attempts) {
-    fail(QStringLiteral("no valid SCIP 2.0 reply on %1 after %2 attempts").arg(linkOptions().port).arg(m_attempts));
+    fail(tr("no valid SCIP 2.0 reply on %1 after %2 attempts").arg(linkOptions().port).arg(m_attempts));
     return;
   }
   // A sensor still streaming from an earlier client answers with scans first: stop it again.
@@ -128,7 +128,7 @@ void HokuyoDriver::onReply(const scip2::Reply& reply) {
       return;
     }
     if (m_step == Step::Streaming && reply.command() == "MD") {
-      fail(QStringLiteral("MD stream ended with status %1").arg(qs(reply.status)));
+      fail(tr("MD stream ended with status %1").arg(qs(reply.status)));
       return;
     }
   }
@@ -147,12 +147,12 @@ void HokuyoDriver::onHandshakeReply(const scip2::Reply& reply) {
       return send(Step::Version);  // "0" switched, "0E" already in 2.0
     case Step::Version:
       if (auto v = scip2::parseVersion(reply)) m_version = *v;
-      else emit logMessage(QStringLiteral("laser: VV: %1").arg(qs(v.error().message)));
+      else emit logMessage(tr("laser: VV: %1").arg(qs(v.error().message)));
       return send(Step::Parameters);
     case Step::Parameters: {
       auto params = scip2::parseParameters(reply);
       if (!params) {
-        emit logMessage(QStringLiteral("laser: PP: %1").arg(qs(params.error().message)));
+        emit logMessage(tr("laser: PP: %1").arg(qs(params.error().message)));
         return;  // the reply timer asks again
       }
       m_params = *params;
@@ -163,12 +163,12 @@ void HokuyoDriver::onHandshakeReply(const scip2::Reply& reply) {
       if (auto s = scip2::parseStatusInfo(reply)) {
         m_status = *s;
         if (!m_status.healthy())
-          emit logMessage(QStringLiteral("laser reports: %1").arg(qs(m_status.sensor_state)));
+          emit logMessage(tr("laser reports: %1").arg(qs(m_status.sensor_state)));
       }
       return send(Step::LaserOn);
     case Step::LaserOn:
       if (reply.status == "00" || reply.status == "02") return send(Step::StartStream);
-      return fail(QStringLiteral("laser did not switch on (BM status %1)").arg(qs(reply.status)));
+      return fail(tr("laser did not switch on (BM status %1)").arg(qs(reply.status)));
     case Step::StartStream:
       m_step = Step::Streaming;
       setState(DeviceState::Streaming);
@@ -182,7 +182,7 @@ void HokuyoDriver::onScan(const scip2::Reply& reply) {
   auto scan = scip2::parseScan(reply);
   if (!scan) {
     countBadFrame();
-    emit logMessage(QStringLiteral("laser: %1").arg(qs(scan.error().message)));
+    emit logMessage(tr("laser: %1").arg(qs(scan.error().message)));
     return;
   }
   const double sensor_s = static_cast<double>(m_sensor_clock.update(scan->timestamp_ms)) * 1e-3;

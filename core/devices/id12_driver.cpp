@@ -17,7 +17,7 @@ void Id12Driver::onBytes(const QByteArray& bytes) {
   const auto frames = m_decoder.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
   for (const auto& frame : frames) {
     if (!frame.ok) {
-      emit logMessage(QStringLiteral("rfid: bad checksum in frame for %1").arg(QString::fromStdString(frame.tag_id)));
+      emit logMessage(tr("rfid: bad checksum in frame for %1").arg(QString::fromStdString(frame.tag_id)));
       continue;
     }
     TagRead read;

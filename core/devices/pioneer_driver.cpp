@@ -96,7 +96,7 @@ void PioneerDriver::resend() {
   if (m_step == Step::Config) return finishHandshake();  // no CONFIG offered: go on without it
   if (m_step == Step::Idle || m_step == Step::Open) return;
   if (m_attempts >= m_options.reply_attempts) {
-    return fail(QStringLiteral("no SYNC echo on %1 after %2 attempts").arg(linkOptions().port).arg(m_attempts));
+    return fail(tr("no SYNC echo on %1 after %2 attempts").arg(linkOptions().port).arg(m_attempts));
   }
   // Any lost echo restarts the handshake from SYNC0, as ARIA does.
   const int attempts = m_attempts;
@@ -112,7 +112,7 @@ void PioneerDriver::finishHandshake() {
   // A command given during the handshake (or before a reconnect) applies now.
   if (m_cmd_linear_mps != 0.0 || m_cmd_angular_radps != 0.0) setVelocity(m_cmd_linear_mps, m_cmd_angular_radps);
   if (m_have_sip) setState(DeviceState::Streaming);
-  emit logMessage(QStringLiteral("base: connected to %1 (%2 %3)")
+  emit logMessage(tr("base: connected to %1 (%2 %3)")
                       .arg(qs(m_identity.name), qs(m_identity.robot_class), qs(m_identity.subclass)));
 }
 
@@ -127,12 +127,12 @@ void PioneerDriver::onBytes(const QByteArray& bytes) {
 
 void PioneerDriver::onPacket(const p2os::Bytes& payload) {
   const auto type = p2os::classifyRobotPacket(payload);
-  if (type == p2os::RobotPacketType::Reset) return fail(QStringLiteral("the robot controller was reset"));
+  if (type == p2os::RobotPacketType::Reset) return fail(tr("the robot controller was reset"));
   if (m_step == Step::Open || m_step == Step::Config) {
     if (type == p2os::RobotPacketType::StandardSip) return onSip(payload);
     if (type == p2os::RobotPacketType::Config && m_step == Step::Config) {
       if (auto config = p2os::decodeConfig(payload)) m_config = *config;
-      else emit logMessage(QStringLiteral("base: CONFIG: %1").arg(qs(config.error().message)));
+      else emit logMessage(tr("base: CONFIG: %1").arg(qs(config.error().message)));
       return finishHandshake();
     }
     return;
@@ -186,7 +186,7 @@ void PioneerDriver::onSip(const p2os::Bytes& payload) {
     // first session began and SLAM would take the jump for motion. The robot is stopped while its client is
     // gone (its watchdog), so continuing from the last reading loses only the coasting in between.
     m_session_frame = m_last_pose ? *m_last_pose * session_pose.inverse() : Pose2D{};
-    if (m_last_pose) emit logMessage(QStringLiteral("base: reconnected, odometry continues from the last reading"));
+    if (m_last_pose) emit logMessage(tr("base: reconnected, odometry continues from the last reading"));
   }
   if (m_step == Step::Open) setState(DeviceState::Streaming);
   OdometryReading reading;

@@ -1,15 +1,17 @@
-// Evaluate ▸ Cycle-closure test in Spanish: the plot's heading and legend and the numbers go through tr(),
-// and every tr() text of the workstation has its Spanish translation.
+// The workstation in Spanish: Evaluate ▸ Cycle-closure test's plot heading, legend and numbers and the device
+// drivers' log lines go through tr() and read in Spanish, and every tr() text has its Spanish translation.
 #include <QCoreApplication>
 #include <QFile>
 #include <QTest>
 #include <QTranslator>
 
 #include "app/workstation/closure_text.h"
+#include "core/devices/device_driver.h"
+#include "core/devices/pioneer_driver.h"
 
 namespace slamr {
 
-class ClosureTextTest : public QObject {
+class TranslationTest : public QObject {
   Q_OBJECT
 
  private slots:
@@ -42,6 +44,18 @@ class ClosureTextTest : public QObject {
     QCoreApplication::removeTranslator(&spanish);
   }
 
+  // Issue 19: the device log lines stayed English. The drivers' tr() context is their class, namespaces included.
+  void spanishDeviceLogLines() {
+    QTranslator spanish;
+    QVERIFY(spanish.load(QStringLiteral(SLAMR_QM_DIR "/slamr_es.qm")));
+    QCoreApplication::installTranslator(&spanish);
+    QCOMPARE(devices::DeviceDriver::tr("%1: opened %2").arg("laser", "/dev/pts/3"), QStringLiteral("laser: /dev/pts/3 abierto"));
+    QCOMPARE(devices::PioneerDriver::tr("the robot controller was reset"),
+             QStringLiteral("el controlador del robot se reinició"));
+    QCoreApplication::removeTranslator(&spanish);
+    QCOMPARE(devices::DeviceDriver::tr("%1: opened %2"), QStringLiteral("%1: opened %2"));  // English without it
+  }
+
   // lupdate (target update_translations) adds new tr() texts as unfinished: none may stay so in Spanish.
   void everySpanishTextIsTranslated() {
     QFile ts(QStringLiteral(SLAMR_SOURCE_DIR "/translations/slamr_es.ts"));
@@ -54,5 +68,5 @@ class ClosureTextTest : public QObject {
 
 }  // namespace slamr
 
-QTEST_GUILESS_MAIN(slamr::ClosureTextTest)
-#include "closure_text_test.moc"
+QTEST_GUILESS_MAIN(slamr::TranslationTest)
+#include "translation_test.moc"

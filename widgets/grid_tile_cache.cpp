@@ -87,8 +87,8 @@ QRectF GridTileCache::knownWorldBounds() const {
   for (const Tile& tile : m_tiles) {
     if (!tile.has_known_cells) continue;
     const QRect& k = tile.known_cells;
-    const QRectF known(m_grid->origin_x_m + (tile.col0 + k.left()) * res, m_grid->origin_y_m + (tile.row0 + k.top()) * res,
-                       k.width() * res, k.height() * res);
+    const QRectF known(m_grid->origin_x_m + (tile.col0 + k.left()) * res,
+                       m_grid->origin_y_m + (tile.row0 + k.top()) * res, k.width() * res, k.height() * res);
     bounds = bounds.isNull() ? known : bounds.united(known);
   }
   return bounds;

@@ -271,7 +271,8 @@ class MapCanvasTest : public QObject {
     auto grid = makeGrid(512, 512);
     std::fill(grid->cells.begin(), grid->cells.end(), GridSnapshot::kUnknown);
     for (int row = 50; row < 60; ++row) {
-      for (int col = 100; col < 120; ++col) grid->cells[static_cast<std::size_t>(row) * 512 + col] = GridSnapshot::kFree;
+      for (int col = 100; col < 120; ++col)
+        grid->cells[static_cast<std::size_t>(row) * 512 + col] = GridSnapshot::kFree;
     }
     MapCanvas canvas;
     canvas.resize(800, 600);
@@ -282,7 +283,8 @@ class MapCanvasTest : public QObject {
              qPrintable(QStringLiteral("%1 %2").arg(bounds->left()).arg(bounds->width())));
     QVERIFY(std::abs(bounds->top() - 3.0) < 1e-9 && std::abs(bounds->height() - 1.0) < 1e-9);
     canvas.fitToContent();
-    const QRectF shown(canvas.view().worldToScreen(bounds->topLeft()), canvas.view().worldToScreen(bounds->bottomRight()));
+    const QRectF shown(canvas.view().worldToScreen(bounds->topLeft()),
+                       canvas.view().worldToScreen(bounds->bottomRight()));
     QVERIFY2(shown.normalized().width() > 0.9 * 800, qPrintable(QString::number(shown.normalized().width())));
   }
 
@@ -304,7 +306,8 @@ class MapCanvasTest : public QObject {
     MapCanvas canvas;
     canvas.resize(400, 300);
     std::vector<TagMarker> tags;
-    for (int i = 0; i < 6; ++i) tags.push_back({QStringLiteral("T%1").arg(i), QStringLiteral("Shelf %1").arg(i), 0.01 * i, 0.0});
+    for (int i = 0; i < 6; ++i)
+      tags.push_back({QStringLiteral("T%1").arg(i), QStringLiteral("Shelf %1").arg(i), 0.01 * i, 0.0});
     tags.push_back({"FAR", "Door", 30.0, 20.0});
     canvas.setTagMarkers(tags);
     canvas.fitToContent();

@@ -89,7 +89,8 @@ void TagPanel::deleteSelected() {
   if (rows.isEmpty()) return;
   const QString id = m_model.tagIdAt(rows.front().row());
   if (!m_model.deleteTag(id)) {
-    emit message(int(LogLevel::Info), tr("Tag %1 was read by the reader: it stays on the map (only a name can be deleted)").arg(id));
+    emit message(int(LogLevel::Info),
+                 tr("Tag %1 was read by the reader: it stays on the map (only a name can be deleted)").arg(id));
   }
 }
 

@@ -41,7 +41,8 @@ render::PathPlotOptions closurePlotOptions(const cli::ClosureResult& result, con
 
 QString closureSummary(const cli::ClosureResult& r) {
   QStringList lines;
-  lines << ClosureText::tr("readings %1").arg(r.readings) << ClosureText::tr("cycle closure error %1 mm").arg(mm(r.closure_error_m))
+  lines << ClosureText::tr("readings %1").arg(r.readings)
+        << ClosureText::tr("cycle closure error %1 mm").arg(mm(r.closure_error_m))
         << ClosureText::tr("forward loop gap %1 mm").arg(mm(r.forward_loop_gap_m));
   if (r.forward_ate) lines << ateLine(ClosureText::tr("forward"), *r.forward_ate);
   if (r.backward_ate) lines << ateLine(ClosureText::tr("backward"), *r.backward_ate);
@@ -51,7 +52,9 @@ QString closureSummary(const cli::ClosureResult& r) {
                        .arg(c->accepted)
                        .arg(c->consistent);
     if (c->truth_checked > 0) {
-      line += ClosureText::tr(", %1 of %2 correct against ground truth (within 0.10 m, 2°)").arg(c->truth_correct).arg(c->truth_checked);
+      line += ClosureText::tr(", %1 of %2 correct against ground truth (within 0.10 m, 2°)")
+                  .arg(c->truth_correct)
+                  .arg(c->truth_checked);
     }
     lines << line;
   }

@@ -22,8 +22,10 @@ int main(int argc, char** argv) {
   const QString language =
       slamr::effectiveLanguage(settings.value(QLatin1String(slamr::kLanguageKey)).toString(), QLocale::system().name());
   if (!slamr::installTranslations(app, language).qt && language != QLatin1String("en"))
-    qWarning("Qt's own translations (qtbase_%s.qm) are not installed: standard buttons stay in English "
-             "(Debian: qt6-translations-l10n)", qPrintable(language));
+    qWarning(
+        "Qt's own translations (qtbase_%s.qm) are not installed: standard buttons stay in English "
+        "(Debian: qt6-translations-l10n)",
+        qPrintable(language));
   slamr::registerRuntimeMetaTypes();
 
   QCommandLineParser parser;

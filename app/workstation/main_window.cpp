@@ -305,11 +305,14 @@ void MainWindow::connectDevices() {
   });
   // A simulated room is a few metres wide in a 20 m grid: Fit frames the known cells, so once the first map
   // with any is drawn the view fits the room and keeps fitting as it grows (the first map is often empty).
-  connect(m_host->worker(), &SlamWorker::mapUpdated, this, [this] {
-    if (!m_zoom_on_next_map || !m_canvas->contentBounds()) return;
-    m_zoom_on_next_map = false;
-    m_canvas->fitToContent();
-  }, Qt::QueuedConnection);
+  connect(
+      m_host->worker(), &SlamWorker::mapUpdated, this,
+      [this] {
+        if (!m_zoom_on_next_map || !m_canvas->contentBounds()) return;
+        m_zoom_on_next_map = false;
+        m_canvas->fitToContent();
+      },
+      Qt::QueuedConnection);
   connect(m_devices, &DeviceController::simulationStarted, this, [this](const QString& world) {
     m_zoom_on_next_map = true;
     m_status->setSessionState(tr("simulating %1").arg(world));

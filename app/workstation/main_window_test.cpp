@@ -232,7 +232,8 @@ class MainWindowTest : public QObject {
       else bar->findChild<QAction*>("replayPlayPause")->trigger();  // again from the start
       QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
       QTRY_VERIFY_WITH_TIMEOUT(std::abs(bar->position_s() - 23.9) < 1e-6, 20000);
-      QTRY_VERIFY2_WITH_TIMEOUT(status->poseText().startsWith(QLatin1String("t 23.9 s")), qPrintable(status->poseText()), 20000);
+      QTRY_VERIFY2_WITH_TIMEOUT(status->poseText().startsWith(QLatin1String("t 23.9 s")),
+                                qPrintable(status->poseText()), 20000);
     }
   }
 
@@ -249,11 +250,13 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(bar->position_s() > 0.0, 20000);
     bar->findChild<QAction*>("replayPlayPause")->trigger();
     QVERIFY(bar->isPaused());
-    QTRY_VERIFY2_WITH_TIMEOUT(status->sessionText().startsWith(QLatin1String("paused at")), qPrintable(status->sessionText()), 5000);
+    QTRY_VERIFY2_WITH_TIMEOUT(status->sessionText().startsWith(QLatin1String("paused at")),
+                              qPrintable(status->sessionText()), 5000);
     QTest::qWait(300);  // no progress report brings "replaying" back while paused
     QVERIFY2(status->sessionText().startsWith(QLatin1String("paused at")), qPrintable(status->sessionText()));
     bar->findChild<QAction*>("replayPlayPause")->trigger();
-    QTRY_VERIFY2_WITH_TIMEOUT(status->sessionText().startsWith(QLatin1String("replaying")), qPrintable(status->sessionText()), 5000);
+    QTRY_VERIFY2_WITH_TIMEOUT(status->sessionText().startsWith(QLatin1String("replaying")),
+                              qPrintable(status->sessionText()), 5000);
   }
 
   // Issue 19: a speed chosen after the end is kept for the next Play and starts nothing by itself.

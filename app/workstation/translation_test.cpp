@@ -49,7 +49,8 @@ class TranslationTest : public QObject {
     QTranslator spanish;
     QVERIFY(spanish.load(QStringLiteral(SLAMR_QM_DIR "/slamr_es.qm")));
     QCoreApplication::installTranslator(&spanish);
-    QCOMPARE(devices::DeviceDriver::tr("%1: opened %2").arg("laser", "/dev/pts/3"), QStringLiteral("laser: /dev/pts/3 abierto"));
+    QCOMPARE(devices::DeviceDriver::tr("%1: opened %2").arg("laser", "/dev/pts/3"),
+             QStringLiteral("laser: /dev/pts/3 abierto"));
     QCOMPARE(devices::PioneerDriver::tr("the robot controller was reset"),
              QStringLiteral("el controlador del robot se reinició"));
     QCoreApplication::removeTranslator(&spanish);

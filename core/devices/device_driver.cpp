@@ -122,9 +122,7 @@ void DeviceDriver::fail(const QString& reason) {
   if (m_running) m_retry_timer->start(msFromSeconds(m_link.retry_period_s));
 }
 
-void DeviceDriver::onSilence() {
-  fail(tr("no data from %1 for %2 s").arg(m_link.port).arg(m_link.silence_timeout_s));
-}
+void DeviceDriver::onSilence() { fail(tr("no data from %1 for %2 s").arg(m_link.port).arg(m_link.silence_timeout_s)); }
 
 void DeviceDriver::kickWatchdog() {
   if (m_port->isOpen() && m_link.silence_timeout_s > 0.0)

@@ -162,8 +162,7 @@ void HokuyoDriver::onHandshakeReply(const scip2::Reply& reply) {
     case Step::Status:
       if (auto s = scip2::parseStatusInfo(reply)) {
         m_status = *s;
-        if (!m_status.healthy())
-          emit logMessage(tr("laser reports: %1").arg(qs(m_status.sensor_state)));
+        if (!m_status.healthy()) emit logMessage(tr("laser reports: %1").arg(qs(m_status.sensor_state)));
       }
       return send(Step::LaserOn);
     case Step::LaserOn:

@@ -25,8 +25,13 @@ void setIdentity() {  // static: valid before and across the two application obj
 
 void translate(QCoreApplication& app) {
   QSettings settings;
-  slamr::installTranslations(
-      app, slamr::effectiveLanguage(settings.value(QLatin1String(slamr::kLanguageKey)).toString(), QLocale::system().name()));
+  const QString language =
+      slamr::effectiveLanguage(settings.value(QLatin1String(slamr::kLanguageKey)).toString(), QLocale::system().name());
+  if (!slamr::installTranslations(app, language).qt && language != QLatin1String("en"))
+    qWarning(
+        "Qt's own translations (qtbase_%s.qm) are not installed: standard buttons stay in English "
+        "(Debian: qt6-translations-l10n)",
+        qPrintable(language));
 }
 
 // --help and --version are answered without a display (a QApplication would abort without one).

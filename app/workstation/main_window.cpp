@@ -260,13 +260,14 @@ void MainWindow::connectWorker() {
   connect(m_replay, &ReplayController::started, this, [this](const QString& path) {
     m_canvas->clear();
     m_status->resetRun();
+    m_status->setReplayPaused(m_replay->isPaused());
     m_reported_drops = 0;
     m_status->setSessionState(tr("replaying %1").arg(QFileInfo(path).fileName()));
     log(int(LogLevel::Info), tr("Replaying %1").arg(path));
   });
-  connect(m_replay, &ReplayController::progressChanged, this, [this](double fraction) {
-    m_status->setSessionState(tr("replaying %1%").arg(qRound(fraction * 100.0)));
-  });
+  connect(m_replay, &ReplayController::progressChanged, m_status, &StatusBarController::setReplayProgress);
+  connect(m_replay, &ReplayController::pausedChanged, m_status, &StatusBarController::setReplayPaused);
+  connect(m_replay, &ReplayController::originKnown, m_status, &StatusBarController::setTimeOrigin);
   connect(m_replay, &ReplayController::finished, this, [this](const QString& path, quint64 n, bool cancelled) {
     const QString name = QFileInfo(path).fileName();
     m_status->setSessionState(cancelled ? tr("replay of %1 stopped").arg(name) : tr("replayed %1").arg(name));
@@ -288,15 +289,16 @@ void MainWindow::connectDevices() {
     m_status->resetRun();
     m_reported_drops = 0;
   });
-  // A simulated room is a few metres wide in a 20 m grid: once its first map is drawn, follow the
-  // robot at a closer zoom. Connected after the canvas' own setMap so the fit happens first.
-  connect(&m_app->worker(), &SlamWorker::mapUpdated, this, [this] {
-    if (!m_zoom_on_next_map) return;
-    m_zoom_on_next_map = false;
-    m_canvas->fitToContent();
-    for (int step = 0; step < 5; ++step) m_canvas->zoomIn();
-    m_canvas->setFollowRobot(true);
-  }, Qt::QueuedConnection);
+  // A simulated room is a few metres wide in a 20 m grid: Fit frames the known cells, so once the first map
+  // with any is drawn the view fits the room and keeps fitting as it grows (the first map is often empty).
+  connect(
+      &m_app->worker(), &SlamWorker::mapUpdated, this,
+      [this] {
+        if (!m_zoom_on_next_map || !m_canvas->contentBounds()) return;
+        m_zoom_on_next_map = false;
+        m_canvas->fitToContent();
+      },
+      Qt::QueuedConnection);
   connect(m_devices, &DeviceController::simulationStarted, this, [this](const QString& world) {
     m_zoom_on_next_map = true;
     m_status->setSessionState(tr("simulating %1").arg(world));
@@ -400,7 +402,14 @@ void MainWindow::stopDevices() {
   m_status->setSessionState(tr("devices disconnected"));
 }
 
+// A log is a new document: a file that is no log changes nothing; otherwise unsaved changes are asked
+// about, then a new session starts (the old session's tags and map go with it) and the log replays into it.
 void MainWindow::openLog(const QString& path) {
+  if (!m_replay->checkLog(path)) {
+    statusBar()->showMessage(tr("Could not open %1 (see the log)").arg(path), 5000);
+    return;
+  }
+  if (!m_session->newSession()) return;
   m_session->yieldWorker();
   if (!m_replay->open(path, m_app->slamOptions(), m_replay_speed)) {
     statusBar()->showMessage(tr("Could not open %1 (see the log)").arg(path), 5000);

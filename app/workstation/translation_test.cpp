@@ -1,0 +1,73 @@
+// The workstation in Spanish: Evaluate ▸ Cycle-closure test's plot heading, legend and numbers and the device
+// drivers' log lines go through tr() and read in Spanish, and every tr() text has its Spanish translation.
+#include <QCoreApplication>
+#include <QFile>
+#include <QTest>
+#include <QTranslator>
+
+#include "app/workstation/closure_text.h"
+#include "core/devices/device_driver.h"
+#include "core/devices/pioneer_driver.h"
+
+namespace slamr {
+
+class TranslationTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void englishByDefault() {
+    cli::ClosureResult result;
+    result.readings = 12;
+    result.closure_error_m = 0.0123;
+    QVERIFY(closureSummary(result).contains(QLatin1String("cycle closure error 12.30 mm")));
+    const render::PathPlotOptions plot = closurePlotOptions(result, QStringLiteral("run.clf"));
+    QCOMPARE(QString::fromStdString(plot.title), QStringLiteral("run.clf: cycle closure 12.30 mm over 12 readings"));
+    QCOMPARE(plot.solid_label, std::string("forward"));
+  }
+
+  // Issue 19: the closure report and plot captions stayed English in a Spanish workstation.
+  void spanishReportAndCaptions() {
+    QTranslator spanish;
+    QVERIFY2(spanish.load(QStringLiteral(SLAMR_QM_DIR "/slamr_es.qm")), SLAMR_QM_DIR "/slamr_es.qm");
+    QCoreApplication::installTranslator(&spanish);
+    cli::ClosureResult result;
+    result.readings = 12;
+    result.closure_error_m = 0.0123;
+    result.forward_ate = AbsoluteTrajectoryError{};
+    const QString summary = closureSummary(result);
+    QVERIFY2(summary.contains(QStringLiteral("error de cierre del ciclo 12.30 mm")), qPrintable(summary));
+    QVERIFY2(summary.contains(QStringLiteral("ATE ida")), qPrintable(summary));
+    const render::PathPlotOptions plot = closurePlotOptions(result, QStringLiteral("run.clf"));
+    QCOMPARE(QString::fromStdString(plot.solid_label), QStringLiteral("ida"));
+    QCOMPARE(QString::fromStdString(plot.dotted_label), QStringLiteral("vuelta (reproducción invertida)"));
+    QVERIFY(QString::fromStdString(plot.title).contains(QStringLiteral("cierre del ciclo")));
+    QCoreApplication::removeTranslator(&spanish);
+  }
+
+  // Issue 19: the device log lines stayed English. The drivers' tr() context is their class, namespaces included.
+  void spanishDeviceLogLines() {
+    QTranslator spanish;
+    QVERIFY(spanish.load(QStringLiteral(SLAMR_QM_DIR "/slamr_es.qm")));
+    QCoreApplication::installTranslator(&spanish);
+    QCOMPARE(devices::DeviceDriver::tr("%1: opened %2").arg("laser", "/dev/pts/3"),
+             QStringLiteral("laser: /dev/pts/3 abierto"));
+    QCOMPARE(devices::PioneerDriver::tr("the robot controller was reset"),
+             QStringLiteral("el controlador del robot se reinició"));
+    QCoreApplication::removeTranslator(&spanish);
+    QCOMPARE(devices::DeviceDriver::tr("%1: opened %2"), QStringLiteral("%1: opened %2"));  // English without it
+  }
+
+  // lupdate (target update_translations) adds new tr() texts as unfinished: none may stay so in Spanish.
+  void everySpanishTextIsTranslated() {
+    QFile ts(QStringLiteral(SLAMR_SOURCE_DIR "/translations/slamr_es.ts"));
+    QVERIFY(ts.open(QIODevice::ReadOnly));
+    const QByteArray text = ts.readAll();
+    QVERIFY(text.contains("<TS version"));
+    QCOMPARE(text.count("type=\"unfinished\""), qsizetype(0));
+  }
+};
+
+}  // namespace slamr
+
+QTEST_GUILESS_MAIN(slamr::TranslationTest)
+#include "translation_test.moc"

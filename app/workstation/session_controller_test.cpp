@@ -216,7 +216,7 @@ class SessionControllerTest : public QObject {
     }
     SessionRig rig(dir.filePath("live"), answers.prompts());
     QVERIFY(rig.sessions->start());
-    QSignalSpy checked(rig.sessions.get(), &SessionController::rebuildChecked);
+    QSignalSpy checked(rig.sessions, &SessionController::rebuildChecked);
     QVERIFY(openAndWait(*rig.sessions, path));
     QVERIFY(checked.wait(60000));
     QCOMPARE(checked.at(0).at(0).toBool(), false);
@@ -245,7 +245,7 @@ class SessionControllerTest : public QObject {
     }
     SessionRig rig(dir.filePath("live2"), answers.prompts());
     QVERIFY(rig.sessions->start());
-    QSignalSpy checked(rig.sessions.get(), &SessionController::rebuildChecked);
+    QSignalSpy checked(rig.sessions, &SessionController::rebuildChecked);
     QVERIFY(openAndWait(*rig.sessions, saved));
     QVERIFY(checked.wait(60000));
     QVERIFY2(checked.at(0).at(0).toBool(), qPrintable(QString::number(checked.at(0).at(1).toDouble())));

@@ -1,8 +1,8 @@
 // Load test of the workstation's live pipeline (issue 7): `slamr sim` at k x real time drives the real
 // drivers over pseudo-terminals into the SLAM worker and the session recorder, through the Workstation the window
-// uses (without the window), for a stretch of simulated time. Every few seconds it prints the worker's queue depth, the measurements dropped, the scans processed and
-// this process' resident memory, so a reader can see that the queue stays bounded, drops are counted, and memory
-// stays flat. Not a test: the numbers go to BENCHMARKS.md.
+// uses (without the window), for a stretch of simulated time. Every few seconds it prints the worker's queue depth, the
+// measurements dropped, the scans processed and this process' resident memory, so a reader can see that the queue stays
+// bounded, drops are counted, and memory stays flat. Not a test: the numbers go to BENCHMARKS.md.
 //   pipeline_load [--world NAME] [--speed K] [--sim-minutes M] [--laps N] [--csv FILE]
 #include <QApplication>
 #include <QCommandLineParser>
@@ -94,12 +94,14 @@ int main(int argc, char** argv) {
   double first_time_s = -1.0;  // the measurements' own (simulated) clock, from the first processed one
   std::size_t max_queued = 0;
   double max_rss_mb = 0.0;
-  QObject::connect(worker, &slamr::SlamWorker::statsUpdated, &app,
-                   [&](slamr::WorkerStats stats) {
-                     latest = stats;
-                     if (first_time_s < 0.0 && stats.last_time_s > 0.0) first_time_s = stats.last_time_s;
-                     max_queued = std::max(max_queued, stats.queued);
-                   }, Qt::QueuedConnection);
+  QObject::connect(
+      worker, &slamr::SlamWorker::statsUpdated, &app,
+      [&](slamr::WorkerStats stats) {
+        latest = stats;
+        if (first_time_s < 0.0 && stats.last_time_s > 0.0) first_time_s = stats.last_time_s;
+        max_queued = std::max(max_queued, stats.queued);
+      },
+      Qt::QueuedConnection);
   workstation.start();
 
   FILE* csv = nullptr;

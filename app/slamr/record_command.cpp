@@ -196,16 +196,19 @@ class Recorder {
     // The measurements come queued from the drivers on the device thread, in the order they were emitted.
     constexpr auto queued = Qt::QueuedConnection;
     if (m_hub->laser()) {
-      QObject::connect(m_hub->laser(), &devices::HokuyoDriver::scanReceived, &m_context,
-                       [this](const LaserScan& s) { onScan(s); }, queued);
+      QObject::connect(
+          m_hub->laser(), &devices::HokuyoDriver::scanReceived, &m_context, [this](const LaserScan& s) { onScan(s); },
+          queued);
     }
     if (m_hub->base()) {
-      QObject::connect(m_hub->base(), &devices::PioneerDriver::odometryReceived, &m_context,
-                       [this](const OdometryReading& o) { onOdometry(o); }, queued);
+      QObject::connect(
+          m_hub->base(), &devices::PioneerDriver::odometryReceived, &m_context,
+          [this](const OdometryReading& o) { onOdometry(o); }, queued);
     }
     if (m_hub->rfid()) {
-      QObject::connect(m_hub->rfid(), &devices::Id12Driver::tagRead, &m_context,
-                       [this](const TagRead& t) { m_pairing.push(t); }, queued);
+      QObject::connect(
+          m_hub->rfid(), &devices::Id12Driver::tagRead, &m_context, [this](const TagRead& t) { m_pairing.push(t); },
+          queued);
     }
     QObject::connect(m_hub.get(), &devices::DeviceHub::deviceStateChanged, &m_context,
                      [this](const QString& device, devices::DeviceState state) { onState(device, state); });

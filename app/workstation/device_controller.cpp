@@ -112,9 +112,12 @@ void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
   feedWorkerFromHub(hub, m_worker, m_tap);
   // Only the base's velocity comes to this thread (for the teleop pad); scans and tag reads stay on the device thread.
   if (devices::PioneerDriver* base = hub.base()) {
-    connect(base, &devices::PioneerDriver::odometryReceived, this, [this](const OdometryReading& reading) {
-      emit measuredVelocity(reading.linear_velocity_mps, reading.angular_velocity_radps);
-    }, Qt::QueuedConnection);
+    connect(
+        base, &devices::PioneerDriver::odometryReceived, this,
+        [this](const OdometryReading& reading) {
+          emit measuredVelocity(reading.linear_velocity_mps, reading.angular_velocity_radps);
+        },
+        Qt::QueuedConnection);
   }
   connect(&hub, &devices::DeviceHub::deviceStateChanged, this, [this, role](const QString&, devices::DeviceState state) {
     DeviceStatus status = m_status[index(role)];

@@ -34,7 +34,7 @@ class ExportController : public QObject {
   ~ExportController() override;  // waits for a running export
 
   void connectWorker(SlamWorker& worker);  // queued: the worker lives on its own thread
-  void setWindow(QWidget* window);          // parents the dialogs from now on (null: none)
+  void setWindow(QWidget* window);         // parents the dialogs from now on (null: none)
   void addMenu(QMenu& file_menu);          // an "Export" submenu
 
   // Without dialogs (tests, scripts): start writing and return true, or false (with a message) when there is

@@ -69,8 +69,8 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
   m_devices->addPanel(*m_device_panels[1], DeviceRole::Rfid);
   m_devices->addPanel(*m_device_panels[2], DeviceRole::Base);
   m_devices->attachTeleop(*m_teleop);
-  m_tag_canvas = new TagCanvasController(*m_tags, *m_tag_panel->view()->selectionModel(), *m_canvas,
-                                         m_tag_panel->view(), this);
+  m_tag_canvas =
+      new TagCanvasController(*m_tags, *m_tag_panel->view()->selectionModel(), *m_canvas, m_tag_panel->view(), this);
   connectWorker();
   connectDevices();
   connectReplayBar();

@@ -286,12 +286,15 @@ class SessionControllerTest : public QObject {
     QCOMPARE(answers.errors.size(), 1);
     for (int i = 200; i < 300; ++i) rig.feed(stream[i]);  // recording goes on
     bool saving_when_delivered = false;
-    QMetaObject::invokeMethod(rig.sessions, [&] {
-      saving_when_delivered = rig.sessions->isSaving();
-      std::lock_guard lock(mutex);
-      gui_delivered = true;
-      released.notify_all();
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        rig.sessions,
+        [&] {
+          saving_when_delivered = rig.sessions->isSaving();
+          std::lock_guard lock(mutex);
+          gui_delivered = true;
+          released.notify_all();
+        },
+        Qt::QueuedConnection);
     QVERIFY(finished.wait(60000));
     QVERIFY(saving_when_delivered);
     QCOMPARE(finished.count(), 1);

@@ -28,7 +28,7 @@ struct SessionRig {
   // Into the session (as the devices' tap does) and into the worker.
   void feed(const Measurement& measurement);
 
-  QSettings settings;  // beside the autosave folder; written only if a test exports
+  QSettings settings;                // beside the autosave folder; written only if a test exports
   std::unique_ptr<Workstation> app;  // its worker is started, its session is not (the tests start it)
   // Borrowed from app.
   SlamWorkerHost* host = nullptr;

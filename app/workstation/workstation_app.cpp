@@ -53,9 +53,10 @@ LogSink Workstation::logSink() {
   return [self](LogLevel level, const std::string& text) {
     if (!self) return;
     // Queued with this object as context: a line still posted when it goes is dropped with it.
-    QMetaObject::invokeMethod(self.data(), [self, level, line = QString::fromStdString(text)] {
-      emit self->message(static_cast<int>(level), line);
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        self.data(),
+        [self, level, line = QString::fromStdString(text)] { emit self->message(static_cast<int>(level), line); },
+        Qt::QueuedConnection);
   };
 }
 
@@ -73,9 +74,12 @@ SlamWorker& Workstation::worker() const { return *m_host->worker(); }
 
 void Workstation::connectControllers() {
   // Tags the estimator saw join the table (names the user gave are kept).
-  connect(&worker(), &SlamWorker::landmarksUpdated, m_tags, [this](LandmarksPtr landmarks) {
-    if (landmarks) m_tags->mergeLandmarks(*landmarks);
-  }, Qt::QueuedConnection);
+  connect(
+      &worker(), &SlamWorker::landmarksUpdated, m_tags,
+      [this](LandmarksPtr landmarks) {
+        if (landmarks) m_tags->mergeLandmarks(*landmarks);
+      },
+      Qt::QueuedConnection);
   m_export->connectWorker(worker());
   // Evaluate ▸ Cycle-closure test re-runs what was last fed to the worker: a replayed log, an opened session.
   connect(m_replay, &ReplayController::started, m_evaluate,
@@ -113,14 +117,16 @@ void Workstation::startSimulation(const SimulationRequest& request) {
     return;
   }
   if (named > 0) {
-    emit message(static_cast<int>(LogLevel::Info), tr("%1 tag name(s) suggested by world %2").arg(named).arg(request.world));
+    emit message(static_cast<int>(LogLevel::Info),
+                 tr("%1 tag name(s) suggested by world %2").arg(named).arg(request.world));
   }
   // Evaluate scores this very run: its live recording against the simulator's truth of it.
   SimulationRequest with_truth = request;
   with_truth.ground_truth_path = m_session->livePath() + QStringLiteral(".truth.txt");
   m_evaluate->setSource(request.drive.isEmpty()
                             ? ClosureSource{}
-                            : ClosureSource::simulation(m_session->livePath().toStdString(), request.world.toStdString(),
+                            : ClosureSource::simulation(m_session->livePath().toStdString(),
+                                                        request.world.toStdString(),
                                                         with_truth.ground_truth_path.toStdString()));
   m_devices->startSimulation(with_truth);
 }

@@ -38,8 +38,7 @@ class Workstation : public QObject {
  public:
   // `settings` (Export's last folder and picture options) must outlive it; `prompts` are the session's questions
   // to the user (the window's dialogs, a test's answers, or none).
-  Workstation(QSettings& settings, SessionPrompts prompts, WorkstationOptions options = {},
-              QObject* parent = nullptr);
+  Workstation(QSettings& settings, SessionPrompts prompts, WorkstationOptions options = {}, QObject* parent = nullptr);
   ~Workstation() override;  // stops what feeds the worker (replay, devices, rebuild) before the worker
 
   // The worker's thread, then the first, empty live session. Call once, after connecting to the signals.

@@ -367,8 +367,10 @@ class DriversTest : public QObject {
     QVERIFY(hub.rfid() == nullptr);
     // Measurements come from the drivers themselves (the hub does not copy them to this thread), queued here.
     int scans = 0, odometry = 0;
-    connect(hub.laser(), &HokuyoDriver::scanReceived, this, [&scans] { ++scans; }, Qt::QueuedConnection);
-    connect(hub.base(), &PioneerDriver::odometryReceived, this, [&odometry] { ++odometry; }, Qt::QueuedConnection);
+    connect(
+        hub.laser(), &HokuyoDriver::scanReceived, this, [&scans] { ++scans; }, Qt::QueuedConnection);
+    connect(
+        hub.base(), &PioneerDriver::odometryReceived, this, [&odometry] { ++odometry; }, Qt::QueuedConnection);
     QCOMPARE(DeviceHub::staticMetaObject.indexOfSignal("scanReceived(slamr::LaserScan)"), -1);
     QSignalSpy states(&hub, &DeviceHub::deviceStateChanged);
     QStringList log;

@@ -85,7 +85,8 @@ void SlamWorker::resetAndWait(const SlamOptions& options) {
     reset(options);
     return;
   }
-  QMetaObject::invokeMethod(this, [this, options] { reset(options); }, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(
+      this, [this, options] { reset(options); }, Qt::BlockingQueuedConnection);
 }
 
 void SlamWorker::flush() {

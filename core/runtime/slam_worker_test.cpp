@@ -174,8 +174,7 @@ class SlamWorkerTest : public QObject {
   // by a reset still queued behind it (which is what a plain queued reset does).
   void resetAndWaitKeepsWhatIsSubmittedAfterIt() {
     FakeEstimator::Shared shared;
-    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); },
-                        SlamOptions{});
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); }, SlamOptions{});
     host.start();
     for (int i = 0; i < 3; ++i) host.worker()->addScan(scanAt(i));
     QTRY_COMPARE_WITH_TIMEOUT(host.worker()->stats().scans, std::uint64_t{3}, 10000);

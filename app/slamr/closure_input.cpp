@@ -4,7 +4,6 @@
 
 #include "core/io/carmen_reader.h"
 #include "core/io/text_parse.h"
-#include "core/slam/odometry_track.h"
 #include "core/sim/sim_recording.h"
 #include "core/sim/world_catalog.h"
 #include "core/sim/world_parser.h"
@@ -62,13 +61,7 @@ Result<void> attachWorldTags(ClosureInput& input, const std::string& world_arg, 
 }
 
 Result<void> attachGroundTruth(ClosureInput& input, const std::vector<TimedPose>& truth, bool by_sensor_time) {
-  OdometryTrack track({.max_extrapolation_s = 0.2, .keep_s = 1e12});
-  for (const TimedPose& t : truth) {
-    OdometryReading r;
-    r.time_s = t.time_s;
-    r.pose = t.pose;
-    track.add(t.time_s, r);
-  }
+  const OdometryTrack track = truthTrack(truth);
   input.true_path.clear();
   for (const Measurement& m : input.measurements) {
     const auto* scan = std::get_if<LaserScan>(&m);

@@ -10,6 +10,7 @@
 #include "core/common/result.h"
 #include "core/sim/drive_script.h"
 #include "core/sim/world.h"
+#include "core/slam/odometry_track.h"
 #include "core/sim/noise_profile.h"
 
 namespace slamr::cli {
@@ -33,6 +34,20 @@ Result<ClosureInput> loggedClosureInput(const std::string& path, const LogSink& 
 // truth `slamr sim --ground-truth` writes), else at its time_s (a truth file on the log's own clock, as `slamr live`
 // writes). Fails, saying which scan, when a scan lies outside the truth.
 Result<void> attachGroundTruth(ClosureInput& input, const std::vector<TimedPose>& truth, bool by_sensor_time);
+
+// Ground-truth samples (anything with time_s and pose: TimedPose, the simulator's GroundTruthSample) as a track
+// that interpolates between them, and carries the nearest one up to 0.2 s past either end.
+template <typename Samples>
+OdometryTrack truthTrack(const Samples& truth) {
+  OdometryTrack track({.max_extrapolation_s = 0.2, .keep_s = 1e12});
+  for (const auto& t : truth) {
+    OdometryReading r;
+    r.time_s = t.time_s;
+    r.pose = t.pose;
+    track.add(t.time_s, r);
+  }
+  return track;
+}
 // The world's tagged objects as the true tag positions (and their labels into names when given).
 Result<void> attachWorldTags(ClosureInput& input, const std::string& world_arg, TagNames* names = nullptr);
 

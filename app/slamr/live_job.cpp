@@ -21,7 +21,6 @@
 #include "core/sim/emulators/sim_device_server.h"
 #include "core/slam/estimator_factory.h"
 #include "core/slam/measurement_pairing.h"
-#include "core/slam/odometry_track.h"
 
 namespace slamr::cli {
 
@@ -76,13 +75,7 @@ std::vector<TimedPose> groundTruthFor(const std::vector<TimedPose>& trajectory, 
   std::map<double, double> sensor_by_time;
   for (const Measurement& m : recorded)
     if (const auto* s = std::get_if<LaserScan>(&m)) sensor_by_time[s->time_s] = s->sensor_time_s;
-  OdometryTrack track({.max_extrapolation_s = 0.2, .keep_s = 1e9});
-  for (const auto& t : truth) {
-    OdometryReading r;
-    r.time_s = t.time_s;
-    r.pose = t.pose;
-    track.add(t.time_s, r);
-  }
+  const OdometryTrack track = truthTrack(truth);
   std::vector<TimedPose> out;
   std::optional<Pose2D> frame;
   for (const TimedPose& p : trajectory) {

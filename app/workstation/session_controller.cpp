@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "app/workstation/export_jobs.h"
 #include "app/workstation/session_recorder.h"
 #include "core/io/session/session_reader.h"
 #include "core/io/session/session_save_as.h"
@@ -47,13 +48,6 @@ std::vector<TagEntry> tagEntries(const std::vector<TagRecord>& records) {
                        r.y_m, r.reads, r.last_seen_s});
   }
   return entries;
-}
-
-std::vector<TimedPose> timedPoses(const std::vector<TrajectoryPoint>& points) {
-  std::vector<TimedPose> poses;
-  poses.reserve(points.size());
-  for (const TrajectoryPoint& p : points) poses.push_back({p.time_s, p.pose});
-  return poses;
 }
 
 TrajectoryPtr trajectoryPoints(const std::vector<TimedPose>& poses) {
@@ -580,7 +574,7 @@ void SessionController::writeSnapshots() {
     if (map)
       if (auto written = writer->setMap(*map); !written) logTo(log, LogLevel::Error, written.error().message);
     if (trajectory)
-      if (auto written = writer->setTrajectory(timedPoses(*trajectory)); !written)
+      if (auto written = writer->setTrajectory(timedPosesOf(*trajectory)); !written)
         logTo(log, LogLevel::Error, written.error().message);
   });
 }

@@ -12,6 +12,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SlamrWarnings)
 include(SlamrTesting)
+include(SlamrQtPch)
 include(GNUInstallDirs)
 
 # The version is written once, in project(VERSION); the binaries read it from this generated header.

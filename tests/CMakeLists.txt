@@ -29,7 +29,9 @@ set_tests_properties(format_changed_lines format_check_detects_offences PROPERTI
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
-if(TARGET slamr AND TARGET slamr-workstation)
+# The package test builds and installs a .deb: a sanitizer build has nothing to add to it (CMakePresets.json).
+option(SLAMR_PACKAGE_TEST "Test the Debian package in a clean root (needs mmdebstrap, else skips)" ON)
+if(TARGET slamr AND TARGET slamr-workstation AND SLAMR_PACKAGE_TEST)
   add_subdirectory(package)
 endif()
 

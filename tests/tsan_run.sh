@@ -11,7 +11,8 @@ build=$root/build-tsan
 logs=$build/tsan-logs
 
 # Test binary and the QtTest functions / gtest filter to run (empty: all of them).
-# devices_sim_test runs whole: about 10 minutes under TSan for its recordings (docs/hardening.md).
+# devices_sim_test runs whole: about 10 minutes under TSan for its recordings at their former 2x clock
+# (docs/hardening.md; they now run at 5x).
 tests=(
   "tsan_qt_shim_test|"
   "session_test|"

@@ -16,6 +16,7 @@ add_library(slamr_widgets
   replay_bar.cpp
   tag_panel.cpp)
 set_target_properties(slamr_widgets PROPERTIES AUTOMOC ON)
+slamr_qt_pch(slamr_widgets widgets)
 target_link_libraries(slamr_widgets PUBLIC Qt6::Widgets Qt6::SerialPort slamr_runtime slamr_io PRIVATE slamr_warnings)
 
 slamr_add_qtest(view_transform_test SOURCES view_transform_test.cpp LIBS slamr_widgets)

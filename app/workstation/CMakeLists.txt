@@ -24,6 +24,7 @@ add_library(slamr_workstation_ui STATIC
   app_icon.cpp
   command_line.cpp)
 set_target_properties(slamr_workstation_ui PROPERTIES AUTOMOC ON)
+slamr_qt_pch(slamr_workstation_ui widgets)
 # The window icon, the same SVG the package installs into the icon theme.
 set(slamr_icon_svg ${PROJECT_SOURCE_DIR}/packaging/org.slamr.workstation.svg)
 set_source_files_properties(${slamr_icon_svg} PROPERTIES QT_RESOURCE_ALIAS org.slamr.workstation.svg)

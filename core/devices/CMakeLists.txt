@@ -31,15 +31,21 @@ function(slamr_devices_add_sim_tests devices_dir)
   if(NOT TARGET slamr_sim_emulators OR NOT TARGET slamr_eval OR NOT TARGET slamr_io)
     return()
   endif()
-  slamr_add_qtest(devices_sim_test SOURCES ${devices_dir}/sim_end_to_end_test.cpp
+  slamr_add_qtest(devices_sim_test SPLIT SOURCES ${devices_dir}/sim_end_to_end_test.cpp
                   LIBS slamr_devices slamr_sim_emulators slamr_sim_world slamr_eval slamr_io slamr_slam)
-  # The office-loop recording alone takes ~250 s of wall time on a loaded 2-core machine: QtTest's default
-  # 300 s per test function is too close (it aborted the whole binary once under load 12).
-  set_property(TEST devices_sim_test APPEND PROPERTY ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
   if(TARGET slamr)
     target_compile_definitions(devices_sim_test PRIVATE SLAMR_BINARY="$<TARGET_FILE:slamr>")
     add_dependencies(devices_sim_test slamr)
+    set(record_cases recordThenMapMatchesGroundTruth:empty_square recordThenMapMatchesGroundTruth:square_8_objects
+                     recordThenMapMatchesGroundTruth:semi_rectangular recordThenMapMatchesGroundTruth:office_loop
+                     recordSurvivesEachDeviceUnpluggedAndReplugged recordStopsOnSignalAndSurvivesKill)
   endif()
+  # Case by case: the recordings are real time (scaled), so side by side they take the longest one's time.
+  # QtTest's default 300 s per test function is too close for the office-loop recording on a loaded machine (it
+  # aborted the whole binary once under load 12 at a 2x clock).
+  slamr_split_qtest(devices_sim_test CASES streamsFromTheSimulator readsTagsOnlyNearTheirObjects reconnectsAfterUnplug
+                    decodesEveryIntactFrameUnderOnePercentFaults ${record_cases}
+                    ENVIRONMENT QTEST_FUNCTION_TIMEOUT=900000)
 endfunction()
 cmake_language(EVAL CODE
   "cmake_language(DEFER DIRECTORY \"${PROJECT_SOURCE_DIR}\" CALL slamr_devices_add_sim_tests \"${CMAKE_CURRENT_SOURCE_DIR}\")")

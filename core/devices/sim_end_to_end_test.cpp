@@ -33,9 +33,13 @@ using namespace slamr::devices;
 namespace {
 
 constexpr double kTimeScale = 4.0;
-// Recording stamps arrival times: a scaled clock multiplies the host's scheduling jitter, so the
-// recording is made closer to real time.
-constexpr double kRecordTimeScale = 2.0;
+// The recorder stamps each measurement with its device's own clock (core/devices/device_time_filter.h), so a
+// faster clock no longer multiplies the host's scheduling jitter into the log; 5x keeps the drive follower's
+// steering, which runs on arrival, well inside its loop rate.
+constexpr double kRecordTimeScale = 5.0;
+// The unplug test's length is set by its own waits (each device out for a second, then back): its drive must
+// still be under way at the end, which at 5x the square's lap is not.
+constexpr double kUnplugTimeScale = 2.0;
 
 LinkOptions link(const std::filesystem::path& path, double silence_s) {
   LinkOptions l;
@@ -476,7 +480,7 @@ class SimEndToEndTest : public QObject {
     const auto odometry_error = bestAlignedError(*odometry_path, truth);
     qInfo("odometry only: ATE mean %.3f m, rms %.3f m, max %.3f m", odometry_error.mean_m, odometry_error.rms_m,
           odometry_error.max_m);
-    // Generous: the recorded times are arrival times, so host load adds its jitter to the comparison.
+    // Generous bounds, set when the log carried arrival times (a 5x recording under load 14 now gives rms 9 mm).
     // The office loop's 90 m of corridors once drifted to rms 0.19-0.34 m against 0.04 m for raw odometry (a match
     // slid along the corridors' weak axis); SLAM must not be worse than its own odometry beyond that jitter.
     QVERIFY(error.rms_m < 0.15);
@@ -498,7 +502,7 @@ class SimEndToEndTest : public QObject {
     auto world = sim::loadWorldByName("square_8_objects");
     QVERIFY(world.has_value());
     sim::SimServerOptions options;
-    options.time_scale = kRecordTimeScale;
+    options.time_scale = kUnplugTimeScale;
     options.symlink_dir = dir.path().toStdString();
     auto server = sim::SimDeviceServer::start(*world, options);
     QVERIFY2(server.has_value(), server ? "" : server.error().message.c_str());
@@ -508,7 +512,7 @@ class SimEndToEndTest : public QObject {
     record.start(QStringLiteral(SLAMR_BINARY),
                  {"record", "--laser", port(sim::SimDevice::Laser), "--rfid", port(sim::SimDevice::Rfid), "--base",
                   port(sim::SimDevice::Base), "-o", log, "--drive", "square_8_objects", "--time-scale",
-                  QString::number(kRecordTimeScale), "--laser-offset", "0.16", "--duration", "120"});
+                  QString::number(kUnplugTimeScale), "--laser-offset", "0.16", "--duration", "120"});
     QVERIFY(record.waitForStarted(5000));
     QByteArray status;  // the recorder's stderr: state changes and log messages
     const auto streamingCount = [&](const char* device) {
@@ -549,7 +553,9 @@ class SimEndToEndTest : public QObject {
     std::set<QByteArray> scan_ranges;
     double last_any = -1.0;
     std::optional<Pose2D> last_odometry;
+    double last_odometry_time_s = 0.0;
     double largest_odometry_step_m = 0.0;
+    double fastest_odometry_mps = 0.0;  // a step over its own time: a jump is fast, a gap while unplugged is not
     std::size_t scans = 0, odometry = 0, tags = 0;
     while (!file.atEnd()) {
       const QByteArray line = file.readLine().trimmed();
@@ -573,17 +579,25 @@ class SimEndToEndTest : public QObject {
       } else if (kind == "ODOM") {
         ++odometry;
         const Pose2D pose{f[1].toDouble(), f[2].toDouble(), f[3].toDouble()};
-        if (last_odometry)
-          largest_odometry_step_m = std::max(largest_odometry_step_m, std::hypot(pose.x_m - last_odometry->x_m, pose.y_m - last_odometry->y_m));
+        if (last_odometry) {
+          const double step_m = std::hypot(pose.x_m - last_odometry->x_m, pose.y_m - last_odometry->y_m);
+          largest_odometry_step_m = std::max(largest_odometry_step_m, step_m);
+          fastest_odometry_mps = std::max(fastest_odometry_mps, step_m / (time_s - last_odometry_time_s));
+        }
         last_odometry = pose;
+        last_odometry_time_s = time_s;
       } else if (kind == "RFID") {
         ++tags;
       }
     }
-    qInfo("unplug/replug recording: %zu scans, %zu odometry, %zu tag reads; largest odometry step %.3f m", scans,
-          odometry, tags, largest_odometry_step_m);
+    qInfo("unplug/replug recording: %zu scans, %zu odometry, %zu tag reads; largest odometry step %.3f m, fastest "
+          "%.2f m/s", scans, odometry, tags, largest_odometry_step_m, fastest_odometry_mps);
     QVERIFY(scans > 50 && odometry > 50);
-    QVERIFY2(largest_odometry_step_m < 0.2, "the odometry jumps at a reconnect");
+    // Before the driver fix the odometry jumped 0.6 m within one SIP at the base's reconnect (6 m/s). The step
+    // across the reconnect itself spans the time the base was away (0.19 m idle, over 0.2 m once under load), so
+    // it is judged by its speed: faster than a P3-AT can drive (1.2 m/s at most, our driver's old assumption) is
+    // a jump.
+    QVERIFY2(fastest_odometry_mps < 1.2, "the odometry jumps at a reconnect");
 
     // The map is kept: the recording maps, and the trajectory matches the ground truth as without unplugs.
     QProcess map;

@@ -590,8 +590,10 @@ class SimEndToEndTest : public QObject {
         ++tags;
       }
     }
-    qInfo("unplug/replug recording: %zu scans, %zu odometry, %zu tag reads; largest odometry step %.3f m, fastest "
-          "%.2f m/s", scans, odometry, tags, largest_odometry_step_m, fastest_odometry_mps);
+    qInfo(
+        "unplug/replug recording: %zu scans, %zu odometry, %zu tag reads; largest odometry step %.3f m, fastest "
+        "%.2f m/s",
+        scans, odometry, tags, largest_odometry_step_m, fastest_odometry_mps);
     QVERIFY(scans > 50 && odometry > 50);
     // Before the driver fix the odometry jumped 0.6 m within one SIP at the base's reconnect (6 m/s). The step
     // across the reconnect itself spans the time the base was away (0.19 m idle, over 0.2 m once under load), so

@@ -19,6 +19,8 @@ add_library(slamr_slam
   measurement_pairing.cpp
   measurement_merge.cpp
   odometry_track.cpp
+  local_trajectory_builder.cpp
+  pose_graph_back_end.cpp
   slam_r_estimator.cpp
   tag_edges.cpp)
 target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings)
@@ -32,12 +34,14 @@ slamr_add_gtest(slam_test
     history_pruning_test.cpp
     input_guard_test.cpp
     loop_closure_report_test.cpp
+    local_trajectory_builder_test.cpp
     loop_closure_test.cpp
     map_update_test.cpp
     object_centre_test.cpp
     occupancy_grid_test.cpp
     odometry_smoothing_test.cpp
     pattern_reusing_solver_test.cpp
+    pose_graph_back_end_test.cpp
     pose_graph_test.cpp
     read_time_motion_test.cpp
     rfid_landmarks_test.cpp

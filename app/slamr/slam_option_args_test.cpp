@@ -17,26 +17,26 @@ TEST(SlamOptionArgs, PoseGraphWeightsReachTheOptions) {
   const auto o = optionsFrom({"--sequential-sigma-xy", "0.03", "--sequential-sigma-heading", "0.01",
                               "--loop-sigma-xy", "0.1", "--loop-sigma-heading", "0.04", "--robust-kernel-width", "5"});
   ASSERT_TRUE(o);
-  EXPECT_DOUBLE_EQ(o->sequential_sigma_xy_m, 0.03);
-  EXPECT_DOUBLE_EQ(o->sequential_sigma_heading_rad, 0.01);
-  EXPECT_DOUBLE_EQ(o->loop_sigma_xy_m, 0.1);
-  EXPECT_DOUBLE_EQ(o->loop_sigma_heading_rad, 0.04);
-  EXPECT_DOUBLE_EQ(o->robust_kernel_width, 5.0);
+  EXPECT_DOUBLE_EQ(o->back_end.sequential_sigma_xy_m, 0.03);
+  EXPECT_DOUBLE_EQ(o->back_end.sequential_sigma_heading_rad, 0.01);
+  EXPECT_DOUBLE_EQ(o->back_end.loop_search.loop_sigma_xy_m, 0.1);
+  EXPECT_DOUBLE_EQ(o->back_end.loop_search.loop_sigma_heading_rad, 0.04);
+  EXPECT_DOUBLE_EQ(o->back_end.robust_kernel_width, 5.0);
 }
 
 TEST(SlamOptionArgs, WithoutFlagsTheDefaultsStand) {
   const auto o = optionsFrom({});
   ASSERT_TRUE(o);
   const SlamOptions defaults;
-  EXPECT_EQ(o->sequential_sigma_xy_m, defaults.sequential_sigma_xy_m);
-  EXPECT_EQ(o->loop_sigma_heading_rad, defaults.loop_sigma_heading_rad);
+  EXPECT_EQ(o->back_end.sequential_sigma_xy_m, defaults.back_end.sequential_sigma_xy_m);
+  EXPECT_EQ(o->back_end.loop_search.loop_sigma_heading_rad, defaults.back_end.loop_search.loop_sigma_heading_rad);
 }
 
 // A "coarse" search map no coarser than the map would only cost time; a tiny one would exhaust memory.
 TEST(SlamOptionArgs, CoarseMatchResolutionMustBeOffOrCoarserThanTheMap) {
   const auto on = optionsFrom({"--resolution", "0.03", "--coarse-match-resolution", "0.04"});
   ASSERT_TRUE(on);
-  EXPECT_DOUBLE_EQ(on->coarse_match_resolution_m, 0.04);
+  EXPECT_DOUBLE_EQ(on->front_end.map.coarse_match_resolution_m, 0.04);
   EXPECT_TRUE(optionsFrom({"--coarse-match-resolution", "0"}));
   EXPECT_FALSE(optionsFrom({"--coarse-match-resolution", "0.05"}));  // equal to the default 5 cm map
   // Without --coarse-match-resolution its value is not checked (a search map no coarser than the map is off).
@@ -85,7 +85,7 @@ TEST(SlamOptionArgs, EveryOptionIsRangeChecked) {
 TEST(SlamOptionArgs, SeedIsReadExactly) {
   const auto o = optionsFrom({"--seed", "9007199254740993"});
   ASSERT_TRUE(o);
-  EXPECT_EQ(o->seed, 9007199254740993ull);
+  EXPECT_EQ(o->front_end.matcher.seed, 9007199254740993ull);
 }
 
 TEST(SlamOptionArgs, HelpShowsTheRanges) {

@@ -36,16 +36,18 @@ QString labelFor(const SlamOptionField& field) {
 }
 
 double valueOf(const SlamOptions& options, const SlamOptionField& field) {
-  return std::visit([&](auto member) { return static_cast<double>(options.*member); }, field.member);
+  return std::visit([&](auto member) { return static_cast<double>(member(options)); }, field.member);
 }
 
 void setValueOf(SlamOptions& options, const SlamOptionField& field, double value) {
-  std::visit([&](auto member) {
-    using T = std::remove_reference_t<decltype(options.*member)>;
-    if constexpr (std::is_same_v<T, int>) options.*member = static_cast<int>(std::lround(value));
-    else if constexpr (std::is_same_v<T, bool>) options.*member = value != 0.0;
-    else options.*member = value;
-  }, field.member);
+  std::visit(
+      [&](auto member) {
+        using T = typename decltype(member)::Value;
+        if constexpr (std::is_same_v<T, int>) member(options) = static_cast<int>(std::lround(value));
+        else if constexpr (std::is_same_v<T, bool>) member(options) = value != 0.0;
+        else member(options) = value;
+      },
+      field.member);
 }
 
 QString speedName(double speed) {
@@ -119,12 +121,12 @@ QWidget* PreferencesDialog::createSlamPage() {
 QWidget* PreferencesDialog::createEditor(const SlamOptionField& field) {
   QWidget* editor = nullptr;
   const QString range = tr("%1 to %2").arg(field.min).arg(field.max);
-  if (std::holds_alternative<bool SlamOptions::*>(field.member)) {
+  if (std::holds_alternative<SlamOptionMember<bool>>(field.member)) {
     auto* box = new QCheckBox;
     connect(box, &QCheckBox::toggled, this, &PreferencesDialog::updateProblems);
     editor = box;
     editor->setToolTip(QLatin1String(field.key));
-  } else if (std::holds_alternative<int SlamOptions::*>(field.member)) {
+  } else if (std::holds_alternative<SlamOptionMember<int>>(field.member)) {
     auto* spin = new QSpinBox;
     spin->setRange(static_cast<int>(field.min), static_cast<int>(field.max));
     connect(spin, &QSpinBox::valueChanged, this, &PreferencesDialog::updateProblems);
@@ -205,7 +207,7 @@ void PreferencesDialog::showSlamOptions(const SlamOptions& options) {
     editor.shown = editor.widget->property("value").isValid() ? editor.widget->property("value").toDouble()
                                                                 : editor.loaded;
   }
-  m_seed->setText(QString::number(options.seed));
+  m_seed->setText(QString::number(options.front_end.matcher.seed));
   updateProblems();
 }
 
@@ -220,7 +222,7 @@ SlamOptions PreferencesDialog::slamOptions() const {
   }
   bool ok = false;
   const qulonglong seed = m_seed->text().toULongLong(&ok);
-  out.seed = ok ? seed : m_loaded.slam.seed;
+  out.front_end.matcher.seed = ok ? seed : m_loaded.slam.front_end.matcher.seed;
   return out;
 }
 

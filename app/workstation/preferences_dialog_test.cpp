@@ -48,7 +48,7 @@ class PreferencesDialogTest : public QObject {
       auto* failures = editor<QSpinBox>(dialog, "slam/search_max_failures");
       auto* tags = editor<QCheckBox>(dialog, "slam/use_tags");
       QVERIFY(resolution && failures && tags);
-      QCOMPARE(resolution->value(), SlamOptions{}.resolution_m);  // the estimator's default, shown as is
+      QCOMPARE(resolution->value(), SlamOptions{}.front_end.map.resolution_m);  // the estimator's default, shown as is
       QCOMPARE(resolution->suffix(), QStringLiteral(" m"));
       resolution->setValue(0.1);
       failures->setValue(321);
@@ -70,7 +70,7 @@ class PreferencesDialogTest : public QObject {
     QCOMPARE(settings.value("ui/language").toString(), QStringLiteral("es"));
     QCOMPARE(settings.value("replay/speed").toDouble(), 5.0);
     // Untouched, a value the spin box can only show rounded is kept exactly.
-    QCOMPARE(settings.value("slam/rfid_mount_heading_rad").toDouble(), SlamOptions{}.rfid_mount_heading_rad);
+    QCOMPARE(settings.value("slam/rfid_mount_heading_rad").toDouble(), SlamOptions{}.tags.rfid_mount_heading_rad);
 
     PreferencesDialog again(settings, devices());
     QCOMPARE(editor<QDoubleSpinBox>(again, "slam/resolution_m")->value(), 0.1);
@@ -80,7 +80,7 @@ class PreferencesDialogTest : public QObject {
     QCOMPARE(again.findChild<QComboBox*>("deviceBaud_base")->currentData().toInt(), 38400);
     QCOMPARE(again.preferences().language, QStringLiteral("es"));
     QCOMPARE(again.preferences().replay_speed, 5.0);
-    QCOMPARE(again.preferences().slam.use_tags, false);
+    QCOMPARE(again.preferences().slam.tags.use_tags, false);
   }
 
   void invalidValuesCannotBeAccepted() {
@@ -121,22 +121,22 @@ class PreferencesDialogTest : public QObject {
     QTemporaryDir dir;
     QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
     SlamOptions changed;
-    changed.resolution_m = 0.2;
-    changed.use_loop_closure = false;
-    changed.seed = 99;
+    changed.front_end.map.resolution_m = 0.2;
+    changed.back_end.use_loop_closure = false;
+    changed.front_end.matcher.seed = 99;
     writeSlamOptions(settings, changed);
     PreferencesDialog dialog(settings, devices());
     QCOMPARE(editor<QDoubleSpinBox>(dialog, "slam/resolution_m")->value(), 0.2);
     dialog.findChild<QPushButton*>("restoreSlamDefaults")->click();
-    QCOMPARE(editor<QDoubleSpinBox>(dialog, "slam/resolution_m")->value(), SlamOptions{}.resolution_m);
+    QCOMPARE(editor<QDoubleSpinBox>(dialog, "slam/resolution_m")->value(), SlamOptions{}.front_end.map.resolution_m);
     QVERIFY(editor<QCheckBox>(dialog, "slam/use_loop_closure")->isChecked());
     QCOMPARE(qobject_cast<QLineEdit*>(dialog.editorFor("slam/seed"))->text(), QStringLiteral("1"));
     dialog.accept();
     const SlamOptions back = slamOptionsFromSettings(settings);
-    QCOMPARE(back.resolution_m, SlamOptions{}.resolution_m);
-    QCOMPARE(back.use_loop_closure, true);
-    QCOMPARE(back.seed, std::uint64_t{1});
-    QCOMPARE(back.rfid_mount_heading_rad, SlamOptions{}.rfid_mount_heading_rad);
+    QCOMPARE(back.front_end.map.resolution_m, SlamOptions{}.front_end.map.resolution_m);
+    QCOMPARE(back.back_end.use_loop_closure, true);
+    QCOMPARE(back.front_end.matcher.seed, std::uint64_t{1});
+    QCOMPARE(back.tags.rfid_mount_heading_rad, SlamOptions{}.tags.rfid_mount_heading_rad);
   }
 
   void pageListsEveryOptionWithItsUnit() {

@@ -23,7 +23,7 @@ class PreferencesTest : public QObject {
     QCOMPARE(preferences.devices.size(), kDevices.size());
     QCOMPARE(preferences.devices[0].baud_rate, 115200);  // the device's default
     QVERIFY(preferences.language.isEmpty());              // the system's
-    preferences.slam.hole_width_m = 0.3;
+    preferences.slam.front_end.map.hole_width_m = 0.3;
     preferences.language = "es";
     preferences.replay_speed = 20.0;
     preferences.devices[0] = {"/dev/ttyACM0", 19200};
@@ -31,7 +31,7 @@ class PreferencesTest : public QObject {
     QStringList problems;
     const Preferences back = loadPreferences(settings, kDevices, &problems);
     QVERIFY(problems.isEmpty());
-    QCOMPARE(back.slam.hole_width_m, 0.3);
+    QCOMPARE(back.slam.front_end.map.hole_width_m, 0.3);
     QCOMPARE(back.language, QStringLiteral("es"));
     QCOMPARE(back.replay_speed, 20.0);
     QVERIFY(back.devices[0] == (DeviceDefaults{"/dev/ttyACM0", 19200}));

@@ -101,9 +101,9 @@ std::vector<TagEntry> byId(std::vector<TagEntry> entries) {
 
 SlamOptions testOptions() {
   SlamOptions options;
-  options.seed = 7;  // not the default: the stored options must be the session's own
-  options.resolution_m = 0.04;
-  options.initial_size_m = 12.0;
+  options.front_end.matcher.seed = 7;  // not the default: the stored options must be the session's own
+  options.front_end.map.resolution_m = 0.04;
+  options.front_end.map.initial_size_m = 12.0;
   return options;
 }
 

@@ -9,7 +9,7 @@
 #include <span>
 #include <variant>
 
-#include "core/types/slam_options.h"
+#include "core/types/slam_option_member.h"
 
 namespace slamr {
 
@@ -17,8 +17,8 @@ inline constexpr int kSlamSettingsVersion = 1;
 
 // One tunable of SlamOptions (the seed apart: it is any 64-bit number).
 struct SlamOptionField {
-  const char* key;  // "slam/" + the struct field's name, whose suffix is the unit (_m, _rad)
-  std::variant<double SlamOptions::*, int SlamOptions::*, bool SlamOptions::*> member;
+  const char* key;  // "slam/" + the leaf's name, whose suffix is the unit (_m, _rad)
+  std::variant<SlamOptionMember<double>, SlamOptionMember<int>, SlamOptionMember<bool>> member;
   double min = 0.0;  // valid range, inclusive (numbers only)
   double max = 0.0;
   const char* section = "";  // as slam_options.h groups them; translate in context "slamr::SlamOptionField"

@@ -19,11 +19,11 @@ class SettingsAdapterTest : public QObject {
     QTemporaryDir dir;
     QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
     SlamOptions options;
-    options.resolution_m = 0.1;
-    options.hit_quality = 77;
-    options.seed = 1234567890123ULL;
-    options.use_tags = false;
-    options.search_sigma_heading_rad = 0.25;
+    options.front_end.map.resolution_m = 0.1;
+    options.front_end.map.hit_quality = 77;
+    options.front_end.matcher.seed = 1234567890123ULL;
+    options.tags.use_tags = false;
+    options.front_end.matcher.search_sigma_heading_rad = 0.25;
     writeSlamOptions(settings, options);
     settings.sync();
 
@@ -31,11 +31,11 @@ class SettingsAdapterTest : public QObject {
     QStringList problems;
     const SlamOptions back = slamOptionsFromSettings(reread, &problems);
     QVERIFY(problems.isEmpty());
-    QCOMPARE(back.resolution_m, 0.1);
-    QCOMPARE(back.hit_quality, 77);
-    QCOMPARE(back.seed, 1234567890123ULL);
-    QCOMPARE(back.use_tags, false);
-    QCOMPARE(back.search_sigma_heading_rad, 0.25);
+    QCOMPARE(back.front_end.map.resolution_m, 0.1);
+    QCOMPARE(back.front_end.map.hit_quality, 77);
+    QCOMPARE(back.front_end.matcher.seed, 1234567890123ULL);
+    QCOMPARE(back.tags.use_tags, false);
+    QCOMPARE(back.front_end.matcher.search_sigma_heading_rad, 0.25);
     QCOMPARE(reread.value("slam/version").toInt(), kSlamSettingsVersion);
   }
 
@@ -46,8 +46,8 @@ class SettingsAdapterTest : public QObject {
     settings.setValue("slam/hit_quality", 60);
     QStringList problems;
     const SlamOptions options = slamOptionsFromSettings(settings, &problems);
-    QCOMPARE(options.resolution_m, SlamOptions{}.resolution_m);
-    QCOMPARE(options.hit_quality, 60);
+    QCOMPARE(options.front_end.map.resolution_m, SlamOptions{}.front_end.map.resolution_m);
+    QCOMPARE(options.front_end.map.hit_quality, 60);
     QCOMPARE(problems.size(), 1);
     QVERIFY(problems.front().contains("slam/resolution_m"));
   }
@@ -60,9 +60,9 @@ class SettingsAdapterTest : public QObject {
     settings.setValue("slam/loop_min_score", 0.75);   // fine
     QStringList problems;
     const SlamOptions options = slamOptionsFromSettings(settings, &problems);
-    QCOMPARE(options.resolution_m, SlamOptions{}.resolution_m);
-    QCOMPARE(options.hit_quality, SlamOptions{}.hit_quality);
-    QCOMPARE(options.loop_min_score, 0.75);
+    QCOMPARE(options.front_end.map.resolution_m, SlamOptions{}.front_end.map.resolution_m);
+    QCOMPARE(options.front_end.map.hit_quality, SlamOptions{}.front_end.map.hit_quality);
+    QCOMPARE(options.back_end.loop_search.loop_min_score, 0.75);
     QCOMPARE(problems.size(), 2);
     QVERIFY(problems[0].contains("slam/resolution_m") && problems[0].contains("outside"));
     QVERIFY(problems[1].contains("slam/hit_quality"));
@@ -71,8 +71,8 @@ class SettingsAdapterTest : public QObject {
   void defaultsAreValidAndProblemsAreNamed() {
     QVERIFY2(slamOptionProblems(SlamOptions{}).isEmpty(), qPrintable(slamOptionProblems(SlamOptions{}).join('\n')));
     SlamOptions options;
-    options.max_range_m = -1.0;
-    options.rfid_mean_read_range_m = 0.5;  // beyond the 0.12 m read range
+    options.front_end.map.max_range_m = -1.0;
+    options.tags.rfid_mean_read_range_m = 0.5;  // beyond the 0.12 m read range
     const QStringList problems = slamOptionProblems(options);
     QCOMPARE(problems.size(), 2);
     QVERIFY(problems[0].startsWith("slam/max_range_m"));

@@ -7,32 +7,34 @@ namespace slamr {
 
 namespace {
 
-ScanMatchOptions matchOptionsFrom(const SlamOptions& o) {
+ScanMatchOptions matchOptionsFrom(const FrontEndOptions& o) {
   ScanMatchOptions m;
-  m.sigma_xy_m = o.search_sigma_xy_m;
-  m.sigma_heading_rad = o.search_sigma_heading_rad;
-  m.max_failures = o.search_max_failures;
-  m.halve_after = o.search_halve_after;
-  m.max_halvings = o.search_max_halvings;
-  m.refine_iterations = o.refine_iterations;
-  m.refine_first = o.refine_first;
+  m.sigma_xy_m = o.matcher.search_sigma_xy_m;
+  m.sigma_heading_rad = o.matcher.search_sigma_heading_rad;
+  m.max_failures = o.matcher.search_max_failures;
+  m.halve_after = o.matcher.search_halve_after;
+  m.max_halvings = o.matcher.search_max_halvings;
+  m.refine_iterations = o.matcher.refine_iterations;
+  m.refine_first = o.matcher.refine_first;
   return m;
 }
 
-MapUpdateOptions mapUpdateFrom(const SlamOptions& o) { return {o.hole_width_m, o.hit_quality, o.no_return_quality}; }
+MapUpdateOptions mapUpdateFrom(const FrontEndOptions& o) {
+  return {o.map.hole_width_m, o.map.hit_quality, o.map.no_return_quality};
+}
 
 }  // namespace
 
-LocalTrajectoryBuilder::LocalTrajectoryBuilder(const SlamOptions& options)
+LocalTrajectoryBuilder::LocalTrajectoryBuilder(const FrontEndOptions& options)
     : m_options(options),
-      m_grid(options.resolution_m, options.initial_size_m, 0.0, 0.0),
-      m_matcher(matchOptionsFrom(options), options.seed),
+      m_grid(options.map.resolution_m, options.map.initial_size_m, 0.0, 0.0),
+      m_matcher(matchOptionsFrom(options), options.matcher.seed),
       m_map_update(mapUpdateFrom(options)),
-      m_resolution_m(options.resolution_m) {
-  m_point_options.max_range_m = options.max_range_m;
-  m_point_options.no_return_clip_m = options.no_return_clip_m;
+      m_resolution_m(options.map.resolution_m) {
+  m_point_options.max_range_m = options.map.max_range_m;
+  m_point_options.no_return_clip_m = options.map.no_return_clip_m;
   m_match_point_options = m_point_options;
-  m_match_point_options.min_point_spacing_m = options.match_point_spacing_m;
+  m_match_point_options.min_point_spacing_m = options.matcher.match_point_spacing_m;
 }
 
 // The map frame starts as the odometry frame; the grid is centred on the start, as logs whose odometry starts
@@ -41,10 +43,10 @@ void LocalTrajectoryBuilder::startMaps(const LaserScan& scan, const std::optiona
   if (odometry) m_pose = *odometry;
   m_grid_centre = {m_pose.x_m, m_pose.y_m, 0.0};
   if (scan.range_max_m > 0.0f && scan.range_max_m <= m_options.match_weak_max_range_m) useShortRangeMap();
-  m_grid = OccupancyGrid(m_resolution_m, m_options.initial_size_m, m_pose.x_m, m_pose.y_m);
+  m_grid = OccupancyGrid(m_resolution_m, m_options.map.initial_size_m, m_pose.x_m, m_pose.y_m);
   if (useCoarseMatch()) {
     m_coarse_grid =
-        OccupancyGrid(m_options.coarse_match_resolution_m, m_options.initial_size_m, m_pose.x_m, m_pose.y_m);
+        OccupancyGrid(m_options.map.coarse_match_resolution_m, m_options.map.initial_size_m, m_pose.x_m, m_pose.y_m);
   }
 }
 
@@ -64,14 +66,14 @@ Pose2D LocalTrajectoryBuilder::predict(const Pose2D& odometry_now, double time_s
 // on, and the blur biases it (the lap comes out short and turned, worse than odometry): see docs/algorithm.md.
 void LocalTrajectoryBuilder::useShortRangeMap() {
   m_short_range_sensor = true;
-  if (m_options.short_range_resolution_m > 0.0) m_resolution_m = m_options.short_range_resolution_m;
-  if (m_options.short_range_hole_width_m > 0.0) m_map_update.hole_width_m = m_options.short_range_hole_width_m;
+  if (m_options.map.short_range_resolution_m > 0.0) m_resolution_m = m_options.map.short_range_resolution_m;
+  if (m_options.map.short_range_hole_width_m > 0.0) m_map_update.hole_width_m = m_options.map.short_range_hole_width_m;
 }
 
 // The short-range map has its own fine cells and narrow hole (useShortRangeMap): no coarse search map there.
 // A "coarse" map no coarser than the map itself would only cost time (and a tiny cell size memory): off.
 bool LocalTrajectoryBuilder::useCoarseMatch() const {
-  return m_options.coarse_match_resolution_m > m_resolution_m && !m_short_range_sensor;
+  return m_options.map.coarse_match_resolution_m > m_resolution_m && !m_short_range_sensor;
 }
 
 // A short-range sensor leaves a corridor's axis to a few nearby features. A long-range one sees the corridor's
@@ -97,7 +99,7 @@ LocalScan LocalTrajectoryBuilder::placeScan(const LaserScan& scan, const std::op
   placed.points = makeScanPoints(scan, m_point_options);
   if (placed.points.rays.empty()) guard.noteEmptyScan(scan.time_s);
   m_pose = predicted;
-  if (m_options.match_point_spacing_m > 0.0) {
+  if (m_options.matcher.match_point_spacing_m > 0.0) {
     matchInto(placed, makeScanPoints(scan, m_match_point_options), predicted);
   } else {
     matchInto(placed, placed.points, predicted);
@@ -149,7 +151,7 @@ MatchResult LocalTrajectoryBuilder::matchFrom(const std::vector<Point2f>& hits, 
 // measured on the SICK logs, and on the paper's rooms (URG) they moved Table 2 both ways (docs/algorithm.md).
 MatchResult LocalTrajectoryBuilder::matchScan(const std::vector<Point2f>& hits, const Pose2D& predicted) {
   MatchResult best = matchFrom(hits, predicted);
-  if (!m_options.search_from_last_motion || !m_last_step || m_short_range_sensor) return best;
+  if (!m_options.matcher.search_from_last_motion || !m_last_step || m_short_range_sensor) return best;
   MatchResult other = matchFrom(hits, m_pose * *m_last_step);
   other.evaluations += best.evaluations;
   if (other.distance < best.distance) return other;
@@ -179,8 +181,8 @@ void LocalTrajectoryBuilder::applyCorrection(GraphCorrection correction) {
 MapLayout LocalTrajectoryBuilder::layout() const {
   MapLayout layout;
   layout.resolution_m = m_resolution_m;
-  layout.coarse_resolution_m = m_coarse_grid ? m_options.coarse_match_resolution_m : 0.0;
-  layout.initial_size_m = m_options.initial_size_m;
+  layout.coarse_resolution_m = m_coarse_grid ? m_options.map.coarse_match_resolution_m : 0.0;
+  layout.initial_size_m = m_options.map.initial_size_m;
   layout.centre_x_m = m_grid_centre.x_m;
   layout.centre_y_m = m_grid_centre.y_m;
   layout.update = m_map_update;

@@ -14,7 +14,7 @@
 #include "core/slam/scan_matcher.h"
 #include "core/slam/scan_points.h"
 #include "core/types/measurements.h"
-#include "core/types/slam_options.h"
+#include "core/types/front_end_options.h"
 
 namespace slamr {
 
@@ -27,7 +27,7 @@ struct LocalScan {
 
 class LocalTrajectoryBuilder {
  public:
-  explicit LocalTrajectoryBuilder(const SlamOptions& options);
+  explicit LocalTrajectoryBuilder(const FrontEndOptions& options);
 
   // Predicts, matches and moves the pose to the scan; odometry is the scan's own or the newest reading. Bad
   // odometry steps and empty scans are noted in guard.
@@ -58,7 +58,7 @@ class LocalTrajectoryBuilder {
   MatchResult matchScan(const std::vector<Point2f>& hits, const Pose2D& predicted);
   void advance(const ScanPoints& points);
 
-  SlamOptions m_options;
+  FrontEndOptions m_options;
   OccupancyGrid m_grid;
   std::optional<OccupancyGrid> m_coarse_grid;  // the search map of coarse-to-fine matching (none when off)
   ScanMatcher m_matcher;

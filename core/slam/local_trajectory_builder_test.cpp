@@ -9,7 +9,7 @@ namespace {
 
 TEST(LocalTrajectoryBuilder, FirstScanStartsAtOdometryWithoutMatching) {
   const auto walls = testing::syntheticRoom();
-  LocalTrajectoryBuilder front{SlamOptions{}};
+  LocalTrajectoryBuilder front{FrontEndOptions{}};
   InputGuard guard;
   const Pose2D start{0.5, -0.3, 0.2};
   const LocalScan placed = front.placeScan(testing::scanFrom(walls, start, 0.0, start), start, guard);
@@ -24,7 +24,7 @@ TEST(LocalTrajectoryBuilder, FirstScanStartsAtOdometryWithoutMatching) {
 
 TEST(LocalTrajectoryBuilder, MatchCorrectsABadOdometryStep) {
   const auto walls = testing::syntheticRoom();
-  LocalTrajectoryBuilder front{SlamOptions{}};
+  LocalTrajectoryBuilder front{FrontEndOptions{}};
   InputGuard guard;
   const Pose2D start{-1.0, 0.0, 0.0};
   front.integrate(front.placeScan(testing::scanFrom(walls, start, 0.0, start), start, guard).points);
@@ -39,7 +39,7 @@ TEST(LocalTrajectoryBuilder, MatchCorrectsABadOdometryStep) {
 
 TEST(LocalTrajectoryBuilder, IntegratesOnlyAfterEnoughMotion) {
   const auto walls = testing::syntheticRoom();
-  SlamOptions options;
+  FrontEndOptions options;
   options.min_travel_m = 0.2;
   LocalTrajectoryBuilder front{options};
   InputGuard guard;
@@ -51,7 +51,7 @@ TEST(LocalTrajectoryBuilder, IntegratesOnlyAfterEnoughMotion) {
 
 TEST(LocalTrajectoryBuilder, FollowsTheBackEndsCorrection) {
   const auto walls = testing::syntheticRoom();
-  LocalTrajectoryBuilder front{SlamOptions{}};
+  LocalTrajectoryBuilder front{FrontEndOptions{}};
   InputGuard guard;
   const Pose2D start{-1.0, 0.0, 0.0};
   front.integrate(front.placeScan(testing::scanFrom(walls, start, 0.0, start), start, guard).points);

@@ -9,7 +9,7 @@ namespace slamr {
 
 namespace {
 
-LoopClosureOptions loopOptionsFrom(const SlamOptions& o) {
+LoopClosureOptions loopOptionsFrom(const LoopSearchOptions& o) {
   LoopClosureOptions l;
   l.search_radius_m = o.loop_search_radius_m;
   l.min_travel_gap_m = o.loop_min_travel_gap_m;
@@ -23,7 +23,7 @@ LoopClosureOptions loopOptionsFrom(const SlamOptions& o) {
   return l;
 }
 
-HistoryPruningOptions pruningOptionsFrom(const SlamOptions& o, const LoopClosureOptions& loop) {
+HistoryPruningOptions pruningOptionsFrom(const PruningOptions& o, const LoopClosureOptions& loop) {
   HistoryPruningOptions p;
   p.enabled = o.prune_history;
   p.radius_m = o.prune_radius_m;
@@ -34,7 +34,7 @@ HistoryPruningOptions pruningOptionsFrom(const SlamOptions& o, const LoopClosure
   return p;
 }
 
-PoseGraphOptions graphOptionsFrom(const SlamOptions& o) {
+PoseGraphOptions graphOptionsFrom(const BackEndOptions& o) {
   PoseGraphOptions g;
   g.max_iterations = o.optimize_iterations;
   g.kernel_width = o.robust_kernel_width;
@@ -42,7 +42,7 @@ PoseGraphOptions graphOptionsFrom(const SlamOptions& o) {
   return g;
 }
 
-TagEdgeOptions tagEdgeOptionsFrom(const SlamOptions& o) {
+TagEdgeOptions tagEdgeOptionsFrom(const TagOptions& o) {
   TagEdgeOptions t;
   t.read_sigma_m = o.rfid_read_sigma_m;
   return t;
@@ -57,13 +57,13 @@ Eigen::Matrix3d diagonalInformation(double sigma_xy_m, double sigma_heading_rad)
 
 }  // namespace
 
-PoseGraphBackEnd::PoseGraphBackEnd(const SlamOptions& options)
+PoseGraphBackEnd::PoseGraphBackEnd(const BackEndOptions& options, const TagOptions& tags)
     : m_options(options),
-      m_loop_options(loopOptionsFrom(options)),
+      m_loop_options(loopOptionsFrom(options.loop_search)),
       m_graph_options(graphOptionsFrom(options)),
-      m_tag_edges(tagEdgeOptionsFrom(options)),
-      m_tag_gate(options.use_tags),
-      m_pruner(pruningOptionsFrom(options, m_loop_options)) {}
+      m_tag_edges(tagEdgeOptionsFrom(tags)),
+      m_tag_gate(tags.use_tags),
+      m_pruner(pruningOptionsFrom(options.pruning, m_loop_options)) {}
 
 bool PoseGraphBackEnd::needsKeyframe(const Pose2D& pose) const {
   if (m_keyframes.empty()) return true;
@@ -87,7 +87,8 @@ std::optional<GraphCorrection> PoseGraphBackEnd::addKeyframe(double time_s, cons
   }
   m_keyframes.push_back({time_s, node, travel_m, points.hits_robot});
   ++m_stats.keyframes;
-  if (m_options.loop_search_every > 0 && static_cast<int>(m_keyframes.size()) % m_options.loop_search_every == 0) {
+  if (m_options.loop_search.loop_search_every > 0 &&
+      static_cast<int>(m_keyframes.size()) % m_options.loop_search.loop_search_every == 0) {
     return searchLoopClosure(layout);
   }
   return std::nullopt;
@@ -118,9 +119,9 @@ void PoseGraphBackEnd::addIntegratedScan(const ScanAnchor& anchor, const ScanPoi
 std::optional<GraphCorrection> PoseGraphBackEnd::searchLoopClosure(const MapLayout& layout) {
   const int current = static_cast<int>(m_keyframes.size()) - 1;
   LoopClosureOptions options = m_loop_options;
-  if (current - m_last_closure_keyframe <= m_options.loop_recent_keyframes) {
-    options.search.window_xy_m = m_options.loop_recent_window_xy_m;
-    options.search.window_heading_rad = m_options.loop_recent_window_heading_rad;
+  if (current - m_last_closure_keyframe <= m_options.loop_search.loop_recent_keyframes) {
+    options.search.window_xy_m = m_options.loop_search.loop_recent_window_xy_m;
+    options.search.window_heading_rad = m_options.loop_search.loop_recent_window_heading_rad;
   }
   const LoopClosureResult found = findLoopClosure(m_keyframes, m_graph, current, options, &m_loop_scratch);
   if (found.verdict == LoopVerdict::kNoCandidates) return std::nullopt;

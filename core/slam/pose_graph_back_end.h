@@ -20,7 +20,8 @@
 #include "core/slam/tag_constraint_gate.h"
 #include "core/slam/tag_edges.h"
 #include "core/types/measurements.h"
-#include "core/types/slam_options.h"
+#include "core/types/back_end_options.h"
+#include "core/types/tag_options.h"
 
 namespace slamr {
 
@@ -32,7 +33,7 @@ struct ScanAnchor {
 
 class PoseGraphBackEnd {
  public:
-  explicit PoseGraphBackEnd(const SlamOptions& options);
+  PoseGraphBackEnd(const BackEndOptions& options, const TagOptions& tags);
 
   bool enabled() const { return m_options.use_loop_closure; }
   bool needsKeyframe(const Pose2D& pose) const;
@@ -69,7 +70,7 @@ class PoseGraphBackEnd {
   double staleShift_m() const;
   RebuiltMaps rebuildMaps(const MapLayout& layout);
 
-  SlamOptions m_options;
+  BackEndOptions m_options;
   LoopClosureOptions m_loop_options;
   LoopSearchScratch m_loop_scratch;  // buffers reused by every loop search (saves page faults, not results)
   PoseGraphOptions m_graph_options;

@@ -12,7 +12,7 @@ ScanPoints someHits() {
 }
 
 TEST(PoseGraphBackEnd, KeyframesJoinedBySequentialEdges) {
-  PoseGraphBackEnd back{SlamOptions{}};
+  PoseGraphBackEnd back{BackEndOptions{}, TagOptions{}};
   EXPECT_TRUE(back.needsKeyframe({}));
   back.addKeyframe(0.0, {}, 0.0, someHits(), MapLayout{});
   EXPECT_FALSE(back.needsKeyframe({0.05, 0.0, 0.0}));  // below keyframe_travel_m
@@ -24,7 +24,7 @@ TEST(PoseGraphBackEnd, KeyframesJoinedBySequentialEdges) {
 }
 
 TEST(PoseGraphBackEnd, ScansAnchoredToTheNewestKeyframe) {
-  PoseGraphBackEnd back{SlamOptions{}};
+  PoseGraphBackEnd back{BackEndOptions{}, TagOptions{}};
   const ScanAnchor before = back.addScanPose(0.0, {0.1, 0.0, 0.0}, std::nullopt);
   EXPECT_EQ(before.keyframe_node, -1);  // absolute before the first keyframe
   back.addKeyframe(0.0, {1.0, 0.0, 0.0}, 0.0, someHits(), MapLayout{});
@@ -35,7 +35,7 @@ TEST(PoseGraphBackEnd, ScansAnchoredToTheNewestKeyframe) {
 }
 
 TEST(PoseGraphBackEnd, ConstraintOnAMissingNodeIsIgnored) {
-  PoseGraphBackEnd back{SlamOptions{}};
+  PoseGraphBackEnd back{BackEndOptions{}, TagOptions{}};
   back.addKeyframe(0.0, {}, 0.0, someHits(), MapLayout{});
   PoseGraphEdge edge;
   edge.from = 0;
@@ -45,7 +45,7 @@ TEST(PoseGraphBackEnd, ConstraintOnAMissingNodeIsIgnored) {
 }
 
 TEST(PoseGraphBackEnd, AConstraintMovesTheNewestKeyframeAndRedrawsTheMap) {
-  PoseGraphBackEnd back{SlamOptions{}};
+  PoseGraphBackEnd back{BackEndOptions{}, TagOptions{}};
   back.addKeyframe(0.0, {}, 0.0, someHits(), MapLayout{});
   back.addKeyframe(1.0, {1.0, 0.0, 0.0}, 1.0, someHits(), MapLayout{});
   // A strong constraint that says the second keyframe is 0.5 m further on than the front end thought.

@@ -5,7 +5,7 @@
 
 namespace slamr {
 
-RfidOptions rfidOptionsFrom(const SlamOptions& o) {
+RfidOptions rfidOptionsFrom(const TagOptions& o) {
   RfidOptions r;
   r.reader_mount = {o.rfid_mount_x_m, o.rfid_mount_y_m, o.rfid_mount_heading_rad};
   r.mean_read_range_m = o.rfid_mean_read_range_m;
@@ -14,7 +14,6 @@ RfidOptions rfidOptionsFrom(const SlamOptions& o) {
   r.correct_pose = o.use_tags;
   return r;
 }
-
 
 Pose2D LandmarkTracker::tagPositionFor(const Pose2D& robot_pose) const {
   return robot_pose * (m_options.reader_mount * Pose2D{m_options.mean_read_range_m, 0.0, 0.0});

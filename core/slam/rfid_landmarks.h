@@ -14,7 +14,7 @@
 #include "core/slam/occupancy_grid.h"
 #include "core/slam/pose_graph.h"
 #include "core/slam/scan_points.h"
-#include "core/types/slam_options.h"
+#include "core/types/tag_options.h"
 
 namespace slamr {
 
@@ -30,7 +30,7 @@ struct RfidOptions {
   int hits_for_obstacle = 2;  // one stray hit (noise, a passing leg) does not make an obstacle
 };
 
-RfidOptions rfidOptionsFrom(const SlamOptions& options);
+RfidOptions rfidOptionsFrom(const TagOptions& options);
 
 struct TagObservation {
   bool first_read = false;

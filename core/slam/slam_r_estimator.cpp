@@ -6,15 +6,18 @@ namespace {
 
 // With the pose graph, a return to a known tag is an edge (tag_edges.h) rather than a Kalman nudge of the pose.
 RfidOptions trackerOptionsFrom(const SlamOptions& o) {
-  RfidOptions r = rfidOptionsFrom(o);
-  r.correct_pose = o.use_tags && !o.use_loop_closure;
+  RfidOptions r = rfidOptionsFrom(o.tags);
+  r.correct_pose = o.tags.use_tags && !o.back_end.use_loop_closure;
   return r;
 }
 
 }  // namespace
 
 SlamREstimator::SlamREstimator(const SlamOptions& options)
-    : m_options(options), m_front(options), m_back(options), m_tags(trackerOptionsFrom(options)) {}
+    : m_options(options),
+      m_front(options.front_end),
+      m_back(options.back_end, options.tags),
+      m_tags(trackerOptionsFrom(options)) {}
 
 void SlamREstimator::addOdometry(const OdometryReading& odometry) {
   if (m_guard.acceptOdometry(odometry)) m_latest_odometry = odometry.pose;

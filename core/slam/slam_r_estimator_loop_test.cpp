@@ -109,7 +109,7 @@ TEST(SlamREstimatorLoop, ClosesTheLoopAndKeepsEveryScanWithinCentimetres) {
   EXPECT_GT(run.stats.loops_accepted, 0);       // the second lap re-observes the first
   EXPECT_GT(run.stats.optimizations, 0);
   SlamOptions no_back_end;
-  no_back_end.use_loop_closure = false;
+  no_back_end.back_end.use_loop_closure = false;
   const double without = worstError(drive(no_back_end).trajectory, path);
   // The front end alone is already good here (the worst error sits in the first lap's turns, before any
   // closure); the back end must keep that while re-expressing every scan through the optimised graph.
@@ -131,7 +131,7 @@ TEST(SlamREstimatorLoop, DeterministicForAFixedSeed) {
 
 TEST(SlamREstimatorLoop, WithoutTheBackEndThereIsNoGraphButStillATrajectory) {
   SlamOptions options;
-  options.use_loop_closure = false;
+  options.back_end.use_loop_closure = false;
   const LoopRun run = drive(options);
   EXPECT_EQ(run.trajectory.size(), ringPath().size());
   EXPECT_EQ(run.stats.keyframes, 0);
@@ -176,9 +176,9 @@ TagLap driveWithTag(bool use_tags, bool read_tags) {
   const auto odo = biasedOdometry(path);
   const std::size_t lap = path.size() / 2, end = lap + 12;
   SlamOptions options;
-  options.loop_search_every = 0;
-  options.min_match_points = 1000000;
-  options.use_tags = use_tags;
+  options.back_end.loop_search.loop_search_every = 0;
+  options.front_end.min_match_points = 1000000;
+  options.tags.use_tags = use_tags;
   SlamREstimator estimator{options};
   for (std::size_t k = 0; k < end; ++k) {
     estimator.addScan(testing::scanFrom(walls, path[k], 0.2 * static_cast<double>(k), odo[k]));

@@ -113,7 +113,7 @@ double agreementOnKnownCells(const OccupancyGrid& live, const OccupancyGrid& oth
 // Two passes kept per place (the default keeps four) so that a few laps show the bound.
 SlamOptions twoPasses() {
   SlamOptions options;
-  options.prune_max_covering = 2;
+  options.back_end.pruning.prune_max_covering = 2;
   return options;
 }
 
@@ -145,8 +145,10 @@ TEST(SlamREstimatorPruning, TheMapRebuiltFromRetainedScansMatchesTheLiveMap) {
   ASSERT_GT(estimator.backEndStats().scans_pruned, 100);
   const SlamOptions& o = estimator.options();
   const OccupancyGrid rebuilt =
-      estimator.history().rebuild(estimator.poseGraph(), o.resolution_m, o.initial_size_m, run.truth()[0].x_m,
-                                  run.truth()[0].y_m, {o.hole_width_m, o.hit_quality, o.no_return_quality});
+      estimator.history().rebuild(estimator.poseGraph(), o.front_end.map.resolution_m, o.front_end.map.initial_size_m,
+                                  run.truth()[0].x_m, run.truth()[0].y_m,
+                                  {o.front_end.map.hole_width_m, o.front_end.map.hit_quality,
+                                   o.front_end.map.no_return_quality});
   EXPECT_GT(agreementOnKnownCells(estimator.grid(), rebuilt), 0.97);
   // And the estimate itself stays on the ground truth through the laps.
   const auto trajectory = estimator.trajectory();
@@ -160,7 +162,7 @@ TEST(SlamREstimatorPruning, TheMapRebuiltFromRetainedScansMatchesTheLiveMap) {
 
 TEST(SlamREstimatorPruning, OffKeepsEveryScan) {
   SlamOptions options = twoPasses();
-  options.prune_history = false;
+  options.back_end.pruning.prune_history = false;
   RingLaps run{options};
   run.drive(3);
   const BackEndStats& stats = run.estimator().backEndStats();

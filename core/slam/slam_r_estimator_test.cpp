@@ -43,7 +43,7 @@ TEST(SlamREstimator, CorrectsOdometryDriftOnASyntheticRoom) {
   const double est_error = std::hypot(est.x_m - truth.x_m, est.y_m - truth.y_m);
   EXPECT_GT(odo_error, 0.08);  // the test means something only if odometry is really off
   // Within one cell (diagonal) of the truth: the matcher's precision is bounded by the grid, not by odometry.
-  EXPECT_LT(est_error, 0.75 * options.resolution_m);
+  EXPECT_LT(est_error, 0.75 * options.front_end.map.resolution_m);
   EXPECT_NEAR(est.heading_rad, truth.heading_rad, 0.02);
 }
 
@@ -52,7 +52,7 @@ TEST(SlamREstimator, CorrectsOdometryDriftOnASyntheticRoom) {
 double errorAfterBackwardOdometry(bool search_from_last_motion) {
   const auto walls = testing::syntheticRoom();
   SlamOptions options;
-  options.search_from_last_motion = search_from_last_motion;
+  options.front_end.matcher.search_from_last_motion = search_from_last_motion;
   SlamREstimator estimator{options};
   Pose2D truth{-2.0, 0.0, 0.0}, odometry = truth;
   for (int k = 0; k < 30; ++k) {
@@ -118,7 +118,7 @@ TEST(SlamREstimator, TagsOffOrFirstReadsOnlyLeaveThePathUnchanged) {
   const auto walls = testing::syntheticRoom();
   const auto path = arcPath();
   SlamOptions off;
-  off.use_tags = false;
+  off.tags.use_tags = false;
   SlamREstimator plain{SlamOptions{}}, disabled{off}, first_reads{SlamOptions{}};
   for (std::size_t k = 0; k < path.size(); ++k) {
     const auto scan = testing::scanFrom(walls, path[k], 0.1 * k, biasedOdometry(path, k));

@@ -16,8 +16,8 @@ TEST(SessionRoundTrip, EveryPartComesBack) {
                                     {"04FFFFFFFF", "", false, 0.0, 0.0, 0, 0.0}};
   const std::vector<TimedPose> trajectory{{100.0, {0.0, 0.0, 0.0}}, {101.5, {0.25, -0.125, 0.1 / 3.0}}};
   SlamOptions options;
-  options.hit_quality = 42;
-  options.resolution_m = 0.1 / 3.0;
+  options.front_end.map.hit_quality = 42;
+  options.front_end.map.resolution_m = 0.1 / 3.0;
   const GridSnapshot grid = testing::sampleGrid();
   {
     auto writer = SessionWriter::create(path);
@@ -49,8 +49,8 @@ TEST(SessionRoundTrip, EveryPartComesBack) {
   EXPECT_EQ(data->map->height_cells, grid.height_cells);
   EXPECT_EQ(data->map->origin_x_m, grid.origin_x_m);
   EXPECT_EQ(data->map->cells, grid.cells);
-  EXPECT_EQ(data->options.hit_quality, 42);
-  EXPECT_EQ(data->options.resolution_m, 0.1 / 3.0);
+  EXPECT_EQ(data->options.front_end.map.hit_quality, 42);
+  EXPECT_EQ(data->options.front_end.map.resolution_m, 0.1 / 3.0);
   ASSERT_EQ(data->params.size(), 1u);
   EXPECT_EQ(data->params[0].second, "carmen:fr079.log");
   auto recovery = needsRecovery(path);

@@ -7,42 +7,92 @@
 #include <optional>
 #include <variant>
 
+#include "core/types/slam_option_member.h"
+
 namespace slamr {
 namespace {
 
-using Member = std::variant<double SlamOptions::*, int SlamOptions::*, bool SlamOptions::*, std::uint64_t SlamOptions::*>;
+using Member = std::variant<SlamOptionMember<double>, SlamOptionMember<int>, SlamOptionMember<bool>,
+                            SlamOptionMember<std::uint64_t>>;
 
 struct Field {
   std::string_view key;
   Member member;
 };
 
-// One line per member: the name is written once, so a key can never drift from the member it names.
-#define SLAMR_FIELD(name) Field{#name, &SlamOptions::name}
+// One line per leaf: the name is written once, so a key can never drift from the member it names. The keys are
+// the leaf names alone (not the nesting path), as they were when SlamOptions was one flat struct: old text reads.
+#define SLAMR_FIELD(group, name) \
+  Field { #name, SLAMR_SLAM_OPTION(group.name) }
 constexpr auto kFields = std::to_array<Field>({
-    SLAMR_FIELD(resolution_m), SLAMR_FIELD(initial_size_m), SLAMR_FIELD(hole_width_m), SLAMR_FIELD(hit_quality),
-    SLAMR_FIELD(no_return_quality), SLAMR_FIELD(no_return_clip_m), SLAMR_FIELD(max_range_m), SLAMR_FIELD(short_range_resolution_m),
-    SLAMR_FIELD(short_range_hole_width_m), SLAMR_FIELD(coarse_match_resolution_m), SLAMR_FIELD(min_travel_m),
-    SLAMR_FIELD(min_rotation_rad), SLAMR_FIELD(search_sigma_xy_m), SLAMR_FIELD(search_sigma_heading_rad),
-    SLAMR_FIELD(search_max_failures), SLAMR_FIELD(search_halve_after), SLAMR_FIELD(search_max_halvings),
-    SLAMR_FIELD(refine_iterations), SLAMR_FIELD(refine_first), SLAMR_FIELD(match_point_spacing_m),
-    SLAMR_FIELD(search_from_last_motion), SLAMR_FIELD(max_match_correction_m), SLAMR_FIELD(max_match_correction_rad), SLAMR_FIELD(match_weak_ratio),
-    SLAMR_FIELD(match_weak_max_range_m), SLAMR_FIELD(long_range_match_weak_ratio),
-    SLAMR_FIELD(min_match_points),
-    SLAMR_FIELD(max_odometry_jump_m), SLAMR_FIELD(seed), SLAMR_FIELD(use_loop_closure), SLAMR_FIELD(keyframe_travel_m),
-    SLAMR_FIELD(keyframe_rotation_rad), SLAMR_FIELD(sequential_sigma_xy_m), SLAMR_FIELD(sequential_sigma_heading_rad),
-    SLAMR_FIELD(loop_search_every), SLAMR_FIELD(loop_search_radius_m), SLAMR_FIELD(loop_min_travel_gap_m),
-    SLAMR_FIELD(loop_window_xy_m), SLAMR_FIELD(loop_window_heading_rad), SLAMR_FIELD(loop_recent_window_xy_m),
-    SLAMR_FIELD(loop_recent_window_heading_rad), SLAMR_FIELD(loop_recent_keyframes), SLAMR_FIELD(loop_max_range_m),
-    SLAMR_FIELD(loop_min_score), SLAMR_FIELD(loop_rival_ratio), SLAMR_FIELD(loop_sigma_xy_m),
-    SLAMR_FIELD(loop_sigma_heading_rad), SLAMR_FIELD(robust_kernel_width), SLAMR_FIELD(optimize_iterations),
-    SLAMR_FIELD(optimize_min_correction_m), SLAMR_FIELD(optimize_min_correction_rad), SLAMR_FIELD(optimize_max_pending),
-    SLAMR_FIELD(rebuild_min_shift_m), SLAMR_FIELD(odometry_smoothing_weight),
-    SLAMR_FIELD(odometry_smoothing_width_m), SLAMR_FIELD(prune_history), SLAMR_FIELD(prune_radius_m),
-    SLAMR_FIELD(prune_heading_rad), SLAMR_FIELD(prune_max_covering), SLAMR_FIELD(prune_min_travel_gap_m),
-    SLAMR_FIELD(use_tags), SLAMR_FIELD(rfid_read_range_m),
-    SLAMR_FIELD(rfid_mean_read_range_m), SLAMR_FIELD(rfid_mount_x_m), SLAMR_FIELD(rfid_mount_y_m),
-    SLAMR_FIELD(rfid_mount_heading_rad), SLAMR_FIELD(rfid_read_sigma_m), SLAMR_FIELD(rfid_max_object_radius_m),
+    SLAMR_FIELD(front_end.map, resolution_m),
+    SLAMR_FIELD(front_end.map, initial_size_m),
+    SLAMR_FIELD(front_end.map, hole_width_m),
+    SLAMR_FIELD(front_end.map, hit_quality),
+    SLAMR_FIELD(front_end.map, no_return_quality),
+    SLAMR_FIELD(front_end.map, no_return_clip_m),
+    SLAMR_FIELD(front_end.map, max_range_m),
+    SLAMR_FIELD(front_end.map, short_range_resolution_m),
+    SLAMR_FIELD(front_end.map, short_range_hole_width_m),
+    SLAMR_FIELD(front_end.map, coarse_match_resolution_m),
+    SLAMR_FIELD(front_end, min_travel_m),
+    SLAMR_FIELD(front_end, min_rotation_rad),
+    SLAMR_FIELD(front_end.matcher, search_sigma_xy_m),
+    SLAMR_FIELD(front_end.matcher, search_sigma_heading_rad),
+    SLAMR_FIELD(front_end.matcher, search_max_failures),
+    SLAMR_FIELD(front_end.matcher, search_halve_after),
+    SLAMR_FIELD(front_end.matcher, search_max_halvings),
+    SLAMR_FIELD(front_end.matcher, refine_iterations),
+    SLAMR_FIELD(front_end.matcher, refine_first),
+    SLAMR_FIELD(front_end.matcher, match_point_spacing_m),
+    SLAMR_FIELD(front_end.matcher, search_from_last_motion),
+    SLAMR_FIELD(front_end, max_match_correction_m),
+    SLAMR_FIELD(front_end, max_match_correction_rad),
+    SLAMR_FIELD(front_end, match_weak_ratio),
+    SLAMR_FIELD(front_end, match_weak_max_range_m),
+    SLAMR_FIELD(front_end, long_range_match_weak_ratio),
+    SLAMR_FIELD(front_end, min_match_points),
+    SLAMR_FIELD(front_end, max_odometry_jump_m),
+    SLAMR_FIELD(front_end.matcher, seed),
+    SLAMR_FIELD(back_end, use_loop_closure),
+    SLAMR_FIELD(back_end, keyframe_travel_m),
+    SLAMR_FIELD(back_end, keyframe_rotation_rad),
+    SLAMR_FIELD(back_end, sequential_sigma_xy_m),
+    SLAMR_FIELD(back_end, sequential_sigma_heading_rad),
+    SLAMR_FIELD(back_end.loop_search, loop_search_every),
+    SLAMR_FIELD(back_end.loop_search, loop_search_radius_m),
+    SLAMR_FIELD(back_end.loop_search, loop_min_travel_gap_m),
+    SLAMR_FIELD(back_end.loop_search, loop_window_xy_m),
+    SLAMR_FIELD(back_end.loop_search, loop_window_heading_rad),
+    SLAMR_FIELD(back_end.loop_search, loop_recent_window_xy_m),
+    SLAMR_FIELD(back_end.loop_search, loop_recent_window_heading_rad),
+    SLAMR_FIELD(back_end.loop_search, loop_recent_keyframes),
+    SLAMR_FIELD(back_end.loop_search, loop_max_range_m),
+    SLAMR_FIELD(back_end.loop_search, loop_min_score),
+    SLAMR_FIELD(back_end.loop_search, loop_rival_ratio),
+    SLAMR_FIELD(back_end.loop_search, loop_sigma_xy_m),
+    SLAMR_FIELD(back_end.loop_search, loop_sigma_heading_rad),
+    SLAMR_FIELD(back_end, robust_kernel_width),
+    SLAMR_FIELD(back_end, optimize_iterations),
+    SLAMR_FIELD(back_end, optimize_min_correction_m),
+    SLAMR_FIELD(back_end, optimize_min_correction_rad),
+    SLAMR_FIELD(back_end, optimize_max_pending),
+    SLAMR_FIELD(back_end, rebuild_min_shift_m),
+    SLAMR_FIELD(back_end, odometry_smoothing_weight),
+    SLAMR_FIELD(back_end, odometry_smoothing_width_m),
+    SLAMR_FIELD(back_end.pruning, prune_history),
+    SLAMR_FIELD(back_end.pruning, prune_radius_m),
+    SLAMR_FIELD(back_end.pruning, prune_heading_rad),
+    SLAMR_FIELD(back_end.pruning, prune_max_covering),
+    SLAMR_FIELD(back_end.pruning, prune_min_travel_gap_m),
+    SLAMR_FIELD(tags, use_tags),
+    SLAMR_FIELD(tags, rfid_read_range_m),
+    SLAMR_FIELD(tags, rfid_mean_read_range_m),
+    SLAMR_FIELD(tags, rfid_mount_x_m),
+    SLAMR_FIELD(tags, rfid_mount_y_m),
+    SLAMR_FIELD(tags, rfid_mount_heading_rad),
+    SLAMR_FIELD(tags, rfid_read_sigma_m),
+    SLAMR_FIELD(tags, rfid_max_object_radius_m),
 });
 #undef SLAMR_FIELD
 
@@ -85,7 +135,7 @@ KeyValues slamOptionsToKeyValues(const SlamOptions& options) {
   KeyValues out;
   out.reserve(kFields.size());
   for (const Field& f : kFields) {
-    std::visit([&](auto member) { out.emplace_back(std::string(f.key), toText(options.*member)); }, f.member);
+    std::visit([&](auto member) { out.emplace_back(std::string(f.key), toText(member(options))); }, f.member);
   }
   return out;
 }
@@ -95,10 +145,10 @@ Result<void> setSlamOption(SlamOptions& options, std::string_view key, std::stri
     if (f.key != key) continue;
     return std::visit(
         [&](auto member) -> Result<void> {
-          using T = std::remove_reference_t<decltype(options.*member)>;
+          using T = typename decltype(member)::Value;
           const auto parsed = fromText<T>(value);
           if (!parsed) return makeError("option '" + std::string(key) + "': bad value '" + std::string(value) + "'");
-          options.*member = *parsed;
+          member(options) = *parsed;
           return {};
         },
         f.member);

@@ -9,22 +9,22 @@ namespace {
 
 SlamOptions changedOptions() {
   SlamOptions o;
-  o.resolution_m = 0.1 / 3.0;  // not representable in a few decimals: needs round-trip formatting
-  o.hit_quality = 77;
-  o.refine_first = true;
-  o.use_tags = false;
-  o.seed = 18446744073709551615ull;
-  o.rfid_mount_heading_rad = -1.2345678901234567;
+  o.front_end.map.resolution_m = 0.1 / 3.0;  // not representable in a few decimals: needs round-trip formatting
+  o.front_end.map.hit_quality = 77;
+  o.front_end.matcher.refine_first = true;
+  o.tags.use_tags = false;
+  o.front_end.matcher.seed = 18446744073709551615ull;
+  o.tags.rfid_mount_heading_rad = -1.2345678901234567;
   return o;
 }
 
 void expectSame(const SlamOptions& a, const SlamOptions& b) {
   // Compare through the serialiser's own view of every member plus a few direct checks.
   EXPECT_EQ(slamOptionsToKeyValues(a), slamOptionsToKeyValues(b));
-  EXPECT_EQ(a.resolution_m, b.resolution_m);
-  EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.refine_first, b.refine_first);
-  EXPECT_EQ(a.rfid_mount_heading_rad, b.rfid_mount_heading_rad);
+  EXPECT_EQ(a.front_end.map.resolution_m, b.front_end.map.resolution_m);
+  EXPECT_EQ(a.front_end.matcher.seed, b.front_end.matcher.seed);
+  EXPECT_EQ(a.front_end.matcher.refine_first, b.front_end.matcher.refine_first);
+  EXPECT_EQ(a.tags.rfid_mount_heading_rad, b.tags.rfid_mount_heading_rad);
 }
 
 TEST(SlamOptionsText, KeyValueRoundTripIsExact) {
@@ -52,14 +52,35 @@ TEST(SlamOptionsText, EveryMemberHasAKey) {
   EXPECT_EQ(pairs.size(), 68u);
 }
 
+// Text written when SlamOptions was one flat struct (the same "# slamr options v1" keys) fills the nested parts.
+TEST(SlamOptionsText, FlatKeysOfVersion1FillTheNestedParts) {
+  const std::string flat =
+      "# slamr options v1\nresolution_m=0.04\nsearch_max_failures=150\nmin_travel_m=0.3\nkeyframe_travel_m=0.5\n"
+      "loop_min_score=0.6\nprune_max_covering=3\nrfid_read_sigma_m=0.05\nseed=7\n";
+  testing::CollectedLog log;
+  std::size_t skipped = 99;
+  const SlamOptions o = parseSlamOptionsText(flat, "old.slamr", log.sink(), &skipped);
+  EXPECT_EQ(skipped, 0u);
+  EXPECT_EQ(o.front_end.map.resolution_m, 0.04);
+  EXPECT_EQ(o.front_end.matcher.search_max_failures, 150);
+  EXPECT_EQ(o.front_end.matcher.seed, 7u);
+  EXPECT_EQ(o.front_end.min_travel_m, 0.3);
+  EXPECT_EQ(o.back_end.keyframe_travel_m, 0.5);
+  EXPECT_EQ(o.back_end.loop_search.loop_min_score, 0.6);
+  EXPECT_EQ(o.back_end.pruning.prune_max_covering, 3);
+  EXPECT_EQ(o.tags.rfid_read_sigma_m, 0.05);
+  // And the nested options still write those keys, unprefixed.
+  EXPECT_NE(formatSlamOptionsText(o).find("\nloop_min_score=0.6\n"), std::string::npos);
+}
+
 TEST(SlamOptionsText, BadLinesAreLoggedCountedAndSkipped) {
   testing::CollectedLog log;
   std::size_t skipped = 0;
   const SlamOptions o = parseSlamOptionsText("# c\nhit_quality = 60\nbogus_key=1\nmin_travel_m=abc\nno equals\nuse_tags=1\n",
                                              "opts.txt", log.sink(), &skipped);
-  EXPECT_EQ(o.hit_quality, 60);
-  EXPECT_TRUE(o.use_tags);
-  EXPECT_EQ(o.min_travel_m, SlamOptions{}.min_travel_m);
+  EXPECT_EQ(o.front_end.map.hit_quality, 60);
+  EXPECT_TRUE(o.tags.use_tags);
+  EXPECT_EQ(o.front_end.min_travel_m, SlamOptions{}.front_end.min_travel_m);
   EXPECT_EQ(skipped, 3u);
   EXPECT_TRUE(log.anyContains("opts.txt:5"));
   EXPECT_TRUE(log.anyContains("bogus_key"));
@@ -72,7 +93,7 @@ TEST(SlamOptionsText, SetRefusesNonFiniteAndTrailingJunk) {
   EXPECT_FALSE(setSlamOption(o, "hit_quality", "12x"));
   EXPECT_FALSE(setSlamOption(o, "refine_first", "yes"));
   EXPECT_TRUE(setSlamOption(o, "resolution_m", "0.025"));
-  EXPECT_EQ(o.resolution_m, 0.025);
+  EXPECT_EQ(o.front_end.map.resolution_m, 0.025);
 }
 
 }  // namespace

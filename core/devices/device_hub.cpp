@@ -28,6 +28,7 @@ void registerDeviceMetaTypes() {
     qRegisterMetaType<slamr::devices::DeviceStatistics>("slamr::devices::DeviceStatistics");
     qRegisterMetaType<slamr::scip2::SensorParameters>("slamr::scip2::SensorParameters");
     qRegisterMetaType<slamr::p2os::RobotIdentity>("slamr::p2os::RobotIdentity");
+    qRegisterMetaType<slamr::p2os::BaseHealth>("slamr::p2os::BaseHealth");
     return true;
   }();
   (void)once;
@@ -55,6 +56,7 @@ DeviceHub::DeviceHub(DeviceHubOptions options, QObject* parent)
     PioneerDriver* base = m_base.get();
     connect(base, &PioneerDriver::identified, base,
             [base](const p2os::RobotIdentity& identity) { emit base->logMessage(describeBase(identity)); });
+    connect(base, &PioneerDriver::healthChanged, this, &DeviceHub::baseHealthChanged, Qt::QueuedConnection);
     wire(m_base.get());
   }
 }

@@ -54,6 +54,8 @@ class DeviceHub final : public QObject {
   void deviceError(const QString& message);
   void statisticsUpdated(const QString& device, const slamr::devices::DeviceStatistics& statistics);
   void logMessage(const QString& message);
+  // The base's battery or stall flags changed (queued from the device thread).
+  void baseHealthChanged(const slamr::p2os::BaseHealth& health);
 
  private:
   void wire(DeviceDriver* driver);

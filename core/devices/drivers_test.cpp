@@ -175,6 +175,32 @@ class DriversTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(robot.closes(), 1, 5000);
   }
 
+  // The SIP's battery voltage and stall flags reach the driver's health, once per change.
+  void pioneerReportsBatteryAndStalls() {
+    PtyPort port(portPath("p3at-health"));
+    QVERIFY(port.plug());
+    FakePioneer robot(port, {});
+    PioneerOptions options;
+    options.link = link(port.path());
+    PioneerDriver driver(options);
+    QSignalSpy health(&driver, &PioneerDriver::healthChanged);
+    driver.connectDevice();
+    QTRY_COMPARE_WITH_TIMEOUT(health.count(), 1, 10000);
+    QCOMPARE(driver.health().battery_v, 13.0);
+    QVERIFY(!driver.health().low_battery && !driver.health().stalled());
+    QTest::qWait(300);  // three more SIPs, nothing new in them
+    QCOMPARE(health.count(), 1);
+
+    robot.setBattery(110);
+    robot.setStallBumpers(0x0100);
+    QTRY_VERIFY_WITH_TIMEOUT(driver.health().right_stall, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(driver.health().low_battery, 5000);
+    QVERIFY(std::abs(driver.health().battery_v - 11.0) < 1e-9);
+    QVERIFY(!driver.health().left_stall);
+    QVERIFY(health.count() <= 3);
+    driver.disconnectDevice();
+  }
+
   // An ARCOS robot configured slower than its class (a vendor simulator caps a P3-AT at 0.6 m/s, 43 deg/s): the
   // driver keeps commands within the robot's own CONFIG maxima.
   void pioneerTakesItsSpeedLimitsFromConfig() {

@@ -217,6 +217,14 @@ void PioneerDriver::onSip(const p2os::Bytes& payload) {
   countMeasurement();
   kickWatchdog();
   emit odometryReceived(reading);
+  updateHealth(p2os::baseHealth(*sip));
+}
+
+// Only changes go out: the SIP repeats the same voltage and flags ten times a second.
+void PioneerDriver::updateHealth(const p2os::BaseHealth& health) {
+  if (m_health == health) return;
+  m_health = health;
+  emit healthChanged(health);
 }
 
 void PioneerDriver::setVelocity(double linear_mps, double angular_radps) {

@@ -9,6 +9,7 @@
 #include "core/devices/device_driver.h"
 #include "core/devices/protocol/p2os.h"
 #include "core/devices/protocol/p2os_config.h"
+#include "core/devices/protocol/p2os_health.h"
 #include "core/types/measurements.h"
 
 namespace slamr::devices {
@@ -44,6 +45,8 @@ class PioneerDriver final : public DeviceDriver {
   const p2os::RobotIdentity& identity() const { return m_identity; }
   const std::optional<p2os::ConfigPacket>& config() const { return m_config; }
   PioneerLimits limits() const { return m_limits; }
+  // Battery and stall flags from the last SIP (all clear before the first).
+  const p2os::BaseHealth& health() const { return m_health; }
   // The last velocity sent (after clamping).
   double commandedLinear_mps() const { return m_cmd_linear_mps; }
   double commandedAngular_radps() const { return m_cmd_angular_radps; }
@@ -58,6 +61,8 @@ class PioneerDriver final : public DeviceDriver {
  signals:
   void odometryReceived(const slamr::OdometryReading& reading);
   void identified(const slamr::p2os::RobotIdentity& identity);
+  // The battery voltage or a stall flag changed (at most once a SIP).
+  void healthChanged(const slamr::p2os::BaseHealth& health);
 
  protected:
   void onOpened() override;
@@ -78,11 +83,13 @@ class PioneerDriver final : public DeviceDriver {
   void onSip(const p2os::Bytes& payload);
   void sendCommand(const p2os::Bytes& packet);
   void onPulseTimer();
+  void updateHealth(const p2os::BaseHealth& health);
 
   PioneerOptions m_options;
   p2os::PacketDecoder m_decoder;
   p2os::RobotIdentity m_identity;
   std::optional<p2os::ConfigPacket> m_config;
+  p2os::BaseHealth m_health;
   PioneerLimits m_limits;
   p2os::PositionUnwrapper m_x;
   p2os::PositionUnwrapper m_y;

@@ -195,7 +195,8 @@ void FakePioneer::onSipTimer() {
   sip.right_vel_mm_s = static_cast<std::int16_t>(std::lround((v + w * 0.2) * 1000.0));
   sip.rot_vel_ddeg_s = static_cast<std::int16_t>(std::lround(w * 1800.0 / std::numbers::pi));
   sip.flags = m_motors_enabled ? 1 : 0;
-  sip.battery_dv = 130;
+  sip.battery_dv = m_battery_dv;
+  sip.stall_bumpers = m_stall_bumpers;
   ++m_sips_sent;
   if (m_port.writeFrame(bytesOf(p2os::encodeSip(sip)))) ++m_sips_intact;
 }

@@ -92,6 +92,9 @@ class FakePioneer final : public QObject {
   int eStops() const { return m_estops; }
   int closes() const { return m_closes; }
   int pulses() const { return m_pulses; }
+  // What the next SIPs say: BATTERY (0.1 V) and the stall/bumper bits.
+  void setBattery(std::uint8_t battery_dv) { m_battery_dv = battery_dv; }
+  void setStallBumpers(std::uint16_t bits) { m_stall_bumpers = bits; }
 
  private:
   enum class State { WaitSync0, WaitSync1, WaitSync2, Ready, Open };
@@ -116,6 +119,8 @@ class FakePioneer final : public QObject {
   int m_estops = 0;
   int m_closes = 0;
   int m_pulses = 0;
+  std::uint8_t m_battery_dv = 130;
+  std::uint16_t m_stall_bumpers = 0;
 };
 
 }  // namespace slamr::devices::testing

@@ -8,6 +8,7 @@ add_library(slamr_devices STATIC
   hokuyo_driver.cpp
   id12_driver.cpp
   pioneer_driver.cpp
+  port_detector.cpp
   device_hub.cpp)
 set_target_properties(slamr_devices PROPERTIES AUTOMOC ON)
 target_link_libraries(slamr_devices PUBLIC slamr_types slamr_protocol slamr_common Qt6::Core Qt6::SerialPort
@@ -35,6 +36,8 @@ function(slamr_devices_add_sim_tests devices_dir)
                   LIBS slamr_devices slamr_sim_emulators slamr_sim_world slamr_eval slamr_io slamr_slam)
   # The office-loop recording alone takes ~250 s of wall time on a loaded 2-core machine: QtTest's default
   # 300 s per test function is too close (it aborted the whole binary once under load 12).
+  slamr_add_qtest(port_detector_test SOURCES ${devices_dir}/port_detector_test.cpp
+                  LIBS slamr_devices slamr_sim_emulators slamr_sim_world)
   set_property(TEST devices_sim_test APPEND PROPERTY ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
   if(TARGET slamr)
     target_compile_definitions(devices_sim_test PRIVATE SLAMR_BINARY="$<TARGET_FILE:slamr>")

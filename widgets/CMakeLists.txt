@@ -13,6 +13,8 @@ add_library(slamr_widgets
   qt_message_forwarder.cpp
   teleop_pad.cpp
   device_panel.cpp
+  link_indicator.cpp
+  device_detection_panel.cpp
   replay_bar.cpp
   tag_panel.cpp)
 set_target_properties(slamr_widgets PROPERTIES AUTOMOC ON)

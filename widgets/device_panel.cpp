@@ -1,5 +1,7 @@
 #include "widgets/device_panel.h"
 
+#include "widgets/link_indicator.h"
+
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -33,6 +35,14 @@ DevicePanel::DevicePanel(const QString& device_name, const QList<int>& baud_rate
   m_button = new QPushButton;
   connect(m_button, &QPushButton::clicked, this, &DevicePanel::onButton);
   m_state = new QLabel;
+  m_state->setObjectName(QStringLiteral("linkIndicator"));
+  m_state->setTextFormat(Qt::RichText);
+  m_state->setWordWrap(true);
+  m_health = new QLabel;
+  m_health->setObjectName(QStringLiteral("baseHealth"));
+  m_health->setTextFormat(Qt::RichText);
+  m_health->setWordWrap(true);
+  m_health->hide();
   m_counters = new QLabel;
   m_counters->setWordWrap(true);
 
@@ -41,6 +51,7 @@ DevicePanel::DevicePanel(const QString& device_name, const QList<int>& baud_rate
   form->addRow(tr("Baud"), m_baud);
   form->addRow(m_button);
   form->addRow(tr("State"), m_state);
+  form->addRow(m_health);
   form->addRow(m_counters);
   refreshPorts();
   updateLabels();
@@ -81,8 +92,11 @@ void DevicePanel::setBaudRate(int baud_rate) {
   if (const int index = m_baud->findData(baud_rate); index >= 0) m_baud->setCurrentIndex(index);
 }
 
+// A link in error is still retrying: Disconnect is what stops it.
+static bool isActive(DeviceState state) { return state != DeviceState::Disconnected; }
+
 void DevicePanel::onButton() {
-  const bool active = m_status.state == DeviceState::Connected || m_status.state == DeviceState::Connecting;
+  const bool active = isActive(m_status.state);
   if (active) {
     emit disconnectRequested(m_device);
   } else if (!port().isEmpty()) {
@@ -91,24 +105,64 @@ void DevicePanel::onButton() {
 }
 
 void DevicePanel::updateLabels() {
-  const bool active = m_status.state == DeviceState::Connected || m_status.state == DeviceState::Connecting;
+  const bool active = isActive(m_status.state);
   m_button->setText(active ? tr("Disconnect") : tr("Connect"));
   m_port->setEnabled(!active);
   m_baud->setEnabled(!active);
-  QString state;
-  switch (m_status.state) {
-    case DeviceState::Disconnected: state = tr("disconnected"); break;
-    case DeviceState::Connecting: state = tr("connecting…"); break;
-    case DeviceState::Connected: state = tr("connected, %1 Hz").arg(m_status.message_rate_hz, 0, 'f', 1); break;
-    case DeviceState::Error: state = tr("error: %1").arg(m_status.last_error); break;
-  }
-  m_state->setText(state);
+  m_state->setText(QStringLiteral("<span style=\"color:%1\">\u25CF</span> %2")
+                       .arg(indicatorColour(linkIndicator(m_status)), indicatorText().toHtmlEscaped()));
+  m_health->setVisible(m_status.has_base_health);
+  m_health->setText(healthText());
   m_counters->setText(tr("messages %1 · checksum errors %2 · dropped bytes %3 · reconnects %4")
                           .arg(m_status.messages)
                           .arg(m_status.checksum_errors)
                           .arg(m_status.dropped_bytes)
                           .arg(m_status.reconnects) +
                       QLatin1Char('\n') + clockText());
+}
+
+LinkIndicator DevicePanel::indicator() const { return linkIndicator(m_status); }
+
+// The indicator's word: the colour beside it only repeats it.
+QString DevicePanel::indicatorText() const {
+  const QString error = m_status.last_error;
+  switch (indicator()) {
+    case LinkIndicator::Off: return tr("not connected");
+    case LinkIndicator::Connecting: return tr("connecting…");
+    case LinkIndicator::Failed: return error.isEmpty() ? tr("cannot connect") : tr("cannot connect: %1").arg(error);
+    case LinkIndicator::Connected: return tr("connected, no data in the last second");
+    case LinkIndicator::Streaming: return tr("streaming, %1 Hz").arg(m_status.message_rate_hz, 0, 'f', 1);
+    case LinkIndicator::Lost: return error.isEmpty() ? tr("lost, reconnecting…") : tr("lost, reconnecting: %1").arg(error);
+  }
+  return {};
+}
+
+QString DevicePanel::indicatorColour(LinkIndicator indicator) {
+  switch (indicator) {
+    case LinkIndicator::Off: return QStringLiteral("#808080");
+    case LinkIndicator::Connecting: return QStringLiteral("#b07800");
+    case LinkIndicator::Connected: return QStringLiteral("#2060c0");
+    case LinkIndicator::Streaming: return QStringLiteral("#208020");
+    case LinkIndicator::Failed:
+    case LinkIndicator::Lost: return QStringLiteral("#c00000");
+  }
+  return QStringLiteral("#808080");
+}
+
+// The base's battery and wheels, with a warning in red when the battery is low or a wheel stalls.
+QString DevicePanel::healthText() const {
+  const auto warning = [](const QString& text) {
+    return QStringLiteral("<span style=\"color:#c00000\">\u26A0 %1</span>").arg(text.toHtmlEscaped());
+  };
+  QStringList lines;
+  const QString volts = QString::number(m_status.battery_v, 'f', 1);
+  if (m_status.battery_v <= 0.0) lines << tr("battery: not reported").toHtmlEscaped();
+  else if (m_status.low_battery) lines << warning(tr("battery low: %1 V, charge soon").arg(volts));
+  else lines << tr("battery %1 V").arg(volts).toHtmlEscaped();
+  if (m_status.left_stall && m_status.right_stall) lines << warning(tr("both wheels stalled"));
+  else if (m_status.left_stall) lines << warning(tr("left wheel stalled"));
+  else if (m_status.right_stall) lines << warning(tr("right wheel stalled"));
+  return lines.join(QStringLiteral("<br>"));
 }
 
 // Whether measurements carry the device's own time, and how much arrival jitter that took out.

@@ -1,10 +1,12 @@
 #pragma once
 // One device's connection controls and health: port (detected ports plus any typed path), baud
-// rate, connect/disconnect, state, rates and error counters. It only emits requests; whoever owns
+// rate, connect/disconnect, a connected / streaming / lost indicator (colour and word), the base's battery and
+// stall warnings, rates and error counters. It only emits requests; whoever owns
 // the driver answers with setStatus().
 #include <QGroupBox>
 
 #include "widgets/device_status.h"
+#include "widgets/link_indicator.h"
 
 class QComboBox;
 class QLabel;
@@ -24,6 +26,9 @@ class DevicePanel : public QGroupBox {
   int baudRate() const;
   DeviceState state() const { return m_status.state; }
   QStringList listedPorts() const;
+  // What the state row shows: the one-glance indicator and its word.
+  LinkIndicator indicator() const;
+  QString indicatorText() const;
 
  public slots:
   void setStatus(const slamr::DeviceStatus& status);
@@ -40,6 +45,8 @@ class DevicePanel : public QGroupBox {
   void onButton();
   void updateLabels();
   QString clockText() const;
+  QString healthText() const;
+  static QString indicatorColour(LinkIndicator indicator);
 
   QString m_device;
   DeviceStatus m_status;
@@ -47,6 +54,7 @@ class DevicePanel : public QGroupBox {
   QComboBox* m_baud = nullptr;
   QPushButton* m_button = nullptr;
   QLabel* m_state = nullptr;
+  QLabel* m_health = nullptr;
   QLabel* m_counters = nullptr;
 };
 

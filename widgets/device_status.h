@@ -22,6 +22,16 @@ struct DeviceStatus {
   double jitter_rms_ms = 0.0;     // arrival jitter the device clock took out
   double jitter_max_ms = 0.0;
   QString last_error;           // empty when none
+  // Link health, kept by whoever owns the driver (the drivers' state plus their frame counters).
+  bool was_up = false;     // it streamed at least once since Connect
+  bool lost = false;       // it was up, then the link failed; cleared when it streams again
+  bool receiving = false;  // measurements arrived since the previous statistics (about a second)
+  // The base only (has_base_health): the SIP's battery and stall flags.
+  bool has_base_health = false;
+  double battery_v = 0.0;  // 0: the robot does not report it
+  bool low_battery = false;
+  bool left_stall = false;
+  bool right_stall = false;
 };
 
 }  // namespace slamr

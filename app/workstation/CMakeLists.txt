@@ -7,6 +7,7 @@ add_library(slamr_workstation_ui STATIC
   preferences.cpp
   preferences_dialog.cpp
   device_controller.cpp
+  device_detection.cpp
   sim_launcher.cpp
   world_tags.cpp
   language.cpp

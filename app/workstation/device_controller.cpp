@@ -19,6 +19,7 @@ DeviceState panelState(devices::DeviceState state) {
 }
 
 DeviceStatus panelStatus(const devices::DeviceStatistics& statistics, DeviceStatus status) {
+  status.receiving = statistics.measurements > status.messages;
   status.message_rate_hz = statistics.rate_hz;
   status.messages = statistics.measurements;
   status.checksum_errors = statistics.frames_bad;
@@ -28,6 +29,19 @@ DeviceStatus panelStatus(const devices::DeviceStatistics& statistics, DeviceStat
   status.clock_offset_s = statistics.clock_offset_s;
   status.jitter_rms_ms = statistics.jitter_rms_s * 1e3;
   status.jitter_max_ms = statistics.jitter_max_s * 1e3;
+  return status;
+}
+
+DeviceStatus withDriverState(DeviceStatus status, devices::DeviceState state) {
+  status.state = panelState(state);
+  if (state == devices::DeviceState::Streaming) {
+    status.last_error.clear();
+    status.was_up = true;
+    status.lost = false;
+  } else {
+    status.receiving = false;  // nothing flows until it streams again
+    if (state == devices::DeviceState::Error && status.was_up) status.lost = true;
+  }
   return status;
 }
 
@@ -120,9 +134,16 @@ void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
         Qt::QueuedConnection);
   }
   connect(&hub, &devices::DeviceHub::deviceStateChanged, this, [this, role](const QString&, devices::DeviceState state) {
+    setStatus(role, withDriverState(m_status[index(role)], state));
+  });
+  connect(&hub, &devices::DeviceHub::baseHealthChanged, this, [this, role](const p2os::BaseHealth& health) {
     DeviceStatus status = m_status[index(role)];
-    status.state = panelState(state);
-    if (state == devices::DeviceState::Streaming) status.last_error.clear();
+    logHealthChange(status, health);
+    status.has_base_health = true;
+    status.battery_v = health.battery_v;
+    status.low_battery = health.low_battery;
+    status.left_stall = health.left_stall;
+    status.right_stall = health.right_stall;
     setStatus(role, status);
   });
   connect(&hub, &devices::DeviceHub::statisticsUpdated, this,
@@ -137,6 +158,16 @@ void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
   });
   connect(&hub, &devices::DeviceHub::logMessage, this,
           [this](const QString& message) { logTo(m_log, LogLevel::Info, message.toStdString()); });
+}
+
+// Warnings go to the log once, when they start; the panel shows them while they last.
+void DeviceController::logHealthChange(const DeviceStatus& before, const p2os::BaseHealth& health) {
+  if (health.low_battery && !before.low_battery)
+    logTo(m_log, LogLevel::Warning, tr("base: battery low (%1 V): charge it soon").arg(health.battery_v, 0, 'f', 1).toStdString());
+  if (health.left_stall && !before.left_stall)
+    logTo(m_log, LogLevel::Warning, tr("base: left wheel stalled").toStdString());
+  if (health.right_stall && !before.right_stall)
+    logTo(m_log, LogLevel::Warning, tr("base: right wheel stalled").toStdString());
 }
 
 void DeviceController::disconnectDevice(DeviceRole role) {
@@ -173,7 +204,20 @@ void DeviceController::stopSimulation() {
   m_sim.stop();
 }
 
+QStringList DeviceController::simulatorPorts() const {
+  if (!m_sim.isRunning() || !m_sim_ports.complete()) return {};
+  return {m_sim_ports.laser, m_sim_ports.rfid, m_sim_ports.base};
+}
+
+void DeviceController::suggestPort(DeviceRole role, const QString& port, int baud_rate) {
+  DevicePanel* panel = m_panels[index(role)];
+  if (!panel || isConnected(role)) return;
+  panel->setPort(port);
+  if (baud_rate > 0) panel->setBaudRate(baud_rate);
+}
+
 void DeviceController::onSimulatorReady(const SimulatorPorts& ports) {
+  m_sim_ports = ports;
   emit sessionStarting(tr("simulating %1").arg(m_sim_request.world));
   const double scale = m_sim_request.speed;
   m_connecting_simulator = true;

@@ -22,6 +22,9 @@ namespace slamr {
 namespace devices {
 class DeviceHub;
 }
+namespace p2os {
+struct BaseHealth;
+}
 class DevicePanel;
 class SlamWorker;
 class TeleopPad;
@@ -31,7 +34,10 @@ inline constexpr int kDeviceRoleCount = 3;
 
 // The panel's view of a driver's state and statistics.
 DeviceState panelState(devices::DeviceState state);
+// Also whether measurements arrived since the previous statistics (the counter moved).
 DeviceStatus panelStatus(const devices::DeviceStatistics& statistics, DeviceStatus status);
+// A driver state change: the panel state, and whether the link is up, or lost after it was up.
+DeviceStatus withDriverState(DeviceStatus status, devices::DeviceState state);
 
 // Sees every measurement a device delivers, on the device's thread, before SLAM queues it.
 
@@ -62,6 +68,11 @@ class DeviceController : public QObject {
   bool isSimulating() const { return m_sim.isRunning(); }
   bool isConnected(DeviceRole role) const;
   DeviceStatus status(DeviceRole role) const { return m_status[index(role)]; }
+  // The simulator's three ptys while it runs (empty otherwise): port detection probes them too.
+  QStringList simulatorPorts() const;
+  // A detected port for a device that is not connected: shown in its panel, with the rate it answered at
+  // (0 keeps the panel's rate).
+  void suggestPort(DeviceRole role, const QString& port, int baud_rate);
 
  public slots:
   void setVelocity(double linear_mps, double angular_radps);
@@ -81,6 +92,7 @@ class DeviceController : public QObject {
   void wireHub(DeviceRole role, devices::DeviceHub& hub);
   void setStatus(DeviceRole role, const DeviceStatus& status);
   void onSimulatorReady(const SimulatorPorts& ports);
+  void logHealthChange(const DeviceStatus& before, const p2os::BaseHealth& health);
 
   SlamWorker& m_worker;
   MeasurementTap m_tap;
@@ -89,6 +101,7 @@ class DeviceController : public QObject {
   LogSink m_log;
   SimLauncher m_sim;
   SimulationRequest m_sim_request;
+  SimulatorPorts m_sim_ports;
   std::array<std::unique_ptr<devices::DeviceHub>, kDeviceRoleCount> m_hubs;
   std::array<DeviceStatus, kDeviceRoleCount> m_status;
   std::array<QPointer<DevicePanel>, kDeviceRoleCount> m_panels;

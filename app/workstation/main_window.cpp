@@ -22,6 +22,7 @@
 
 #include "app/workstation/app_icon.h"
 #include "app/workstation/device_controller.h"
+#include "app/workstation/device_detection.h"
 #include "app/workstation/evaluate_controller.h"
 #include "app/workstation/export_controller.h"
 #include "app/workstation/preferences_dialog.h"
@@ -31,6 +32,7 @@
 #include "app/workstation/status_bar_controller.h"
 #include "app/workstation/world_tags.h"
 #include "app/workstation/workstation_app.h"
+#include "widgets/device_detection_panel.h"
 #include "widgets/device_panel.h"
 #include "widgets/log_console.h"
 #include "widgets/qt_message_forwarder.h"
@@ -69,6 +71,8 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
   m_devices->addPanel(*m_device_panels[1], DeviceRole::Rfid);
   m_devices->addPanel(*m_device_panels[2], DeviceRole::Base);
   m_devices->attachTeleop(*m_teleop);
+  m_detection = new DeviceDetection(*m_devices, m_app->logSink(), {}, this);
+  m_detection->attach(*m_detection_panel);
   m_tag_canvas =
       new TagCanvasController(*m_tags, *m_tag_panel->view()->selectionModel(), *m_canvas, m_tag_panel->view(), this);
   connectWorker();
@@ -83,7 +87,9 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
 }
 
 MainWindow::~MainWindow() {
-  // Its threads (worker, replay, devices, session) stop here, before the widgets they report to are deleted.
+  // Its threads (worker, replay, devices, session) stop here, before the widgets they report to are deleted;
+  // the port probes first, as they report to the device controller.
+  delete m_detection;
   delete m_app;
 }
 
@@ -95,6 +101,8 @@ void MainWindow::createDocks() {
   simulate->setToolTip(tr("Run the built-in simulator (slamr sim) and connect every device to it"));
   connect(simulate, &QPushButton::clicked, this, &MainWindow::startSimulationWithDialog);
   device_layout->addWidget(simulate);
+  m_detection_panel = new DeviceDetectionPanel;
+  device_layout->addWidget(m_detection_panel);
   const std::vector<DeviceChoice> choices = deviceChoices();
   for (std::size_t i = 0; i < choices.size(); ++i) {
     m_device_panels[i] = new DevicePanel(choices[i].name, choices[i].baud_rates, choices[i].default_baud_rate);

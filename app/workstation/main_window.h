@@ -14,6 +14,8 @@ class QSettings;
 namespace slamr {
 
 class DeviceController;
+class DeviceDetection;
+class DeviceDetectionPanel;
 class DevicePanel;
 class EvaluateController;
 class ExportController;
@@ -89,6 +91,8 @@ class MainWindow : public QMainWindow {
   StatusBarController* m_status = nullptr;
   TagCanvasController* m_tag_canvas = nullptr;
   DevicePanel* m_device_panels[3] = {nullptr, nullptr, nullptr};
+  DeviceDetectionPanel* m_detection_panel = nullptr;
+  DeviceDetection* m_detection = nullptr;  // child of this: its probe threads are joined before the panels go
   TeleopPad* m_teleop = nullptr;
   ReplayBar* m_replay_bar = nullptr;
   double m_replay_speed = 0.0;

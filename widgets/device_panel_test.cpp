@@ -62,6 +62,82 @@ class DevicePanelTest : public QObject {
     QCOMPARE(spy.count(), 0);
   }
 
+  // The state row: one word per link state beside its coloured dot (the colour never says it alone).
+  void indicatorSaysConnectedStreamingOrLost() {
+    DevicePanel panel("Laser", {115200}, 115200);
+    auto* row = panel.findChild<QLabel*>(QStringLiteral("linkIndicator"));
+    QVERIFY(row);
+    QCOMPARE(panel.indicator(), LinkIndicator::Off);
+    QVERIFY(row->text().contains(QStringLiteral("not connected")));
+
+    DeviceStatus status;
+    status.state = DeviceState::Connecting;
+    panel.setStatus(status);
+    QCOMPARE(panel.indicator(), LinkIndicator::Connecting);
+
+    status.state = DeviceState::Connected;
+    status.was_up = true;
+    panel.setStatus(status);
+    QCOMPARE(panel.indicator(), LinkIndicator::Connected);  // up, nothing in the last second
+    QVERIFY(row->text().contains(QStringLiteral("connected, no data")));
+
+    status.receiving = true;
+    status.message_rate_hz = 10.0;
+    panel.setStatus(status);
+    QCOMPARE(panel.indicator(), LinkIndicator::Streaming);
+    QVERIFY(row->text().contains(QStringLiteral("streaming, 10.0 Hz")));
+    const QString streaming_html = row->text();
+
+    status.state = DeviceState::Error;
+    status.receiving = false;
+    status.lost = true;
+    status.last_error = QStringLiteral("link lost on /dev/ttyACM0");
+    panel.setStatus(status);
+    QCOMPARE(panel.indicator(), LinkIndicator::Lost);
+    QVERIFY(row->text().contains(QStringLiteral("lost, reconnecting: link lost on /dev/ttyACM0")));
+    QVERIFY(row->text() != streaming_html);
+    QCOMPARE(panel.findChild<QPushButton*>()->text(), QStringLiteral("Disconnect"));  // stops the retries
+
+    status.state = DeviceState::Connecting;  // the port reopened, the handshake runs: still lost to the operator
+    panel.setStatus(status);
+    QCOMPARE(panel.indicator(), LinkIndicator::Lost);
+  }
+
+  void aPortThatNeverOpenedIsNotLost() {
+    DeviceStatus status;
+    status.state = DeviceState::Error;
+    status.last_error = QStringLiteral("cannot open /dev/ttyUSB9");
+    QCOMPARE(linkIndicator(status), LinkIndicator::Failed);
+    status.was_up = true;
+    QCOMPARE(linkIndicator(status), LinkIndicator::Lost);
+  }
+
+  void baseHealthWarnsOnLowBatteryAndStalls() {
+    DevicePanel panel("Base", {9600}, 9600);
+    auto* health = panel.findChild<QLabel*>(QStringLiteral("baseHealth"));
+    QVERIFY(health);
+    panel.show();
+    QVERIFY(!health->isVisible());  // the laser and the reader have no battery
+    DeviceStatus status;
+    status.state = DeviceState::Connected;
+    status.has_base_health = true;
+    status.battery_v = 12.8;
+    panel.setStatus(status);
+    QVERIFY(health->isVisible());
+    QVERIFY(health->text().contains(QStringLiteral("battery 12.8 V")));
+    QVERIFY(!health->text().contains(QStringLiteral("\u26A0")));
+
+    status.battery_v = 11.1;
+    status.low_battery = true;
+    status.left_stall = true;
+    panel.setStatus(status);
+    QVERIFY(health->text().contains(QStringLiteral("\u26A0 battery low: 11.1 V")));
+    QVERIFY(health->text().contains(QStringLiteral("\u26A0 left wheel stalled")));
+    status.right_stall = true;
+    panel.setStatus(status);
+    QVERIFY(health->text().contains(QStringLiteral("both wheels stalled")));
+  }
+
   void setBaudRateTakesOnlyAnOfferedRate() {
     DevicePanel panel("Base", {9600, 19200, 38400}, 9600);
     panel.setBaudRate(38400);

@@ -67,6 +67,7 @@ slamr_add_qtest(workstation_app_test SOURCES workstation_app_test.cpp synthetic_
 
 # End to end against `slamr sim` (found beside this folder as ../slamr/slamr, like the application does).
 slamr_add_qtest(device_controller_test SOURCES device_controller_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(device_status_sim_test SOURCES device_status_sim_test.cpp LIBS slamr_workstation_ui slamr_sim_emulators)
 if(TARGET slamr)
   add_dependencies(device_controller_test slamr)
 endif()

@@ -203,6 +203,117 @@ Recover the session from %2?</source>
         <source>Emergency stop: no base connected</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>base: battery low (%1 V): charge it soon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>base: left wheel stalled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>base: right wheel stalled</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::DeviceDetection</name>
+    <message numerus="yes">
+        <source>Detect devices: probing %n port(s)</source>
+        <translation>
+            <numerusform>Detect devices: probing %n port</numerusform>
+            <numerusform>Detect devices: probing %n ports</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Detect devices: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the laser</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the RFID reader</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the base</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::DeviceDetectionPanel</name>
+    <message>
+        <source>Detect devices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Probe every serial port for the laser, the base and the RFID reader, and fill in their ports</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Which device is on which port: press Detect devices.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hokuyo laser</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 (serial %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: Pioneer base (already streaming, model not asked)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: Pioneer %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: ID-12 RFID reader (tag %2 in range)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: silent; may be the RFID reader, which only talks when a tag is in range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown device (%2 bytes, none understood)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot open (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Probing %n port(s)…</source>
+        <translation>
+            <numerusform>Probing %n port…</numerusform>
+            <numerusform>Probing %n ports…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No serial port found. Is the adapter plugged in?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n device(s) found on %1 port(s); their ports are filled in below.</source>
+        <translation>
+            <numerusform>%n device found on %1 ports; its port is filled in below.</numerusform>
+            <numerusform>%n devices found on %1 ports; their ports are filled in below.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: in use by %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>slamr::DevicePanel</name>
@@ -235,19 +346,7 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>disconnected</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>connecting…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>connected, %1 Hz</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>error: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -260,6 +359,58 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>time: device clock, offset %1 s · arrival jitter %2 ms rms, %3 ms max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot connect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot connect: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connected, no data in the last second</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>streaming, %1 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lost, reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lost, reconnecting: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>battery: not reported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>battery low: %1 V, charge soon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>battery %1 V</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>both wheels stalled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left wheel stalled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>right wheel stalled</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -427,10 +578,6 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Trajectories (*.txt);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Export tags as CSV</source>
         <translation type="unfinished"></translation>
     </message>
@@ -460,6 +607,18 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>SLAM-R map, %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SLAM-R trajectories (*.txt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TUM trajectories, for evo (*.tum)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1299,6 +1458,10 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>base: reconnected, odometry continues from the last reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>base: the robot&apos;s speed limits %1 m/s, %2 deg/s</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

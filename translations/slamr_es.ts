@@ -204,6 +204,117 @@ Recover the session from %2?</source>
         <source>Emergency stop: no base connected</source>
         <translation>Parada de emergencia: no hay ninguna base conectada</translation>
     </message>
+    <message>
+        <source>base: battery low (%1 V): charge it soon</source>
+        <translation>base: batería baja (%1 V): cárguela pronto</translation>
+    </message>
+    <message>
+        <source>base: left wheel stalled</source>
+        <translation>base: rueda izquierda bloqueada</translation>
+    </message>
+    <message>
+        <source>base: right wheel stalled</source>
+        <translation>base: rueda derecha bloqueada</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::DeviceDetection</name>
+    <message numerus="yes">
+        <source>Detect devices: probing %n port(s)</source>
+        <translation>
+            <numerusform>Detectar dispositivos: sondeando %n puerto</numerusform>
+            <numerusform>Detectar dispositivos: sondeando %n puertos</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Detect devices: %1</source>
+        <translation>Detectar dispositivos: %1</translation>
+    </message>
+    <message>
+        <source>the laser</source>
+        <translation>el láser</translation>
+    </message>
+    <message>
+        <source>the RFID reader</source>
+        <translation>el lector RFID</translation>
+    </message>
+    <message>
+        <source>the base</source>
+        <translation>la base</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::DeviceDetectionPanel</name>
+    <message>
+        <source>Detect devices</source>
+        <translation>Detectar dispositivos</translation>
+    </message>
+    <message>
+        <source>Probe every serial port for the laser, the base and the RFID reader, and fill in their ports</source>
+        <translation>Sondear cada puerto serie en busca del láser, la base y el lector RFID, y rellenar sus puertos</translation>
+    </message>
+    <message>
+        <source>Which device is on which port: press Detect devices.</source>
+        <translation>Qué dispositivo está en qué puerto: pulse Detectar dispositivos.</translation>
+    </message>
+    <message>
+        <source>Hokuyo laser</source>
+        <translation>láser Hokuyo</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 (serial %3)</source>
+        <translation>%1: %2 (n.º de serie %3)</translation>
+    </message>
+    <message>
+        <source>%1: Pioneer base (already streaming, model not asked)</source>
+        <translation>%1: base Pioneer (ya emitía datos, modelo no consultado)</translation>
+    </message>
+    <message>
+        <source>%1: Pioneer %2</source>
+        <translation>%1: Pioneer %2</translation>
+    </message>
+    <message>
+        <source>%1: ID-12 RFID reader (tag %2 in range)</source>
+        <translation>%1: lector RFID ID-12 (etiqueta %2 al alcance)</translation>
+    </message>
+    <message>
+        <source>%1: silent; may be the RFID reader, which only talks when a tag is in range</source>
+        <translation>%1: en silencio; puede ser el lector RFID, que solo habla cuando hay una etiqueta al alcance</translation>
+    </message>
+    <message>
+        <source>%1: unknown device (%2 bytes, none understood)</source>
+        <translation>%1: dispositivo desconocido (%2 bytes, ninguno comprensible)</translation>
+    </message>
+    <message>
+        <source>%1: cannot open (%2)</source>
+        <translation>%1: no se puede abrir (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Probing %n port(s)…</source>
+        <translation>
+            <numerusform>Sondeando %n puerto…</numerusform>
+            <numerusform>Sondeando %n puertos…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No serial port found. Is the adapter plugged in?</source>
+        <translation>No se encontró ningún puerto serie. ¿Está conectado el adaptador?</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n device(s) found on %1 port(s); their ports are filled in below.</source>
+        <translation>
+            <numerusform>%n dispositivo encontrado en %1 puertos; su puerto está rellenado abajo.</numerusform>
+            <numerusform>%n dispositivos encontrados en %1 puertos; sus puertos están rellenados abajo.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: in use by %2</source>
+        <translation>%1: en uso por %2</translation>
+    </message>
 </context>
 <context>
     <name>slamr::DevicePanel</name>
@@ -236,20 +347,8 @@ Recover the session from %2?</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <source>disconnected</source>
-        <translation>desconectado</translation>
-    </message>
-    <message>
         <source>connecting…</source>
         <translation>conectando…</translation>
-    </message>
-    <message>
-        <source>connected, %1 Hz</source>
-        <translation>conectado, %1 Hz</translation>
-    </message>
-    <message>
-        <source>error: %1</source>
-        <translation>error: %1</translation>
     </message>
     <message>
         <source>messages %1 · checksum errors %2 · dropped bytes %3 · reconnects %4</source>
@@ -262,6 +361,58 @@ Recover the session from %2?</source>
     <message>
         <source>time: device clock, offset %1 s · arrival jitter %2 ms rms, %3 ms max</source>
         <translation>hora: reloj del dispositivo, desfase %1 s · variación de llegada %2 ms rms, %3 ms máx.</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>no conectado</translation>
+    </message>
+    <message>
+        <source>cannot connect</source>
+        <translation>no se puede conectar</translation>
+    </message>
+    <message>
+        <source>cannot connect: %1</source>
+        <translation>no se puede conectar: %1</translation>
+    </message>
+    <message>
+        <source>connected, no data in the last second</source>
+        <translation>conectado, sin datos en el último segundo</translation>
+    </message>
+    <message>
+        <source>streaming, %1 Hz</source>
+        <translation>recibiendo datos, %1 Hz</translation>
+    </message>
+    <message>
+        <source>lost, reconnecting…</source>
+        <translation>perdido, reconectando…</translation>
+    </message>
+    <message>
+        <source>lost, reconnecting: %1</source>
+        <translation>perdido, reconectando: %1</translation>
+    </message>
+    <message>
+        <source>battery: not reported</source>
+        <translation>batería: sin lectura</translation>
+    </message>
+    <message>
+        <source>battery low: %1 V, charge soon</source>
+        <translation>batería baja: %1 V, cárguela pronto</translation>
+    </message>
+    <message>
+        <source>battery %1 V</source>
+        <translation>batería %1 V</translation>
+    </message>
+    <message>
+        <source>both wheels stalled</source>
+        <translation>ambas ruedas bloqueadas</translation>
+    </message>
+    <message>
+        <source>left wheel stalled</source>
+        <translation>rueda izquierda bloqueada</translation>
+    </message>
+    <message>
+        <source>right wheel stalled</source>
+        <translation>rueda derecha bloqueada</translation>
     </message>
 </context>
 <context>
@@ -430,10 +581,6 @@ Recover the session from %2?</source>
         <translation>Exportar trayectoria</translation>
     </message>
     <message>
-        <source>Trajectories (*.txt);;All files (*)</source>
-        <translation>Trayectorias (*.txt);;Todos los archivos (*)</translation>
-    </message>
-    <message>
         <source>Export tags as CSV</source>
         <translation>Exportar etiquetas como CSV</translation>
     </message>
@@ -464,6 +611,18 @@ Recover the session from %2?</source>
     <message>
         <source>SLAM-R map, %1</source>
         <translation>Mapa SLAM-R, %1</translation>
+    </message>
+    <message>
+        <source>SLAM-R trajectories (*.txt)</source>
+        <translation>Trayectorias SLAM-R (*.txt)</translation>
+    </message>
+    <message>
+        <source>TUM trajectories, for evo (*.tum)</source>
+        <translation>Trayectorias TUM, para evo (*.tum)</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Todos los archivos (*)</translation>
     </message>
 </context>
 <context>
@@ -1303,6 +1462,10 @@ Recover the session from %2?</source>
     <message>
         <source>base: reconnected, odometry continues from the last reading</source>
         <translation>base: reconectada, la odometría continúa desde la última lectura</translation>
+    </message>
+    <message>
+        <source>base: the robot&apos;s speed limits %1 m/s, %2 deg/s</source>
+        <translation>base: límites de velocidad del robot %1 m/s, %2 °/s</translation>
     </message>
 </context>
 </TS>

@@ -40,7 +40,7 @@ QString DeviceDetectionPanel::describe(const DetectedPort& p) {
       return tr("%1: silent; may be the RFID reader, which only talks when a tag is in range").arg(p.port);
     case DetectedKind::Unrecognised: return tr("%1: unknown device (%2 bytes, none understood)").arg(p.port).arg(p.bytes_heard);
     case DetectedKind::Unavailable: return tr("%1: cannot open (%2)").arg(p.port, p.detail);
-    case DetectedKind::InUse: return tr("%1: in use by the %2").arg(p.port, p.detail);
+    case DetectedKind::InUse: return tr("%1: in use by %2").arg(p.port, p.detail);
   }
   return p.port;
 }

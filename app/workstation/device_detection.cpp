@@ -18,9 +18,9 @@ DetectedKind kindOf(probe::DeviceKind kind) {
 
 QString roleName(DeviceRole role) {
   switch (role) {
-    case DeviceRole::Laser: return DeviceDetection::tr("laser");
-    case DeviceRole::Rfid: return DeviceDetection::tr("RFID reader");
-    case DeviceRole::Base: return DeviceDetection::tr("base");
+    case DeviceRole::Laser: return DeviceDetection::tr("the laser");
+    case DeviceRole::Rfid: return DeviceDetection::tr("the RFID reader");
+    case DeviceRole::Base: return DeviceDetection::tr("the base");
   }
   return {};
 }

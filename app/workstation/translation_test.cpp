@@ -8,6 +8,8 @@
 #include "app/workstation/closure_text.h"
 #include "core/devices/device_driver.h"
 #include "core/devices/pioneer_driver.h"
+#include "widgets/device_detection_panel.h"
+#include "widgets/device_panel.h"
 
 namespace slamr {
 
@@ -55,6 +57,20 @@ class TranslationTest : public QObject {
              QStringLiteral("el controlador del robot se reinició"));
     QCoreApplication::removeTranslator(&spanish);
     QCOMPARE(devices::DeviceDriver::tr("%1: opened %2"), QStringLiteral("%1: opened %2"));  // English without it
+  }
+
+  // Issue 19: the Devices panel's indicator, the base's warnings and the detection list read in Spanish.
+  void spanishDevicesPanel() {
+    QTranslator spanish;
+    QVERIFY(spanish.load(QStringLiteral(SLAMR_QM_DIR "/slamr_es.qm")));
+    QCoreApplication::installTranslator(&spanish);
+    QCOMPARE(DevicePanel::tr("lost, reconnecting…"), QStringLiteral("perdido, reconectando…"));
+    QCOMPARE(DevicePanel::tr("battery low: %1 V, charge soon").arg("11.1"),
+             QStringLiteral("batería baja: 11.1 V, cárguela pronto"));
+    DetectedPort silent{QStringLiteral("/dev/ttyUSB1"), DetectedKind::Silent, {}, {}, {}, 0, 0};
+    QVERIFY(DeviceDetectionPanel::describe(silent).contains(QStringLiteral("puede ser el lector RFID")));
+    QCOMPARE(DeviceDetectionPanel::tr("Probing %n port(s)…", nullptr, 3), QStringLiteral("Sondeando 3 puertos…"));
+    QCoreApplication::removeTranslator(&spanish);
   }
 
   // lupdate (target update_translations) adds new tr() texts as unfinished: none may stay so in Spanish.

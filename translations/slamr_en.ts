@@ -253,10 +253,6 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Which device is on which port: press Detect devices.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Hokuyo laser</source>
         <translation type="unfinished"></translation>
     </message>
@@ -303,16 +299,27 @@ Recover the session from %2?</source>
         <source>No serial port found. Is the adapter plugged in?</source>
         <translation type="unfinished"></translation>
     </message>
-    <message numerus="yes">
-        <source>%n device(s) found on %1 port(s); their ports are filled in below.</source>
-        <translation>
-            <numerusform>%n device found on %1 ports; its port is filled in below.</numerusform>
-            <numerusform>%n devices found on %1 ports; their ports are filled in below.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>%1: in use by %2</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: silent, nothing answered</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>No device answered on %n port(s).</source>
+        <translation>
+            <numerusform>No device answered on %n port.</numerusform>
+            <numerusform>No device answered on %n ports.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n device(s) found; each one&apos;s panel below has its port.</source>
+        <translation>
+            <numerusform>%n device found; its panel below has its port.</numerusform>
+            <numerusform>%n devices found; each one&apos;s panel below has its port.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -374,10 +381,6 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>connected, no data in the last second</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>streaming, %1 Hz</source>
         <translation type="unfinished"></translation>
     </message>
@@ -411,6 +414,10 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>right wheel stalled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connected, idle</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -254,10 +254,6 @@ Recover the session from %2?</source>
         <translation>Sondear cada puerto serie en busca del láser, la base y el lector RFID, y rellenar sus puertos</translation>
     </message>
     <message>
-        <source>Which device is on which port: press Detect devices.</source>
-        <translation>Qué dispositivo está en qué puerto: pulse Detectar dispositivos.</translation>
-    </message>
-    <message>
         <source>Hokuyo laser</source>
         <translation>láser Hokuyo</translation>
     </message>
@@ -304,16 +300,27 @@ Recover the session from %2?</source>
         <source>No serial port found. Is the adapter plugged in?</source>
         <translation>No se encontró ningún puerto serie. ¿Está conectado el adaptador?</translation>
     </message>
-    <message numerus="yes">
-        <source>%n device(s) found on %1 port(s); their ports are filled in below.</source>
-        <translation>
-            <numerusform>%n dispositivo encontrado en %1 puertos; su puerto está rellenado abajo.</numerusform>
-            <numerusform>%n dispositivos encontrados en %1 puertos; sus puertos están rellenados abajo.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>%1: in use by %2</source>
         <translation>%1: en uso por %2</translation>
+    </message>
+    <message>
+        <source>%1: silent, nothing answered</source>
+        <translation>%1: en silencio, nada respondió</translation>
+    </message>
+    <message numerus="yes">
+        <source>No device answered on %n port(s).</source>
+        <translation>
+            <numerusform>Ningún dispositivo respondió en %n puerto.</numerusform>
+            <numerusform>Ningún dispositivo respondió en %n puertos.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n device(s) found; each one&apos;s panel below has its port.</source>
+        <translation>
+            <numerusform>%n dispositivo encontrado; su panel, abajo, tiene su puerto.</numerusform>
+            <numerusform>%n dispositivos encontrados; el panel de cada uno, abajo, tiene su puerto.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -375,10 +382,6 @@ Recover the session from %2?</source>
         <translation>no se puede conectar: %1</translation>
     </message>
     <message>
-        <source>connected, no data in the last second</source>
-        <translation>conectado, sin datos en el último segundo</translation>
-    </message>
-    <message>
         <source>streaming, %1 Hz</source>
         <translation>recibiendo datos, %1 Hz</translation>
     </message>
@@ -413,6 +416,10 @@ Recover the session from %2?</source>
     <message>
         <source>right wheel stalled</source>
         <translation>rueda derecha bloqueada</translation>
+    </message>
+    <message>
+        <source>connected, idle</source>
+        <translation>conectado, en reposo</translation>
     </message>
 </context>
 <context>

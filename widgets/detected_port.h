@@ -24,6 +24,8 @@ struct DetectedPort {
   QString detail;       // the reader's tag, the reason it could not be opened, the device using it
   int baud_rate = 0;    // the rate it answered at
   quint64 bytes_heard = 0;
+  // Silent only: no reader was found elsewhere, so this may be it (once the reader is known, silence is just that).
+  bool maybe_reader = true;
 };
 
 }  // namespace slamr

@@ -7,19 +7,21 @@
 
 namespace slamr {
 
-DeviceDetectionPanel::DeviceDetectionPanel(QWidget* parent) : QGroupBox(tr("Detect devices"), parent) {
+DeviceDetectionPanel::DeviceDetectionPanel(QWidget* parent) : QWidget(parent) {
   m_button = new QPushButton(tr("Detect devices"));
   m_button->setObjectName(QStringLiteral("detectDevicesButton"));
   m_button->setToolTip(tr("Probe every serial port for the laser, the base and the RFID reader, and fill in their ports"));
   connect(m_button, &QPushButton::clicked, this, &DeviceDetectionPanel::detectRequested);
-  m_summary = new QLabel(tr("Which device is on which port: press Detect devices."));
+  m_summary = new QLabel;  // shown once there is something to say
   m_summary->setWordWrap(true);
+  m_summary->hide();
   m_list = new QListWidget;
   m_list->setObjectName(QStringLiteral("detectedPorts"));
   m_list->setWordWrap(true);
   m_list->setMaximumHeight(110);
   m_list->hide();
   auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);  // a row of the Devices dock, like the Simulate button above it
   layout->addWidget(m_button);
   layout->addWidget(m_summary);
   layout->addWidget(m_list);
@@ -37,6 +39,7 @@ QString DeviceDetectionPanel::describe(const DetectedPort& p) {
       return tr("%1: Pioneer %2").arg(p.port, p.model);
     case DetectedKind::Rfid: return tr("%1: ID-12 RFID reader (tag %2 in range)").arg(p.port, p.detail);
     case DetectedKind::Silent:
+      if (!p.maybe_reader) return tr("%1: silent, nothing answered").arg(p.port);
       return tr("%1: silent; may be the RFID reader, which only talks when a tag is in range").arg(p.port);
     case DetectedKind::Unrecognised: return tr("%1: unknown device (%2 bytes, none understood)").arg(p.port).arg(p.bytes_heard);
     case DetectedKind::Unavailable: return tr("%1: cannot open (%2)").arg(p.port, p.detail);
@@ -55,6 +58,7 @@ void DeviceDetectionPanel::setProbing(int port_count) {
   m_probing = true;
   m_button->setEnabled(false);
   m_summary->setText(tr("Probing %n port(s)…", nullptr, port_count));
+  m_summary->show();
 }
 
 void DeviceDetectionPanel::setResults(const QList<DetectedPort>& ports) {
@@ -67,15 +71,17 @@ void DeviceDetectionPanel::setResults(const QList<DetectedPort>& ports) {
   }
   m_list->setVisible(!ports.isEmpty());
   m_summary->setText(summary(ports));
+  m_summary->show();
 }
 
 QString DeviceDetectionPanel::summary(const QList<DetectedPort>& ports) const {
   if (ports.isEmpty()) return tr("No serial port found. Is the adapter plugged in?");
-  int found = 0;
+  int known = 0;  // found now, or already connected
   for (const DetectedPort& port : ports)
-    found += port.kind == DetectedKind::Laser || port.kind == DetectedKind::Base || port.kind == DetectedKind::Rfid;
-  return tr("%n device(s) found on %1 port(s); their ports are filled in below.", nullptr, found)
-      .arg(ports.size());
+    known += port.kind == DetectedKind::Laser || port.kind == DetectedKind::Base || port.kind == DetectedKind::Rfid ||
+             port.kind == DetectedKind::InUse;
+  if (known == 0) return tr("No device answered on %n port(s).", nullptr, static_cast<int>(ports.size()));
+  return tr("%n device(s) found; each one's panel below has its port.", nullptr, known);
 }
 
 }  // namespace slamr

@@ -2,7 +2,7 @@
 // "Detect devices": a button that asks for every serial port to be probed, and the list of what was found
 // ("/dev/ttyACM0: URG-04LX (serial H1234)"). It only emits the request; whoever runs the probes answers
 // with setProbing() and setResults(), so the probing never runs on the GUI thread.
-#include <QGroupBox>
+#include <QWidget>
 #include <QList>
 
 #include "widgets/detected_port.h"
@@ -13,7 +13,7 @@ class QPushButton;
 
 namespace slamr {
 
-class DeviceDetectionPanel : public QGroupBox {
+class DeviceDetectionPanel : public QWidget {
   Q_OBJECT
 
  public:

@@ -21,6 +21,8 @@ class DeviceDetectionPanelTest : public QObject {
     QCOMPARE(DeviceDetectionPanel::describe(base), QStringLiteral("/dev/ttyUSB0: Pioneer P3-AT"));
     DetectedPort silent{QStringLiteral("/dev/ttyUSB1"), DetectedKind::Silent, {}, {}, {}, 0, 0};
     QVERIFY(DeviceDetectionPanel::describe(silent).contains(QStringLiteral("may be the RFID reader")));
+    silent.maybe_reader = false;  // the reader was found on another port
+    QCOMPARE(DeviceDetectionPanel::describe(silent), QStringLiteral("/dev/ttyUSB1: silent, nothing answered"));
     DetectedPort noise{QStringLiteral("/dev/ttyS0"), DetectedKind::Unrecognised, {}, {}, {}, 0, 512};
     QCOMPARE(DeviceDetectionPanel::describe(noise), QStringLiteral("/dev/ttyS0: unknown device (512 bytes, none understood)"));
     DetectedPort busy{QStringLiteral("/dev/ttyS1"), DetectedKind::Unavailable, {}, {}, QStringLiteral("Permission denied"), 0, 0};
@@ -46,6 +48,10 @@ class DeviceDetectionPanelTest : public QObject {
     bool summary = false;
     for (auto* label : panel.findChildren<QLabel*>()) summary |= label->text().contains(QStringLiteral("1 device"));
     QVERIFY(summary);
+    panel.setResults({{QStringLiteral("/dev/ttyS0"), DetectedKind::Silent, {}, {}, {}, 0, 0}});
+    bool none = false;
+    for (auto* label : panel.findChildren<QLabel*>()) none |= label->text().startsWith(QStringLiteral("No device answered"));
+    QVERIFY(none);
   }
 };
 

@@ -79,7 +79,7 @@ class DevicePanelTest : public QObject {
     status.was_up = true;
     panel.setStatus(status);
     QCOMPARE(panel.indicator(), LinkIndicator::Connected);  // up, nothing in the last second
-    QVERIFY(row->text().contains(QStringLiteral("connected, no data")));
+    QVERIFY(row->text().contains(QStringLiteral("connected, idle")));
 
     status.receiving = true;
     status.message_rate_hz = 10.0;

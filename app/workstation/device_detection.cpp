@@ -2,6 +2,8 @@
 
 #include "widgets/device_detection_panel.h"
 
+#include <algorithm>
+
 namespace slamr {
 namespace {
 
@@ -99,6 +101,10 @@ void DeviceDetection::detect(const QStringList& ports) {
 void DeviceDetection::onReports(const QList<devices::PortReport>& reports) {
   QList<DetectedPort> ports = m_in_use;
   for (const devices::PortReport& report : reports) ports.append(detectedPort(report));
+  const bool reader_known = std::any_of(ports.begin(), ports.end(), [this](const DetectedPort& p) {
+    return p.kind == DetectedKind::Rfid || (p.kind == DetectedKind::InUse && p.port == m_devices.status(DeviceRole::Rfid).port);
+  });
+  for (DetectedPort& port : ports) port.maybe_reader = !reader_known;
   for (const DetectedPort& port : ports)
     logTo(m_log, LogLevel::Info, tr("Detect devices: %1").arg(DeviceDetectionPanel::describe(port)).toStdString());
   fillPanels(ports);

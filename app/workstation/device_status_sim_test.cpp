@@ -99,6 +99,9 @@ class DeviceStatusSimTest : public QObject {
     QCOMPARE(base.port(), base_port);
     QCOMPARE(base.baudRate(), 9600);
     QCOMPARE(rfid.port(), rfid_port);  // the one silent port: the reader with no tag in range
+    const auto first = finished.at(0).at(0).value<QList<DetectedPort>>();
+    QCOMPARE(first.at(0).kind, DetectedKind::Silent);
+    QVERIFY(first.at(0).maybe_reader);
 
     // A connected device's port is listed as in use, not probed from under its driver.
     devices.connectDevice(DeviceRole::Laser, laser_port, 19200);

@@ -19,10 +19,10 @@ enum class DetectedKind {
 struct DetectedPort {
   QString port;
   DetectedKind kind = DetectedKind::Silent;
-  QString model;        // "URG-04LX", "P3-AT"
-  QString serial;       // the URG's serial number
-  QString detail;       // the reader's tag, the reason it could not be opened, the device using it
-  int baud_rate = 0;    // the rate it answered at
+  QString model;      // "URG-04LX", "P3-AT"
+  QString serial;     // the URG's serial number
+  QString detail;     // the reader's tag, the reason it could not be opened, the device using it
+  int baud_rate = 0;  // the rate it answered at
   quint64 bytes_heard = 0;
   // Silent only: no reader was found elsewhere, so this may be it (once the reader is known, silence is just that).
   bool maybe_reader = true;

@@ -10,7 +10,8 @@ namespace slamr {
 DeviceDetectionPanel::DeviceDetectionPanel(QWidget* parent) : QWidget(parent) {
   m_button = new QPushButton(tr("Detect devices"));
   m_button->setObjectName(QStringLiteral("detectDevicesButton"));
-  m_button->setToolTip(tr("Probe every serial port for the laser, the base and the RFID reader, and fill in their ports"));
+  m_button->setToolTip(
+      tr("Probe every serial port for the laser, the base and the RFID reader, and fill in their ports"));
   connect(m_button, &QPushButton::clicked, this, &DeviceDetectionPanel::detectRequested);
   m_summary = new QLabel;  // shown once there is something to say
   m_summary->setWordWrap(true);
@@ -41,7 +42,8 @@ QString DeviceDetectionPanel::describe(const DetectedPort& p) {
     case DetectedKind::Silent:
       if (!p.maybe_reader) return tr("%1: silent, nothing answered").arg(p.port);
       return tr("%1: silent; may be the RFID reader, which only talks when a tag is in range").arg(p.port);
-    case DetectedKind::Unrecognised: return tr("%1: unknown device (%2 bytes, none understood)").arg(p.port).arg(p.bytes_heard);
+    case DetectedKind::Unrecognised:
+      return tr("%1: unknown device (%2 bytes, none understood)").arg(p.port).arg(p.bytes_heard);
     case DetectedKind::Unavailable: return tr("%1: cannot open (%2)").arg(p.port, p.detail);
     case DetectedKind::InUse: return tr("%1: in use by %2").arg(p.port, p.detail);
   }

@@ -14,8 +14,13 @@ class DeviceDetectionPanelTest : public QObject {
 
  private slots:
   void describesEachKindOfPort() {
-    DetectedPort laser{QStringLiteral("/dev/ttyACM0"), DetectedKind::Laser, QStringLiteral("URG-04LX"),
-                       QStringLiteral("H1234"), {}, 19200, 0};
+    DetectedPort laser{QStringLiteral("/dev/ttyACM0"),
+                       DetectedKind::Laser,
+                       QStringLiteral("URG-04LX"),
+                       QStringLiteral("H1234"),
+                       {},
+                       19200,
+                       0};
     QCOMPARE(DeviceDetectionPanel::describe(laser), QStringLiteral("/dev/ttyACM0: URG-04LX (serial H1234)"));
     DetectedPort base{QStringLiteral("/dev/ttyUSB0"), DetectedKind::Base, QStringLiteral("P3-AT"), {}, {}, 9600, 0};
     QCOMPARE(DeviceDetectionPanel::describe(base), QStringLiteral("/dev/ttyUSB0: Pioneer P3-AT"));
@@ -24,8 +29,10 @@ class DeviceDetectionPanelTest : public QObject {
     silent.maybe_reader = false;  // the reader was found on another port
     QCOMPARE(DeviceDetectionPanel::describe(silent), QStringLiteral("/dev/ttyUSB1: silent, nothing answered"));
     DetectedPort noise{QStringLiteral("/dev/ttyS0"), DetectedKind::Unrecognised, {}, {}, {}, 0, 512};
-    QCOMPARE(DeviceDetectionPanel::describe(noise), QStringLiteral("/dev/ttyS0: unknown device (512 bytes, none understood)"));
-    DetectedPort busy{QStringLiteral("/dev/ttyS1"), DetectedKind::Unavailable, {}, {}, QStringLiteral("Permission denied"), 0, 0};
+    QCOMPARE(DeviceDetectionPanel::describe(noise),
+             QStringLiteral("/dev/ttyS0: unknown device (512 bytes, none understood)"));
+    DetectedPort busy{
+        QStringLiteral("/dev/ttyS1"), DetectedKind::Unavailable, {}, {}, QStringLiteral("Permission denied"), 0, 0};
     QCOMPARE(DeviceDetectionPanel::describe(busy), QStringLiteral("/dev/ttyS1: cannot open (Permission denied)"));
   }
 
@@ -39,8 +46,13 @@ class DeviceDetectionPanelTest : public QObject {
     panel.setProbing(3);
     QVERIFY(panel.isProbing());
     QVERIFY(!button->isEnabled());  // one detection at a time
-    panel.setResults({{QStringLiteral("/dev/ttyACM0"), DetectedKind::Laser, QStringLiteral("URG-04LX"),
-                       QStringLiteral("H1234"), {}, 19200, 0},
+    panel.setResults({{QStringLiteral("/dev/ttyACM0"),
+                       DetectedKind::Laser,
+                       QStringLiteral("URG-04LX"),
+                       QStringLiteral("H1234"),
+                       {},
+                       19200,
+                       0},
                       {QStringLiteral("/dev/ttyUSB1"), DetectedKind::Silent, {}, {}, {}, 0, 0}});
     QVERIFY(button->isEnabled());
     QCOMPARE(panel.listedLines().size(), 2);
@@ -50,7 +62,8 @@ class DeviceDetectionPanelTest : public QObject {
     QVERIFY(summary);
     panel.setResults({{QStringLiteral("/dev/ttyS0"), DetectedKind::Silent, {}, {}, {}, 0, 0}});
     bool none = false;
-    for (auto* label : panel.findChildren<QLabel*>()) none |= label->text().startsWith(QStringLiteral("No device answered"));
+    for (auto* label : panel.findChildren<QLabel*>())
+      none |= label->text().startsWith(QStringLiteral("No device answered"));
     QVERIFY(none);
   }
 };

@@ -130,9 +130,11 @@ QString DevicePanel::indicatorText() const {
     case LinkIndicator::Off: return tr("not connected");
     case LinkIndicator::Connecting: return tr("connecting…");
     case LinkIndicator::Failed: return error.isEmpty() ? tr("cannot connect") : tr("cannot connect: %1").arg(error);
-    case LinkIndicator::Connected: return tr("connected, idle");  // nothing in the last second: a reader with no tag near
+    case LinkIndicator::Connected:
+      return tr("connected, idle");  // nothing in the last second: a reader with no tag near
     case LinkIndicator::Streaming: return tr("streaming, %1 Hz").arg(m_status.message_rate_hz, 0, 'f', 1);
-    case LinkIndicator::Lost: return error.isEmpty() ? tr("lost, reconnecting…") : tr("lost, reconnecting: %1").arg(error);
+    case LinkIndicator::Lost:
+      return error.isEmpty() ? tr("lost, reconnecting…") : tr("lost, reconnecting: %1").arg(error);
   }
   return {};
 }

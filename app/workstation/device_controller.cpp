@@ -133,9 +133,10 @@ void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
         },
         Qt::QueuedConnection);
   }
-  connect(&hub, &devices::DeviceHub::deviceStateChanged, this, [this, role](const QString&, devices::DeviceState state) {
-    setStatus(role, withDriverState(m_status[index(role)], state));
-  });
+  connect(&hub, &devices::DeviceHub::deviceStateChanged, this,
+          [this, role](const QString&, devices::DeviceState state) {
+            setStatus(role, withDriverState(m_status[index(role)], state));
+          });
   connect(&hub, &devices::DeviceHub::baseHealthChanged, this, [this, role](const p2os::BaseHealth& health) {
     DeviceStatus status = m_status[index(role)];
     logHealthChange(status, health);
@@ -163,7 +164,8 @@ void DeviceController::wireHub(DeviceRole role, devices::DeviceHub& hub) {
 // Warnings go to the log once, when they start; the panel shows them while they last.
 void DeviceController::logHealthChange(const DeviceStatus& before, const p2os::BaseHealth& health) {
   if (health.low_battery && !before.low_battery)
-    logTo(m_log, LogLevel::Warning, tr("base: battery low (%1 V): charge it soon").arg(health.battery_v, 0, 'f', 1).toStdString());
+    logTo(m_log, LogLevel::Warning,
+          tr("base: battery low (%1 V): charge it soon").arg(health.battery_v, 0, 'f', 1).toStdString());
   if (health.left_stall && !before.left_stall)
     logTo(m_log, LogLevel::Warning, tr("base: left wheel stalled").toStdString());
   if (health.right_stall && !before.right_stall)

@@ -59,8 +59,7 @@ std::optional<DeviceRole> detectedRole(DetectedKind kind) {
   }
 }
 
-DeviceDetection::DeviceDetection(DeviceController& devices, LogSink log, probe::ProbeOptions options,
-                                 QObject* parent)
+DeviceDetection::DeviceDetection(DeviceController& devices, LogSink log, probe::ProbeOptions options, QObject* parent)
     : QObject(parent), m_devices(devices), m_log(std::move(log)), m_detector(std::move(options)) {
   qRegisterMetaType<QList<slamr::DetectedPort>>("QList<slamr::DetectedPort>");
   connect(&m_detector, &devices::PortDetector::finished, this, &DeviceDetection::onReports);
@@ -102,7 +101,8 @@ void DeviceDetection::onReports(const QList<devices::PortReport>& reports) {
   QList<DetectedPort> ports = m_in_use;
   for (const devices::PortReport& report : reports) ports.append(detectedPort(report));
   const bool reader_known = std::any_of(ports.begin(), ports.end(), [this](const DetectedPort& p) {
-    return p.kind == DetectedKind::Rfid || (p.kind == DetectedKind::InUse && p.port == m_devices.status(DeviceRole::Rfid).port);
+    return p.kind == DetectedKind::Rfid ||
+           (p.kind == DetectedKind::InUse && p.port == m_devices.status(DeviceRole::Rfid).port);
   });
   for (DetectedPort& port : ports) port.maybe_reader = !reader_known;
   for (const DetectedPort& port : ports)

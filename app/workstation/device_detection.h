@@ -27,8 +27,7 @@ class DeviceDetection : public QObject {
   Q_OBJECT
 
  public:
-  DeviceDetection(DeviceController& devices, LogSink log, probe::ProbeOptions options = {},
-                  QObject* parent = nullptr);
+  DeviceDetection(DeviceController& devices, LogSink log, probe::ProbeOptions options = {}, QObject* parent = nullptr);
 
   void attach(DeviceDetectionPanel& panel);
   // The system's serial ports, plus the simulator's while it runs.

@@ -99,12 +99,13 @@ bool PortDetector::detect(const QStringList& ports) {
   m_pending = static_cast<int>(unique.size());
   for (std::size_t i = 0; i < m_reports->size(); ++i) {
     // The thread holds its own references: the detector may be gone before a cancelled probe returns.
-    auto* thread = QThread::create([cancel = m_cancel, reports = m_reports, options = m_options, i,
-                                    port = unique[static_cast<qsizetype>(i)]] {
-      (*reports)[i] = probePort(port, options, *cancel);
-    });
+    auto* thread = QThread::create(
+        [cancel = m_cancel, reports = m_reports, options = m_options, i, port = unique[static_cast<qsizetype>(i)]] {
+          (*reports)[i] = probePort(port, options, *cancel);
+        });
     thread->setObjectName(QStringLiteral("slamr-probe"));
-    connect(thread, &QThread::finished, this, [this, i] { onThreadFinished(i); }, Qt::QueuedConnection);
+    connect(
+        thread, &QThread::finished, this, [this, i] { onThreadFinished(i); }, Qt::QueuedConnection);
     m_threads.emplace_back(thread);
     thread->start();
   }

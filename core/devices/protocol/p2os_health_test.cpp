@@ -24,8 +24,8 @@ TEST(BaseHealth, ReadsTheBatteryFromTheSip) {
 
 TEST(BaseHealth, PrefersTheWideBatteryField) {
   StandardSip sip;
-  sip.battery_dv = 255;     // BATTERY saturates at 25.5 V
-  sip.battery_x10 = 262;    // a 24 V pack at 26.2 V
+  sip.battery_dv = 255;   // BATTERY saturates at 25.5 V
+  sip.battery_x10 = 262;  // a 24 V pack at 26.2 V
   EXPECT_DOUBLE_EQ(baseHealth(roundTrip(sip)).battery_v, 26.2);
 }
 
@@ -38,9 +38,7 @@ TEST(BaseHealth, WarnsBelowTheThreshold) {
   EXPECT_TRUE(baseHealth(roundTrip(sip), 12.0).low_battery);
 }
 
-TEST(BaseHealth, NoReadingIsNotALowBattery) {
-  EXPECT_FALSE(baseHealth(StandardSip{}).low_battery);
-}
+TEST(BaseHealth, NoReadingIsNotALowBattery) { EXPECT_FALSE(baseHealth(StandardSip{}).low_battery); }
 
 TEST(BaseHealth, TellsWhichWheelStalls) {
   StandardSip sip;

@@ -40,10 +40,8 @@ std::optional<ProbeStep> PortProbe::nextStep() {
       return nextStep();
     case Stage::BaseSync0:
     case Stage::BaseSync1:
-    case Stage::BaseSync2:
-      return baseStep();
-    case Stage::Done:
-      return std::nullopt;
+    case Stage::BaseSync2: return baseStep();
+    case Stage::Done: return std::nullopt;
   }
   return std::nullopt;
 }

@@ -44,8 +44,8 @@ struct ProbeStep {
 };
 
 struct ProbeOptions {
-  int listen_baud_rate = 9600;                       // the ID-12's fixed rate
-  double listen_s = 0.4;                             // a tag frame or two SIPs (10 Hz) fit
+  int listen_baud_rate = 9600;                              // the ID-12's fixed rate
+  double listen_s = 0.4;                                    // a tag frame or two SIPs (10 Hz) fit
   std::vector<int> laser_baud_rates{19200, 115200, 57600};  // URG-04LX RS-232 default first (USB ignores it)
   double laser_reply_s = 0.4;
   std::vector<int> base_baud_rates{9600, 115200, 38400};
@@ -76,8 +76,8 @@ class PortProbe {
 
   ProbeOptions m_options;
   Stage m_stage = Stage::Listen;
-  bool m_started = false;       // the current stage's step was handed out
-  bool m_answered = false;      // the current step got its answer
+  bool m_started = false;        // the current stage's step was handed out
+  bool m_answered = false;       // the current step got its answer
   std::size_t m_rate_index = 0;  // into the current device's baud list
   int m_baud_rate = 0;
   std::uint64_t m_bytes_heard = 0;

@@ -80,7 +80,7 @@ class DeviceStatusSimTest : public QObject {
     SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
     host.start();
     DeviceController devices(*host.worker(), {});
-    DevicePanel laser("Laser", {19200, 115200}, 115200);
+    DevicePanel laser("Laser", {19200, 115200}, 19200);
     DevicePanel rfid("RFID", {9600}, 9600);
     DevicePanel base("Base", {9600, 115200}, 115200);
     devices.addPanel(laser, DeviceRole::Laser);
@@ -95,7 +95,7 @@ class DeviceStatusSimTest : public QObject {
     detection.detect({rfid_port, base_port, laser_port});
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
     QCOMPARE(laser.port(), laser_port);
-    QCOMPARE(laser.baudRate(), 19200);  // the rate the URG answered at first
+    QCOMPARE(laser.baudRate(), 115200);  // the rate the URG answered at first (a pty takes any)
     QCOMPARE(base.port(), base_port);
     QCOMPARE(base.baudRate(), 9600);
     QCOMPARE(rfid.port(), rfid_port);  // the one silent port: the reader with no tag in range

@@ -44,9 +44,10 @@ struct ProbeStep {
 };
 
 struct ProbeOptions {
-  int listen_baud_rate = 9600;                              // the ID-12's fixed rate
-  double listen_s = 0.4;                                    // a tag frame or two SIPs (10 Hz) fit
-  std::vector<int> laser_baud_rates{19200, 115200, 57600};  // URG-04LX RS-232 default first (USB ignores it)
+  int listen_baud_rate = 9600;  // the ID-12's fixed rate
+  double listen_s = 0.4;        // a tag frame or two SIPs (10 Hz) fit
+  // The panel's default first (USB CDC-ACM ignores the rate), then the RS-232 factory rate.
+  std::vector<int> laser_baud_rates{115200, 19200, 57600};
   double laser_reply_s = 0.4;
   std::vector<int> base_baud_rates{9600, 115200, 38400};
   double base_reply_s = 0.4;  // per handshake step; ARIA waits 1 s, a probe need not

@@ -67,7 +67,7 @@ TEST(PortProbe, FindsTheUrgAtItsBitRate) {
 TEST(PortProbe, StopsAtTheFirstAnswer) {
   PortProbe probe;
   // Listen, then the first URG rate answers: no further step.
-  EXPECT_EQ(run(probe, urg(19200)), 2);
+  EXPECT_EQ(run(probe, urg(115200)), 2);
   EXPECT_EQ(probe.identification()->kind, DeviceKind::Laser);
 }
 

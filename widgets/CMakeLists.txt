@@ -13,6 +13,8 @@ add_library(slamr_widgets
   qt_message_forwarder.cpp
   teleop_pad.cpp
   device_panel.cpp
+  link_indicator.cpp
+  device_detection_panel.cpp
   replay_bar.cpp
   tag_panel.cpp)
 set_target_properties(slamr_widgets PROPERTIES AUTOMOC ON)
@@ -28,6 +30,7 @@ slamr_add_qtest(tag_csv_test SOURCES tag_csv_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(teleop_pad_test SOURCES teleop_pad_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(replay_bar_test SOURCES replay_bar_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(device_panel_test SOURCES device_panel_test.cpp LIBS slamr_widgets)
+slamr_add_qtest(device_detection_panel_test SOURCES device_detection_panel_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(log_console_test SOURCES log_console_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(qt_message_forwarder_test SOURCES qt_message_forwarder_test.cpp LIBS slamr_widgets)
 slamr_add_qtest(tag_panel_test SOURCES tag_panel_test.cpp LIBS slamr_widgets)

@@ -51,6 +51,7 @@ slamr_add_gtest(sim_world_test
     drive_script_test.cpp
     drive_follower_test.cpp
     sim_world_runner_test.cpp
+    object_move_test.cpp
     shipped_worlds_test.cpp
     noise_profile_test.cpp
   LIBS slamr_sim_world)

@@ -1,5 +1,7 @@
 #include "core/sim/sim_world_runner.h"
 
+#include <algorithm>
+
 namespace slamr::sim {
 namespace {
 
@@ -15,14 +17,32 @@ std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
 
 SimWorldRunner::SimWorldRunner(World world, const SimRunnerOptions& options)
     : m_options(options),
-      m_world(std::make_unique<const World>(std::move(world))),
-      m_geometry(std::make_unique<const WorldGeometry>(*m_world)),
+      m_world(std::make_unique<World>(std::move(world))),
+      m_geometry(std::make_unique<WorldGeometry>(*m_world)),
       m_robot(options.robot, m_world->start, streamSeed(options.seed, 0), m_geometry.get()),
       m_laser(options.laser, streamSeed(options.seed, 1)),
       m_rfid(options.rfid, streamSeed(options.seed, 2)),
       m_scan_period(options.scan_period_s, options.scan_period_s),
       m_odometry_period(options.odometry_period_s, options.odometry_period_s),
-      m_rfid_period(options.rfid_poll_period_s, options.rfid_poll_period_s) {}
+      m_rfid_period(options.rfid_poll_period_s, options.rfid_poll_period_s) {
+  m_pending_moves = m_world->moves;
+  // Latest first, equal times in file order reversed, so popping the back applies them in file order.
+  std::stable_sort(m_pending_moves.begin(), m_pending_moves.end(),
+                   [](const ObjectMove& a, const ObjectMove& b) { return a.at_s < b.at_s; });
+  std::reverse(m_pending_moves.begin(), m_pending_moves.end());
+  applyDueMoves();  // a move at time 0 is the world's real first state
+}
+
+// The object is carried between two physics steps: the laser and reader see it at its new place from the next
+// step on. The geometry is recompiled in place, so the robot's pointer to it stays valid.
+void SimWorldRunner::applyDueMoves() {
+  bool moved = false;
+  while (!m_pending_moves.empty() && m_pending_moves.back().at_s <= m_clock.now_s() + 1e-9) {
+    moved = applyMove(*m_world, m_pending_moves.back()) || moved;
+    m_pending_moves.pop_back();
+  }
+  if (moved) *m_geometry = WorldGeometry(*m_world);
+}
 
 void SimWorldRunner::setAutopilot(std::unique_ptr<DriveFollower> follower) {
   m_autopilot = std::move(follower);
@@ -49,6 +69,7 @@ void SimWorldRunner::stepOnce(std::vector<SimOutput>& out) {
     if (m_autopilot->finished()) m_autopilot_finished_s = m_clock.now_s();
   }
   m_clock.advance_us(step_us);
+  applyDueMoves();
   m_robot.step(static_cast<double>(step_us) * 1e-6);
   const double now = m_clock.now_s();
   if (m_odometry_period.due(m_clock)) out.emplace_back(odometryOutput());

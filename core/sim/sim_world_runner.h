@@ -84,6 +84,7 @@ class SimWorldRunner {
   double time_s() const { return m_clock.now_s(); }
   DiffDriveRobot& robot() { return m_robot; }
   const DiffDriveRobot& robot() const { return m_robot; }
+  // The world as it is now: moved objects stand where their last due move put them.
   const World& world() const { return *m_world; }
   const WorldGeometry& geometry() const { return *m_geometry; }
   const SimRunnerOptions& options() const { return m_options; }
@@ -93,8 +94,11 @@ class SimWorldRunner {
   SimOdometryOutput odometryOutput() const;
 
   SimRunnerOptions m_options;
-  std::unique_ptr<const World> m_world;             // heap: the geometry and robot borrow them
-  std::unique_ptr<const WorldGeometry> m_geometry;
+  void applyDueMoves();
+
+  std::unique_ptr<World> m_world;             // heap: the geometry and robot borrow them; moves change it
+  std::unique_ptr<WorldGeometry> m_geometry;  // recompiled in place when an object moves (the robot keeps it)
+  std::vector<ObjectMove> m_pending_moves;    // not yet applied, latest first (so the next is at the back)
   SimClock m_clock;
   DiffDriveRobot m_robot;
   UrgModel m_laser;

@@ -25,6 +25,16 @@ const WorldObject* findObject(const World& world, std::string_view name) {
   return nullptr;
 }
 
+bool applyMove(World& world, const ObjectMove& move) {
+  for (WorldObject& object : world.objects) {
+    if (object.name != move.object) continue;
+    object.centre = move.centre;
+    if (move.angle_rad && object.shape == ShapeKind::Box) object.angle_rad = *move.angle_rad;
+    return true;
+  }
+  return false;
+}
+
 Vec2 tagOffset(const WorldObject& object, const WorldTag& tag) {
   if (tag.offset) return *tag.offset;
   const double half = object.shape == ShapeKind::Box ? object.width_m / 2.0 : object.radius_m;

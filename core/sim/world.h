@@ -50,15 +50,26 @@ struct WorldTag {
   bool operator==(const WorldTag&) const = default;
 };
 
+// A semi-dynamic object: at sim time at_s the object (and the tags stuck on it) is carried to centre, turned to
+// angle_rad when one is given (a box; a cylinder has no angle). World format version 3.
+struct ObjectMove {
+  std::string object;
+  Vec2 centre;
+  std::optional<double> angle_rad;
+  double at_s = 0.0;
+  bool operator==(const ObjectMove&) const = default;
+};
+
 struct World {
-  static constexpr int kFormatVersion = 2;        // 2 added the surface words (docs/world_format.md)
-  static constexpr int kOldestReadableVersion = 1;  // a version 1 file is a version 2 file without surfaces
+  static constexpr int kFormatVersion = 3;  // 2 added the surface words, 3 the move lines (docs/world_format.md)
+  static constexpr int kOldestReadableVersion = 1;  // each older version is the newer one without its additions
   std::string name;
   std::string description;
   Pose2D start;
   std::vector<Wall> walls;
   std::vector<WorldObject> objects;
   std::vector<WorldTag> tags;
+  std::vector<ObjectMove> moves;  // in file order; the runner applies each when its time comes
   bool operator==(const World&) const = default;
 };
 
@@ -67,6 +78,9 @@ std::string_view surfaceName(Surface surface);
 std::optional<Surface> surfaceFromName(std::string_view name);
 
 const WorldObject* findObject(const World& world, std::string_view name);
+
+// Carries the move's object to its new place (false when the world has no such object).
+bool applyMove(World& world, const ObjectMove& move);
 
 // Where a tag sits in the world frame; nullopt when its object does not exist.
 std::optional<Vec2> tagPosition(const World& world, const WorldTag& tag);

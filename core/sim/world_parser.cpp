@@ -49,6 +49,7 @@ class LineParser {
     if (key == "description") return text(t, m_world.description);
     if (key == "start") return start(t);
     if (key == "tag") return tag(t);
+    if (key == "move") return move(t);
     if (key == "wall" || key == "box" || key == "cylinder") return shape(t);
     return makeError("unknown keyword '" + key.substr(0, 40) + "'");
   }
@@ -175,6 +176,27 @@ class LineParser {
     return {};
   }
 
+  // move NAME X Y [ANGLE] at T: the object is checked at the end (it may be defined later, as tags' objects).
+  Result<void> move(const Tokens& t) {
+    if (m_version < 3) return makeError("the move line needs 'slamr-world 3'");
+    if (auto ok = count(t, 6, 7, "move name x y [angle_rad] at time_s"); !ok) return ok;
+    if (t[t.size() - 2].quoted || t[t.size() - 2].text != "at") return makeError("expected: move name x y [angle_rad] at time_s");
+    auto x = coordinate(t[2]);
+    auto y = coordinate(t[3]);
+    auto a = t.size() == 7 ? parseFiniteDouble(t[4]) : Result<double>(0.0);
+    auto at = parseFiniteDouble(t.back());
+    for (auto* r : {&x, &y, &a, &at})
+      if (!*r) return std::unexpected(r->error());
+    if (*at < 0.0) return makeError("move time '" + t.back().text.substr(0, 40) + "' must be >= 0");
+    ObjectMove m;
+    m.object = t[1].text;
+    m.centre = {*x, *y};
+    if (t.size() == 7) m.angle_rad = normalizeAngle(*a);
+    m.at_s = *at;
+    m_world.moves.push_back(std::move(m));
+    return {};
+  }
+
   void add(WorldObject object) {
     m_names.insert(object.name);
     m_world.objects.push_back(std::move(object));
@@ -214,6 +236,19 @@ Result<Header> parseHeader(const std::vector<std::string_view>& lines, std::stri
                    std::to_string(World::kFormatVersion) + "')");
 }
 
+void dropMovesOfUnknownObjects(World& world, const std::vector<std::size_t>& lines, std::string_view source,
+                               ParseReport& out) {
+  std::vector<ObjectMove> kept;
+  for (std::size_t k = 0; k < world.moves.size(); ++k) {
+    if (findObject(world, world.moves[k].object)) {
+      kept.push_back(std::move(world.moves[k]));
+    } else {
+      out.addBadLine(place(source, lines[k]) + "move of unknown object '" + world.moves[k].object.substr(0, 40) + "'");
+    }
+  }
+  world.moves = std::move(kept);
+}
+
 }  // namespace
 
 Result<World> parseWorld(std::string_view text, std::string_view source_name, ParseReport* report) {
@@ -226,6 +261,7 @@ Result<World> parseWorld(std::string_view text, std::string_view source_name, Pa
   World world;
   LineParser parser(world, header->version);
   std::vector<std::size_t> tag_lines;  // tags may name objects defined later: checked at the end
+  std::vector<std::size_t> move_lines;  // so may moves
   for (std::size_t i = header->body; i < lines.size(); ++i) {
     if (lines[i].size() > kMaxLineLength) {
       out.addBadLine(place(source_name, i) + "line longer than " + std::to_string(kMaxLineLength) + " characters");
@@ -237,12 +273,13 @@ Result<World> parseWorld(std::string_view text, std::string_view source_name, Pa
       continue;
     }
     if (tokens->empty()) continue;
-    const std::size_t tags_before = world.tags.size();
+    const std::size_t tags_before = world.tags.size(), moves_before = world.moves.size();
     if (auto ok = parser.parse(*tokens); !ok) {
       out.addBadLine(place(source_name, i) + ok.error().message);
       continue;
     }
     if (world.tags.size() > tags_before) tag_lines.push_back(i);
+    if (world.moves.size() > moves_before) move_lines.push_back(i);
   }
 
   // Drop tags whose object never appeared, reporting the line they came from.
@@ -256,6 +293,7 @@ Result<World> parseWorld(std::string_view text, std::string_view source_name, Pa
     }
   }
   world.tags = std::move(kept);
+  dropMovesOfUnknownObjects(world, move_lines, source_name, out);
   return world;
 }
 

@@ -90,7 +90,7 @@ TEST(WorldParser, BadLinesAreCountedWithTheirPlaceAndSkipped) {
 }
 
 TEST(WorldParser, UnknownVersionIsARefusal) {
-  auto world = parseWorld("# header first\nslamr-world 3\nwall 0 0 1 1\n", "future.world");
+  auto world = parseWorld("# header first\nslamr-world 4\nwall 0 0 1 1\n", "future.world");
   ASSERT_FALSE(world);
   EXPECT_NE(world.error().message.find("future.world:2:"), std::string::npos);
   EXPECT_NE(world.error().message.find("version"), std::string::npos);

@@ -33,6 +33,12 @@ std::string tagLine(const WorldTag& t) {
   return line;
 }
 
+std::string moveLine(const ObjectMove& m) {
+  std::string line = "move " + quoteIfNeeded(m.object) + numbers({m.centre.x_m, m.centre.y_m});
+  if (m.angle_rad) line += numbers({*m.angle_rad});
+  return line + " at" + numbers({m.at_s});
+}
+
 }  // namespace
 
 std::string writeWorld(const World& world) {
@@ -43,6 +49,7 @@ std::string writeWorld(const World& world) {
   for (const Wall& w : world.walls) out += "wall" + numbers({w.a.x_m, w.a.y_m, w.b.x_m, w.b.y_m}) + surfaceSuffix(w.surface) + "\n";
   for (const WorldObject& o : world.objects) out += objectLine(o) + "\n";
   for (const WorldTag& t : world.tags) out += tagLine(t) + "\n";
+  for (const ObjectMove& m : world.moves) out += moveLine(m) + "\n";
   return out;
 }
 

@@ -45,7 +45,7 @@ TEST(WorldWriter, ShippedWorldsRoundTrip) {
 }
 
 TEST(WorldWriter, StartsWithTheVersionLine) {
-  EXPECT_EQ(writeWorld(World{}).rfind("slamr-world 2\n", 0), 0u);
+  EXPECT_EQ(writeWorld(World{}).rfind("slamr-world 3\n", 0), 0u);
 }
 
 TEST(WorldWriter, SurfacesRoundTrip) {

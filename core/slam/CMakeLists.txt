@@ -20,7 +20,8 @@ add_library(slamr_slam
   measurement_merge.cpp
   odometry_track.cpp
   slam_r_estimator.cpp
-  tag_edges.cpp)
+  tag_edges.cpp
+  tag_consistency.cpp)
 target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(slam_test
@@ -48,4 +49,5 @@ slamr_add_gtest(slam_test
     slam_r_estimator_pruning_test.cpp
     slam_r_estimator_test.cpp
     tag_edges_test.cpp
+    tag_consistency_test.cpp
   LIBS slamr_slam)

@@ -26,20 +26,13 @@ TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot
   const Pose2D seen = tagPositionFor(robot_pose);
   const auto it = m_index.find(read.tag_id);
   if (it == m_index.end()) {
-    const double side_m = 4.0 * m_options.object.max_object_radius_m + 2.0 * m_options.object.seed_search_m;
     Landmark lm;
     lm.tag_id = read.tag_id;
-    lm.x_m = seen.x_m;
-    lm.y_m = seen.y_m;
-    lm.variance_m2 = m_options.read_sigma_m * m_options.read_sigma_m;
     lm.reads = 1;
-    lm.first_seen_s = lm.last_seen_s = read.time_s;
+    lm.first_seen_s = read.time_s;
     m_index.emplace(read.tag_id, m_tracks.size());
-    m_tracks.push_back(Track{std::move(lm), path_length_m,
-                             OccupancyGrid(m_options.hit_grid_resolution_m, side_m, seen.x_m, seen.y_m),
-                             robot_pose * m_options.reader_mount, -1, Pose2D{}, Pose2D{}});
-    OccupancyGrid& hits = m_tracks.back().hits;  // used as a hit counter, starting from zero
-    std::fill_n(&hits.at(0, 0), static_cast<std::size_t>(hits.width()) * hits.height(), 0);
+    m_tracks.push_back(newTrack(std::move(lm), robot_pose, path_length_m));
+    m_tracks.back().landmark.last_seen_s = read.time_s;
     out.first_read = true;
     return out;
   }
@@ -68,6 +61,47 @@ TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot
   t.landmark.variance_m2 *= (1.0 - lm_gain);
   t.path_at_fix_m = path_length_m;
   return out;
+}
+
+// A track whose tag is where a read at robot_pose puts it, with an empty outline grid (a hit counter) around it.
+LandmarkTracker::Track LandmarkTracker::newTrack(Landmark lm, const Pose2D& robot_pose, double path_length_m) const {
+  const Pose2D seen = tagPositionFor(robot_pose);
+  const double side_m = 4.0 * m_options.object.max_object_radius_m + 2.0 * m_options.object.seed_search_m;
+  lm.x_m = seen.x_m;
+  lm.y_m = seen.y_m;
+  lm.variance_m2 = m_options.read_sigma_m * m_options.read_sigma_m;
+  Track t{std::move(lm), path_length_m, OccupancyGrid(m_options.hit_grid_resolution_m, side_m, seen.x_m, seen.y_m),
+          robot_pose * m_options.reader_mount, -1, Pose2D{}, Pose2D{}};
+  std::fill_n(&t.hits.at(0, 0), static_cast<std::size_t>(t.hits.width()) * t.hits.height(), 0);
+  return t;
+}
+
+std::optional<Pose2D> LandmarkTracker::storedTag(const std::string& tag_id) const {
+  const auto it = m_index.find(tag_id);
+  if (it == m_index.end()) return std::nullopt;
+  const Track& t = m_tracks[it->second];
+  return t.frame * Pose2D{t.landmark.x_m, t.landmark.y_m, 0.0};
+}
+
+std::optional<double> LandmarkTracker::lastSeen_s(const std::string& tag_id) const {
+  const auto it = m_index.find(tag_id);
+  if (it == m_index.end()) return std::nullopt;
+  return m_tracks[it->second].landmark.last_seen_s;
+}
+
+void LandmarkTracker::relocate(const TagRead& read, const Pose2D& robot_pose, double path_length_m,
+                               const OccupancyGrid* grid) {
+  const auto it = m_index.find(read.tag_id);
+  if (it == m_index.end()) return;
+  Track& old = m_tracks[it->second];
+  const Pose2D from = placedCentre(old, grid);
+  Landmark lm = old.landmark;
+  ++lm.reads;
+  lm.last_seen_s = read.time_s;
+  Track fresh = newTrack(std::move(lm), robot_pose, path_length_m);
+  // "to" is where this read puts the tag; landmarks() reports the new object's centre once its outline is seen.
+  fresh.landmark.moves.push_back({read.time_s, from.x_m, from.y_m, fresh.landmark.x_m, fresh.landmark.y_m});
+  old = std::move(fresh);
 }
 
 void LandmarkTracker::anchorTo(const std::string& tag_id, int node, const Pose2D& node_pose) {
@@ -122,22 +156,29 @@ std::optional<ObjectCentre> LandmarkTracker::centreFromHits(const Track& t) cons
   return findObjectCentre(obstacles, t.landmark.x_m, t.landmark.y_m, m_options.object, t.reader);
 }
 
+// The object's centre (map frame): from the local hit grid when it holds an outline, else from the map, else the
+// tag itself.
+Pose2D LandmarkTracker::placedCentre(const Track& t, const OccupancyGrid* grid) const {
+  const Pose2D tag = t.frame * Pose2D{t.landmark.x_m, t.landmark.y_m, 0.0};
+  if (const auto centre = centreFromHits(t)) return t.frame * Pose2D{centre->x_m, centre->y_m, 0.0};
+  if (grid) {
+    if (const auto in_map = findObjectCentre(*grid, tag.x_m, tag.y_m, m_options.object, t.frame * t.reader)) {
+      return {in_map->x_m, in_map->y_m, 0.0};
+    }
+  }
+  return tag;
+}
+
 std::vector<Landmark> LandmarkTracker::landmarks(const OccupancyGrid* grid) const {
   std::vector<Landmark> out;
   out.reserve(m_tracks.size());
   for (const Track& t : m_tracks) {
     Landmark l = t.landmark;
-    const Pose2D tag = t.frame * Pose2D{l.x_m, l.y_m, 0.0};
-    Pose2D placed = tag;
-    if (const auto centre = centreFromHits(t)) {
-      placed = t.frame * Pose2D{centre->x_m, centre->y_m, 0.0};
-    } else if (grid) {
-      if (const auto in_map = findObjectCentre(*grid, tag.x_m, tag.y_m, m_options.object, t.frame * t.reader)) {
-        placed = {in_map->x_m, in_map->y_m, 0.0};
-      }
-    }
+    const Pose2D placed = placedCentre(t, grid);
     l.x_m = placed.x_m;
     l.y_m = placed.y_m;
+    // The latest move ends at the object's centre as it is known now (its outline grows after the relocation).
+    if (!l.moves.empty()) l.moves.back().to_x_m = placed.x_m, l.moves.back().to_y_m = placed.y_m;
     out.push_back(std::move(l));
   }
   return out;

@@ -66,6 +66,14 @@ class LandmarkTracker {
   void anchorTo(const std::string& tag_id, int node, const Pose2D& node_pose);
   void followGraph(const PoseGraph& graph);
 
+  // Where the tag is kept now (map frame), and when it was last read; nullopt for an unknown tag.
+  std::optional<Pose2D> storedTag(const std::string& tag_id) const;
+  std::optional<double> lastSeen_s(const std::string& tag_id) const;
+  // The tag's object was carried elsewhere (tag_consistency.h): the tag starts again where this read places it,
+  // with a fresh outline grid (so the centre is found as at a first read), and the move joins its history. The
+  // caller re-anchors it (anchorTo) and feeds it the recent scans (addEarlierScan).
+  void relocate(const TagRead& read, const Pose2D& robot_pose, double path_length_m, const OccupancyGrid* grid);
+
  private:
   struct Track {
     Landmark landmark;           // x_m/y_m here: the fused tag position
@@ -79,6 +87,8 @@ class LandmarkTracker {
     Pose2D frame;
   };
   std::optional<ObjectCentre> centreFromHits(const Track& track) const;
+  Pose2D placedCentre(const Track& track, const OccupancyGrid* grid) const;
+  Track newTrack(Landmark landmark, const Pose2D& robot_pose, double path_length_m) const;
   static void addHits(Track& track, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
 
   RfidOptions m_options;

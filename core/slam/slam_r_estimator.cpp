@@ -103,6 +103,9 @@ void SlamREstimator::addTagRead(const TagRead& read) {
   // A tag is placed even with use_tags off (so it can be labelled); only the pose correction depends on it.
   // The read is placed from the pose at its own time, not the last scan's (read_time_motion.h).
   const Pose2D since_scan = m_read_motion.sinceLastScan(read.time_s);
+  if (m_moved_tags.relocateIfMoved(read, m_pose * since_scan,
+                                   {m_tags, m_tag_edges, m_graph, m_keyframes, m_grid, m_travel_m, m_last_scan_matched}))
+    return;
   const TagObservation seen = m_tags.observe(read, m_pose * since_scan, m_travel_m);
   if (seen.corrected) m_pose = seen.pose * since_scan.inverse();
   if (m_keyframes.empty()) return;
@@ -237,6 +240,7 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
   }
   // A loop closure may have moved the pose: report the re-anchored one.
   update.pose = m_pose;
+  m_last_scan_matched = update.matched;
   return update;
 }
 

@@ -21,6 +21,7 @@
 #include "core/slam/estimator_factory.h"
 #include "core/types/slam_estimator.h"
 #include "core/slam/tag_edges.h"
+#include "core/slam/tag_consistency.h"
 
 namespace slamr {
 
@@ -104,6 +105,8 @@ class SlamREstimator final : public SlamEstimator {
   double m_travel_m = 0.0;
   LandmarkTracker m_tags;  // R: RFID landmarks (rfid_landmarks.h)
   TagEdgeBuilder m_tag_edges;  // a return to a known tag → a pose-graph edge (tag_edges.h)
+  MovedTagGate m_moved_tags;   // ... unless the laser says the tag's object moved (tag_consistency.h)
+  bool m_last_scan_matched = false;  // the pose is laser-supported (the gate's condition), not odometry alone
   ReadTimeMotion m_read_motion;  // moves a tag read's pose from the last scan to the read's own time
   int m_scans_integrated = 0;
   Pose2D m_grid_centre;  // where the grid was first centred (the first pose); rebuilds start there too

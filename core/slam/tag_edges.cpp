@@ -56,4 +56,12 @@ std::optional<PoseGraphEdge> TagEdgeBuilder::observe(const TagRead& read, const 
   return tagRereadEdge(first.sighting, here, relativePose(a, graph.node(node)).heading_rad, weighting);
 }
 
+void TagEdgeBuilder::restartAt(const TagRead& read, const PoseGraph& graph, int node, const Pose2D& tag_world,
+                               double path_m) {
+  m_first.erase(read.tag_id);
+  if (node < 0 || node >= graph.nodeCount()) return;
+  const Pose2D in_node = relativePose(graph.node(node), tag_world);
+  m_first.emplace(read.tag_id, FirstRead{{node, in_node.x_m, in_node.y_m}, path_m});
+}
+
 }  // namespace slamr

@@ -49,6 +49,10 @@ class TagEdgeBuilder {
   std::optional<PoseGraphEdge> observe(const TagRead& read, const PoseGraph& graph, int node, const Pose2D& tag_world,
                                        double path_m);
 
+  // The tag's object moved (tag_consistency.h): this read becomes its first sighting, so later returns close
+  // loops against the new place and never against the old one.
+  void restartAt(const TagRead& read, const PoseGraph& graph, int node, const Pose2D& tag_world, double path_m);
+
   int edgesMade() const { return m_edges_made; }
   int rejected() const { return m_rejected; }
   int confirming() const { return m_confirming; }  // edges down-weighted as within the read spread

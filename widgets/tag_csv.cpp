@@ -6,12 +6,12 @@ namespace slamr {
 namespace {
 
 TagRecord toRecord(const TagEntry& e) {
-  return {e.tag_id.toStdString(), e.name.toStdString(), e.has_position, e.x_m, e.y_m, e.reads, e.last_seen_s};
+  return {e.tag_id.toStdString(), e.name.toStdString(), e.has_position, e.x_m, e.y_m, e.reads, e.last_seen_s, e.moves};
 }
 
 TagEntry toEntry(const TagRecord& r) {
   return {QString::fromStdString(r.tag_id), QString::fromStdString(r.name), r.has_position, r.x_m, r.y_m, r.reads,
-          r.last_seen_s};
+          r.last_seen_s, r.moves};
 }
 
 }  // namespace

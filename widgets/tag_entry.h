@@ -2,6 +2,10 @@
 // One row of the tag table: the user's name for a tag plus what the estimator knows about it.
 #include <QString>
 
+#include <vector>
+
+#include "core/types/landmark.h"
+
 namespace slamr {
 
 struct TagEntry {
@@ -12,6 +16,7 @@ struct TagEntry {
   double y_m = 0.0;
   int reads = 0;
   double last_seen_s = 0.0;
+  std::vector<TagMove> moves;  // the object's relocations, oldest first (a moved object, not a loop closure)
 
   // What the map shows: the name, or the id while the tag has none.
   QString label() const { return name.isEmpty() ? tag_id : name; }

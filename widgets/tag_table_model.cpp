@@ -21,8 +21,28 @@ QVariant sortValue(const TagEntry& e, int column) {
     case TagTableModel::YColumn: return e.has_position ? QVariant(e.y_m) : QVariant();
     case TagTableModel::ReadsColumn: return e.reads;
     case TagTableModel::LastSeenColumn: return e.reads > 0 ? QVariant(e.last_seen_s) : QVariant();
+    case TagTableModel::MovedColumn: return e.moves.empty() ? QVariant() : QVariant(e.moves.back().distance_m());
     default: return {};
   }
+}
+
+// "moved 1.2 m at 12:03": the latest relocation, at the time the reader found it.
+QString movedText(const TagMove& m) {
+  return TagTableModel::tr("moved %1 m at %2").arg(m.distance_m(), 0, 'f', 1).arg(timeStampText(m.time_s));
+}
+
+// Every relocation, one a line, with where from and where to.
+QString movesToolTip(const std::vector<TagMove>& moves) {
+  QStringList lines;
+  for (const TagMove& m : moves) {
+    lines << TagTableModel::tr("%1: from (%2, %3) to (%4, %5)")
+                 .arg(movedText(m))
+                 .arg(m.from_x_m, 0, 'f', 2)
+                 .arg(m.from_y_m, 0, 'f', 2)
+                 .arg(m.to_x_m, 0, 'f', 2)
+                 .arg(m.to_y_m, 0, 'f', 2);
+  }
+  return lines.join(QLatin1Char('\n'));
 }
 
 }  // namespace
@@ -43,6 +63,7 @@ QVariant TagTableModel::data(const QModelIndex& index, int role) const {
     const QString detail = timeStampDetail(e.last_seen_s);
     return detail.isEmpty() ? tr("%1 s after the run began").arg(e.last_seen_s, 0, 'f', 3) : detail;
   }
+  if (role == Qt::ToolTipRole && index.column() == MovedColumn && !e.moves.empty()) return movesToolTip(e.moves);
   const bool unnamed = e.name.isEmpty();
   if (role == Qt::EditRole && index.column() == NameColumn) return e.name;
   if (role == Qt::ForegroundRole && index.column() == NameColumn && unnamed) return QColor(Qt::gray);
@@ -62,6 +83,7 @@ QVariant TagTableModel::data(const QModelIndex& index, int role) const {
     case YColumn: return e.has_position ? QString::number(e.y_m, 'f', 2) : QStringLiteral("—");
     case ReadsColumn: return e.reads;
     case LastSeenColumn: return e.reads > 0 ? timeStampText(e.last_seen_s) : QStringLiteral("—");
+    case MovedColumn: return e.moves.empty() ? QString() : movedText(e.moves.back());
     default: return {};
   }
 }
@@ -75,6 +97,7 @@ QVariant TagTableModel::headerData(int section, Qt::Orientation orientation, int
     case YColumn: return tr("y (m)");
     case ReadsColumn: return tr("Reads");
     case LastSeenColumn: return tr("Last seen");
+    case MovedColumn: return tr("Moved");
     default: return {};
   }
 }
@@ -179,7 +202,7 @@ void TagTableModel::mergeLandmarks(const std::vector<Landmark>& landmarks) {
     const QString id = QString::fromStdString(landmark.tag_id);
     const int row = rowOf(id);
     if (row < 0) {
-      TagEntry entry{id, {}, true, landmark.x_m, landmark.y_m, landmark.reads, landmark.last_seen_s};
+      TagEntry entry{id, {}, true, landmark.x_m, landmark.y_m, landmark.reads, landmark.last_seen_s, landmark.moves};
       insertEntry(rowCount(), entry);
       continue;
     }
@@ -190,9 +213,10 @@ void TagTableModel::mergeLandmarks(const std::vector<Landmark>& landmarks) {
     e.y_m = landmark.y_m;
     e.reads = landmark.reads;
     e.last_seen_s = landmark.last_seen_s;
+    e.moves = landmark.moves;
     if (!(e == before)) {
       moved = true;
-      emit dataChanged(index(row, XColumn), index(row, LastSeenColumn));
+      emit dataChanged(index(row, XColumn), index(row, MovedColumn));
     }
   }
   if (moved) emit markersChanged();

@@ -17,7 +17,7 @@ class TagTableModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { IdColumn, NameColumn, XColumn, YColumn, ReadsColumn, LastSeenColumn, ColumnCount };
+  enum Column { IdColumn, NameColumn, XColumn, YColumn, ReadsColumn, LastSeenColumn, MovedColumn, ColumnCount };
   // The raw value behind a cell (numbers as numbers, last seen in seconds) for sorting.
   static constexpr int SortRole = Qt::UserRole;
 

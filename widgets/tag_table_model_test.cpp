@@ -186,7 +186,7 @@ class TagTableModelTest : public QObject {
     TagTableModel model;
     QVERIFY(model.addNamedTag("A1", "Old"));
     QSignalSpy markers(&model, &TagTableModel::markersChanged);
-    model.resetEntries({TagEntry{"B1", "Door", true, 1.0, 2.0, 3, 4.0}, TagEntry{"B2", {}, false, 0, 0, 0, 0}});
+    model.resetEntries({TagEntry{"B1", "Door", true, 1.0, 2.0, 3, 4.0, {}}, TagEntry{"B2", {}, false, 0, 0, 0, 0, {}}});
     QCOMPARE(model.rowCount(), 2);
     QCOMPARE(model.rowOf("A1"), -1);
     QCOMPARE(model.data(model.index(0, TagTableModel::NameColumn)).toString(), QStringLiteral("Door"));
@@ -223,6 +223,22 @@ class TagTableModelTest : public QObject {
     QCOMPARE(model.data(clock, TagTableModel::SortRole).toDouble(), 1196412800.5);
     QCOMPARE(model.data(model.index(0, TagTableModel::XColumn), TagTableModel::SortRole).toDouble(), 1.0);
     QVERIFY(model.exportCsv().contains(QLatin1String("1196412800.500")));  // the CSV keeps the raw seconds
+  }
+
+  // A moved object (issue 18): the Moved column says how far and when, the tooltip lists every relocation.
+  void movedTagShowsItsHistory() {
+    TagTableModel model;
+    Landmark pot = landmark("04AB", 1.2, 0.0, 3);
+    pot.moves = {{12.0, 0.0, 0.0, 0.5, 0.0}, {40.0, 0.5, 0.0, 1.7, 0.0}};
+    model.mergeLandmarks({pot, landmark("0C11", -1.0, 0.5, 1)});
+    const QModelIndex moved = model.index(0, TagTableModel::MovedColumn);
+    QCOMPARE(model.headerData(TagTableModel::MovedColumn, Qt::Horizontal).toString(), QStringLiteral("Moved"));
+    QCOMPARE(model.data(moved).toString(), QStringLiteral("moved 1.2 m at 40.0 s"));
+    const QString tip = model.data(moved, Qt::ToolTipRole).toString();
+    QVERIFY2(tip.contains(QLatin1String("moved 0.5 m at 12.0 s: from (0.00, 0.00) to (0.50, 0.00)")), qPrintable(tip));
+    QCOMPARE(tip.count(QLatin1Char('\n')), 1);
+    QCOMPARE(model.data(moved, TagTableModel::SortRole).toDouble(), 1.2);
+    QCOMPARE(model.data(model.index(1, TagTableModel::MovedColumn)).toString(), QString());  // never moved
   }
 };
 

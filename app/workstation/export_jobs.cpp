@@ -29,7 +29,7 @@ std::vector<TagRecord> tagRecordsOf(const std::vector<TagEntry>& entries) {
   out.reserve(entries.size());
   for (const TagEntry& e : entries) {
     out.push_back({e.tag_id.toStdString(), e.name.toStdString(), e.has_position, e.x_m, e.y_m, e.reads,
-                   e.last_seen_s});
+                   e.last_seen_s, e.moves});
   }
   return out;
 }

@@ -214,7 +214,7 @@ class MainWindowTest : public QObject {
     window.show();
     auto* replay = window.findChild<ReplayController*>();
     QSignalSpy started(replay, &ReplayController::started);
-    window.tags()->resetEntries({TagEntry{"OLD1", "Far door", true, 600.0, 600.0, 3, 1.0}});
+    window.tags()->resetEntries({TagEntry{"OLD1", "Far door", true, 600.0, 600.0, 3, 1.0, {}}});
     QVERIFY(window.tags()->renameTag("OLD1", "Far door, north"));
     QVERIFY(window.isWindowModified());
 

@@ -35,7 +35,7 @@ std::vector<TagRecord> tagRecords(const std::vector<TagEntry>& entries) {
   std::vector<TagRecord> records;
   records.reserve(entries.size());
   for (const TagEntry& e : entries) {
-    records.push_back({utf8(e.tag_id), utf8(e.name), e.has_position, e.x_m, e.y_m, e.reads, e.last_seen_s});
+    records.push_back({utf8(e.tag_id), utf8(e.name), e.has_position, e.x_m, e.y_m, e.reads, e.last_seen_s, e.moves});
   }
   return records;
 }
@@ -45,7 +45,7 @@ std::vector<TagEntry> tagEntries(const std::vector<TagRecord>& records) {
   entries.reserve(records.size());
   for (const TagRecord& r : records) {
     entries.push_back({QString::fromStdString(r.tag_id), QString::fromStdString(r.name), r.has_position, r.x_m,
-                       r.y_m, r.reads, r.last_seen_s});
+                       r.y_m, r.reads, r.last_seen_s, r.moves});
   }
   return entries;
 }

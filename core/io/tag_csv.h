@@ -8,6 +8,7 @@
 
 #include "core/common/log_sink.h"
 #include "core/common/result.h"
+#include "core/types/landmark.h"
 
 namespace slamr {
 
@@ -21,6 +22,7 @@ struct TagRecord {
   double y_m = 0.0;
   int reads = 0;
   double last_seen_s = 0.0;
+  std::vector<TagMove> moves;  // the object's relocations (core/slam/tag_consistency.h); not in the CSV
 
   const std::string& label() const { return name.empty() ? tag_id : name; }
   bool operator==(const TagRecord&) const = default;

@@ -47,8 +47,27 @@ Result<void> readTags(const SqliteDb& db, SessionData& out) {
     auto row = stmt->step();
     if (!row) return std::unexpected(row.error());
     if (!*row) return {};
-    out.tags.push_back(TagRecord{stmt->columnText(0), stmt->columnText(1), stmt->columnInt(2) != 0, stmt->columnDouble(3),
-                                 stmt->columnDouble(4), static_cast<int>(stmt->columnInt(5)), stmt->columnDouble(6)});
+    TagRecord t{stmt->columnText(0), stmt->columnText(1), stmt->columnInt(2) != 0, stmt->columnDouble(3),
+                stmt->columnDouble(4), static_cast<int>(stmt->columnInt(5)), stmt->columnDouble(6), {}};
+    out.tags.push_back(std::move(t));
+  }
+}
+
+// Version 2's relocations, onto the tags read above (a move of a tag the table lacks is dropped).
+Result<void> readTagMoves(const SqliteDb& db, SessionData& out) {
+  auto stmt = Statement::prepare(
+      db, "SELECT tag_id, time_s, from_x_m, from_y_m, to_x_m, to_y_m FROM tag_moves ORDER BY tag_id, seq");
+  if (!stmt) return std::unexpected(stmt.error());
+  for (;;) {
+    auto row = stmt->step();
+    if (!row) return std::unexpected(row.error());
+    if (!*row) return {};
+    const std::string id = stmt->columnText(0);
+    for (TagRecord& t : out.tags) {
+      if (t.tag_id != id) continue;
+      t.moves.push_back({stmt->columnDouble(1), stmt->columnDouble(2), stmt->columnDouble(3), stmt->columnDouble(4),
+                         stmt->columnDouble(5)});
+    }
   }
 }
 
@@ -119,7 +138,7 @@ Result<SessionData> SessionReader::open(const std::string& path, const LogSink& 
   auto clean = readMeta(*db, "clean_shutdown");
   if (!clean) return std::unexpected(clean.error());
   out.clean_shutdown = *clean == "1";
-  for (auto ok : {readMeasurements(*db, out, log), readTags(*db, out), readTrajectory(*db, out), readMap(*db, out),
+  for (auto ok : {readMeasurements(*db, out, log), readTags(*db, out), readTagMoves(*db, out), readTrajectory(*db, out), readMap(*db, out),
                   readParams(*db, out, log)}) {
     if (!ok) return std::unexpected(ok.error());
   }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/session/session_reader.h"
+#include "core/io/session/session_schema.h"
 #include "core/io/session/session_test_util.h"
 #include "core/io/session/session_writer.h"
 #include "core/io/test_files.h"
@@ -12,8 +13,10 @@ TEST(SessionRoundTrip, EveryPartComesBack) {
   testing::TempDir dir;
   const std::string path = dir.file("s.slamr");
   const auto stream = testing::sampleStream(50);
-  const std::vector<TagRecord> tags{{"0415AB66C2", "door, \"east\"", true, 1.5, -2.25, 3, 12.5},
-                                    {"04FFFFFFFF", "", false, 0.0, 0.0, 0, 0.0}};
+  // The first tag's object was carried twice (a moved object's history, format version 2).
+  const std::vector<TagRecord> tags{
+      {"0415AB66C2", "door, \"east\"", true, 1.5, -2.25, 3, 12.5, {{5.0, 0, 0, 1.2, 0}, {9.5, 1.2, 0, 1.5, -2.25}}},
+      {"04FFFFFFFF", "", false, 0.0, 0.0, 0, 0.0, {}}};
   const std::vector<TimedPose> trajectory{{100.0, {0.0, 0.0, 0.0}}, {101.5, {0.25, -0.125, 0.1 / 3.0}}};
   SlamOptions options;
   options.hit_quality = 42;
@@ -35,7 +38,7 @@ TEST(SessionRoundTrip, EveryPartComesBack) {
   auto data = SessionReader::open(path, log.sink());
   ASSERT_TRUE(data) << data.error().message;
   EXPECT_TRUE(log.warnings.empty());
-  EXPECT_EQ(data->format_version, 1);
+  EXPECT_EQ(data->format_version, kSessionFormatVersion);
   EXPECT_TRUE(data->clean_shutdown);
   EXPECT_EQ(data->skipped_rows, 0u);
   ASSERT_EQ(data->measurements.size(), stream.size());

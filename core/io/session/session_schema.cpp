@@ -21,17 +21,26 @@ CREATE TABLE map (id INTEGER PRIMARY KEY CHECK (id = 1), width_cells INTEGER NOT
 CREATE TABLE params (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 )sql";
 
-// migrations[v - 1] turns a version-v file into version v + 1. Empty while only v1 exists.
+// Version 2: each tag's relocations (a moved object), oldest first (seq within the tag).
+constexpr const char* kTagMovesV2 = R"sql(
+CREATE TABLE tag_moves (tag_id TEXT NOT NULL, seq INTEGER NOT NULL, time_s REAL NOT NULL, from_x_m REAL NOT NULL,
+                        from_y_m REAL NOT NULL, to_x_m REAL NOT NULL, to_y_m REAL NOT NULL,
+                        PRIMARY KEY (tag_id, seq));
+)sql";
+
+// migrations[v - 1] turns a version-v file into version v + 1. 1 → 2: a v1 file has no moved tags, so the new
+// table starts empty.
 using Migration = std::function<Result<void>(SqliteDb&)>;
 const std::array<Migration, kSessionFormatVersion - 1>& migrations() {
-  static const std::array<Migration, kSessionFormatVersion - 1> steps{};
+  static const std::array<Migration, kSessionFormatVersion - 1> steps{
+      [](SqliteDb& db) { return db.exec(kTagMovesV2); }};
   return steps;
 }
 
 }  // namespace
 
 Result<void> createSessionSchema(SqliteDb& db) {
-  if (auto ok = db.exec(std::string("BEGIN;") + kSchemaV1); !ok) {
+  if (auto ok = db.exec(std::string("BEGIN;") + kSchemaV1 + kTagMovesV2); !ok) {
     (void)db.exec("ROLLBACK");
     return ok;
   }

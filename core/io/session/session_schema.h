@@ -8,7 +8,7 @@
 
 namespace slamr {
 
-inline constexpr int kSessionFormatVersion = 1;
+inline constexpr int kSessionFormatVersion = 2;  // 2 added tag_moves (docs/session_format.md)
 inline constexpr const char* kSessionApplication = "slamr-workstation";
 
 // On a fresh, empty database: every table plus meta (clean_shutdown = 1 until a writer opens it).

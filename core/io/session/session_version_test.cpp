@@ -45,7 +45,7 @@ TEST(SessionVersion, MetaHoldsVersionAndApplication) {
   const std::string path = closedSession(dir);
   auto db = SqliteDb::open(path, SqliteOpen::ReadOnly);
   ASSERT_TRUE(db);
-  EXPECT_EQ(*readMeta(*db, "format_version"), "1");
+  EXPECT_EQ(*readMeta(*db, "format_version"), std::to_string(kSessionFormatVersion));
   EXPECT_EQ(*readMeta(*db, "application"), kSessionApplication);
   EXPECT_EQ(*checkSession(*db), kSessionFormatVersion);
 }
@@ -73,6 +73,32 @@ TEST(SessionVersion, CurrentVersionNeedsNoMigration) {
   auto db = SqliteDb::open(closedSession(dir), SqliteOpen::ReadWrite);
   ASSERT_TRUE(db);
   EXPECT_TRUE(migrateSession(*db, kSessionFormatVersion));
+}
+
+// A version 1 file (no tag_moves table) is migrated when opened for writing: its tags come back with no moves,
+// and moves written afterwards are kept.
+TEST(SessionVersion, Version1IsMigratedToTagMoves) {
+  testing::TempDir dir;
+  const std::string path = closedSession(dir);
+  {
+    auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
+    ASSERT_TRUE(db);
+    ASSERT_TRUE(db->exec("DROP TABLE tag_moves"));
+    ASSERT_TRUE(writeMeta(*db, "format_version", "1"));
+  }
+  EXPECT_FALSE(SessionReader::open(path));  // a reader never migrates
+  {
+    auto writer = SessionWriter::openExisting(path);
+    ASSERT_TRUE(writer) << writer.error().message;
+    ASSERT_TRUE((*writer)->setTags({{"04AA", "pot", true, 1.0, 2.0, 2, 3.0, {{2.0, 0.0, 2.0, 1.0, 2.0}}}}));
+    ASSERT_TRUE((*writer)->close());
+  }
+  auto data = SessionReader::open(path);
+  ASSERT_TRUE(data) << data.error().message;
+  EXPECT_EQ(data->format_version, 2);
+  ASSERT_EQ(data->tags.size(), 1u);
+  ASSERT_EQ(data->tags[0].moves.size(), 1u);
+  EXPECT_DOUBLE_EQ(data->tags[0].moves[0].distance_m(), 1.0);
 }
 
 TEST(SessionVersion, GarbageFileIsNotASession) {

@@ -115,6 +115,29 @@ Result<void> SessionWriter::execStatement(const std::string& sql, const std::fun
   return {};
 }
 
+Result<void> SessionWriter::writeTagMoves(const std::vector<TagRecord>& tags) {
+  if (auto ok = m_db.exec("DELETE FROM tag_moves"); !ok) return ok;
+  for (const TagRecord& t : tags) {
+    for (std::size_t k = 0; k < t.moves.size(); ++k) {
+      const TagMove& m = t.moves[k];
+      auto ok = execStatement(
+          "INSERT INTO tag_moves (tag_id, seq, time_s, from_x_m, from_y_m, to_x_m, to_y_m) "
+          "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+          [&](Statement& s) {
+            s.bind(1, t.tag_id);
+            s.bind(2, static_cast<std::int64_t>(k));
+            s.bind(3, m.time_s);
+            s.bind(4, m.from_x_m);
+            s.bind(5, m.from_y_m);
+            s.bind(6, m.to_x_m);
+            s.bind(7, m.to_y_m);
+          });
+      if (!ok) return ok;
+    }
+  }
+  return {};
+}
+
 Result<void> SessionWriter::setTags(const std::vector<TagRecord>& tags) {
   std::lock_guard lock(m_mutex);
   if (auto ok = guard(); !ok) return ok;
@@ -135,6 +158,7 @@ Result<void> SessionWriter::setTags(const std::vector<TagRecord>& tags) {
         });
     if (!ok) return ok;
   }
+  if (auto ok = writeTagMoves(tags); !ok) return ok;
   return commitIfDue();
 }
 

@@ -58,6 +58,7 @@ class SessionWriter {
   Result<void> commitLocked();
   Result<void> commitIfDue();
   Result<void> guard();  // closed or a deferred background error
+  Result<void> writeTagMoves(const std::vector<TagRecord>& tags);
   Result<void> execStatement(const std::string& sql, const std::function<void(Statement&)>& bind);
   void commitLoop(std::stop_token stop);
 

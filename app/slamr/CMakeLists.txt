@@ -28,6 +28,7 @@ endif()
 
 slamr_add_gtest(cli_test SOURCES arg_list_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)
 slamr_add_gtest(moved_tags_test SOURCES moved_tags_test.cpp LIBS slamr_cli)
+slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_cli)
 
 # The live path (ptys, drivers, worker) against the session rebuild and `slamr map` of its recording.
 slamr_add_qtest(live_agreement_test SOURCES live_agreement_test.cpp LIBS slamr_cli slamr_runtime slamr_session)

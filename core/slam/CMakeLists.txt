@@ -21,7 +21,8 @@ add_library(slamr_slam
   odometry_track.cpp
   slam_r_estimator.cpp
   tag_edges.cpp
-  tag_consistency.cpp)
+  tag_consistency.cpp
+  global_localizer.cpp)
 target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings)
 
 slamr_add_gtest(slam_test

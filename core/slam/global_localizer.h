@@ -1,0 +1,61 @@
+#pragma once
+// Coming back to a saved map from anywhere: where in the whole map is the robot, from one scan (or a few scans
+// merged in the robot frame) and no guess? A multi-resolution branch-and-bound search (branch_and_bound_matcher.h)
+// over every position of the map × every heading, scored as loop closure scores (the mean likelihood of the hits).
+// A tag read whose tag the saved session knows is a strong prior: the search shrinks to the ring the reader can
+// be in around that tag. A result is accepted only above a score AND clearly ahead of the best distinct rival, so
+// a symmetric room or a scan of one bare wall is refused rather than localised wrongly.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/pose2d.h"
+#include "core/slam/likelihood_field.h"
+#include "core/slam/scan_points.h"
+#include "core/types/grid_snapshot.h"
+
+namespace slamr {
+
+struct GlobalLocalizerOptions {
+  double field_sigma_m = 0.05;      // the walls' spread in the likelihood field (loop closure's)
+  double min_score = 0.55;          // mean likelihood a localisation needs at all
+  double max_rival_ratio = 0.85;    // the best distinct rival must score below this × the winner
+  double exclusion_xy_m = 0.5;      // a rival is distinct farther than this from the winner...
+  double exclusion_heading_rad = 0.35;  // ...or turned more than this
+  double tag_window_m = 0.6;        // with a tag prior: search ±this around the tag (the robot is 0.25-0.4 m off it)
+  double min_free_fraction = 0.5;   // the pose found must stand on a cell the map saw as free (not in a wall)
+};
+
+struct TagPrior {
+  double x_m = 0.0;  // where the saved session keeps the read tag (map frame)
+  double y_m = 0.0;
+};
+
+enum class LocalizationVerdict { kAccepted, kLowScore, kAmbiguous, kNotFree, kNoMap, kNoPoints };
+
+struct GlobalLocalization {
+  LocalizationVerdict verdict = LocalizationVerdict::kNoMap;
+  Pose2D pose;               // best pose (map frame), also when refused
+  double score = 0.0;
+  double rival_score = 0.0;  // best distinct rival (0 when none came near)
+  bool accepted() const { return verdict == LocalizationVerdict::kAccepted; }
+  std::string describe() const;  // "localised (score 0.81, rival 0.52)" / "not localised: ambiguous (…)"
+};
+
+class GlobalLocalizer {
+ public:
+  // Renders the saved map's occupied cells into a likelihood field once; localize() may then run many times.
+  GlobalLocalizer(const GridSnapshot& map, const GlobalLocalizerOptions& options = {});
+
+  GlobalLocalization localize(const std::vector<Point2f>& hits_robot,
+                              const std::optional<TagPrior>& tag = std::nullopt) const;
+
+ private:
+  bool standsOnFree(const Pose2D& pose) const;
+
+  GridSnapshot m_map;
+  GlobalLocalizerOptions m_options;
+  std::optional<LikelihoodField> m_field;  // none for an empty map
+};
+
+}  // namespace slamr

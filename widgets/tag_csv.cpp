@@ -10,8 +10,14 @@ TagRecord toRecord(const TagEntry& e) {
 }
 
 TagEntry toEntry(const TagRecord& r) {
-  return {QString::fromStdString(r.tag_id), QString::fromStdString(r.name), r.has_position, r.x_m, r.y_m, r.reads,
-          r.last_seen_s, r.moves};
+  return {QString::fromStdString(r.tag_id),
+          QString::fromStdString(r.name),
+          r.has_position,
+          r.x_m,
+          r.y_m,
+          r.reads,
+          r.last_seen_s,
+          r.moves};
 }
 
 }  // namespace

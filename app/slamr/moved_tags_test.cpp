@@ -25,7 +25,8 @@ sim::DriveScript laps(const sim::DriveScript& one, int count) {
     if (s.kind == sim::DriveStepKind::Via) vias.push_back(s);
   auto closing = std::find_if(two.steps.begin(), two.steps.end(),
                               [](const sim::DriveStep& s) { return s.kind == sim::DriveStepKind::Goto; });
-  for (int k = 1; k < count; ++k) closing = two.steps.insert(closing, vias.begin(), vias.end()) + static_cast<std::ptrdiff_t>(vias.size());
+  for (int k = 1; k < count; ++k)
+    closing = two.steps.insert(closing, vias.begin(), vias.end()) + static_cast<std::ptrdiff_t>(vias.size());
   return two;
 }
 
@@ -100,7 +101,7 @@ TEST(MovedTags, StaticTagsCloseLoopsMovedTagsAreRelocatedAndThePathIsNotBent) {
     const double static_error_m = std::hypot(before->x_m - old_centre.x_m, before->y_m - old_centre.y_m);
     const double moved_error_m = std::hypot(l->x_m - new_centre.x_m, l->y_m - new_centre.y_m);
     EXPECT_LT(moved_error_m, static_error_m + 0.080) << "moved tag " << tag.id << ": " << moved_error_m
-                                                      << " m off its new centre, " << static_error_m << " m unmoved";
+                                                     << " m off its new centre, " << static_error_m << " m unmoved";
     EXPECT_GT(l->moves[0].distance_m(), 0.45);
   }
   std::printf("ATE rms: %.4f m with nothing moved, %.4f m with the moves\n", a.ate.rms_m, b.ate.rms_m);

@@ -86,7 +86,8 @@ struct Tally {
 };
 
 bool isRight(const GlobalLocalization& found, const Pose2D& truth) {
-  return distance(found.pose, truth) < 0.15 && std::abs(normalizeAngle(found.pose.heading_rad - truth.heading_rad)) < 0.1;
+  return distance(found.pose, truth) < 0.15 &&
+         std::abs(normalizeAngle(found.pose.heading_rad - truth.heading_rad)) < 0.1;
 }
 
 // Random starts, one scan each, no guess; every accepted result checked against the truth.

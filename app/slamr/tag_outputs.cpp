@@ -12,7 +12,8 @@ std::vector<TagRecord> tagTable(const std::vector<Landmark>& landmarks, const Ta
   std::map<std::string, bool> seen;
   for (const Landmark& l : landmarks) {
     const auto name = names.find(l.tag_id);
-    table.push_back({l.tag_id, name == names.end() ? "" : name->second, true, l.x_m, l.y_m, l.reads, l.last_seen_s, l.moves});
+    table.push_back(
+        {l.tag_id, name == names.end() ? "" : name->second, true, l.x_m, l.y_m, l.reads, l.last_seen_s, l.moves});
     seen[l.tag_id] = true;
   }
   for (const auto& [id, name] : names) {

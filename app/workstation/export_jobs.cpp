@@ -28,8 +28,8 @@ std::vector<TagRecord> tagRecordsOf(const std::vector<TagEntry>& entries) {
   std::vector<TagRecord> out;
   out.reserve(entries.size());
   for (const TagEntry& e : entries) {
-    out.push_back({e.tag_id.toStdString(), e.name.toStdString(), e.has_position, e.x_m, e.y_m, e.reads,
-                   e.last_seen_s, e.moves});
+    out.push_back(
+        {e.tag_id.toStdString(), e.name.toStdString(), e.has_position, e.x_m, e.y_m, e.reads, e.last_seen_s, e.moves});
   }
   return out;
 }

@@ -44,8 +44,8 @@ std::vector<TagEntry> tagEntries(const std::vector<TagRecord>& records) {
   std::vector<TagEntry> entries;
   entries.reserve(records.size());
   for (const TagRecord& r : records) {
-    entries.push_back({QString::fromStdString(r.tag_id), QString::fromStdString(r.name), r.has_position, r.x_m,
-                       r.y_m, r.reads, r.last_seen_s, r.moves});
+    entries.push_back({QString::fromStdString(r.tag_id), QString::fromStdString(r.name), r.has_position, r.x_m, r.y_m,
+                       r.reads, r.last_seen_s, r.moves});
   }
   return entries;
 }

@@ -80,8 +80,8 @@ bool moveSome(World& world, GeneratorRandom& rng, const NextDayOptions& options,
     const WorldObject object = world.objects[index];
     World others = world;
     others.objects.erase(others.objects.begin() + static_cast<std::ptrdiff_t>(index));
-    const WorldTag& tag = *std::find_if(world.tags.begin(), world.tags.end(),
-                                        [&](const WorldTag& t) { return t.object == object.name; });
+    const WorldTag& tag =
+        *std::find_if(world.tags.begin(), world.tags.end(), [&](const WorldTag& t) { return t.object == object.name; });
     const Vec2 along = alongTaggedFace(object, tag);
     const double shift = rng.uniform(options.min_shift_m, options.max_shift_m) * (rng.chance(0.5) ? 1.0 : -1.0);
     const Vec2 centre{mm(object.centre.x_m + shift * along.x_m), mm(object.centre.y_m + shift * along.y_m)};
@@ -97,8 +97,8 @@ bool moveSome(World& world, GeneratorRandom& rng, const NextDayOptions& options,
 void swapOne(World& world, GeneratorRandom& rng, const std::vector<ObjectMove>& moved, NextDay& out) {
   std::vector<std::size_t> spare;
   for (std::size_t i = 0; i < world.objects.size(); ++i) {
-    const bool was_moved = std::any_of(moved.begin(), moved.end(),
-                                       [&](const ObjectMove& m) { return m.object == world.objects[i].name; });
+    const bool was_moved =
+        std::any_of(moved.begin(), moved.end(), [&](const ObjectMove& m) { return m.object == world.objects[i].name; });
     if (!was_moved) spare.push_back(i);
   }
   if (spare.empty()) return;
@@ -111,7 +111,7 @@ void swapOne(World& world, GeneratorRandom& rng, const std::vector<ObjectMove>& 
   added.shape = ShapeKind::Cylinder;
   added.centre = gone.centre;
   added.radius_m = mm(std::min(0.15, 0.5 * (gone.shape == ShapeKind::Box ? std::min(gone.width_m, gone.height_m)
-                                                                          : 2.0 * gone.radius_m)));
+                                                                         : 2.0 * gone.radius_m)));
   world.objects.push_back(added);
   out.removed = gone.name;
   out.added = added.name;
@@ -130,8 +130,8 @@ Result<NextDay> makeNextDay(const World& day1, const DriveScript& drive, std::ui
     swapOne(next.world, rng, next.moved, next);
     if (!validateWorld(next.world, drive).ok()) continue;
     next.world.name = day1.name + "_day2";
-    next.world.description = day1.description + "; the next day: " + std::to_string(next.moved.size()) +
-                             " moved, '" + next.removed + "' gone, '" + next.added + "' new";
+    next.world.description = day1.description + "; the next day: " + std::to_string(next.moved.size()) + " moved, '" +
+                             next.removed + "' gone, '" + next.added + "' new";
     return next;
   }
   return makeError("next day of world '" + day1.name + "': no valid second state with " +

@@ -13,18 +13,18 @@
 namespace slamr::sim {
 
 struct NextDayOptions {
-  int moved = 1;              // tagged objects to move
-  double min_shift_m = 0.5;   // issue 18's benchmark range: 0.5-2 m
+  int moved = 1;             // tagged objects to move
+  double min_shift_m = 0.5;  // issue 18's benchmark range: 0.5-2 m
   double max_shift_m = 2.0;
   double clearance_m = 0.10;  // the moved object's bounding circle keeps this much from everything else
   int max_attempts = 40;
 };
 
 struct NextDay {
-  World world;                     // the second state (no move lines: objects stand at their new places)
-  std::vector<ObjectMove> moved;   // what moved, to where (at_s 0)
-  std::string removed;             // the object that is gone ("" when the world had none to spare)
-  std::string added;               // the object that is new
+  World world;                    // the second state (no move lines: objects stand at their new places)
+  std::vector<ObjectMove> moved;  // what moved, to where (at_s 0)
+  std::string removed;            // the object that is gone ("" when the world had none to spare)
+  std::string added;              // the object that is new
 };
 
 // seed picks the objects and shifts; the same seed and world always give the same second state.

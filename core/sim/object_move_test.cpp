@@ -53,8 +53,8 @@ TEST(ObjectMove, OlderVersionsStillReadButRefuseMoveLines) {
 
 TEST(ObjectMove, BadMoveLinesAreReportedWithTheirPlace) {
   ParseReport report;
-  auto world = parseWorld("slamr-world 3\nbox b 0 0 1 1\nmove ghost 1 1 at 2\nmove b 1 1 2\nmove b 1 1 at -3\n",
-                          "bad", &report);
+  auto world =
+      parseWorld("slamr-world 3\nbox b 0 0 1 1\nmove ghost 1 1 at 2\nmove b 1 1 2\nmove b 1 1 at -3\n", "bad", &report);
   ASSERT_TRUE(world);
   EXPECT_TRUE(world->moves.empty());
   ASSERT_EQ(report.bad_lines, 3);

@@ -180,7 +180,8 @@ class LineParser {
   Result<void> move(const Tokens& t) {
     if (m_version < 3) return makeError("the move line needs 'slamr-world 3'");
     if (auto ok = count(t, 6, 7, "move name x y [angle_rad] at time_s"); !ok) return ok;
-    if (t[t.size() - 2].quoted || t[t.size() - 2].text != "at") return makeError("expected: move name x y [angle_rad] at time_s");
+    if (t[t.size() - 2].quoted || t[t.size() - 2].text != "at")
+      return makeError("expected: move name x y [angle_rad] at time_s");
     auto x = coordinate(t[2]);
     auto y = coordinate(t[3]);
     auto a = t.size() == 7 ? parseFiniteDouble(t[4]) : Result<double>(0.0);

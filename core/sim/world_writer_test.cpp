@@ -44,9 +44,7 @@ TEST(WorldWriter, ShippedWorldsRoundTrip) {
   }
 }
 
-TEST(WorldWriter, StartsWithTheVersionLine) {
-  EXPECT_EQ(writeWorld(World{}).rfind("slamr-world 3\n", 0), 0u);
-}
+TEST(WorldWriter, StartsWithTheVersionLine) { EXPECT_EQ(writeWorld(World{}).rfind("slamr-world 3\n", 0), 0u); }
 
 TEST(WorldWriter, SurfacesRoundTrip) {
   World w;

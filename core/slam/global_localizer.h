@@ -17,13 +17,13 @@
 namespace slamr {
 
 struct GlobalLocalizerOptions {
-  double field_sigma_m = 0.05;      // the walls' spread in the likelihood field (loop closure's)
-  double min_score = 0.55;          // mean likelihood a localisation needs at all
-  double max_rival_ratio = 0.85;    // the best distinct rival must score below this × the winner
-  double exclusion_xy_m = 0.5;      // a rival is distinct farther than this from the winner...
+  double field_sigma_m = 0.05;          // the walls' spread in the likelihood field (loop closure's)
+  double min_score = 0.55;              // mean likelihood a localisation needs at all
+  double max_rival_ratio = 0.85;        // the best distinct rival must score below this × the winner
+  double exclusion_xy_m = 0.5;          // a rival is distinct farther than this from the winner...
   double exclusion_heading_rad = 0.35;  // ...or turned more than this
-  double tag_window_m = 0.6;        // with a tag prior: search ±this around the tag (the robot is 0.25-0.4 m off it)
-  double min_free_fraction = 0.5;   // the pose found must stand on a cell the map saw as free (not in a wall)
+  double tag_window_m = 0.6;       // with a tag prior: search ±this around the tag (the robot is 0.25-0.4 m off it)
+  double min_free_fraction = 0.5;  // the pose found must stand on a cell the map saw as free (not in a wall)
 };
 
 struct TagPrior {
@@ -35,7 +35,7 @@ enum class LocalizationVerdict { kAccepted, kLowScore, kAmbiguous, kNotFree, kNo
 
 struct GlobalLocalization {
   LocalizationVerdict verdict = LocalizationVerdict::kNoMap;
-  Pose2D pose;               // best pose (map frame), also when refused
+  Pose2D pose;  // best pose (map frame), also when refused
   double score = 0.0;
   double rival_score = 0.0;  // best distinct rival (0 when none came near)
   bool accepted() const { return verdict == LocalizationVerdict::kAccepted; }

@@ -70,8 +70,13 @@ LandmarkTracker::Track LandmarkTracker::newTrack(Landmark lm, const Pose2D& robo
   lm.x_m = seen.x_m;
   lm.y_m = seen.y_m;
   lm.variance_m2 = m_options.read_sigma_m * m_options.read_sigma_m;
-  Track t{std::move(lm), path_length_m, OccupancyGrid(m_options.hit_grid_resolution_m, side_m, seen.x_m, seen.y_m),
-          robot_pose * m_options.reader_mount, -1, Pose2D{}, Pose2D{}};
+  Track t{std::move(lm),
+          path_length_m,
+          OccupancyGrid(m_options.hit_grid_resolution_m, side_m, seen.x_m, seen.y_m),
+          robot_pose * m_options.reader_mount,
+          -1,
+          Pose2D{},
+          Pose2D{}};
   std::fill_n(&t.hits.at(0, 0), static_cast<std::size_t>(t.hits.width()) * t.hits.height(), 0);
   return t;
 }

@@ -104,7 +104,8 @@ void SlamREstimator::addTagRead(const TagRead& read) {
   // The read is placed from the pose at its own time, not the last scan's (read_time_motion.h).
   const Pose2D since_scan = m_read_motion.sinceLastScan(read.time_s);
   if (m_moved_tags.relocateIfMoved(read, m_pose * since_scan,
-                                   {m_tags, m_tag_edges, m_graph, m_keyframes, m_grid, m_travel_m, m_last_scan_matched}))
+                                   {m_tags, m_tag_edges, m_graph, m_keyframes, m_grid, m_travel_m,
+                                    m_last_scan_matched}))
     return;
   const TagObservation seen = m_tags.observe(read, m_pose * since_scan, m_travel_m);
   if (seen.corrected) m_pose = seen.pose * since_scan.inverse();

@@ -47,8 +47,10 @@ Result<void> readTags(const SqliteDb& db, SessionData& out) {
     auto row = stmt->step();
     if (!row) return std::unexpected(row.error());
     if (!*row) return {};
-    TagRecord t{stmt->columnText(0), stmt->columnText(1), stmt->columnInt(2) != 0, stmt->columnDouble(3),
-                stmt->columnDouble(4), static_cast<int>(stmt->columnInt(5)), stmt->columnDouble(6), {}};
+    TagRecord t{stmt->columnText(0),     stmt->columnText(1),
+                stmt->columnInt(2) != 0, stmt->columnDouble(3),
+                stmt->columnDouble(4),   static_cast<int>(stmt->columnInt(5)),
+                stmt->columnDouble(6),   {}};
     out.tags.push_back(std::move(t));
   }
 }
@@ -138,8 +140,8 @@ Result<SessionData> SessionReader::open(const std::string& path, const LogSink& 
   auto clean = readMeta(*db, "clean_shutdown");
   if (!clean) return std::unexpected(clean.error());
   out.clean_shutdown = *clean == "1";
-  for (auto ok : {readMeasurements(*db, out, log), readTags(*db, out), readTagMoves(*db, out), readTrajectory(*db, out), readMap(*db, out),
-                  readParams(*db, out, log)}) {
+  for (auto ok : {readMeasurements(*db, out, log), readTags(*db, out), readTagMoves(*db, out), readTrajectory(*db, out),
+                  readMap(*db, out), readParams(*db, out, log)}) {
     if (!ok) return std::unexpected(ok.error());
   }
   (void)db->exec("COMMIT");

@@ -1161,6 +1161,18 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Moved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>moved %1 m at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: from (%2, %3) to (%4, %5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Import tags from %1</source>
         <translation type="unfinished"></translation>
     </message>

@@ -1164,6 +1164,18 @@ Recover the session from %2?</source>
         <translation>Última lectura</translation>
     </message>
     <message>
+        <source>Moved</source>
+        <translation>Movida</translation>
+    </message>
+    <message>
+        <source>moved %1 m at %2</source>
+        <translation>movida %1 m a las %2</translation>
+    </message>
+    <message>
+        <source>%1: from (%2, %3) to (%4, %5)</source>
+        <translation>%1: de (%2, %3) a (%4, %5)</translation>
+    </message>
+    <message>
         <source>Import tags from %1</source>
         <translation>Importar etiquetas de %1</translation>
     </message>

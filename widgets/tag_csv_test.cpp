@@ -12,10 +12,10 @@ class TagCsvTest : public QObject {
  private slots:
   void roundTripKeepsEveryField() {
     const std::vector<TagEntry> entries{
-        {"0415A3B2C1", "Kitchen, east door", true, 1.25, -3.4, 12, 845.2},
-        {"0415A3B2C2", "", true, -0.001, 1e3, 1, 0.5},
-        {"0415A3B2C3", "Said \"hi\"", false, 0.0, 0.0, 0, 0.0},
-        {"0415A3B2C4", "Cocina ñandú", true, 0.5, 0.25, 2, 1197000000.125},  // UTF-8 and an epoch time
+        {"0415A3B2C1", "Kitchen, east door", true, 1.25, -3.4, 12, 845.2, {}},
+        {"0415A3B2C2", "", true, -0.001, 1e3, 1, 0.5, {}},
+        {"0415A3B2C3", "Said \"hi\"", false, 0.0, 0.0, 0, 0.0, {}},
+        {"0415A3B2C4", "Cocina ñandú", true, 0.5, 0.25, 2, 1197000000.125, {}},  // UTF-8 and an epoch time
     };
     const QString csv = writeTagCsv(entries);
     QVERIFY(csv.startsWith("# slamr tags v1\nid,name,x_m,y_m,reads,last_seen_s\n"));

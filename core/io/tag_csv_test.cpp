@@ -10,9 +10,9 @@ const LogSink kLog = [](LogLevel, const std::string& m) { collect.push_back(m); 
 
 TEST(TagCsv, RoundTripKeepsNamesWithCommasAndQuotes) {
   const std::vector<TagRecord> table = {
-      {"0C000621A5", "planta", true, 1.25, -0.5, 3, 12.5},
-      {"1A00B3C4D5", "caja \"grande\", roja", false, 0, 0, 0, 0},
-      {"1A00B3C4D6", "", true, -2.0, 4.0, 1, 99.0},
+      {"0C000621A5", "planta", true, 1.25, -0.5, 3, 12.5, {}},
+      {"1A00B3C4D5", "caja \"grande\", roja", false, 0, 0, 0, 0, {}},
+      {"1A00B3C4D6", "", true, -2.0, 4.0, 1, 99.0, {}},
   };
   auto back = parseTagCsv(formatTagCsv(table), "t.csv", kLog);
   ASSERT_TRUE(back);

@@ -79,7 +79,7 @@ class ExportControllerTest : public QObject {
     m_settings = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
     m_tags = std::make_unique<TagTableModel>();
     m_tags->mergeLandmarks(
-        {{"0415A3B2C1", 0.2, 0.9, 0.0, 4, 1.0, 101.5}, {"04FFEE0011", -0.8, 1.4, 0.0, 2, 1.0, 101.9}});
+        {{"0415A3B2C1", 0.2, 0.9, 0.0, 4, 1.0, 101.5, {}}, {"04FFEE0011", -0.8, 1.4, 0.0, 2, 1.0, 101.9, {}}});
     QVERIFY(m_tags->renameTag("0415A3B2C1", "Kitchen, \"main\" door"));
     QVERIFY(m_tags->addNamedTag("0400000000", "Never read"));
     m_exporter = std::make_unique<ExportController>(*m_tags, *m_settings, nullptr);

@@ -60,6 +60,7 @@ class PoseGraphBackEnd {
 
   const PoseGraph& graph() const { return m_graph; }
   const std::vector<Keyframe>& keyframes() const { return m_keyframes; }
+  TagEdgeBuilder& tagEdges() { return m_tag_edges; }  // the moved-tag gate restarts a moved tag's edges
   const ScanHistory& history() const { return m_history; }
   const BackEndStats& stats() const { return m_stats; }
 

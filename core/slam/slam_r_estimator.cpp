@@ -47,6 +47,7 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
   }
   // A loop closure may have moved the pose: report the re-anchored one.
   update.pose = m_front.pose();
+  m_last_scan_matched = update.matched;
   return update;
 }
 
@@ -67,6 +68,10 @@ void SlamREstimator::addTagRead(const TagRead& read) {
   // A tag is placed even with use_tags off (so it can be labelled); only the pose correction depends on it.
   // The read is placed from the pose at its own time, not the last scan's (read_time_motion.h).
   const Pose2D since_scan = m_read_motion.sinceLastScan(read.time_s);
+  if (m_moved_tags.relocateIfMoved(read, m_front.pose() * since_scan,
+                                   {m_tags, m_back.tagEdges(), m_back.graph(), m_back.keyframes(), m_front.grid(),
+                                    m_front.travel_m(), m_last_scan_matched}))
+    return;
   const TagObservation seen = m_tags.observe(read, m_front.pose() * since_scan, m_front.travel_m());
   if (seen.corrected) m_front.setPose(seen.pose * since_scan.inverse());
   if (m_back.keyframes().empty()) return;

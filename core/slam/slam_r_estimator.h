@@ -17,6 +17,7 @@
 #include "core/slam/read_time_motion.h"
 #include "core/slam/rfid_landmarks.h"
 #include "core/types/slam_estimator.h"
+#include "core/slam/tag_consistency.h"
 
 namespace slamr {
 
@@ -56,7 +57,9 @@ class SlamREstimator final : public SlamEstimator {
   InputGuard m_guard;  // validates every measurement at the entry points
   LocalTrajectoryBuilder m_front;
   PoseGraphBackEnd m_back;
-  LandmarkTracker m_tags;        // R: RFID landmarks (rfid_landmarks.h)
+  LandmarkTracker m_tags;            // R: RFID landmarks (rfid_landmarks.h)
+  MovedTagGate m_moved_tags;         // a re-read the laser places elsewhere is a moved object (tag_consistency.h)
+  bool m_last_scan_matched = false;  // the pose is laser-supported (the gate's condition), not odometry alone
   ReadTimeMotion m_read_motion;  // moves a tag read's pose from the last scan to the read's own time
   std::optional<Pose2D> m_latest_odometry;  // newest ODOM reading, for scans that carry none
 };

@@ -47,6 +47,10 @@ class PioneerEmulator {
   p2os::Bytes onSipCycle(const SimOdometryOutput& odometry);
   // Back to the handshake (power-up, client gone): the robot is stopped and its motors disabled.
   void powerUp(DiffDriveRobot& robot);
+  // The autopilot's script has ended: from now on the client drives (host_drives), so an operator can take the
+  // robot on from where the script left it (teleop, navigation).
+  void handOverToHost() { m_options.host_drives = true; }
+  bool hostDrives() const { return m_options.host_drives; }
 
   State state() const { return m_state; }
   bool open() const { return m_state == State::Open; }

@@ -210,6 +210,25 @@ TEST(PioneerAutopilot, SessionsNeitherStopNorSteerAScriptedRobot) {
   EXPECT_GT(robot.linear_mps(), 0.25);
 }
 
+// After the script: the robot is the client's, so its velocity commands drive it again.
+TEST(PioneerAutopilot, AfterTheHandOverTheClientDrives) {
+  PioneerEmulatorOptions options;
+  options.host_drives = false;
+  PioneerEmulator pioneer(options);
+  DiffDriveRobot robot(pioneer3AtOptions(), {}, 1);
+  pioneer.powerUp(robot);
+  for (std::uint8_t c : {cmd::kSync0, cmd::kSync1, cmd::kSync2}) pioneer.onHostBytes(p2os::encodeCommand(c), robot);
+  pioneer.onHostBytes(p2os::encodeCommand(cmd::kOpen, 1), robot);
+  pioneer.onHostBytes(p2os::encodeCommand(cmd::kVel, 200), robot);
+  for (int i = 0; i < 100; ++i) robot.step(0.01);
+  EXPECT_EQ(robot.linear_mps(), 0.0);  // the script still drives: ignored
+  pioneer.handOverToHost();
+  EXPECT_TRUE(pioneer.hostDrives());
+  pioneer.onHostBytes(p2os::encodeCommand(cmd::kVel, 200), robot);
+  for (int i = 0; i < 100; ++i) robot.step(0.01);
+  EXPECT_NEAR(robot.linear_mps(), 0.2, 0.02);
+}
+
 TEST(PioneerSip, PositionsWrapAtFifteenBits) {
   SimOdometryOutput odometry;
   odometry.sip.x_mm = 40000;  // beyond 32767

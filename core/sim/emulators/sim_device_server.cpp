@@ -272,6 +272,8 @@ void SimDeviceServer::Impl::advanceTo(std::chrono::steady_clock::time_point now)
   const std::vector<SimOutput> outputs = m_runner.advance(m_sim_debt_s);
   m_sim_debt_s = 0.0;
   for (const SimOutput& output : outputs) dispatch(output);
+  // A drive script that has run to its end leaves the robot to the client (the workstation navigates on).
+  if (!m_pioneer.hostDrives() && m_runner.autopilotFinished()) m_pioneer.handOverToHost();
 }
 
 void SimDeviceServer::Impl::dispatch(const SimOutput& output) {

@@ -152,6 +152,7 @@ void SlamWorker::onScanProcessed(const LaserScan& scan, const ScanUpdate& update
   m_view_dirty = true;
   emit poseUpdated(update.time_s, update.pose);
   emit scanProcessed(update);
+  emit scanPosed(m_last_scan, update);
 }
 
 void SlamWorker::publishMap() {

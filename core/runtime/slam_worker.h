@@ -66,6 +66,9 @@ class SlamWorker : public QObject {
  signals:
   void poseUpdated(double time_s, slamr::Pose2D pose);
   void scanProcessed(slamr::ScanUpdate update);
+  // Every processed scan with the pose it was placed at, unthrottled: what navigation steps on (the view's
+  // laserScanUpdated is rate-limited, too slow for a path follower on a faster-than-real-time simulator).
+  void scanPosed(slamr::LaserScanPtr scan, slamr::ScanUpdate update);
   void laserScanUpdated(slamr::LaserScanPtr scan, slamr::Pose2D pose);
   void mapUpdated(slamr::GridSnapshotPtr map);
   void landmarksUpdated(slamr::LandmarksPtr landmarks);

@@ -136,6 +136,30 @@ class SlamWorkerTest : public QObject {
     host.stop();
   }
 
+  // Navigation steps on every scan: each one comes out with its pose, none skipped by the view's throttle.
+  void everyScanComesOutWithItsPose() {
+    FakeEstimator::Shared shared;
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); },
+                        SlamOptions{});
+    std::vector<std::pair<double, double>> scan_and_pose_times;
+    QObject receiver;
+    connect(
+        host.worker(), &SlamWorker::scanPosed, &receiver,
+        [&](LaserScanPtr scan, ScanUpdate update) {
+          if (scan) scan_and_pose_times.emplace_back(scan->time_s, update.pose.x_m);
+        },
+        Qt::QueuedConnection);
+    host.start();
+    for (int i = 0; i < 10; ++i) host.worker()->addScan(scanAt(i));
+    QMetaObject::invokeMethod(host.worker(), &SlamWorker::finishInput, Qt::QueuedConnection);
+    QTRY_COMPARE_WITH_TIMEOUT(scan_and_pose_times.size(), std::size_t{10}, 10000);
+    for (int i = 0; i < 10; ++i) {
+      QCOMPARE(scan_and_pose_times[std::size_t(i)].first, double(i));
+      QCOMPARE(scan_and_pose_times[std::size_t(i)].second, double(i));  // the fake places each scan at x = time
+    }
+    host.stop();
+  }
+
   void dropsOldestWhenQueueIsFull() {
     FakeEstimator::Shared shared;
     SlamWorkerConfig config;

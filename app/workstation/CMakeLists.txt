@@ -22,13 +22,16 @@ add_library(slamr_workstation_ui STATIC
   recent_files.cpp
   session_menu.cpp
   app_icon.cpp
-  command_line.cpp)
+  command_line.cpp
+  navigation_controller.cpp
+  navigation_worker.cpp
+  navigation_text.cpp)
 set_target_properties(slamr_workstation_ui PROPERTIES AUTOMOC ON)
 # The window icon, the same SVG the package installs into the icon theme.
 set(slamr_icon_svg ${PROJECT_SOURCE_DIR}/packaging/org.slamr.workstation.svg)
 set_source_files_properties(${slamr_icon_svg} PROPERTIES QT_RESOURCE_ALIAS org.slamr.workstation.svg)
 qt_add_resources(slamr_workstation_ui slamr_icons PREFIX /icons FILES ${slamr_icon_svg})
-target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_slam slamr_io slamr_render slamr_session slamr_devices slamr_sim_world PRIVATE slamr_warnings)
+target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_nav slamr_slam slamr_io slamr_render slamr_session slamr_devices slamr_sim_world PRIVATE slamr_warnings)
 # Evaluate ▸ Cycle-closure test reuses `slamr closure`'s job.
 target_link_libraries(slamr_workstation_ui PUBLIC slamr_cli)
 

@@ -6,6 +6,7 @@
 #include "app/workstation/device_controller.h"
 #include "app/workstation/evaluate_controller.h"
 #include "app/workstation/export_controller.h"
+#include "app/workstation/navigation_controller.h"
 #include "app/workstation/replay_controller.h"
 #include "app/workstation/world_tags.h"
 #include "core/runtime/slam_worker_host.h"
@@ -28,12 +29,15 @@ Workstation::Workstation(QSettings& settings, SessionPrompts prompts, Workstatio
   m_export->setParent(this);
   m_evaluate = new EvaluateController([this] { return m_options; }, logSink(), nullptr);
   m_evaluate->setParent(this);
+  m_navigation = new NavigationController(m_tags, logSink(), this);
   connectControllers();
 }
 
 Workstation::~Workstation() {
   // The replay thread and the device threads submit straight into the worker: join them first. Then the
-  // session (it joins its rebuild, which feeds the worker too, and writes the tags), then the jobs.
+  // session (it joins its rebuild, which feeds the worker too, and writes the tags), then the jobs. Navigation
+  // goes first: it drives the base through the devices.
+  delete m_navigation;
   delete m_replay;
   delete m_devices;
   delete m_session;
@@ -93,6 +97,19 @@ void Workstation::connectControllers() {
     m_devices->disconnectAll();
   });
   connect(m_devices, &DeviceController::sessionStarting, this, &Workstation::onDeviceSessionStarting);
+  connectNavigation();
+}
+
+// Navigation drives the base where teleop does; it stops with the session or the base it runs on.
+void Workstation::connectNavigation() {
+  m_navigation->connectWorker(worker());
+  m_navigation->setBaseCheck([this] { return m_devices->isConnected(DeviceRole::Base); });
+  connect(m_navigation, &NavigationController::velocityCommanded, m_devices, &DeviceController::setVelocity);
+  connect(m_navigation, &NavigationController::emergencyStopRequested, m_devices, &DeviceController::emergencyStop);
+  connect(m_session, &SessionController::aboutToReplace, m_navigation, &NavigationController::cancel);
+  connect(m_devices, &DeviceController::statusChanged, m_navigation, [this](DeviceRole role, const DeviceStatus& status) {
+    if (role == DeviceRole::Base && status.state != DeviceState::Connected) m_navigation->cancel();
+  });
 }
 
 // Emitted (direct) before the first device of the session starts streaming.

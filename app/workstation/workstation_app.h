@@ -1,6 +1,6 @@
 #pragma once
 // The workstation without its window, assembled in one place (as Kate's KateApp owns its managers): the SLAM
-// worker and its thread, the devices, the session, the replay, Evaluate, Export and the tag table, and the
+// worker and its thread, the devices, the session, the replay, Evaluate, Export, navigation and the tag table, and the
 // connections between them that involve no widget. The window builds widgets and connects them to it; the session
 // tests and the load benchmark use it as it is.
 #include <QObject>
@@ -22,6 +22,7 @@ namespace slamr {
 class DeviceController;
 class EvaluateController;
 class ExportController;
+class NavigationController;
 class ReplayController;
 class SlamWorkerHost;
 class TagTableModel;
@@ -65,6 +66,7 @@ class Workstation : public QObject {
   SessionController* sessions() const { return m_session; }
   ExportController* exporter() const { return m_export; }
   EvaluateController* evaluator() const { return m_evaluate; }
+  NavigationController* navigation() const { return m_navigation; }
 
  signals:
   void message(int level, const QString& text);  // level is a slamr::LogLevel
@@ -74,6 +76,7 @@ class Workstation : public QObject {
 
  private:
   void connectControllers();
+  void connectNavigation();
   void onDeviceSessionStarting(const QString& description);
 
   SlamOptions m_options;
@@ -85,6 +88,7 @@ class Workstation : public QObject {
   SessionController* m_session = nullptr;
   ExportController* m_export = nullptr;      // File ▸ Export
   EvaluateController* m_evaluate = nullptr;  // Evaluate ▸ Cycle-closure test
+  NavigationController* m_navigation = nullptr;  // Go to a tag, go here, explore: drives the base as teleop does
 };
 
 }  // namespace slamr

@@ -4,6 +4,7 @@ add_library(slamr_widgets
   grid_tile_cache.cpp
   map_canvas.cpp
   map_canvas_paint.cpp
+  map_canvas_navigation.cpp
   time_text.cpp
   tag_csv.cpp
   tag_commands.cpp

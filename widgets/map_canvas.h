@@ -7,12 +7,15 @@
 #include <QPolygonF>
 #include <QWidget>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "core/runtime/runtime_types.h"
 #include "widgets/grid_tile_cache.h"
 #include "widgets/view_transform.h"
+
+class QMenu;
 
 namespace slamr {
 
@@ -21,6 +24,14 @@ struct TagMarker {
   QString label;  // the tag's name, or its id when unnamed
   double x_m = 0.0;
   double y_m = 0.0;
+};
+
+// What navigation draws over the map (map frame, metres): the planned path, the goal, the frontiers.
+struct NavigationOverlay {
+  std::vector<QPointF> path_m;
+  std::optional<Pose2D> goal;
+  bool goal_has_heading = false;
+  std::vector<QPointF> frontiers_m;
 };
 
 class MapCanvas : public QWidget {
@@ -41,6 +52,9 @@ class MapCanvas : public QWidget {
   // Known map, trajectory, robot and tags in world metres (y up); nullopt when there is nothing.
   std::optional<QRectF> contentBounds() const;
   QSize sizeHint() const override { return {800, 600}; }
+  const NavigationOverlay& navigationOverlay() const { return m_navigation; }
+  // The right-click menu at a point: "Go to NAME" over a tag marker, then "Go here" (the point on the map).
+  std::unique_ptr<QMenu> contextMenuAt(QPointF screen_px);
 
  public slots:
   void setMap(slamr::GridSnapshotPtr map);
@@ -48,6 +62,7 @@ class MapCanvas : public QWidget {
   void setTrajectory(slamr::TrajectoryPtr trajectory);
   void setLaserScan(slamr::LaserScanPtr scan, slamr::Pose2D pose);
   void setTagMarkers(const std::vector<slamr::TagMarker>& markers);
+  void setNavigationOverlay(const slamr::NavigationOverlay& overlay);
   void setTagLabel(const QString& tag_id, const QString& label);
   void selectTag(const QString& tag_id);
   void setFollowRobot(bool follow);
@@ -60,6 +75,8 @@ class MapCanvas : public QWidget {
   void cursorWorldPositionChanged(double x_m, double y_m);
   void tagClicked(const QString& tag_id);
   void followRobotChanged(bool follow);
+  void goToTagRequested(const QString& tag_id);
+  void goHereRequested(double x_m, double y_m);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -68,6 +85,7 @@ class MapCanvas : public QWidget {
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
   void paintMap(QPainter& painter) const;
@@ -75,6 +93,7 @@ class MapCanvas : public QWidget {
   void paintScan(QPainter& painter) const;
   void paintRobot(QPainter& painter) const;
   void paintTags(QPainter& painter) const;
+  void paintNavigation(QPainter& painter) const;
   void paintHiddenTagsHint(QPainter& painter) const;
   void paintScaleBar(QPainter& painter) const;
   QString tagAt(QPointF screen_px) const;
@@ -95,6 +114,7 @@ class MapCanvas : public QWidget {
   QString m_selected_tag;
   mutable int m_hidden_tag_labels = 0;  // counted by paintTags()
   bool m_follow_robot = false;
+  NavigationOverlay m_navigation;
 
   bool m_dragging = false;
   bool m_drag_moved = false;

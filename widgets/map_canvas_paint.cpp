@@ -54,6 +54,7 @@ void MapCanvas::paintEvent(QPaintEvent* /*event*/) {
   painter.setRenderHint(QPainter::Antialiasing, true);
   paintTrajectory(painter);
   paintScan(painter);
+  paintNavigation(painter);
   paintRobot(painter);
   paintTags(painter);
   paintHiddenTagsHint(painter);

@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
+#include <QMenu>
 #include <QPushButton>
 #include <QSaveFile>
 #include <QTableView>
@@ -33,6 +34,11 @@ TagPanel::TagPanel(TagTableModel& model, QWidget* parent) : QWidget(parent), m_m
   connect(&m_model, &QAbstractItemModel::rowsInserted, m_view, fit);
   connect(&m_model, &QAbstractItemModel::modelReset, m_view, fit);
   m_view->verticalHeader()->hide();
+  m_view->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(m_view, &QWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
+    if (const std::unique_ptr<QMenu> menu = contextMenuFor(m_view->indexAt(pos)))
+      menu->exec(m_view->viewport()->mapToGlobal(pos));
+  });
 
   auto button = [this](const QString& text, void (TagPanel::*slot)()) {
     auto* b = new QPushButton(text);
@@ -50,6 +56,21 @@ TagPanel::TagPanel(TagTableModel& model, QWidget* parent) : QWidget(parent), m_m
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(m_view);
   layout->addLayout(buttons);
+}
+
+std::unique_ptr<QMenu> TagPanel::contextMenuFor(const QModelIndex& index) {
+  if (!index.isValid()) return nullptr;
+  const QString tag_id = m_model.tagIdAt(index.row());
+  const int row = m_model.rowOf(tag_id);
+  if (row < 0) return nullptr;
+  auto menu = std::make_unique<QMenu>(this);
+  const TagEntry& entry = m_model.entries()[static_cast<std::size_t>(row)];
+  QAction* go_to = menu->addAction(tr("Go to %1").arg(entry.label()));
+  go_to->setObjectName(QStringLiteral("goToTagAction"));
+  // A tag named before it was read can be chosen too: navigation says it is not on the map yet.
+  if (!entry.has_position) go_to->setToolTip(tr("Not on the map yet: the reader has not seen this tag"));
+  connect(go_to, &QAction::triggered, this, [this, tag_id] { emit goToTagRequested(tag_id); });
+  return menu;
 }
 
 bool TagPanel::importFile(const QString& path) {

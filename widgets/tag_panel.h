@@ -3,6 +3,10 @@
 // reading happen here; problems (bad CSV lines, unreadable files) go out as messages.
 #include <QWidget>
 
+#include <memory>
+
+class QMenu;
+class QModelIndex;
 class QTableView;
 
 namespace slamr {
@@ -16,6 +20,8 @@ class TagPanel : public QWidget {
   TagPanel(TagTableModel& model, QWidget* parent = nullptr);
 
   QTableView* view() const { return m_view; }
+  // The table's right-click menu for a row: "Go to NAME" (null for no row).
+  std::unique_ptr<QMenu> contextMenuFor(const QModelIndex& index);
 
   // Without dialogs, for tests and scripted use. Return false when the file could not be used.
   bool importFile(const QString& path);
@@ -29,6 +35,7 @@ class TagPanel : public QWidget {
 
  signals:
   void message(int level, const QString& text);  // level is a slamr::LogLevel
+  void goToTagRequested(const QString& tag_id);
 
  private:
   TagTableModel& m_model;

@@ -25,7 +25,8 @@ add_library(slamr_workstation_ui STATIC
   command_line.cpp
   navigation_controller.cpp
   navigation_worker.cpp
-  navigation_text.cpp)
+  navigation_text.cpp
+  navigation_ui.cpp)
 set_target_properties(slamr_workstation_ui PROPERTIES AUTOMOC ON)
 # The window icon, the same SVG the package installs into the icon theme.
 set(slamr_icon_svg ${PROJECT_SOURCE_DIR}/packaging/org.slamr.workstation.svg)
@@ -93,3 +94,7 @@ add_dependencies(session_save_kill_test session_record_helper)
 # --help and --version without a display (issue 19): answered before the QApplication exists.
 add_test(NAME workstation_no_display
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_display_test.sh $<TARGET_FILE:slamr-workstation> ${PROJECT_VERSION})
+
+# Navigation (issue 17): the controller on synthetic rooms, the window's menus and keys, and end to end on
+# `slamr sim` (a tag goal after the mapping lap).
+slamr_add_qtest(navigation_controller_test SOURCES navigation_controller_test.cpp LIBS slamr_workstation_ui)

@@ -24,6 +24,7 @@
 #include "app/workstation/device_controller.h"
 #include "app/workstation/evaluate_controller.h"
 #include "app/workstation/export_controller.h"
+#include "app/workstation/navigation_ui.h"
 #include "app/workstation/preferences_dialog.h"
 #include "app/workstation/replay_controller.h"
 #include "app/workstation/session_controller.h"
@@ -71,6 +72,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent) : QMainWindow(paren
   m_devices->attachTeleop(*m_teleop);
   m_tag_canvas =
       new TagCanvasController(*m_tags, *m_tag_panel->view()->selectionModel(), *m_canvas, m_tag_panel->view(), this);
+  m_navigation = new NavigationUi(*this, *m_app->navigation(), *m_canvas, *m_tag_panel, *m_teleop);
   connectWorker();
   connectDevices();
   connectReplayBar();
@@ -156,6 +158,7 @@ void MainWindow::createMenus() {
   QAction* simulate = devices->addAction(tr("&Simulate…"), this, &MainWindow::startSimulationWithDialog);
   simulate->setObjectName(QStringLiteral("simulateAction"));
   devices->addAction(tr("&Disconnect all"), this, &MainWindow::stopDevices);
+  m_navigation->addMenu(*menuBar());
   m_evaluate->addMenu(*menuBar());
 
   QMenu* view = menuBar()->addMenu(tr("&View"));

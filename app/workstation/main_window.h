@@ -21,6 +21,7 @@ class TeleopPad;
 class LogConsole;
 class QtMessageForwarder;
 class MapCanvas;
+class NavigationUi;
 class ReplayBar;
 class ReplayController;
 class SessionController;
@@ -57,6 +58,7 @@ class MainWindow : public QMainWindow {
   ExportController* exporter() const { return m_export; }
   EvaluateController* evaluator() const { return m_evaluate; }
   SessionController* sessions() const { return m_session; }
+  NavigationUi* navigationUi() const { return m_navigation; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -88,6 +90,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<QtMessageForwarder> m_qt_messages;  // Qt's own warnings into m_log, while the window lives
   StatusBarController* m_status = nullptr;
   TagCanvasController* m_tag_canvas = nullptr;
+  NavigationUi* m_navigation = nullptr;  // Navigate menu, toolbar, right-click goals, Esc and Space
   DevicePanel* m_device_panels[3] = {nullptr, nullptr, nullptr};
   TeleopPad* m_teleop = nullptr;
   ReplayBar* m_replay_bar = nullptr;

@@ -43,6 +43,12 @@ void NavigationController::onMap(GridSnapshotPtr map) {
                             Qt::QueuedConnection);
 }
 
+void NavigationController::waitForWorker() {
+  // A scan posts its step behind whatever is queued: the second barrier comes after that step.
+  for (int barrier = 0; barrier < 2; ++barrier)
+    QMetaObject::invokeMethod(m_worker.get(), [] {}, Qt::BlockingQueuedConnection);
+}
+
 void NavigationController::goToTag(const QString& tag_id) {
   const int row = m_tags ? m_tags->rowOf(tag_id) : -1;
   if (row < 0) {

@@ -34,6 +34,10 @@ class NavigationController : public QObject {
   // Whether a base can be driven now; a goal without one is refused with a message. Unset: always.
   void setBaseCheck(std::function<bool()> base_ready) { m_base_ready = std::move(base_ready); }
 
+  // Blocks until the navigator's thread has handled what was posted to it, and the steps that posted in turn;
+  // what it sent back is then queued here, not yet delivered. For tests that need a command in flight.
+  void waitForWorker();
+
   const NavigationStatus& status() const { return m_status; }
   bool isActive() const { return m_status.active(); }
 

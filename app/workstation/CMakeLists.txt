@@ -98,3 +98,4 @@ add_test(NAME workstation_no_display
 # Navigation (issue 17): the controller on synthetic rooms, the window's menus and keys, and end to end on
 # `slamr sim` (a tag goal after the mapping lap).
 slamr_add_qtest(navigation_controller_test SOURCES navigation_controller_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(navigation_ui_test SOURCES navigation_ui_test.cpp LIBS slamr_workstation_ui)

@@ -99,3 +99,7 @@ add_test(NAME workstation_no_display
 # `slamr sim` (a tag goal after the mapping lap).
 slamr_add_qtest(navigation_controller_test SOURCES navigation_controller_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(navigation_ui_test SOURCES navigation_ui_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(navigation_sim_test SOURCES navigation_sim_test.cpp LIBS slamr_workstation_ui)
+if(TARGET slamr)
+  add_dependencies(navigation_sim_test slamr)
+endif()

@@ -53,6 +53,104 @@
     </message>
 </context>
 <context>
+    <name>NavigationText</name>
+    <message>
+        <source>the goal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exploring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (slowed by the laser)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Exploring: %n frontier(s) seen, %1 m to the next</source>
+        <translation>
+            <numerusform>Exploring: %n frontier seen, %1 m to the next</numerusform>
+            <numerusform>Exploring: %n frontiers seen, %1 m to the next</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>To %1: %2 m left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no path: the goal is in unknown space</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no path: the goal is inside an obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no path: the robot is inside an obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no path: unreachable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no map to navigate on yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the operator took over</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tag not on the map yet: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>blocked for %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no free side to stand on beside the tagged object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigation: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning a path to %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stuck on the way to %1: backing off and turning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Explored: back at the start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reached %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Export map as PNG or SVG</source>
@@ -427,10 +525,6 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Trajectories (*.txt);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Export tags as CSV</source>
         <translation type="unfinished"></translation>
     </message>
@@ -460,6 +554,18 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>SLAM-R map, %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SLAM-R trajectories (*.txt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TUM trajectories, for evo (*.tum)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -737,6 +843,100 @@ Recover the session from %2?</source>
             <numerusform>%n tag name hidden at this zoom: zoom in to read it</numerusform>
             <numerusform>%n tag names hidden at this zoom: zoom in to read them</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Go to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go here</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send the robot to (%1, %2) m</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::NavigationController</name>
+    <message>
+        <source>Go to: no tag %1 in the table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigating to tag %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigating to (%1, %2) m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exploring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigation needs a base: connect one or start the simulator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigation cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigation stopped: emergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigation cancelled: the operator took over</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigation: goal reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigation failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>slamr::NavigationUi</name>
+    <message>
+        <source>&amp;Explore</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drive to frontier after frontier until the map has no open edge, then come back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Cancel navigation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop the robot and forget the goal (Esc)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E&amp;mergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zero velocity, the base&apos;s emergency stop, navigation cancelled (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Navigation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Navigate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1121,6 +1321,14 @@ Recover the session from %2?</source>
         <source>Tag %1 was read by the reader: it stays on the map (only a name can be deleted)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Go to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not on the map yet: the reader has not seen this tag</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>slamr::TagTableModel</name>
@@ -1299,6 +1507,10 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>base: reconnected, odometry continues from the last reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>base: the robot&apos;s speed limits %1 m/s, %2 deg/s</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

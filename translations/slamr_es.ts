@@ -53,6 +53,104 @@
     </message>
 </context>
 <context>
+    <name>NavigationText</name>
+    <message>
+        <source>the goal</source>
+        <translation>el destino</translation>
+    </message>
+    <message>
+        <source>the point</source>
+        <translation>el punto</translation>
+    </message>
+    <message>
+        <source>exploring</source>
+        <translation>explorando</translation>
+    </message>
+    <message>
+        <source> (slowed by the laser)</source>
+        <translation> (frenado por el láser)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exploring: %n frontier(s) seen, %1 m to the next</source>
+        <translation>
+            <numerusform>Explorando: %n frontera vista, %1 m hasta la siguiente</numerusform>
+            <numerusform>Explorando: %n fronteras vistas, %1 m hasta la siguiente</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>To %1: %2 m left</source>
+        <translation>Hacia %1: faltan %2 m</translation>
+    </message>
+    <message>
+        <source>no path: the goal is in unknown space</source>
+        <translation>no hay camino: el destino está en espacio desconocido</translation>
+    </message>
+    <message>
+        <source>no path: the goal is inside an obstacle</source>
+        <translation>no hay camino: el destino está dentro de un obstáculo</translation>
+    </message>
+    <message>
+        <source>no path: the robot is inside an obstacle</source>
+        <translation>no hay camino: el robot está dentro de un obstáculo</translation>
+    </message>
+    <message>
+        <source>no path: unreachable</source>
+        <translation>no hay camino: inalcanzable</translation>
+    </message>
+    <message>
+        <source>no map to navigate on yet</source>
+        <translation>todavía no hay mapa sobre el que navegar</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelada</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>parada de emergencia</translation>
+    </message>
+    <message>
+        <source>the operator took over</source>
+        <translation>el operador tomó el control</translation>
+    </message>
+    <message>
+        <source>tag not on the map yet: %1</source>
+        <translation>la etiqueta aún no está en el mapa: %1</translation>
+    </message>
+    <message>
+        <source>blocked for %1 s</source>
+        <translation>bloqueado durante %1 s</translation>
+    </message>
+    <message>
+        <source>no free side to stand on beside the tagged object</source>
+        <translation>no hay ningún lado libre junto al objeto etiquetado donde situarse</translation>
+    </message>
+    <message>
+        <source>Navigation: %1</source>
+        <translation>Navegación: %1</translation>
+    </message>
+    <message>
+        <source>Planning a path to %1…</source>
+        <translation>Planificando un camino hacia %1…</translation>
+    </message>
+    <message>
+        <source>Stuck on the way to %1: backing off and turning</source>
+        <translation>Atascado camino de %1: retrocediendo y girando</translation>
+    </message>
+    <message>
+        <source>Explored: back at the start</source>
+        <translation>Explorado: de vuelta en el inicio</translation>
+    </message>
+    <message>
+        <source>Reached %1</source>
+        <translation>Llegó a %1</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Falló: %1</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Export map as PNG or SVG</source>
@@ -430,10 +528,6 @@ Recover the session from %2?</source>
         <translation>Exportar trayectoria</translation>
     </message>
     <message>
-        <source>Trajectories (*.txt);;All files (*)</source>
-        <translation>Trayectorias (*.txt);;Todos los archivos (*)</translation>
-    </message>
-    <message>
         <source>Export tags as CSV</source>
         <translation>Exportar etiquetas como CSV</translation>
     </message>
@@ -464,6 +558,18 @@ Recover the session from %2?</source>
     <message>
         <source>SLAM-R map, %1</source>
         <translation>Mapa SLAM-R, %1</translation>
+    </message>
+    <message>
+        <source>SLAM-R trajectories (*.txt)</source>
+        <translation>Trayectorias SLAM-R (*.txt)</translation>
+    </message>
+    <message>
+        <source>TUM trajectories, for evo (*.tum)</source>
+        <translation>Trayectorias TUM, para evo (*.tum)</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Todos los archivos (*)</translation>
     </message>
 </context>
 <context>
@@ -740,6 +846,100 @@ Recover the session from %2?</source>
             <numerusform>%n nombre de etiqueta oculto a este zoom: acerque para leerlo</numerusform>
             <numerusform>%n nombres de etiquetas ocultos a este zoom: acerque para leerlos</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Go to %1</source>
+        <translation>Ir a %1</translation>
+    </message>
+    <message>
+        <source>Go here</source>
+        <translation>Ir aquí</translation>
+    </message>
+    <message>
+        <source>Send the robot to (%1, %2) m</source>
+        <translation>Enviar el robot a (%1, %2) m</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::NavigationController</name>
+    <message>
+        <source>Go to: no tag %1 in the table</source>
+        <translation>Ir a: no hay ninguna etiqueta %1 en la tabla</translation>
+    </message>
+    <message>
+        <source>Navigating to tag %1</source>
+        <translation>Navegando hacia la etiqueta %1</translation>
+    </message>
+    <message>
+        <source>Navigating to (%1, %2) m</source>
+        <translation>Navegando hacia (%1, %2) m</translation>
+    </message>
+    <message>
+        <source>Exploring</source>
+        <translation>Explorando</translation>
+    </message>
+    <message>
+        <source>Navigation needs a base: connect one or start the simulator</source>
+        <translation>La navegación necesita una base: conecte una o inicie el simulador</translation>
+    </message>
+    <message>
+        <source>Navigation cancelled</source>
+        <translation>Navegación cancelada</translation>
+    </message>
+    <message>
+        <source>Navigation stopped: emergency stop</source>
+        <translation>Navegación detenida: parada de emergencia</translation>
+    </message>
+    <message>
+        <source>Navigation cancelled: the operator took over</source>
+        <translation>Navegación cancelada: el operador tomó el control</translation>
+    </message>
+    <message>
+        <source>Navigation: goal reached</source>
+        <translation>Navegación: destino alcanzado</translation>
+    </message>
+    <message>
+        <source>Navigation failed: %1</source>
+        <translation>La navegación falló: %1</translation>
+    </message>
+</context>
+<context>
+    <name>slamr::NavigationUi</name>
+    <message>
+        <source>&amp;Explore</source>
+        <translation>&amp;Explorar</translation>
+    </message>
+    <message>
+        <source>Drive to frontier after frontier until the map has no open edge, then come back</source>
+        <translation>Ir de frontera en frontera hasta que el mapa no tenga bordes abiertos, y volver</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel navigation</source>
+        <translation>&amp;Cancelar la navegación</translation>
+    </message>
+    <message>
+        <source>Stop the robot and forget the goal (Esc)</source>
+        <translation>Detener el robot y olvidar el destino (Esc)</translation>
+    </message>
+    <message>
+        <source>E&amp;mergency stop</source>
+        <translation>Parada de e&amp;mergencia</translation>
+    </message>
+    <message>
+        <source>Zero velocity, the base&apos;s emergency stop, navigation cancelled (Space)</source>
+        <translation>Velocidad cero, parada de emergencia de la base, navegación cancelada (Espacio)</translation>
+    </message>
+    <message>
+        <source>Navigation</source>
+        <translation>Navegación</translation>
+    </message>
+    <message>
+        <source>&amp;Navigate</source>
+        <translation>&amp;Navegar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
     </message>
 </context>
 <context>
@@ -1124,6 +1324,14 @@ Recover the session from %2?</source>
         <source>Tag %1 was read by the reader: it stays on the map (only a name can be deleted)</source>
         <translation>El lector leyó la etiqueta %1: sigue en el mapa (solo se puede borrar su nombre)</translation>
     </message>
+    <message>
+        <source>Go to %1</source>
+        <translation>Ir a %1</translation>
+    </message>
+    <message>
+        <source>Not on the map yet: the reader has not seen this tag</source>
+        <translation>Aún no está en el mapa: el lector no ha visto esta etiqueta</translation>
+    </message>
 </context>
 <context>
     <name>slamr::TagTableModel</name>
@@ -1303,6 +1511,10 @@ Recover the session from %2?</source>
     <message>
         <source>base: reconnected, odometry continues from the last reading</source>
         <translation>base: reconectada, la odometría continúa desde la última lectura</translation>
+    </message>
+    <message>
+        <source>base: the robot&apos;s speed limits %1 m/s, %2 deg/s</source>
+        <translation>base: límites de velocidad del robot %1 m/s, %2 °/s</translation>
     </message>
 </context>
 </TS>

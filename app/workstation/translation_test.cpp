@@ -6,6 +6,7 @@
 #include <QTranslator>
 
 #include "app/workstation/closure_text.h"
+#include "app/workstation/navigation_text.h"
 #include "core/devices/device_driver.h"
 #include "core/devices/pioneer_driver.h"
 
@@ -55,6 +56,25 @@ class TranslationTest : public QObject {
              QStringLiteral("el controlador del robot se reinició"));
     QCoreApplication::removeTranslator(&spanish);
     QCOMPARE(devices::DeviceDriver::tr("%1: opened %2"), QStringLiteral("%1: opened %2"));  // English without it
+  }
+
+  // Issue 17: why navigation stopped reads in the interface language, whatever core/nav's English said.
+  void spanishNavigationFailures() {
+    QTranslator spanish;
+    QVERIFY(spanish.load(QStringLiteral(SLAMR_QM_DIR "/slamr_es.qm")));
+    QCoreApplication::installTranslator(&spanish);
+    QCOMPARE(navigationReasonText("no path: the goal is in unknown space"),
+             QStringLiteral("no hay camino: el destino está en espacio desconocido"));
+    QCOMPARE(navigationReasonText("blocked for 10 s"), QStringLiteral("bloqueado durante 10 s"));
+    QCOMPARE(navigationReasonText("tag not on the map yet: planta"),
+             QStringLiteral("la etiqueta aún no está en el mapa: planta"));
+    NavigationStatus failed;
+    failed.state = nav::NavState::Failed;
+    failed.reason = "blocked for 10 s";
+    QCOMPARE(navigationStatusText(failed), QStringLiteral("Falló: bloqueado durante 10 s"));
+    QCoreApplication::removeTranslator(&spanish);
+    QCOMPARE(navigationStatusText(failed), QStringLiteral("Failed: blocked for 10 s"));
+    QCOMPARE(navigationReasonText("something new"), QStringLiteral("something new"));  // unknown: as core/nav said
   }
 
   // lupdate (target update_translations) adds new tr() texts as unfinished: none may stay so in Spanish.

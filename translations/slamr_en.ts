@@ -134,7 +134,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Stuck on the way to %1: backing off and turning</source>
+        <source>Backing off and turning (to %1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

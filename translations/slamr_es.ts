@@ -134,8 +134,8 @@
         <translation>Planificando un camino hacia %1…</translation>
     </message>
     <message>
-        <source>Stuck on the way to %1: backing off and turning</source>
-        <translation>Atascado camino de %1: retrocediendo y girando</translation>
+        <source>Backing off and turning (to %1)</source>
+        <translation>Retrocediendo y girando (hacia %1)</translation>
     </message>
     <message>
         <source>Explored: back at the start</source>

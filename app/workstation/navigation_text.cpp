@@ -65,7 +65,7 @@ QString navigationStatusText(const NavigationStatus& status) {
                                    : NavigationText::tr("Navigation: %1").arg(navigationReasonText(status.reason));
     case nav::NavState::Planning: return NavigationText::tr("Planning a path to %1…").arg(goalText(status));
     case nav::NavState::Following: return movingText(status);
-    case nav::NavState::Recovering: return NavigationText::tr("Stuck on the way to %1: backing off and turning").arg(goalText(status));
+    case nav::NavState::Recovering: return NavigationText::tr("Backing off and turning (to %1)").arg(goalText(status));
     case nav::NavState::Reached:
       return status.goal == nav::NavGoal::Kind::Explore ? NavigationText::tr("Explored: back at the start")
                                                         : NavigationText::tr("Reached %1").arg(goalText(status));

@@ -4,7 +4,7 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenuBar>
-#include <QPushButton>
+#include <QToolButton>
 #include <QStatusBar>
 #include <QToolBar>
 
@@ -15,6 +15,10 @@
 #include "widgets/teleop_pad.h"
 
 namespace slamr {
+namespace {
+// With the status bar's fixed fields a 1360 px window leaves about 320 px: the line and the Cancel button.
+constexpr int kStatusWidth_px = 240;
+}
 
 NavigationUi::NavigationUi(QMainWindow& window, NavigationController& navigation, MapCanvas& canvas, TagPanel& tags,
                            TeleopPad& teleop)
@@ -67,13 +71,18 @@ void NavigationUi::addMenu(QMenuBar& bar) {
 }
 
 void NavigationUi::createStatusWidgets() {
+  // A fixed width, as the status bar's other changing fields (status_bar_controller.cpp): the progress changes
+  // a few times a second and must not relay the bar out each time. Longer text is elided (full in the tooltip).
   m_status = new QLabel;
   m_status->setObjectName(QStringLiteral("navigationStatus"));
-  m_cancel_button = new QPushButton(tr("Cancel"));
+  m_status->setMargin(2);
+  m_status->setFixedWidth(kStatusWidth_px);
+  m_cancel_button = new QToolButton;
+  m_cancel_button->setText(tr("Cancel"));
   m_cancel_button->setObjectName(QStringLiteral("navigationCancelButton"));
   m_cancel_button->setToolTip(m_cancel->toolTip());
   m_cancel_button->setFocusPolicy(Qt::NoFocus);  // Space must stay the emergency stop, not press this
-  connect(m_cancel_button, &QPushButton::clicked, &m_navigation, &NavigationController::cancel);
+  connect(m_cancel_button, &QToolButton::clicked, &m_navigation, &NavigationController::cancel);
   m_window.statusBar()->addWidget(m_status);
   m_window.statusBar()->addWidget(m_cancel_button);
 }
@@ -95,13 +104,18 @@ void NavigationUi::show(const NavigationStatus& status) {
   NavigationOverlay overlay;
   overlay.path_m = status.path_m;
   overlay.frontiers_m = status.frontiers_m;
-  // The goal stays drawn where the robot arrived or gave up, until the next goal or a cancel.
-  const bool cancelled = status.state == nav::NavState::Idle;
-  if (!cancelled) overlay.goal = status.target;
+  // The path and the frontiers while driving; the goal stays drawn where the robot arrived or gave up, until the
+  // next goal or a cancel.
+  if (!status.active()) {
+    overlay.path_m.clear();
+    overlay.frontiers_m.clear();
+  }
+  if (status.state != nav::NavState::Idle) overlay.goal = status.target;
   overlay.goal_has_heading = status.target_has_heading;
   m_canvas.setNavigationOverlay(overlay);
   const QString text = navigationStatusText(status);
-  m_status->setText(text);
+  m_status->setText(m_status->fontMetrics().elidedText(text, Qt::ElideRight, kStatusWidth_px - 6));
+  m_status->setToolTip(text);
   m_status->setVisible(!text.isEmpty());
   // Failures stand out: the operator must see why the robot stopped.
   m_status->setStyleSheet(status.state == nav::NavState::Failed ? QStringLiteral("color: #b71c1c; font-weight: bold;")

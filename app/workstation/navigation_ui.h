@@ -10,7 +10,7 @@ class QAction;
 class QLabel;
 class QMainWindow;
 class QMenuBar;
-class QPushButton;
+class QToolButton;
 
 namespace slamr {
 
@@ -48,7 +48,7 @@ class NavigationUi : public QObject {
   QAction* m_cancel = nullptr;
   QAction* m_emergency_stop = nullptr;
   QPointer<QLabel> m_status;
-  QPointer<QPushButton> m_cancel_button;
+  QPointer<QToolButton> m_cancel_button;
 };
 
 }  // namespace slamr

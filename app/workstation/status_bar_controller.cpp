@@ -28,6 +28,8 @@ StatusBarController::StatusBarController(QStatusBar& bar, QObject* parent) : QOb
   // The session state changes with the user's actions only: it takes the free width.
   m_session = new QLabel;
   m_session->setMargin(2);
+  // It gives up width (clipped) rather than push the fixed fields over each other when navigation's shows.
+  m_session->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   bar.addPermanentWidget(m_session, 1);
   m_pose = addFixedField(bar, tr("t %1 s  x %2 m  y %3 m  θ %4°")
                                   .arg(-88888.8, 0, 'f', 1).arg(-888.88, 0, 'f', 2).arg(-888.88, 0, 'f', 2)

@@ -76,14 +76,28 @@ std::expected<NavPath, PlanFailure> GlobalPlanner::plan(const CostMap& map, doub
   if (!map.worldToCell(start_x_m, start_y_m, sc, sr)) return std::unexpected(PlanFailure::Unreachable);
   if (map.cellClass(sc, sr) == CellClass::Occupied) return std::unexpected(PlanFailure::StartInObstacle);
   map.worldToCell(goal_x_m, goal_y_m, gc, gr);
-  prepare(map);
   const auto start = static_cast<std::int32_t>(map.index(sc, sr));
   const auto goal = static_cast<std::int32_t>(map.index(gc, gr));
   const bool start_escapes = !map.traversable(sc, sr);
-  if (m_options.coarse_heuristic && !coarseDistances(map, sc, sr, gc, gr, start_escapes))
-    return std::unexpected(PlanFailure::Unreachable);
-  if (!search(map, start, goal, start_escapes)) return std::unexpected(PlanFailure::Unreachable);
+  if (!searchFrom(map, sc, sr, gc, gr, start_escapes)) {
+    // A traversable start boxed in by lethal cells (a saddle between two inflated obstacles, where the free ridge
+    // runs only diagonally, or a free speck in unknown space) is left as a lethal start is: when the search found
+    // no more than such a speck within the escape radius.
+    const double escape_cells = m_options.escape_radius_m / map.resolution_m();
+    const bool boxed_in = static_cast<double>(m_expanded) <= std::numbers::pi * escape_cells * escape_cells;
+    if (start_escapes || !boxed_in || !searchFrom(map, sc, sr, gc, gr, true))
+      return std::unexpected(PlanFailure::Unreachable);
+  }
   return tracePath(map, start, goal, start_x_m, start_y_m, goal_x_m, goal_y_m);
+}
+
+bool GlobalPlanner::searchFrom(const CostMap& map, int start_col, int start_row, int goal_col, int goal_row,
+                               bool start_escapes) {
+  prepare(map);
+  if (m_options.coarse_heuristic && !coarseDistances(map, start_col, start_row, goal_col, goal_row, start_escapes))
+    return false;
+  return search(map, static_cast<std::int32_t>(map.index(start_col, start_row)),
+                static_cast<std::int32_t>(map.index(goal_col, goal_row)), start_escapes);
 }
 
 bool GlobalPlanner::coarseDistances(const CostMap& map, int start_col, int start_row, int goal_col, int goal_row,

@@ -47,6 +47,8 @@ class GlobalPlanner {
  private:
   std::expected<void, PlanFailure> checkGoal(const CostMap& map, double x_m, double y_m) const;
   void prepare(const CostMap& map);
+  // prepare, the coarse distances and A*; false when the goal cannot be reached.
+  bool searchFrom(const CostMap& map, int start_col, int start_row, int goal_col, int goal_row, bool start_escapes);
   // false when the coarse blocks already show the start cannot reach the goal.
   bool coarseDistances(const CostMap& map, int start_col, int start_row, int goal_col, int goal_row, bool start_escapes);
   bool search(const CostMap& map, std::int32_t start, std::int32_t goal, bool start_escapes);

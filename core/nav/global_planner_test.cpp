@@ -187,6 +187,33 @@ TEST(GlobalPlanner, LeavesAStartInsideTheInflation) {
   EXPECT_EQ(into_wall.error(), PlanFailure::GoalInObstacle);
 }
 
+TEST(GlobalPlanner, LeavesATraversableStartBoxedInByLethalCells) {
+  // Seen live after the square_8_objects lap: the start between two inflated objects was a traversable cell
+  // whose eight neighbours were all lethal, and every plan failed "unreachable" at once. Here a ring of unknown
+  // cells boxes a free start in; crossing them within the escape radius gets the robot out.
+  GridSnapshot grid = makeGrid(100, 100, 0.05);
+  paintBox(grid, 2.4, 2.4, 2.64, 2.64, GridSnapshot::kUnknown);
+  paintBox(grid, 2.5, 2.5, 2.54, 2.54, GridSnapshot::kFree);
+  const CostMap map = build(grid);
+  ASSERT_TRUE(map.traversableAt(2.525, 2.525));
+  ASSERT_FALSE(map.traversableAt(2.475, 2.525));
+  ASSERT_FALSE(map.traversableAt(2.525, 2.475));
+  ASSERT_FALSE(map.traversableAt(2.475, 2.475));
+  GlobalPlanner planner;
+  const auto path = planner.plan(map, 2.525, 2.525, 4.0, 2.525);
+  ASSERT_TRUE(path) << describe(path.error());
+  EXPECT_NEAR(path->points.back().x_m, 4.0, 0.05);
+  // A start enclosed further than the escape radius still has no way out.
+  GridSnapshot walled = makeGrid(100, 100, 0.05);
+  paintBox(walled, 1.5, 1.5, 3.5, 3.5, GridSnapshot::kUnknown);
+  paintBox(walled, 2.45, 2.45, 2.6, 2.6, GridSnapshot::kFree);
+  const CostMap walled_map = build(walled);
+  ASSERT_TRUE(walled_map.traversableAt(2.525, 2.525));
+  const auto none = planner.plan(walled_map, 2.525, 2.525, 4.0, 2.525);
+  ASSERT_FALSE(none);
+  EXPECT_EQ(none.error(), PlanFailure::Unreachable);
+}
+
 TEST(GlobalPlanner, RepeatedPlansAgree) {
   GridSnapshot grid = makeGrid(100, 100, 0.1);
   paintOccupied(grid, 3.0, 2.0, 3.2, 9.0);

@@ -51,7 +51,8 @@ void MapCanvas::paintNavigation(QPainter& painter) const {
     painter.drawEllipse(centre, kGoalRadius_px, kGoalRadius_px);
     if (m_navigation.goal_has_heading) {
       // The heading to arrive with, as the robot's nose is drawn (screen y points down).
-      const QPointF nose = centre + QPointF(std::cos(goal->heading_rad), -std::sin(goal->heading_rad)) * 2.2 * kGoalRadius_px;
+      const QPointF nose =
+          centre + QPointF(std::cos(goal->heading_rad), -std::sin(goal->heading_rad)) * 2.2 * kGoalRadius_px;
       painter.drawLine(centre, nose);
     }
   }

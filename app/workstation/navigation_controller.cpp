@@ -39,14 +39,15 @@ void NavigationController::onScan(LaserScanPtr scan, ScanUpdate update) {
 }
 
 void NavigationController::onMap(GridSnapshotPtr map) {
-  QMetaObject::invokeMethod(m_worker.get(), [worker = m_worker.get(), map] { worker->onMap(map); },
-                            Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      m_worker.get(), [worker = m_worker.get(), map] { worker->onMap(map); }, Qt::QueuedConnection);
 }
 
 void NavigationController::waitForWorker() {
   // A scan posts its step behind whatever is queued: the second barrier comes after that step.
   for (int barrier = 0; barrier < 2; ++barrier)
-    QMetaObject::invokeMethod(m_worker.get(), [] {}, Qt::BlockingQueuedConnection);
+    QMetaObject::invokeMethod(
+        m_worker.get(), [] {}, Qt::BlockingQueuedConnection);
 }
 
 void NavigationController::goToTag(const QString& tag_id) {
@@ -144,8 +145,10 @@ void NavigationController::onWorkerStatus(quint64 generation, const NavigationSt
   m_status = status;
   emit statusChanged(m_status);
   if (!ended) return;
-  if (status.state == nav::NavState::Reached) logTo(m_log, LogLevel::Info, tr("Navigation: goal reached").toStdString());
-  else logTo(m_log, LogLevel::Warning, tr("Navigation failed: %1").arg(navigationReasonText(status.reason)).toStdString());
+  if (status.state == nav::NavState::Reached)
+    logTo(m_log, LogLevel::Info, tr("Navigation: goal reached").toStdString());
+  else
+    logTo(m_log, LogLevel::Warning, tr("Navigation failed: %1").arg(navigationReasonText(status.reason)).toStdString());
 }
 
 }  // namespace slamr

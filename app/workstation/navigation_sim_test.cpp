@@ -28,8 +28,8 @@ using namespace slamr::testing;
 namespace {
 
 int placedTags(const TagTableModel& tags) {
-  return static_cast<int>(std::count_if(tags.entries().begin(), tags.entries().end(),
-                                        [](const TagEntry& e) { return e.has_position; }));
+  return static_cast<int>(
+      std::count_if(tags.entries().begin(), tags.entries().end(), [](const TagEntry& e) { return e.has_position; }));
 }
 
 // From a point to the surface of an axis-aligned box object (square_8_objects' obj3 is one).
@@ -79,7 +79,8 @@ class NavigationSimTest : public QObject {
     navigation.goToTag(tag_3);
     QVERIFY(navigation.isActive());
     QTRY_VERIFY_WITH_TIMEOUT(!navigation.isActive(), 45000);
-    QVERIFY2(stateOf(navigation) == QStringLiteral("reached"), qPrintable(stateOf(navigation) + ": " + reasonOf(navigation)));
+    QVERIFY2(stateOf(navigation) == QStringLiteral("reached"),
+             qPrintable(stateOf(navigation) + ": " + reasonOf(navigation)));
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(linear_mps) < 0.005 && std::abs(angular_radps) < 0.005, 20000);
 
     // The simulator's truth of this run (flushed once a simulated second): where the robot really stands.

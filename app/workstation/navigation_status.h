@@ -22,13 +22,12 @@ struct NavigationStatus {
   std::vector<QPointF> path_m;             // the path being followed, start first
   std::optional<Pose2D> target;            // the resolved target: the tag's approach pose, the point, the frontier
   bool target_has_heading = false;
-  std::vector<QPointF> frontiers_m;        // the frontier goals of the last explore choice
-  double remaining_m = 0.0;                // along the path from the robot
-  bool safety_limited = false;             // the laser slowed or stopped the last command
+  std::vector<QPointF> frontiers_m;  // the frontier goals of the last explore choice
+  double remaining_m = 0.0;          // along the path from the robot
+  bool safety_limited = false;       // the laser slowed or stopped the last command
 
   bool active() const {
-    return state == nav::NavState::Planning || state == nav::NavState::Following ||
-           state == nav::NavState::Recovering;
+    return state == nav::NavState::Planning || state == nav::NavState::Following || state == nav::NavState::Recovering;
   }
 };
 

@@ -24,8 +24,10 @@ inline GridSnapshotPtr navigationRoomMap() {
 
 // The robot standing at the origin facing +x: one scan of the room's walls, as the worker posts it.
 inline void postRoomScan(NavigationController& navigation, double time_s) {
-  static const std::vector<nav::testing::Segment> walls = {
-      {-2.45, -2.45, 2.45, -2.45}, {2.45, -2.45, 2.45, 2.45}, {2.45, 2.45, -2.45, 2.45}, {-2.45, 2.45, -2.45, -2.45}};
+  static const std::vector<nav::testing::Segment> walls = {{-2.45, -2.45, 2.45, -2.45},
+                                                           {2.45, -2.45, 2.45, 2.45},
+                                                           {2.45, 2.45, -2.45, 2.45},
+                                                           {-2.45, 2.45, -2.45, -2.45}};
   auto scan = std::make_shared<const LaserScan>(nav::testing::fakeScan({}, walls, time_s));
   ScanUpdate update;
   update.time_s = time_s;

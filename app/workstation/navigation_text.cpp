@@ -38,9 +38,12 @@ QString movingText(const NavigationStatus& status) {
 }  // namespace
 
 QString navigationReasonText(const std::string& reason) {
-  if (reason == "no path: the goal is in unknown space") return NavigationText::tr("no path: the goal is in unknown space");
-  if (reason == "no path: the goal is inside an obstacle") return NavigationText::tr("no path: the goal is inside an obstacle");
-  if (reason == "no path: the robot is inside an obstacle") return NavigationText::tr("no path: the robot is inside an obstacle");
+  if (reason == "no path: the goal is in unknown space")
+    return NavigationText::tr("no path: the goal is in unknown space");
+  if (reason == "no path: the goal is inside an obstacle")
+    return NavigationText::tr("no path: the goal is inside an obstacle");
+  if (reason == "no path: the robot is inside an obstacle")
+    return NavigationText::tr("no path: the robot is inside an obstacle");
   if (reason == "no path: unreachable") return NavigationText::tr("no path: unreachable");
   if (reason == "no map to navigate on") return NavigationText::tr("no map to navigate on yet");
   if (reason == "cancelled") return NavigationText::tr("cancelled");
@@ -48,7 +51,8 @@ QString navigationReasonText(const std::string& reason) {
   if (reason == kOperatorTookOver) return NavigationText::tr("the operator took over");
   constexpr std::string_view kTagUnknown = "tag not on the map yet: ";
   if (startsWith(reason, kTagUnknown))
-    return NavigationText::tr("tag not on the map yet: %1").arg(QString::fromStdString(reason.substr(kTagUnknown.size())));
+    return NavigationText::tr("tag not on the map yet: %1")
+        .arg(QString::fromStdString(reason.substr(kTagUnknown.size())));
   constexpr std::string_view kBlocked = "blocked for ";
   if (startsWith(reason, kBlocked) && reason.ends_with(" s"))
     return NavigationText::tr("blocked for %1 s")

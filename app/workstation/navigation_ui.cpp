@@ -18,7 +18,7 @@ namespace slamr {
 namespace {
 // With the status bar's fixed fields a 1360 px window leaves about 320 px: the line and the Cancel button.
 constexpr int kStatusWidth_px = 240;
-}
+}  // namespace
 
 NavigationUi::NavigationUi(QMainWindow& window, NavigationController& navigation, MapCanvas& canvas, TagPanel& tags,
                            TeleopPad& teleop)

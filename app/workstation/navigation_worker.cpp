@@ -53,13 +53,13 @@ void NavigationWorker::onMap(GridSnapshotPtr map) {
 void NavigationWorker::step() {
   m_step_posted = false;
   const nav::NavState before = m_navigator.state();
-  const bool was_active = before == nav::NavState::Planning || before == nav::NavState::Following ||
-                          before == nav::NavState::Recovering;
+  const bool was_active =
+      before == nav::NavState::Planning || before == nav::NavState::Following || before == nav::NavState::Recovering;
   if (!was_active || !m_scan) return;  // no goal: the base is the operator's
   const nav::NavOutput out = m_navigator.step({m_scan->time_s, m_pose, m_scan.get(), m_map});
   // A command goes out when it changes (the base keeps the last one; the driver's pulse keeps it alive).
-  const bool changed = !m_sent || m_sent->linear_mps != out.command.linear_mps ||
-                       m_sent->angular_radps != out.command.angular_radps;
+  const bool changed =
+      !m_sent || m_sent->linear_mps != out.command.linear_mps || m_sent->angular_radps != out.command.angular_radps;
   if (changed) {
     m_sent = out.command;
     emit velocityCommanded(m_generation, out.command.linear_mps, out.command.angular_radps);
@@ -89,8 +89,8 @@ NavigationStatus NavigationWorker::status(const nav::NavOutput& output) const {
   }
   s.path_m = toPoints(m_navigator.path());
   s.target = m_navigator.target();
-  s.target_has_heading = s.goal == nav::NavGoal::Kind::Tag || (s.goal == nav::NavGoal::Kind::Point &&
-                                                                m_navigator.goal()->heading_rad.has_value());
+  s.target_has_heading = s.goal == nav::NavGoal::Kind::Tag ||
+                         (s.goal == nav::NavGoal::Kind::Point && m_navigator.goal()->heading_rad.has_value());
   for (const nav::Frontier& f : m_navigator.frontiers()) s.frontiers_m.emplace_back(f.goal_x_m, f.goal_y_m);
   s.remaining_m = remaining_m();
   return s;

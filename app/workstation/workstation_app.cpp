@@ -107,9 +107,10 @@ void Workstation::connectNavigation() {
   connect(m_navigation, &NavigationController::velocityCommanded, m_devices, &DeviceController::setVelocity);
   connect(m_navigation, &NavigationController::emergencyStopRequested, m_devices, &DeviceController::emergencyStop);
   connect(m_session, &SessionController::aboutToReplace, m_navigation, &NavigationController::cancel);
-  connect(m_devices, &DeviceController::statusChanged, m_navigation, [this](DeviceRole role, const DeviceStatus& status) {
-    if (role == DeviceRole::Base && status.state != DeviceState::Connected) m_navigation->cancel();
-  });
+  connect(m_devices, &DeviceController::statusChanged, m_navigation,
+          [this](DeviceRole role, const DeviceStatus& status) {
+            if (role == DeviceRole::Base && status.state != DeviceState::Connected) m_navigation->cancel();
+          });
 }
 
 // Emitted (direct) before the first device of the session starts streaming.

@@ -139,8 +139,7 @@ class SlamWorkerTest : public QObject {
   // Navigation steps on every scan: each one comes out with its pose, none skipped by the view's throttle.
   void everyScanComesOutWithItsPose() {
     FakeEstimator::Shared shared;
-    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); },
-                        SlamOptions{});
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); }, SlamOptions{});
     std::vector<std::pair<double, double>> scan_and_pose_times;
     QObject receiver;
     connect(

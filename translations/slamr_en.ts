@@ -71,10 +71,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <source>Exploring: %n frontier(s) seen, %1 m to the next</source>
+        <source>Exploring, %n frontier(s): %1 m to go</source>
         <translation>
-            <numerusform>Exploring: %n frontier seen, %1 m to the next</numerusform>
-            <numerusform>Exploring: %n frontiers seen, %1 m to the next</numerusform>
+            <numerusform>Exploring, %n frontier: %1 m to go</numerusform>
+            <numerusform>Exploring, %n frontiers: %1 m to go</numerusform>
         </translation>
     </message>
     <message>

@@ -71,10 +71,10 @@
         <translation> (frenado por el láser)</translation>
     </message>
     <message numerus="yes">
-        <source>Exploring: %n frontier(s) seen, %1 m to the next</source>
+        <source>Exploring, %n frontier(s): %1 m to go</source>
         <translation>
-            <numerusform>Explorando: %n frontera vista, %1 m hasta la siguiente</numerusform>
-            <numerusform>Explorando: %n fronteras vistas, %1 m hasta la siguiente</numerusform>
+            <numerusform>Explorando, %n frontera: faltan %1 m</numerusform>
+            <numerusform>Explorando, %n fronteras: faltan %1 m</numerusform>
         </translation>
     </message>
     <message>

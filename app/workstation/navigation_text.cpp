@@ -28,7 +28,7 @@ QString movingText(const NavigationStatus& status) {
   const bool exploring = status.goal == nav::NavGoal::Kind::Explore;
   const QString slowed = status.safety_limited ? NavigationText::tr(" (slowed by the laser)") : QString();
   if (exploring)
-    return NavigationText::tr("Exploring: %n frontier(s) seen, %1 m to the next", nullptr,
+    return NavigationText::tr("Exploring, %n frontier(s): %1 m to go", nullptr,
                               static_cast<int>(status.frontiers_m.size()))
                .arg(status.remaining_m, 0, 'f', 1) +
            slowed;

@@ -23,14 +23,18 @@ add_library(slamr_workstation_ui STATIC
   recent_files.cpp
   session_menu.cpp
   app_icon.cpp
-  command_line.cpp)
+  command_line.cpp
+  navigation_controller.cpp
+  navigation_worker.cpp
+  navigation_text.cpp
+  navigation_ui.cpp)
 set_target_properties(slamr_workstation_ui PROPERTIES AUTOMOC ON)
 slamr_qt_pch(slamr_workstation_ui widgets)
 # The window icon, the same SVG the package installs into the icon theme.
 set(slamr_icon_svg ${PROJECT_SOURCE_DIR}/packaging/org.slamr.workstation.svg)
 set_source_files_properties(${slamr_icon_svg} PROPERTIES QT_RESOURCE_ALIAS org.slamr.workstation.svg)
 qt_add_resources(slamr_workstation_ui slamr_icons PREFIX /icons FILES ${slamr_icon_svg})
-target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_slam slamr_io slamr_render slamr_session slamr_devices slamr_sim_world PRIVATE slamr_warnings)
+target_link_libraries(slamr_workstation_ui PUBLIC slamr_widgets slamr_runtime slamr_nav slamr_slam slamr_io slamr_render slamr_session slamr_devices slamr_sim_world PRIVATE slamr_warnings)
 # Evaluate ▸ Cycle-closure test reuses `slamr closure`'s job.
 target_link_libraries(slamr_workstation_ui PUBLIC slamr_cli)
 
@@ -93,3 +97,12 @@ add_dependencies(session_save_kill_test session_record_helper)
 # --help and --version without a display (issue 19): answered before the QApplication exists.
 add_test(NAME workstation_no_display
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_display_test.sh $<TARGET_FILE:slamr-workstation> ${PROJECT_VERSION})
+
+# Navigation (issue 17): the controller on synthetic rooms, the window's menus and keys, and end to end on
+# `slamr sim` (a tag goal after the mapping lap).
+slamr_add_qtest(navigation_controller_test SOURCES navigation_controller_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(navigation_ui_test SOURCES navigation_ui_test.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(navigation_sim_test SOURCES navigation_sim_test.cpp LIBS slamr_workstation_ui)
+if(TARGET slamr)
+  add_dependencies(navigation_sim_test slamr)
+endif()

@@ -23,6 +23,7 @@ class TeleopPad;
 class LogConsole;
 class QtMessageForwarder;
 class MapCanvas;
+class NavigationUi;
 class ReplayBar;
 class ReplayController;
 class SessionController;
@@ -59,6 +60,7 @@ class MainWindow : public QMainWindow {
   ExportController* exporter() const { return m_export; }
   EvaluateController* evaluator() const { return m_evaluate; }
   SessionController* sessions() const { return m_session; }
+  NavigationUi* navigationUi() const { return m_navigation; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -90,6 +92,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<QtMessageForwarder> m_qt_messages;  // Qt's own warnings into m_log, while the window lives
   StatusBarController* m_status = nullptr;
   TagCanvasController* m_tag_canvas = nullptr;
+  NavigationUi* m_navigation = nullptr;  // Navigate menu, toolbar, right-click goals, Esc and Space
   DevicePanel* m_device_panels[3] = {nullptr, nullptr, nullptr};
   DeviceDetectionPanel* m_detection_panel = nullptr;
   DeviceDetection* m_detection = nullptr;  // child of this: its probe threads are joined before the panels go

@@ -6,6 +6,7 @@
 #include <QTranslator>
 
 #include "app/workstation/closure_text.h"
+#include "app/workstation/navigation_text.h"
 #include "core/devices/device_driver.h"
 #include "core/devices/pioneer_driver.h"
 #include "widgets/device_detection_panel.h"
@@ -71,6 +72,25 @@ class TranslationTest : public QObject {
     QVERIFY(DeviceDetectionPanel::describe(silent).contains(QStringLiteral("puede ser el lector RFID")));
     QCOMPARE(DeviceDetectionPanel::tr("Probing %n port(s)…", nullptr, 3), QStringLiteral("Sondeando 3 puertos…"));
     QCoreApplication::removeTranslator(&spanish);
+  }
+
+  // Issue 17: why navigation stopped reads in the interface language, whatever core/nav's English said.
+  void spanishNavigationFailures() {
+    QTranslator spanish;
+    QVERIFY(spanish.load(QStringLiteral(SLAMR_QM_DIR "/slamr_es.qm")));
+    QCoreApplication::installTranslator(&spanish);
+    QCOMPARE(navigationReasonText("no path: the goal is in unknown space"),
+             QStringLiteral("no hay camino: el destino está en espacio desconocido"));
+    QCOMPARE(navigationReasonText("blocked for 10 s"), QStringLiteral("bloqueado durante 10 s"));
+    QCOMPARE(navigationReasonText("tag not on the map yet: planta"),
+             QStringLiteral("la etiqueta aún no está en el mapa: planta"));
+    NavigationStatus failed;
+    failed.state = nav::NavState::Failed;
+    failed.reason = "blocked for 10 s";
+    QCOMPARE(navigationStatusText(failed), QStringLiteral("Falló: bloqueado durante 10 s"));
+    QCoreApplication::removeTranslator(&spanish);
+    QCOMPARE(navigationStatusText(failed), QStringLiteral("Failed: blocked for 10 s"));
+    QCOMPARE(navigationReasonText("something new"), QStringLiteral("something new"));  // unknown: as core/nav said
   }
 
   // lupdate (target update_translations) adds new tr() texts as unfinished: none may stay so in Spanish.

@@ -9,7 +9,8 @@ add_library(slamr_nav
   frontiers.cpp
   tag_goal.cpp
   recovery.cpp
-  navigator.cpp)
+  navigator.cpp
+  truth_measures.cpp)
 target_link_libraries(slamr_nav PUBLIC slamr_types slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
 
 slamr_add_gtest(nav_test
@@ -21,6 +22,7 @@ slamr_add_gtest(nav_test
     frontiers_test.cpp
     tag_goal_test.cpp
     navigator_test.cpp
+    truth_measures_test.cpp
   LIBS slamr_nav)
 
 # End to end on the in-process simulator with the SLAM-R estimator: links the simulator and SLAM (the library

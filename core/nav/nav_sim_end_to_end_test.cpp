@@ -12,8 +12,10 @@
 #include <string>
 
 #include "core/nav/navigator.h"
+#include "core/nav/truth_measures.h"
 #include "core/sim/sim_recording.h"
 #include "core/sim/sim_world_runner.h"
+#include "core/sim/true_grid.h"
 #include "core/sim/world_catalog.h"
 #include "core/slam/estimator_factory.h"
 #include "core/types/slam_estimator.h"
@@ -136,8 +138,8 @@ TEST_P(NavigatorInSimulator, DrivesToATagOfSquare8ObjectsOnTheMapItBuilt) {
 }
 
 // Explore from the start with nothing mapped: frontier after frontier, then back to the start. Coverage is
-// measured on the true world: of the floor the robot's centre can reach (0.36 m or more from every surface), the
-// share the estimator's map has classified (free or occupied, not unknown).
+// measured on the true world (core/nav/truth_measures.h): of the floor the robot's centre can reach from the start
+// (0.36 m or more from every surface), the share the estimator's map has classified (free or occupied, not unknown).
 TEST(NavigatorInSimulatorExplore, MapsSquare8ObjectsAndReturnsToTheStart) {
   auto world = sim::loadWorldByName("square_8_objects");
   ASSERT_TRUE(world) << world.error().message;
@@ -156,20 +158,10 @@ TEST(NavigatorInSimulatorExplore, MapsSquare8ObjectsAndReturnsToTheStart) {
   EXPECT_EQ(session.contacts(), 0);
   const Pose2D truth = session.runner().robot().truePose();
   EXPECT_LT(std::hypot(truth.x_m - session.world().start.x_m, truth.y_m - session.world().start.y_m), 0.15);
-  const GridSnapshot& map = *session.grid();
-  int known = 0, reachable = 0;
-  for (double x = 0.025; x < 4.0; x += 0.05)
-    for (double y = 0.025; y < 4.0; y += 0.05) {
-      if (session.runner().geometry().clearance_m({x, y}) < 0.36) continue;
-      ++reachable;
-      const Pose2D m = session.world().start.inverse() * Pose2D{x, y, 0.0};  // world → map frame
-      const int col = static_cast<int>(std::floor((m.x_m - map.origin_x_m) / map.resolution_m));
-      const int row = static_cast<int>(std::floor((m.y_m - map.origin_y_m) / map.resolution_m));
-      if (col < 0 || row < 0 || col >= map.width_cells || row >= map.height_cells) continue;
-      const std::uint16_t v = map.at(col, row);
-      known += v > CostMapOptions{}.free_above || v < CostMapOptions{}.occupied_below;
-    }
-  EXPECT_GE(known, 0.95 * reachable) << known << " of " << reachable << " reachable cells known";
+  const Coverage coverage = reachableCoverage(sim::trueOccupancyGrid(session.world()), session.world().start.x_m,
+                                              session.world().start.y_m, *session.grid(), session.world().start);
+  EXPECT_GE(coverage.fraction(), 0.95) << coverage.known_cells << " of " << coverage.reachable_cells
+                                       << " reachable cells known";
 }
 
 INSTANTIATE_TEST_SUITE_P(Square8Objects, NavigatorInSimulator, ::testing::Values("1", "2", "3", "4", "5", "6", "7"));

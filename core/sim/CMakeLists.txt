@@ -36,6 +36,7 @@ add_library(slamr_sim_world STATIC
   object_placer.cpp
   world_validator.cpp
   world_generator.cpp
+  true_grid.cpp
   "${SLAMR_SIM_EMBEDDED_CPP}")
 target_link_libraries(slamr_sim_world PUBLIC slamr_types slamr_common PRIVATE slamr_warnings)
 
@@ -53,6 +54,7 @@ slamr_add_gtest(sim_world_test
     sim_world_runner_test.cpp
     shipped_worlds_test.cpp
     noise_profile_test.cpp
+    true_grid_test.cpp
   LIBS slamr_sim_world)
 slamr_add_gtest(sim_generator_test SOURCES world_generator_test.cpp world_validator_test.cpp LIBS slamr_sim_world)
 add_subdirectory(emulators)

@@ -19,6 +19,7 @@ const char* kUsage =
     "  closure LOG -o DIR          cycle-closure test: forward and reversed replay\n"
     "  live --world W --drive D -o DIR   the workstation's live path headless: simulator, drivers, worker\n"
     "  world generate --seed N -o DIR   a generated world and its closed drive, checked\n"
+    "  navigate --world W --to NAME|X,Y|explore -o DIR   the navigator in the simulator, scored on the true world\n"
     "options: --help, --version; `slamr COMMAND --help` for a command's options\n";
 
 }  // namespace
@@ -46,6 +47,7 @@ int runCli(int argc, char** argv) {
   if (command == "closure") return runClosureCommand(rest);
   if (command == "live") return runLiveCommand(rest);
   if (command == "world") return runWorldCommand(rest);
+  if (command == "navigate") return runNavigateCommand(rest);
   std::fprintf(stderr, "slamr: unknown command '%s' (see slamr --help)\n", command.c_str());
   return 2;
 }

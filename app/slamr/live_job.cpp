@@ -7,10 +7,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <map>
 #include <mutex>
 
 #include "app/slamr/closure_input.h"
+#include "app/slamr/live_parts.h"
 #include "core/devices/device_hub.h"
 #include "core/io/carmen_writer.h"
 #include "core/io/map_export.h"
@@ -25,23 +25,6 @@
 namespace slamr::cli {
 
 namespace {
-
-// The devices as the workstation connects them to its simulator (DeviceController::onSimulatorReady).
-devices::DeviceHubOptions hubOptions(const sim::SimDeviceServer& server, double time_scale) {
-  devices::DeviceHubOptions h;
-  h.time_scale = time_scale;
-  const auto link = [](const std::string& port, qint32 baud, auto options) {
-    options.link.port = QString::fromStdString(port);
-    options.link.baud_rate = baud;
-    return options;
-  };
-  devices::HokuyoOptions laser;
-  laser.laser_offset = server.laserMount();  // as the workstation takes it from the simulator's greeting
-  h.laser = link(server.laserPath(), 115200, laser);
-  h.rfid = link(server.rfidPath(), 9600, devices::Id12Options{});
-  h.base = link(server.basePath(), 9600, devices::PioneerOptions{});
-  return h;
-}
 
 // What the device threads hand over, kept as it arrives (the session's measurement table) and as the estimator
 // takes it (the log): one lock, as the three drivers call in from their own threads.
@@ -66,35 +49,6 @@ class LiveTap {
   std::vector<Measurement> m_paired;
   MeasurementPairing m_pairing;
 };
-
-// The simulator's true pose at each trajectory pose. A scan's sensor clock is the URG emulator's millisecond
-// counter, which is sim time: so each pose's truth is found through its scan's own sensor time, whatever the host
-// clock did. Then expressed in the frame of the trajectory's first pose, as a comparison at the start would be.
-std::vector<TimedPose> groundTruthFor(const std::vector<TimedPose>& trajectory, const std::vector<Measurement>& recorded,
-                                      const std::vector<sim::GroundTruthSample>& truth) {
-  std::map<double, double> sensor_by_time;
-  for (const Measurement& m : recorded)
-    if (const auto* s = std::get_if<LaserScan>(&m)) sensor_by_time[s->time_s] = s->sensor_time_s;
-  const OdometryTrack track = truthTrack(truth);
-  std::vector<TimedPose> out;
-  std::optional<Pose2D> frame;
-  for (const TimedPose& p : trajectory) {
-    const auto it = sensor_by_time.find(p.time_s);
-    if (it == sensor_by_time.end()) continue;
-    const auto pose = track.poseAt(it->second);
-    if (!pose) continue;
-    if (!frame) frame = p.pose * pose->inverse();
-    out.push_back({p.time_s, *frame * *pose});
-  }
-  return out;
-}
-
-std::vector<TimedPose> timedPoses(const TrajectoryPtr& t) {
-  std::vector<TimedPose> out;
-  if (!t) return out;
-  for (const TrajectoryPoint& p : *t) out.push_back({p.time_s, p.pose});
-  return out;
-}
 
 }  // namespace
 
@@ -130,7 +84,7 @@ Result<LiveResult> runLive(const LiveOptions& options, const LiveProgress& progr
   host.start();
   auto tap = std::make_shared<LiveTap>();
   {
-    devices::DeviceHub hub(hubOptions(**server, options.time_scale));
+    devices::DeviceHub hub(simHubOptions(**server, options.time_scale));
     feedWorkerFromHub(hub, *worker, [tap](const Measurement& m) { (*tap)(m); });
     hub.start();
     QEventLoop loop;
@@ -157,7 +111,7 @@ Result<LiveResult> runLive(const LiveOptions& options, const LiveProgress& progr
   const auto truth = (*server)->groundTruth();
   (*server)->stop();
   result.trajectory = timedPoses(trajectory);
-  result.ground_truth = groundTruthFor(result.trajectory, result.recorded, truth);
+  result.ground_truth = groundTruthFor(result.trajectory, result.recorded, truth).poses;
   if (map) result.map = *map;
   if (landmarks) result.landmarks = *landmarks;
   result.wall_s = static_cast<double>(wall.elapsed()) * 1e-3;

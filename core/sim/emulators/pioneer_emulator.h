@@ -30,6 +30,8 @@ PioneerEmulatorOptions pioneerEmulatorOptions(RobotModel model);
 
 class PioneerEmulator {
  public:
+  // An autopilot's run has ended and the host takes the robot over (motion commands count from now on).
+  void setHostDrives(bool host_drives) { m_options.host_drives = host_drives; }
   enum class State { WaitSync0, WaitSync1, WaitSync2, Ready, Open };
 
   struct Counters {

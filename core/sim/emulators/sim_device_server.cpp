@@ -123,6 +123,7 @@ class SimDeviceServer::Impl {
   std::thread m_thread;
   std::chrono::steady_clock::time_point m_wall_last;
   double m_sim_debt_s = 0.0;  // sim time owed to the runner, below one microsecond
+  bool m_host_took_over = false;  // host_drives_after_drive: the drive ended and the host drives
 };
 
 SimDeviceServer::Impl::Impl(const World& world, const SimServerOptions& options)
@@ -272,13 +273,17 @@ void SimDeviceServer::Impl::advanceTo(std::chrono::steady_clock::time_point now)
   const std::vector<SimOutput> outputs = m_runner.advance(m_sim_debt_s);
   m_sim_debt_s = 0.0;
   for (const SimOutput& output : outputs) dispatch(output);
+  if (m_options.host_drives_after_drive && m_options.drive && !m_host_took_over && m_runner.autopilotFinished()) {
+    m_pioneer.setHostDrives(true);
+    m_host_took_over = true;
+  }
 }
 
 void SimDeviceServer::Impl::dispatch(const SimOutput& output) {
   if (const auto* scan = std::get_if<SimScanOutput>(&output)) {
     sendStreamed(SimDevice::Laser, m_urg.onScan(scan->raw));
   } else if (const auto* odometry = std::get_if<SimOdometryOutput>(&output)) {
-    m_truth.push_back({odometry->time_s, odometry->true_pose});
+    m_truth.push_back({odometry->time_s, odometry->true_pose, odometry->stalled});
     m_truth_log.append(odometry->time_s, odometry->true_pose);
     sendStreamed(SimDevice::Base, asText(m_pioneer.onSipCycle(*odometry)));
   } else if (const auto* tag = std::get_if<SimTagOutput>(&output)) {

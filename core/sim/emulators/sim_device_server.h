@@ -42,6 +42,8 @@ struct SimServerOptions {
   std::filesystem::path symlink_dir;       // non-empty: stable links <dir>/laser, <dir>/rfid, <dir>/base
   std::filesystem::path ground_truth_path; // non-empty: true pose at every SIP, "time_s x y theta" text
   std::optional<DriveScript> drive;        // an autopilot that drives the robot (host motion commands lose)
+  bool host_drives_after_drive = false;    // once the drive has ended the host's motion commands count (a lap, then
+                                           // a navigator); otherwise the host never drives a scripted robot
   bool urg_starts_in_scip11 = false;       // old URG firmware: needs "SCIP2.0" after power-up
   FaultOptions laser_faults, rfid_faults, base_faults;
   double loop_period_s = 0.005;            // wall time between two advances of the world at most
@@ -74,6 +76,7 @@ struct SentFrame {
 struct GroundTruthSample {
   double time_s = 0.0;
   Pose2D pose;
+  bool stalled = false;  // the robot pushed against a surface in this cycle (a contact)
 };
 
 class SimDeviceServer {

@@ -32,7 +32,7 @@ set(layering_rules
   "core/runtime           | core/common core/types core/slam core/devices QtCore                 | tests/support QtTest"
   "widgets                | core/common core/types core/io core/runtime QtCore QtGui QtWidgets QtSerialPort| QtTest"
   "app                     |                                                                       |"  # app/slamr_version.h (generated from project(VERSION))
-  "app/slamr               | app core/common core/types core/slam core/io core/io/session core/eval core/render core/sim core/sim/emulators core/devices core/runtime QtCore QtGui | QtTest"
+  "app/slamr               | app core/common core/types core/slam core/nav core/io core/io/session core/eval core/render core/sim core/sim/emulators core/devices core/runtime QtCore QtGui | QtTest"
   "app/workstation         | app core/common core/types core/slam core/io core/io/session core/devices core/eval core/render core/sim core/runtime widgets app/slamr QtCore QtGui QtWidgets | tests/support QtTest"
   "fuzz                    | core/common core/types core/slam core/io core/io/session core/eval core/devices/protocol core/sim |"
   "bench                   | core/common core/types core/slam core/nav core/io core/io/session core/runtime widgets app/workstation QtCore QtGui QtWidgets |"

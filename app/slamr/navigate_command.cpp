@@ -28,7 +28,9 @@ const char* kNavigateUsage =
     "shortest collision-free path from where the goal started to where the robot stopped, the share of the reachable\n"
     "floor the map knows (explore) and the true error to the navigator's target. Also DIR/trajectory.txt,\n"
     "ground_truth.txt (the true pose at each trajectory pose, map frame), map.pgm/.yaml/.png/.svg and tags.csv.\n"
+    "Exit code 0 when the goal was reached, 3 when it failed (the result is written either way), 1 on an error.\n"
     "  --sim-seed N\tthe simulator's noise seed (default 1)\n"
+    "  --noise P\tthe simulator's noise profile: ideal (default) or realistic (docs/simulator.md)\n"
     "  --drive D|none\tthe mapping lap before the goal (default: the world's own drive; none for explore)\n"
     "  --timeout S\tsimulated seconds the goal may take (default scaled to the world) before 'failed timeout'\n"
     "  --ptys\tthrough the simulator's pseudo-terminals, the real drivers and the SLAM worker (real time)\n"
@@ -54,6 +56,10 @@ Result<NavigateOptions> optionsFrom(const ArgList& args) {
   auto seed = args.seed("--sim-seed", 1);
   if (!seed) return std::unexpected(seed.error());
   options.sim_seed = *seed;
+  const std::string noise_name = args.value("--noise").value_or("ideal");
+  const auto noise = sim::noiseProfileFromName(noise_name);
+  if (!noise) return makeError("--noise must be ideal or realistic, got '" + noise_name + "'");
+  options.noise = *noise;
   if (args.value("--timeout")) {
     auto timeout = args.number("--timeout", 0.0, 1.0, 1e5, "s");
     if (!timeout) return std::unexpected(timeout.error());
@@ -78,7 +84,7 @@ Result<NavigateResult> run(const NavigateOptions& options) {
 }  // namespace
 
 int runNavigateCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--world", "--to", "--drive", "--sim-seed", "--timeout", "--time-scale"}, {"-h", "--help", "-q", "--ptys"}};
+  ArgSpec spec{{"-o", "--world", "--to", "--drive", "--sim-seed", "--noise", "--timeout", "--time-scale"}, {"-h", "--help", "-q", "--ptys"}};
   addSlamOptionArgs(spec);
   auto args = parseArgs(words, spec);
   if (!args) return fail(args.error().message + " (see slamr navigate --help)");
@@ -98,7 +104,7 @@ int runNavigateCommand(const Args& words) {
   if (!args->has("-q"))
     std::fprintf(stderr, "slamr navigate: lap %s (%.1f s), goal timeout %.0f s, %.1f s wall\n",
                  result->lap ? result->lap->c_str() : "none", result->lap_s, result->timeout_s, result->wall_s);
-  return 0;
+  return result->measures.reached ? 0 : 3;
 }
 
 }  // namespace slamr::cli

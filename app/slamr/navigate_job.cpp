@@ -82,6 +82,7 @@ class InProcessRobot {
   static sim::SimRunnerOptions runnerOptions(const NavigateOptions& options) {
     sim::SimRunnerOptions o;
     o.seed = options.sim_seed;
+    sim::applyNoiseProfile(options.noise, o);
     return o;
   }
 

@@ -13,6 +13,7 @@
 #include "app/slamr/tag_outputs.h"
 #include "core/common/result.h"
 #include "core/io/trajectory_io.h"
+#include "core/sim/noise_profile.h"
 #include "core/types/grid_snapshot.h"
 #include "core/types/landmark.h"
 #include "core/types/slam_options.h"
@@ -24,6 +25,7 @@ struct NavigateOptions {
   std::string to;     // a tag's label or ID, "X,Y" (world frame, metres) or "explore"
   std::string drive;  // the mapping lap: a drive, "none", or empty for the default (navigate_goal.h lapDrive)
   std::uint64_t sim_seed = 1;
+  sim::NoiseProfile noise = sim::NoiseProfile::Ideal;  // the simulator's sensor and odometry noise
   std::optional<double> timeout_s;  // simulated seconds for the goal; none: scaled to the world
   bool ptys = false;
   double time_scale = 1.0;  // ptys: the simulator's speed

@@ -1,6 +1,7 @@
 // `slamr navigate --ptys`: the same goal through the simulator's pseudo-terminals, the real drivers and the
 // workstation's SLAM worker (the pieces `slamr live` uses, live_parts.h), in sim time scaled to the wall clock.
-// The navigator steps on each scan view the worker publishes (10 Hz) and commands the base through the hub.
+// The navigator steps on each pose the worker publishes (one a scan), with the latest scan the laser driver
+// delivered, and commands the base through the hub.
 #include <QCoreApplication>
 #include <QEventLoop>
 #include <QTimer>
@@ -31,6 +32,11 @@ class ScanTap {
     if (!std::holds_alternative<LaserScan>(m)) return;
     std::lock_guard lock(m_mutex);
     m_scans.push_back(m);
+    m_latest = std::make_shared<const LaserScan>(std::get<LaserScan>(m));
+  }
+  LaserScanPtr latest() {
+    std::lock_guard lock(m_mutex);
+    return m_latest;
   }
   std::vector<Measurement> copy() {
     std::lock_guard lock(m_mutex);
@@ -40,13 +46,14 @@ class ScanTap {
  private:
   std::mutex m_mutex;
   std::vector<Measurement> m_scans;
+  LaserScanPtr m_latest;
 };
 
-// What the worker last published, on this thread.
+// What the worker last published, on this thread: the pose at every scan it processed (not throttled, so the
+// navigator steps at the scan rate whatever the time scale), the map, landmarks and trajectory at a few Hz.
 struct WorkerView {
-  LaserScanPtr scan;
   Pose2D pose;
-  bool fresh_scan = false;
+  bool fresh_pose = false;
   GridSnapshotPtr map;
   LandmarksPtr landmarks;
   TrajectoryPtr trajectory;
@@ -60,8 +67,8 @@ struct WorkerView {
 };
 
 void listen(SlamWorker* worker, QObject* context, WorkerView& view) {
-  QObject::connect(worker, &SlamWorker::laserScanUpdated, context, [&view](LaserScanPtr scan, Pose2D pose) {
-    view.scan = scan, view.pose = pose, view.fresh_scan = true;
+  QObject::connect(worker, &SlamWorker::poseUpdated, context, [&view](double, Pose2D pose) {
+    view.pose = pose, view.fresh_pose = true;
   });
   QObject::connect(worker, &SlamWorker::mapUpdated, context, [&view](GridSnapshotPtr m) { view.map = m; });
   QObject::connect(worker, &SlamWorker::landmarksUpdated, context, [&view](LandmarksPtr l) { view.landmarks = l; });
@@ -94,7 +101,7 @@ bool tick(PtyRun& run, const NavigateSetup& setup, sim::SimDeviceServer& server,
   if (!run.goal_start_s) {
     if (!run.lap_end_s && server.driveFinished()) run.lap_end_s = sim_s;
     if (!run.lap_end_s && sim_s > kLapLimit_s) return run.error = "the mapping lap did not end within 1200 s", false;
-    const bool ready = view.scan && view.map && run.lap_end_s && sim_s >= *run.lap_end_s + (setup.lap ? kSettle_s : 0.0);
+    const bool ready = view.fresh_pose && view.map && run.lap_end_s && sim_s >= *run.lap_end_s + (setup.lap ? kSettle_s : 0.0);
     if (!ready) return true;
     const Pose2D world_from_map = worldFromMap(view, tap, server, setup.world.start);
     navigator.setGoal(navGoal(setup.goal, world_from_map, view.landmarkOf(setup.goal.tag_id)));
@@ -107,9 +114,10 @@ bool tick(PtyRun& run, const NavigateSetup& setup, sim::SimDeviceServer& server,
     hub.stopRobot();
     return true;
   }
-  if (!view.fresh_scan) return true;
-  view.fresh_scan = false;
-  run.last = navigator.step({view.scan->time_s, view.pose, view.scan.get(), view.map});
+  const LaserScanPtr scan = tap.latest();
+  if (!view.fresh_pose || !scan) return true;
+  view.fresh_pose = false;
+  run.last = navigator.step({scan->time_s, view.pose, scan.get(), view.map});
   hub.setVelocity(run.last.command.linear_mps, run.last.command.angular_radps);
   if (terminal(run.last.state)) run.goal_end_s = sim_s;
   return true;
@@ -149,6 +157,7 @@ Result<NavigateResult> runNavigateOverPtys(const NavigateOptions& options) {
   sim::SimServerOptions server_options;
   server_options.time_scale = options.time_scale;
   server_options.seed = options.sim_seed;
+  server_options.noise = options.noise;
   server_options.drive = setup->lap;
   server_options.host_drives_after_drive = true;
   auto server = sim::SimDeviceServer::start(setup->world, server_options);

@@ -7,6 +7,9 @@ if(TARGET slamr)
   set_tests_properties(cli_map_real_slice PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME cli_bad_input
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:slamr> ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+  # slamr navigate (issue 17): a tag reached without contact; an unknown tag or world refused.
+  add_test(NAME cli_navigate
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/navigate.sh $<TARGET_FILE:slamr> ${CMAKE_CURRENT_BINARY_DIR}/navigate)
   # Full disk and read-only output folder (issue 7).
   add_test(NAME cli_write_faults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/write_faults.sh $<TARGET_FILE:slamr> ${CMAKE_CURRENT_BINARY_DIR}/write_faults)

@@ -10,6 +10,8 @@ if(TARGET slamr)
   # slamr navigate (issue 17): a tag reached without contact; an unknown tag or world refused.
   add_test(NAME cli_navigate
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/navigate.sh $<TARGET_FILE:slamr> ${CMAKE_CURRENT_BINARY_DIR}/navigate)
+  add_test(NAME cli_navigate_ptys
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/navigate_ptys.sh $<TARGET_FILE:slamr> ${CMAKE_CURRENT_BINARY_DIR}/navigate_ptys)
   # Full disk and read-only output folder (issue 7).
   add_test(NAME cli_write_faults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/write_faults.sh $<TARGET_FILE:slamr> ${CMAKE_CURRENT_BINARY_DIR}/write_faults)

@@ -1,5 +1,6 @@
 #include "core/nav/navigator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -131,7 +132,7 @@ NavOutput Navigator::stepPlanning(const NavInput& input) {
   if (m_state != NavState::Planning || !target) return hold();
   m_target = target->pose;
   m_target_has_heading = target->has_heading;
-  const auto plan = m_planner.plan(*m_cost_map, input.pose.x_m, input.pose.y_m, target->pose.x_m, target->pose.y_m);
+  const auto plan = planFor(input, target->pose);
   m_planned_s = input.time_s;
   if (plan) {
     m_last_plan_failure.reset();
@@ -140,6 +141,11 @@ NavOutput Navigator::stepPlanning(const NavInput& input) {
     return stepFollowing(input, false);
   }
   m_last_plan_failure = plan.error();
+  if (m_returning && plan.error() == PlanFailure::GoalInObstacle &&
+      distance(input.pose, target->pose.x_m, target->pose.y_m) <= m_options.follower.goal_tolerance_m) {
+    m_state = NavState::Reached;  // back at the start already, and no path could get closer
+    return hold();
+  }
   if (m_goal->kind == NavGoal::Kind::Explore && !m_returning) {
     m_failed_frontiers.push_back({target->pose.x_m, target->pose.y_m});  // try the next one at the next step
     m_target.reset();
@@ -151,6 +157,19 @@ NavOutput Navigator::stepPlanning(const NavInput& input) {
   if (blockedTooLong(input)) return giveUp(input, std::string(describe(plan.error())));
   startRecovery(input);
   return stepRecovering(input);
+}
+
+// Back to where exploring began: the robot stood there, yet the start may lie inside the inflation of an object
+// beside it (the inflation keeps a margin beyond the body). Then the path is planned the other way round, from the
+// start (which may escape the inflation as any start may) to the robot, and driven reversed; when the robot is in
+// the inflation too but within the goal tolerance of the start, stepPlanning counts it as back.
+std::expected<NavPath, PlanFailure> Navigator::planFor(const NavInput& input, const Pose2D& target) {
+  auto plan = m_planner.plan(*m_cost_map, input.pose.x_m, input.pose.y_m, target.x_m, target.y_m);
+  if (plan || plan.error() != PlanFailure::GoalInObstacle || !m_returning) return plan;
+  auto reversed = m_planner.plan(*m_cost_map, target.x_m, target.y_m, input.pose.x_m, input.pose.y_m);
+  if (!reversed) return plan;
+  std::reverse(reversed->points.begin(), reversed->points.end());
+  return reversed;
 }
 
 std::optional<Navigator::Target> Navigator::resolveTarget(const NavInput& input) {
@@ -209,6 +228,10 @@ NavOutput Navigator::stepFollowing(const NavInput& input, bool map_changed) {
   if (follow.status == FollowStatus::Done) {
     m_blocked_since_s.reset();
     if (explore && !m_returning) {
+      // Done with this frontier, whether or not it is explored: if standing at its goal has not revealed it, what
+      // lies beyond cannot be seen from the floor (the free band the laser leaves behind a wall), and choosing it
+      // again would send the robot back to the same spot for ever.
+      if (m_target) m_failed_frontiers.push_back({m_target->x_m, m_target->y_m});
       m_target.reset();
       m_state = NavState::Planning;
       return hold();
@@ -238,12 +261,20 @@ NavOutput Navigator::stepRecovering(const NavInput& input) {
     return giveUp(input, no_path ? std::string(describe(*m_last_plan_failure))
                                  : blockedFor(m_options.blocked_timeout_s));
   }
-  const VelocityCommand command = m_recovery.step(input.time_s, input.pose);
+  VelocityCommand command = m_recovery.step(input.time_s, input.pose);
+  if (command.linear_mps < 0.0 && !clearBehind(input.pose)) command = {};  // the phase times out instead
   if (m_recovery.finished()) {
     m_state = NavState::Planning;
     return stepPlanning(input);
   }
   return output(input, command);
+}
+
+// Backing off is blind (the URG covers ±120°): the map at least must show room for the body a little behind.
+bool Navigator::clearBehind(const Pose2D& pose) const {
+  constexpr double kLook_m = 0.1, kMargin_m = 0.03;
+  const double x = pose.x_m - kLook_m * std::cos(pose.heading_rad), y = pose.y_m - kLook_m * std::sin(pose.heading_rad);
+  return m_cost_map && m_cost_map->clearanceAt_m(x, y) >= m_options.cost_map.robot_radius_m + kMargin_m;
 }
 
 void Navigator::startRecovery(const NavInput& input) {

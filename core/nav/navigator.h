@@ -109,9 +109,11 @@ class Navigator {
   std::optional<Target> resolveTarget(const NavInput& input);
   std::optional<Target> nextFrontier(const NavInput& input);
   bool planTo(const NavInput& input, const Target& target);
+  std::expected<NavPath, PlanFailure> planFor(const NavInput& input, const Pose2D& target);
   bool pathBlocked() const;
   bool frontierExplored(const Pose2D& target) const;
   void startRecovery(const NavInput& input);
+  bool clearBehind(const Pose2D& pose) const;
   NavOutput fail(std::string reason);
   // Blocked too long: a frontier is given up (exploring goes on), any other goal fails with reason.
   NavOutput giveUp(const NavInput& input, std::string reason);

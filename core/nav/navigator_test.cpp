@@ -206,6 +206,33 @@ TEST(Navigator, ReplansWhenTheMapShowsANewWall) {
   EXPECT_GT(h.minGapToBoxes_m(), 0.0);
 }
 
+// Recovery backs off blind (the laser does not see behind): not into what the map shows there. Boxes on both
+// sides of the robot, a wall ahead only the laser sees: it stops, turns towards either box, and must not back into
+// the other one.
+TEST(Navigator, RecoveryDoesNotBackIntoWhatTheMapShowsBehind) {
+  Harness h({2.0, 3.0, 0.0});
+  h.addBox(1.0, 3.30, 3.0, 3.6, true, true);  // 0.04 m above the body
+  h.addBox(1.0, 2.4, 3.0, 2.70, true, true);  // 0.04 m below it
+  h.addBox(2.45, 0.0, 2.6, 8.0, false, true);  // ahead, not on the map
+  h.navigator().setGoal(NavGoal::point(5.0, 3.0));
+  h.run(60.0);
+  EXPECT_GT(h.minGapToBoxes_m(), 0.0);
+}
+
+// The laser's ray update leaves free cells just behind a wall it hit, beside the unknown beyond: a frontier whose
+// goal is on the floor inside. Once the robot has stood there it is done with: explore ends back at the start
+// instead of returning to the wall for ever.
+TEST(Navigator, ExploreGivesUpAFrontierBehindAWallOnceItsGoalIsReached) {
+  Harness h({1.0, 3.0, 0.0}, 6.0);
+  h.addBox(4.0, 0.0, 4.1, 6.0, true, true);
+  h.paintUnknown(4.3, 0.05, 5.95, 5.95);  // never seen: only the band x = 4.1 .. 4.3 behind the wall is free
+  h.navigator().setGoal(NavGoal::explore());
+  const NavOutput out = h.run(300.0);
+  ASSERT_EQ(out.state, NavState::Reached) << out.reason << " at t = " << h.time_s();
+  EXPECT_LT(std::hypot(h.pose().x_m - 1.0, h.pose().y_m - 3.0), 0.15);
+  EXPECT_GT(h.minGapToBoxes_m(), 0.0);
+}
+
 // Explore on a map that is only known where a 2 m, 360° range sensor has looked (ray-cast on the true grid each
 // second): frontier after frontier, then back to the start; nearly all the reachable floor ends up known.
 constexpr double kRange_m = 2.0;

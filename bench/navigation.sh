@@ -4,10 +4,11 @@
 # time, true path, least clearance, contacts, the shortest collision-free path, the goal error, explore coverage);
 # bench/navigation_table.py turns the runs into the markdown table of BENCHMARKS.md.
 #
-#   bash bench/navigation.sh [BUILD_DIR] [OUT_DIR] [JOBS] [SEEDS] [NOISE]
+#   bash bench/navigation.sh [BUILD_DIR] [OUT_DIR] [JOBS] [SEEDS] [NOISE] [GOALS]
 #     JOBS    runs at once (default 2; the machine's cores are shared, keep it at 2 or less)
 #     SEEDS   generated worlds `slamr world generate --seed N` for N in 1..SEEDS (default 10; 0 = shipped only)
 #     NOISE   the simulator's noise profile: ideal (default) or realistic
+#     GOALS   all (default), tags or explore
 # Runs already in OUT_DIR are kept, so an interrupted run resumes; delete OUT_DIR to start afresh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,6 +17,7 @@ out=${2:-bench/out/navigation}
 jobs=${3:-2}
 seeds=${4:-10}
 noise=${5:-ideal}
+goals=${6:-all}
 slamr="$build/app/slamr/slamr"
 [ -x "$slamr" ] || { echo "no $slamr: build first (ninja -C $build slamr)" >&2; exit 1; }
 [ "$jobs" -le 2 ] || { echo "JOBS must be 1 or 2 (shared cores)" >&2; exit 1; }
@@ -37,8 +39,10 @@ runs="$out/runs.list"
 : > "$runs"
 while read -r world file; do
   name=$(basename "$world" .world)
-  for id in $(awk '$1 == "tag" { print $2 }' "$file"); do echo "${name}__$id $world $id" >> "$runs"; done
-  echo "${name}__explore $world explore" >> "$runs"
+  if [ "$goals" != explore ]; then
+    for id in $(awk '$1 == "tag" { print $2 }' "$file"); do echo "${name}__$id $world $id" >> "$runs"; done
+  fi
+  [ "$goals" = tags ] || echo "${name}__explore $world explore" >> "$runs"
 done < "$worlds"
 
 run_one() {  # NAME WORLD GOAL

@@ -47,8 +47,15 @@ def median(values, fmt):
     return fmt % statistics.median(values) if values else "–"
 
 
+def reason_kind(reason):
+    """The reason without the tag's label or the object's place, so that alike failures count together."""
+    reason = re.sub(r" at \(.*?\)", "", reason)
+    return re.sub(r"^tag not on the map yet: .*", "tag not on the map yet", reason)
+
+
 def failures(runs):
-    c = Counter(r["reason"] if not r["reached"] else "off the pose (> 0.15 m or 10°)" for r in runs if not within(r))
+    c = Counter(reason_kind(r["reason"]) if not r["reached"] else "off the pose (> 0.15 m or 10°)"
+                for r in runs if not within(r))
     return "; ".join("%s: %d" % (k, v) for k, v in sorted(c.items())) or "none"
 
 

@@ -15,7 +15,8 @@ int runRecordCommand(const Args& args);   // record_command.cpp: record a live r
 int runClosureCommand(const Args& args);  // closure_command.cpp: the paper's cycle-closure test
 int runLiveCommand(const Args& args);     // live_command.cpp: the live path headless (simulator, drivers, worker)
 int runWorldCommand(const Args& args);    // world_command.cpp: generated worlds and drives
-int runNavigateCommand(const Args& args); // navigate_command.cpp: go to a tag, a point, or explore, scored on the truth
+int runNavigateCommand(
+    const Args& args);  // navigate_command.cpp: go to a tag, a point, or explore, scored on the truth
 
 // Entry point: dispatches on the first word.
 int runCli(int argc, char** argv);

@@ -84,7 +84,8 @@ Result<NavigateResult> run(const NavigateOptions& options) {
 }  // namespace
 
 int runNavigateCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--world", "--to", "--drive", "--sim-seed", "--noise", "--timeout", "--time-scale"}, {"-h", "--help", "-q", "--ptys"}};
+  ArgSpec spec{{"-o", "--world", "--to", "--drive", "--sim-seed", "--noise", "--timeout", "--time-scale"},
+               {"-h", "--help", "-q", "--ptys"}};
   addSlamOptionArgs(spec);
   auto args = parseArgs(words, spec);
   if (!args) return fail(args.error().message + " (see slamr navigate --help)");

@@ -39,7 +39,9 @@ std::string tagList(const sim::World& world) {
   return out.empty() ? "none" : out;
 }
 
-bool looksLikePath(const std::string& s) { return s.find('/') != std::string::npos || s.find('.') != std::string::npos; }
+bool looksLikePath(const std::string& s) {
+  return s.find('/') != std::string::npos || s.find('.') != std::string::npos;
+}
 
 }  // namespace
 
@@ -76,14 +78,12 @@ std::optional<std::string> lapDrive(const std::string& drive_arg, const std::str
 nav::NavGoal navGoal(const GoalSpec& goal, const Pose2D& world_from_map,
                      const std::optional<std::pair<double, double>>& landmark_xy_m) {
   switch (goal.kind) {
-    case GoalSpec::Kind::Tag:
-      return nav::NavGoal::tag(goal.label, landmark_xy_m);
+    case GoalSpec::Kind::Tag: return nav::NavGoal::tag(goal.label, landmark_xy_m);
     case GoalSpec::Kind::Point: {
       const Pose2D in_map = world_from_map.inverse() * Pose2D{goal.x_m, goal.y_m, 0.0};
       return nav::NavGoal::point(in_map.x_m, in_map.y_m);
     }
-    case GoalSpec::Kind::Explore:
-      break;
+    case GoalSpec::Kind::Explore: break;
   }
   return nav::NavGoal::explore();
 }

@@ -24,9 +24,7 @@ constexpr double kLapLimit_s = 1200.0;  // a drive script that has not ended by 
 class InProcessRobot {
  public:
   InProcessRobot(const sim::World& world, const NavigateOptions& options)
-      : m_start(world.start),
-        m_runner(world, runnerOptions(options)),
-        m_estimator(createSlamEstimator(options.slam)) {}
+      : m_start(world.start), m_runner(world, runnerOptions(options)), m_estimator(createSlamEstimator(options.slam)) {}
 
   // One scan period; true when a scan arrived. The monitor, when given, sees every true pose.
   bool advance(TruthMonitor* monitor) {
@@ -176,7 +174,9 @@ Result<void> writeNavigateOutputs(const std::string& dir, const NavigateResult& 
   if (auto w = exportTrajectory(r.ground_truth, (base / "ground_truth.txt").string(), sinks); !w) return w;
   if (auto w = exportMapPgmYaml(r.map, (base / "map.pgm").string(), sinks); !w) return w;
   if (auto w = writeWholeFile(sinks, (base / "result.txt").string(),
-                                  std::string(kResultHeader) + "\n" + resultLine(r.measures) + "\n"); !w) return w;
+                              std::string(kResultHeader) + "\n" + resultLine(r.measures) + "\n");
+      !w)
+    return w;
   return writeTagOutputs(dir, r.map, r.trajectory, tagTable(r.landmarks, r.names), title);
 }
 

@@ -26,7 +26,7 @@ struct NavigateOptions {
   std::string drive;  // the mapping lap: a drive, "none", or empty for the default (navigate_goal.h lapDrive)
   std::uint64_t sim_seed = 1;
   sim::NoiseProfile noise = sim::NoiseProfile::Ideal;  // the simulator's sensor and odometry noise
-  std::optional<double> timeout_s;  // simulated seconds for the goal; none: scaled to the world
+  std::optional<double> timeout_s;                     // simulated seconds for the goal; none: scaled to the world
   bool ptys = false;
   double time_scale = 1.0;  // ptys: the simulator's speed
   SlamOptions slam;

@@ -12,8 +12,8 @@ std::string resultLine(const NavigateMeasures& m) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
   out.precision(3);
-  out << "result " << (m.reached ? "reached" : "failed " + m.reason) << " time_s " << m.time_s << " path_m "
-      << m.path_m << " min_clearance_m " << m.min_clearance_m << " contacts " << m.contacts;
+  out << "result " << (m.reached ? "reached" : "failed " + m.reason) << " time_s " << m.time_s << " path_m " << m.path_m
+      << " min_clearance_m " << m.min_clearance_m << " contacts " << m.contacts;
   if (m.shortest_m) out << " shortest_m " << *m.shortest_m;
   if (m.coverage) out << " coverage " << *m.coverage;
   if (m.goal_error_m) out << " goal_error_m " << *m.goal_error_m;
@@ -46,7 +46,8 @@ void measureEnd(NavigateMeasures& m, const TruthMonitor& monitor, const GridSnap
   if (!target_world) return;
   m.goal_error_m = std::hypot(last->x_m - target_world->x_m, last->y_m - target_world->y_m);
   if (with_heading)
-    m.goal_error_deg = std::abs(normalizeAngle(last->heading_rad - target_world->heading_rad)) * 180.0 / std::numbers::pi;
+    m.goal_error_deg =
+        std::abs(normalizeAngle(last->heading_rad - target_world->heading_rad)) * 180.0 / std::numbers::pi;
 }
 
 double exploreCoverage(const GridSnapshot& true_grid, const Pose2D& world_start, const Pose2D& world_from_map,

@@ -14,11 +14,11 @@ namespace slamr::cli {
 
 struct NavigateMeasures {
   bool reached = false;
-  std::string reason;  // failed: the navigator's reason, or "timeout"
-  double time_s = 0.0;           // simulated seconds from the goal to the end
-  double path_m = 0.0;           // driven, true
-  double min_clearance_m = 0.0;  // from the robot's body to the nearest true surface
-  int contacts = 0;              // times the body touched a surface
+  std::string reason;                    // failed: the navigator's reason, or "timeout"
+  double time_s = 0.0;                   // simulated seconds from the goal to the end
+  double path_m = 0.0;                   // driven, true
+  double min_clearance_m = 0.0;          // from the robot's body to the nearest true surface
+  int contacts = 0;                      // times the body touched a surface
   std::optional<double> shortest_m;      // the shortest collision-free path from the true start to the true end
   std::optional<double> coverage;        // explore: the share of the reachable floor the map classifies
   std::optional<double> goal_error_m;    // the true end against the navigator's target (mapped into the world)

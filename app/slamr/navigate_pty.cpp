@@ -67,9 +67,8 @@ struct WorkerView {
 };
 
 void listen(SlamWorker* worker, QObject* context, WorkerView& view) {
-  QObject::connect(worker, &SlamWorker::poseUpdated, context, [&view](double, Pose2D pose) {
-    view.pose = pose, view.fresh_pose = true;
-  });
+  QObject::connect(worker, &SlamWorker::poseUpdated, context,
+                   [&view](double, Pose2D pose) { view.pose = pose, view.fresh_pose = true; });
   QObject::connect(worker, &SlamWorker::mapUpdated, context, [&view](GridSnapshotPtr m) { view.map = m; });
   QObject::connect(worker, &SlamWorker::landmarksUpdated, context, [&view](LandmarksPtr l) { view.landmarks = l; });
   QObject::connect(worker, &SlamWorker::trajectoryUpdated, context, [&view](TrajectoryPtr t) { view.trajectory = t; });
@@ -101,7 +100,8 @@ bool tick(PtyRun& run, const NavigateSetup& setup, sim::SimDeviceServer& server,
   if (!run.goal_start_s) {
     if (!run.lap_end_s && server.driveFinished()) run.lap_end_s = sim_s;
     if (!run.lap_end_s && sim_s > kLapLimit_s) return run.error = "the mapping lap did not end within 1200 s", false;
-    const bool ready = view.fresh_pose && view.map && run.lap_end_s && sim_s >= *run.lap_end_s + (setup.lap ? kSettle_s : 0.0);
+    const bool ready =
+        view.fresh_pose && view.map && run.lap_end_s && sim_s >= *run.lap_end_s + (setup.lap ? kSettle_s : 0.0);
     if (!ready) return true;
     const Pose2D world_from_map = worldFromMap(view, tap, server, setup.world.start);
     navigator.setGoal(navGoal(setup.goal, world_from_map, view.landmarkOf(setup.goal.tag_id)));

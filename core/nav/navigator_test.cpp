@@ -211,8 +211,8 @@ TEST(Navigator, ReplansWhenTheMapShowsANewWall) {
 // the other one.
 TEST(Navigator, RecoveryDoesNotBackIntoWhatTheMapShowsBehind) {
   Harness h({2.0, 3.0, 0.0});
-  h.addBox(1.0, 3.30, 3.0, 3.6, true, true);  // 0.04 m above the body
-  h.addBox(1.0, 2.4, 3.0, 2.70, true, true);  // 0.04 m below it
+  h.addBox(1.0, 3.30, 3.0, 3.6, true, true);   // 0.04 m above the body
+  h.addBox(1.0, 2.4, 3.0, 2.70, true, true);   // 0.04 m below it
   h.addBox(2.45, 0.0, 2.6, 8.0, false, true);  // ahead, not on the map
   h.navigator().setGoal(NavGoal::point(5.0, 3.0));
   h.run(60.0);

@@ -15,7 +15,8 @@ std::optional<double> shortestPathLength_m(const GridSnapshot& true_grid, double
   auto map = CostMap::build(true_grid, costs);
   if (!map) return std::nullopt;
   // Length only: no penalty near walls, no weight, no coarse heuristic (which may overestimate), no escape.
-  GlobalPlanner planner({.cost_weight = 0.0, .escape_radius_m = 0.0, .coarse_heuristic = false, .heuristic_weight = 1.0});
+  GlobalPlanner planner(
+      {.cost_weight = 0.0, .escape_radius_m = 0.0, .coarse_heuristic = false, .heuristic_weight = 1.0});
   auto path = planner.plan(*map, start_x_m, start_y_m, goal_x_m, goal_y_m);
   if (!path) return std::nullopt;
   return path->length_m();

@@ -280,7 +280,7 @@ void SimDeviceServer::Impl::dispatch(const SimOutput& output) {
   if (const auto* scan = std::get_if<SimScanOutput>(&output)) {
     sendStreamed(SimDevice::Laser, m_urg.onScan(scan->raw));
   } else if (const auto* odometry = std::get_if<SimOdometryOutput>(&output)) {
-    m_truth.push_back({odometry->time_s, odometry->true_pose});
+    m_truth.push_back({odometry->time_s, odometry->true_pose, odometry->stalled});
     m_truth_log.append(odometry->time_s, odometry->true_pose);
     sendStreamed(SimDevice::Base, asText(m_pioneer.onSipCycle(*odometry)));
   } else if (const auto* tag = std::get_if<SimTagOutput>(&output)) {

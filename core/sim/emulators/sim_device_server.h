@@ -74,6 +74,7 @@ struct SentFrame {
 struct GroundTruthSample {
   double time_s = 0.0;
   Pose2D pose;
+  bool stalled = false;  // the robot pushed against a surface in this cycle (a contact)
 };
 
 class SimDeviceServer {

@@ -463,10 +463,6 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>time: device clock, offset %1 s · arrival jitter %2 ms rms, %3 ms max</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>not connected</source>
         <translation type="unfinished"></translation>
     </message>
@@ -516,6 +512,14 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>connected, idle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time: device clock · arrival jitter %1 ms rms, %2 ms max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>host clock minus device clock: %1 s (the device counts from its power-up)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -464,10 +464,6 @@ Recover the session from %2?</source>
         <translation>hora: llegada al ordenador</translation>
     </message>
     <message>
-        <source>time: device clock, offset %1 s · arrival jitter %2 ms rms, %3 ms max</source>
-        <translation>hora: reloj del dispositivo, desfase %1 s · variación de llegada %2 ms rms, %3 ms máx.</translation>
-    </message>
-    <message>
         <source>not connected</source>
         <translation>no conectado</translation>
     </message>
@@ -518,6 +514,14 @@ Recover the session from %2?</source>
     <message>
         <source>connected, idle</source>
         <translation>conectado, en reposo</translation>
+    </message>
+    <message>
+        <source>time: device clock · arrival jitter %1 ms rms, %2 ms max</source>
+        <translation>hora: reloj del dispositivo · variación de llegada %1 ms rms, %2 ms máx.</translation>
+    </message>
+    <message>
+        <source>host clock minus device clock: %1 s (the device counts from its power-up)</source>
+        <translation>reloj del equipo menos reloj del dispositivo: %1 s (el dispositivo cuenta desde su encendido)</translation>
     </message>
 </context>
 <context>

@@ -44,6 +44,7 @@ DevicePanel::DevicePanel(const QString& device_name, const QList<int>& baud_rate
   m_health->setWordWrap(true);
   m_health->hide();
   m_counters = new QLabel;
+  m_counters->setObjectName(QStringLiteral("linkCounters"));
   m_counters->setWordWrap(true);
 
   auto* form = new QFormLayout(this);
@@ -119,6 +120,7 @@ void DevicePanel::updateLabels() {
                           .arg(m_status.dropped_bytes)
                           .arg(m_status.reconnects) +
                       QLatin1Char('\n') + clockText());
+  m_counters->setToolTip(clockToolTip());
 }
 
 LinkIndicator DevicePanel::indicator() const { return linkIndicator(m_status); }
@@ -167,13 +169,20 @@ QString DevicePanel::healthText() const {
   return lines.join(QStringLiteral("<br>"));
 }
 
-// Whether measurements carry the device's own time, and how much arrival jitter that took out.
+// Whether measurements carry the device's own time, and how much arrival jitter that took out. The offset itself
+// (host epoch minus a counter that starts at the device's power-up: about 1.8e9 s) means nothing at a glance, so
+// it is only in the tooltip.
 QString DevicePanel::clockText() const {
   if (!m_status.has_device_clock) return tr("time: host arrival");
-  return tr("time: device clock, offset %1 s · arrival jitter %2 ms rms, %3 ms max")
-      .arg(m_status.clock_offset_s, 0, 'f', 3)
+  return tr("time: device clock · arrival jitter %1 ms rms, %2 ms max")
       .arg(m_status.jitter_rms_ms, 0, 'f', 1)
       .arg(m_status.jitter_max_ms, 0, 'f', 1);
+}
+
+QString DevicePanel::clockToolTip() const {
+  if (!m_status.has_device_clock) return {};
+  return tr("host clock minus device clock: %1 s (the device counts from its power-up)")
+      .arg(m_status.clock_offset_s, 0, 'f', 3);
 }
 
 }  // namespace slamr

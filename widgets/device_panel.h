@@ -45,6 +45,7 @@ class DevicePanel : public QGroupBox {
   void onButton();
   void updateLabels();
   QString clockText() const;
+  QString clockToolTip() const;
   QString healthText() const;
   static QString indicatorColour(LinkIndicator indicator);
 

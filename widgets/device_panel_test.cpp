@@ -138,6 +138,26 @@ class DevicePanelTest : public QObject {
     QVERIFY(health->text().contains(QStringLiteral("both wheels stalled")));
   }
 
+  // The clock line says whether the device's own time is used and how much jitter it removed; the offset (host
+  // epoch minus a power-up counter) is only in the tooltip, not an epoch-sized number in the panel.
+  void clockLineShowsJitterAndKeepsTheOffsetInTheToolTip() {
+    DevicePanel panel("Laser", {115200}, 115200);
+    auto* counters = panel.findChild<QLabel*>(QStringLiteral("linkCounters"));
+    QVERIFY(counters);
+    DeviceStatus status;
+    status.state = DeviceState::Connected;
+    status.has_device_clock = true;
+    status.clock_offset_s = 1797826796.367;
+    status.jitter_rms_ms = 1.25;
+    status.jitter_max_ms = 4.0;
+    panel.setStatus(status);
+    QVERIFY(counters->text().contains(QStringLiteral("time: device clock")));
+    QVERIFY(counters->text().contains(QStringLiteral("arrival jitter 1.2 ms rms, 4.0 ms max")) ||
+            counters->text().contains(QStringLiteral("arrival jitter 1.3 ms rms, 4.0 ms max")));
+    QVERIFY(!counters->text().contains(QStringLiteral("1797826796")));
+    QVERIFY(counters->toolTip().contains(QStringLiteral("1797826796.367 s")));
+  }
+
   void setBaudRateTakesOnlyAnOfferedRate() {
     DevicePanel panel("Base", {9600, 19200, 38400}, 9600);
     panel.setBaudRate(38400);

@@ -1,4 +1,4 @@
-// Navigation end to end in the workstation (no window): `slamr sim` on square_8_objects at 4x speed, the real
+// Navigation end to end in the workstation (no window): `slamr sim` on square_8_objects at 2x speed, the real
 // drivers and SLAM worker, the mapping lap of the world's drive script reading the tags, then "Go to 3" as the
 // tag table's menu sends it. The robot must arrive: the navigator says so, and the simulator's ground truth puts
 // it about 0.4 m off the true object's surface, facing it.
@@ -65,7 +65,9 @@ class NavigationSimTest : public QObject {
     SimulationRequest request;
     request.world = QStringLiteral("square_8_objects");
     request.drive = QStringLiteral("square_8_objects");
-    request.speed = 4.0;
+    // 2x, not faster: the navigator's loop runs on wall time, so at 4x a CI machine's load (the suite at -j2)
+    // left it a step behind the robot often enough to stop it "blocked" by its own laser once in a full run.
+    request.speed = 2.0;
     app.startSimulation(request);
     QTRY_VERIFY_WITH_TIMEOUT(app.devices()->status(DeviceRole::Base).state == DeviceState::Connected, 20000);
     // The lap reads the seven reachable tags, then the script brings the robot to rest at the start: the base is

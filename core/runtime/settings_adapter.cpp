@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/types/slam_option_leaves.h"
+
 namespace slamr {
 namespace {
 
@@ -148,28 +150,6 @@ constexpr std::array kFields{
     SlamOptionField{"slam/rfid_max_object_radius_m", SLAMR_SLAM_OPTION(tags.rfid_max_object_radius_m), 0.01, 10,
                     QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Landmarks (RFID)")},
 };
-
-// Counts an aggregate's fields: the most initialisers `T{...}` accepts.
-struct AnyValue {
-  template <typename T>
-  constexpr operator T() const;  // never defined: only used in unevaluated checks
-};
-template <typename T, typename... Values>
-constexpr std::size_t fieldCount() {
-  if constexpr (requires { T{Values{}..., AnyValue{}}; }) {
-    return fieldCount<T, Values..., AnyValue>();
-  } else {
-    return sizeof...(Values);
-  }
-}
-
-// The leaves of the nested options: each part's fields, less the parts it nests.
-constexpr std::size_t slamOptionLeafCount() {
-  static_assert(fieldCount<SlamOptions>() == 3, "SlamOptions has a new part: count its leaves here");
-  return fieldCount<MapOptions>() + fieldCount<MatcherOptions>() + fieldCount<FrontEndOptions>() - 2 +
-         fieldCount<LoopSearchOptions>() + fieldCount<PruningOptions>() + fieldCount<BackEndOptions>() - 2 +
-         fieldCount<TagOptions>();
-}
 
 // Every option is in the table above, plus the seed. A new field stops the build here until it is added.
 static_assert(slamOptionLeafCount() == kFields.size() + 1,

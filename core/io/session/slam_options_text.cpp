@@ -7,6 +7,7 @@
 #include <optional>
 #include <variant>
 
+#include "core/types/slam_option_leaves.h"
 #include "core/types/slam_option_member.h"
 
 namespace slamr {
@@ -48,6 +49,7 @@ constexpr auto kFields = std::to_array<Field>({
     SLAMR_FIELD(front_end.matcher, search_from_last_motion),
     SLAMR_FIELD(front_end, max_match_correction_m),
     SLAMR_FIELD(front_end, max_match_correction_rad),
+    SLAMR_FIELD(front_end, max_match_distance),
     SLAMR_FIELD(front_end, match_weak_ratio),
     SLAMR_FIELD(front_end, match_weak_max_range_m),
     SLAMR_FIELD(front_end, long_range_match_weak_ratio),
@@ -73,6 +75,7 @@ constexpr auto kFields = std::to_array<Field>({
     SLAMR_FIELD(back_end.loop_search, loop_sigma_xy_m),
     SLAMR_FIELD(back_end.loop_search, loop_sigma_heading_rad),
     SLAMR_FIELD(back_end, robust_kernel_width),
+    SLAMR_FIELD(back_end, robust_sequential_edges),
     SLAMR_FIELD(back_end, optimize_iterations),
     SLAMR_FIELD(back_end, optimize_min_correction_m),
     SLAMR_FIELD(back_end, optimize_min_correction_rad),
@@ -95,6 +98,8 @@ constexpr auto kFields = std::to_array<Field>({
     SLAMR_FIELD(tags, rfid_max_object_radius_m),
 });
 #undef SLAMR_FIELD
+// A session must rebuild with exactly the options it was mapped with: every leaf is written.
+static_assert(kFields.size() == slamOptionLeafCount(), "SlamOptions changed: add the new field to kFields");
 
 template <typename T>
 std::string toText(T value) {

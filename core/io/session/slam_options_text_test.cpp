@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "core/io/test_files.h"
+#include "core/types/slam_option_leaves.h"
 
 namespace slamr {
 namespace {
@@ -15,6 +19,8 @@ SlamOptions changedOptions() {
   o.tags.use_tags = false;
   o.front_end.matcher.seed = 18446744073709551615ull;
   o.tags.rfid_mount_heading_rad = -1.2345678901234567;
+  o.front_end.max_match_distance = 1234.5;  // once missing from the text: a reopened session lost them
+  o.back_end.robust_sequential_edges = true;
   return o;
 }
 
@@ -25,6 +31,8 @@ void expectSame(const SlamOptions& a, const SlamOptions& b) {
   EXPECT_EQ(a.front_end.matcher.seed, b.front_end.matcher.seed);
   EXPECT_EQ(a.front_end.matcher.refine_first, b.front_end.matcher.refine_first);
   EXPECT_EQ(a.tags.rfid_mount_heading_rad, b.tags.rfid_mount_heading_rad);
+  EXPECT_EQ(a.front_end.max_match_distance, b.front_end.max_match_distance);
+  EXPECT_EQ(a.back_end.robust_sequential_edges, b.back_end.robust_sequential_edges);
 }
 
 TEST(SlamOptionsText, KeyValueRoundTripIsExact) {
@@ -47,9 +55,14 @@ TEST(SlamOptionsText, TextRoundTripIsExact) {
 }
 
 TEST(SlamOptionsText, EveryMemberHasAKey) {
-  // 68 members in slam_options.h today: a new member needs its line in kFields (and this count bumped).
+  // Every leaf of the nested options, each under its own key (kFields also asserts the count at compile time).
   const auto pairs = slamOptionsToKeyValues(SlamOptions{});
-  EXPECT_EQ(pairs.size(), 68u);
+  EXPECT_EQ(pairs.size(), slamOptionLeafCount());
+  std::set<std::string> keys;
+  for (const auto& [key, value] : pairs) keys.insert(key);
+  EXPECT_EQ(keys.size(), pairs.size());
+  EXPECT_TRUE(keys.contains("max_match_distance"));
+  EXPECT_TRUE(keys.contains("robust_sequential_edges"));
 }
 
 // Text written when SlamOptions was one flat struct (the same "# slamr options v1" keys) fills the nested parts.

@@ -15,6 +15,7 @@ add_library(slamr_cli STATIC
   closure_command.cpp
   live_parts.cpp
   live_job.cpp
+  run_outputs.cpp
   live_command.cpp
   world_command.cpp
   navigate_goal.cpp

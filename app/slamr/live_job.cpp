@@ -11,6 +11,7 @@
 
 #include "app/slamr/closure_input.h"
 #include "app/slamr/live_parts.h"
+#include "app/slamr/run_outputs.h"
 #include "core/devices/device_hub.h"
 #include "core/io/carmen_writer.h"
 #include "core/io/map_export.h"
@@ -120,14 +121,9 @@ Result<LiveResult> runLive(const LiveOptions& options, const LiveProgress& progr
 }
 
 Result<void> writeLiveOutputs(const std::string& dir, const LiveResult& r, const SlamOptions& options) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return makeError("cannot create " + dir + ": " + ec.message());
-  const std::filesystem::path base(dir);
   const FileSinkFactory sinks = diskSinkFactory();
-  if (auto w = exportTrajectory(r.trajectory, (base / "trajectory.txt").string(), sinks); !w) return w;
-  if (auto w = exportTrajectory(r.ground_truth, (base / "ground_truth.txt").string(), sinks); !w) return w;
-  if (auto w = exportMapPgmYaml(r.map, (base / "map.pgm").string(), sinks); !w) return w;
+  if (auto w = writeRunOutputs(dir, r.trajectory, r.ground_truth, r.map, sinks); !w) return w;
+  const std::filesystem::path base(dir);
   if (auto w = exportMapPng(r.map, (base / "map.png").string(), sinks); !w) return w;
   {
     auto sink = sinks((base / "recording.clf").string());
@@ -137,7 +133,8 @@ Result<void> writeLiveOutputs(const std::string& dir, const LiveResult& r, const
     if (auto w = writeCarmenLog(**sink, r.paired, {}, carmen); !w) return w;
   }
   const std::string session_path = (base / "session.slamr").string();
-  std::filesystem::remove(session_path, ec);
+  std::error_code ec;
+  std::filesystem::remove(session_path, ec);  // a fresh session; a missing file is no error
   auto session = SessionWriter::create(session_path);
   if (!session) return std::unexpected(session.error());
   for (const Measurement& m : r.recorded)

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/slamr/navigate_goal.h"
+#include "app/slamr/run_outputs.h"
 #include "core/io/map_export.h"
 #include "core/nav/navigator.h"
 #include "core/sim/drive_follower.h"
@@ -165,14 +166,9 @@ Result<NavigateResult> runNavigate(const NavigateOptions& options) {
 }
 
 Result<void> writeNavigateOutputs(const std::string& dir, const NavigateResult& r, const std::string& title) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return makeError("cannot create " + dir + ": " + ec.message());
-  const std::filesystem::path base(dir);
   const FileSinkFactory sinks = diskSinkFactory();
-  if (auto w = exportTrajectory(r.trajectory, (base / "trajectory.txt").string(), sinks); !w) return w;
-  if (auto w = exportTrajectory(r.ground_truth, (base / "ground_truth.txt").string(), sinks); !w) return w;
-  if (auto w = exportMapPgmYaml(r.map, (base / "map.pgm").string(), sinks); !w) return w;
+  if (auto w = writeRunOutputs(dir, r.trajectory, r.ground_truth, r.map, sinks); !w) return w;
+  const std::filesystem::path base(dir);
   if (auto w = writeWholeFile(sinks, (base / "result.txt").string(),
                               std::string(kResultHeader) + "\n" + resultLine(r.measures) + "\n");
       !w)

@@ -32,6 +32,7 @@ slamr_add_gtest(slam_test
     branch_and_bound_matcher_test.cpp
     estimator_runner_test.cpp
     measurement_merge_test.cpp
+    measurement_pairing_test.cpp
     odometry_track_test.cpp
     history_pruning_test.cpp
     input_guard_test.cpp

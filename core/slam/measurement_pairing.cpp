@@ -35,7 +35,7 @@ void MeasurementPairing::addOdometry(const OdometryReading& reading) {
   const double key = keyOf(reading.time_s);
   if (!m_odometry.add(key, reading)) {
     ++m_stats.odometry_out_of_order;
-    return m_sink(reading);
+    return handOnOdometry(reading, key);
   }
   m_merge.noteKey(key);
   m_pending_odometry.emplace_back(key, reading);
@@ -55,8 +55,17 @@ void MeasurementPairing::releaseOdometry(bool end_of_data, const KeyedMeasuremen
     }
     const OdometryReading reading = m_pending_odometry.front().second;
     m_pending_odometry.pop_front();
-    m_sink(reading);
+    handOnOdometry(reading, key);
   }
+}
+
+void MeasurementPairing::handOnOdometry(const OdometryReading& reading, double key) {
+  if (key < m_last_key) {
+    ++m_stats.odometry_late;
+    return;
+  }
+  m_last_key = key;
+  m_sink(reading);
 }
 
 // A scan without odometry waits for the reading after it, or for the first reading at all (the base may start
@@ -97,6 +106,7 @@ void MeasurementPairing::handOn(Measurement measurement, double key) {
   } else {
     ++m_stats.tag_reads;
   }
+  m_last_key = std::max(m_last_key, key);
   m_sink(measurement);
 }
 

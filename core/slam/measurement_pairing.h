@@ -28,6 +28,7 @@ struct MeasurementPairingStats {
   std::uint64_t scans_without_odometry = 0;  // no reading close enough, though a base is sending
   std::uint64_t late = 0;                    // arrived after later data of another stream had gone out
   std::uint64_t odometry_out_of_order = 0;   // readings older than the previous one, left out of the pairing
+  std::uint64_t odometry_late = 0;           // paired, but older than what had gone on already: not handed on
 };
 
 class MeasurementPairing {
@@ -49,6 +50,10 @@ class MeasurementPairing {
   void releaseOdometry(bool end_of_data, const KeyedMeasurement* next);
   bool scanMayGo(const KeyedMeasurement& item) const;
   void handOn(Measurement measurement, double key);
+  // Odometry goes on only while it keeps the output in time order: a reading that comes after later data went on
+  // (a base that started streaming after the laser, or a loaded machine) still pairs the scans it brackets, but a
+  // log written from the output must not step back in time.
+  void handOnOdometry(const OdometryReading& reading, double key);
 
   Sink m_sink;
   MeasurementPairingOptions m_options;
@@ -56,6 +61,7 @@ class MeasurementPairing {
   OdometryTrack m_odometry;
   std::deque<std::pair<double, OdometryReading>> m_pending_odometry;  // paired already, handed on in order
   MeasurementPairingStats m_stats;
+  double m_last_key = -1e300;  // of the newest measurement handed on
 };
 
 }  // namespace slamr

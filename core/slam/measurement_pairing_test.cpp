@@ -7,14 +7,14 @@
 namespace slamr {
 namespace {
 
-LaserScan scanAt(double t) {
+LaserScan unpairedScanAt(double t) {
   LaserScan s;
   s.time_s = t;
   s.has_odometry = false;
   return s;
 }
 
-OdometryReading odometryAt(double t) {
+OdometryReading readingAt(double t) {
   OdometryReading r;
   r.time_s = t;
   r.pose = {t, 0.0, 0.0};
@@ -31,10 +31,10 @@ TEST(MeasurementPairing, OdometryOlderThanWhatWentOnIsNotHandedOnOutOfOrder) {
     times.push_back(measurementTime_s(m));
     if (const auto* scan = std::get_if<LaserScan>(&m)) paired.push_back(scan->has_odometry);
   });
-  for (int k = 0; k <= 10; ++k) pairing.push(scanAt(0.1 * k));  // the laser alone for a second
+  for (int k = 0; k <= 10; ++k) pairing.push(unpairedScanAt(0.1 * k));  // the laser alone for a second
   for (int k = 0; k <= 30; ++k) {
-    pairing.push(odometryAt(0.05 + 0.1 * k));  // the base, from 0.05 s on
-    if (k >= 11) pairing.push(scanAt(0.1 * k));
+    pairing.push(readingAt(0.05 + 0.1 * k));  // the base, from 0.05 s on
+    if (k >= 11) pairing.push(unpairedScanAt(0.1 * k));
   }
   pairing.finish();
   ASSERT_FALSE(times.empty());

@@ -40,6 +40,10 @@ Workstation::~Workstation() {
   delete m_navigation;
   delete m_replay;
   delete m_devices;
+  // The worker stops before anything that takes its signals goes: deleting a receiver on this thread while the
+  // worker thread emits to it races on the connection (ThreadSanitizer saw it for the tag table and the session).
+  // Only the session's rebuild still feeds it, and that stops waiting for room once cancelled.
+  m_host->stop();
   delete m_session;
   delete m_evaluate;
   delete m_export;

@@ -41,5 +41,7 @@ foreach(dir ${SLAMR_TOP_DIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+include(SlamrUnityBuild)
+slamr_unity_alone()
 # Install rules, desktop integration and the Debian package (after the programs they install).
 add_subdirectory(packaging)

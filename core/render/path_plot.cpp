@@ -224,11 +224,4 @@ Result<std::string> plotPathsPng(const std::vector<Pose2D>& solid, const std::ve
                   [&](QPainter& p) { paintPlot(p, solid, dotted, options, layout); });
 }
 
-Result<void> exportPathPlot(const std::vector<Pose2D>& solid, const std::vector<Pose2D>& dotted,
-                            const PathPlotOptions& options, const std::string& png_path, const FileSinkFactory& sinks) {
-  auto png = plotPathsPng(solid, dotted, options);
-  if (!png) return std::unexpected(png.error());
-  return writeWholeFile(sinks, png_path, *png);
-}
-
 }  // namespace slamr::render

@@ -35,7 +35,5 @@ PathPlotLayout planPathPlot(const std::vector<Pose2D>& solid, const std::vector<
 // PNG bytes of the two paths (either may be empty); start points marked with a circle.
 Result<std::string> plotPathsPng(const std::vector<Pose2D>& solid, const std::vector<Pose2D>& dotted,
                                  const PathPlotOptions& options);
-Result<void> exportPathPlot(const std::vector<Pose2D>& solid, const std::vector<Pose2D>& dotted,
-                            const PathPlotOptions& options, const std::string& png_path, const FileSinkFactory& sinks);
 
 }  // namespace slamr::render

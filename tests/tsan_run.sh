@@ -11,8 +11,7 @@ build=$root/build-tsan
 logs=$build/tsan-logs
 
 # Test binary and the QtTest functions / gtest filter to run (empty: all of them).
-# devices_sim_test runs whole: about 10 minutes under TSan for its recordings at their former 2x clock
-# (docs/hardening.md; they now run at 5x).
+# devices_sim_test runs whole, in two processes (below): 307 s under TSan in one, its recordings at 5x.
 tests=(
   "tsan_qt_shim_test|"
   "session_test|"
@@ -41,29 +40,54 @@ if [[ ${1:-} != --no-build ]]; then
 fi
 
 mkdir -p "$logs"
-rm -f "$logs"/*.tsan.* "$logs"/*.out
+rm -f "$logs"/*.tsan.* "$logs"/*.out "$logs"/*.row
 export QT_QPA_PLATFORM=offscreen
 # die_after_fork=0: QProcess forks and execs from a multi-threaded process (the child only execs).
 # exitcode=0: a report must not change a test's own result (reports are counted from the logs).
 base_options="halt_on_error=0 exitcode=0 die_after_fork=0 second_deadlock_stack=1"
 [[ -f $root/tests/tsan.supp ]] && base_options+=" suppressions=$root/tests/tsan.supp"
 
+# One binary, or some of its cases, under TSan: prints its row; fails if the test failed or anything was reported.
+run_one() {
+  local label=$1 name=$2
+  shift 2
+  local bin=$build/${binary_dir[$name]}/$name start rc seconds reports result=pass
+  start=$(date +%s)
+  TSAN_OPTIONS="$base_options log_path=$logs/$label.tsan" QTEST_FUNCTION_TIMEOUT=1800000 \
+    "$bin" "$@" >"$logs/$label.out" 2>&1
+  rc=$?
+  seconds=$(($(date +%s) - start))
+  reports=$(cat "$logs/$label".tsan.* 2>/dev/null | grep -c '^WARNING: ThreadSanitizer' || true)
+  ((rc != 0)) && result="rc=$rc"
+  printf '%-40s %-6s %-8s %s\n' "$label" "$result" "$reports" "$seconds"
+  ((rc == 0 && reports == 0))
+}
+
+# Every function:tag of a QtTest binary but one (its own list, so a new case is never left out).
+cases_but() {
+  "$build/${binary_dir[$1]}/$1" -datatags | awk -v skip="$2" '{c = NF == 3 ? $2 ":" $3 : $2; if (c != skip) print c}'
+}
+
+# The longest case (a 400 s office lap at 5x, half of the whole run) goes beside the others instead of after
+# them: the machine has two cores and the rest is one process at a time.
+beside_name=devices_sim_test
+beside_case=recordThenMapMatchesGroundTruth:office_loop
+run_one "$beside_name.office_loop" "$beside_name" "$beside_case" >"$logs/beside.row" &
+beside_pid=$!
+
 status=0
-printf '%-26s %-6s %-8s %s\n' test result reports seconds
+printf '%-40s %-6s %-8s %s\n' test result reports seconds
 for entry in "${tests[@]}"; do
   name=${entry%%|*}
   args=${entry#*|}
-  bin=$build/${binary_dir[$name]}/$name
-  start=$(date +%s)
-  # shellcheck disable=SC2086  # the function names are separate arguments
-  TSAN_OPTIONS="$base_options log_path=$logs/$name.tsan" QTEST_FUNCTION_TIMEOUT=1800000 \
-    "$bin" $args >"$logs/$name.out" 2>&1
-  rc=$?
-  seconds=$(($(date +%s) - start))
-  reports=$(cat "$logs/$name".tsan.* 2>/dev/null | grep -c '^WARNING: ThreadSanitizer' || true)
-  result=pass
-  ((rc != 0)) && result="rc=$rc"
-  ((rc != 0 || reports != 0)) && status=1
-  printf '%-26s %-6s %-8s %s\n' "$name" "$result" "$reports" "$seconds"
+  if [[ $name == "$beside_name" ]]; then
+    mapfile -t cases < <(cases_but "$name" "$beside_case")
+    run_one "$name" "$name" "${cases[@]}" || status=1
+  else
+    # shellcheck disable=SC2086  # the function names are separate arguments
+    run_one "$name" "$name" $args || status=1
+  fi
 done
+wait "$beside_pid" || status=1
+cat "$logs/beside.row"
 exit $status

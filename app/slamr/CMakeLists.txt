@@ -20,6 +20,7 @@ add_library(slamr_cli STATIC
   world_command.cpp
   navigate_goal.cpp
   navigate_measure.cpp
+  navigate_trace.cpp
   navigate_job.cpp
   navigate_pty.cpp
   navigate_command.cpp

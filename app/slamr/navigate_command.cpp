@@ -35,6 +35,8 @@ const char* kNavigateUsage =
     "  --timeout S\tsimulated seconds the goal may take (default scaled to the world) before 'failed timeout'\n"
     "  --ptys\tthrough the simulator's pseudo-terminals, the real drivers and the SLAM worker (real time)\n"
     "  --time-scale K\twith --ptys: the simulator's speed (default 1)\n"
+    "  --trace\tin-process: also DIR/trace.txt, a line per navigator step (true and estimated pose, state,\n"
+    "\tcommand, the base's real speed, true clearance, the scan's nearest hit ahead)\n"
     "  -q\tno summary on stderr\n";
 
 int fail(const std::string& reason) {
@@ -66,6 +68,7 @@ Result<NavigateOptions> optionsFrom(const ArgList& args) {
     options.timeout_s = *timeout;
   }
   options.ptys = args.has("--ptys");
+  options.trace = args.has("--trace");
   auto scale = args.number("--time-scale", 1.0, 0.01, 100.0);
   if (!scale) return std::unexpected(scale.error());
   options.time_scale = *scale;
@@ -85,7 +88,7 @@ Result<NavigateResult> run(const NavigateOptions& options) {
 
 int runNavigateCommand(const Args& words) {
   ArgSpec spec{{"-o", "--world", "--to", "--drive", "--sim-seed", "--noise", "--timeout", "--time-scale"},
-               {"-h", "--help", "-q", "--ptys"}};
+               {"-h", "--help", "-q", "--ptys", "--trace"}};
   addSlamOptionArgs(spec);
   auto args = parseArgs(words, spec);
   if (!args) return fail(args.error().message + " (see slamr navigate --help)");

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/slamr/navigate_goal.h"
+#include "app/slamr/navigate_trace.h"
 #include "app/slamr/run_outputs.h"
 #include "core/io/map_export.h"
 #include "core/nav/navigator.h"
@@ -107,8 +108,18 @@ Result<double> runLap(InProcessRobot& robot, const sim::DriveScript& drive) {
 
 bool terminal(nav::NavState s) { return s == nav::NavState::Reached || s == nav::NavState::Failed; }
 
+void traceStep(NavTrace& trace, InProcessRobot& robot, const nav::NavOutput& out, double radius_m) {
+  const sim::DiffDriveRobot& base = robot.runner().robot();
+  const Pose2D truth = base.truePose();
+  const double clearance_m = robot.runner().geometry().clearance_m({truth.x_m, truth.y_m}) - radius_m;
+  trace.add({robot.runner().time_s(), truth, robot.estimator().pose(), out, base.linear_mps(), base.angular_radps(),
+             clearance_m},
+            &robot.scan());
+}
+
 // Drives the goal to its end (reached, failed, or the timeout) and scores it.
-NavigateMeasures runGoal(InProcessRobot& robot, const NavigateSetup& setup, nav::Navigator& navigator) {
+NavigateMeasures runGoal(InProcessRobot& robot, const NavigateSetup& setup, nav::Navigator& navigator,
+                         NavTrace* trace) {
   sim::SimWorldRunner& runner = robot.runner();
   const double radius_m = runner.options().robot.body_radius_m;
   TruthMonitor monitor(runner.geometry(), radius_m);
@@ -120,6 +131,7 @@ NavigateMeasures runGoal(InProcessRobot& robot, const NavigateSetup& setup, nav:
     if (!robot.advance(&monitor)) continue;
     out = navigator.step({runner.time_s(), robot.estimator().pose(), &robot.scan(), robot.grid()});
     runner.setVelocityCommand(out.command.linear_mps, out.command.angular_radps);
+    if (trace) traceStep(*trace, robot, out, radius_m);
     if (terminal(out.state) && !runner.robot().moving()) break;
   }
   runner.setVelocityCommand(0.0, 0.0);
@@ -156,7 +168,9 @@ Result<NavigateResult> runNavigate(const NavigateOptions& options) {
     result.lap_s = *lap_s;
   }
   nav::Navigator navigator;
-  result.measures = runGoal(robot, *setup, navigator);
+  NavTrace trace;
+  result.measures = runGoal(robot, *setup, navigator, options.trace ? &trace : nullptr);
+  if (options.trace) result.trace = trace.text();
   result.trajectory = robot.trajectory();
   result.ground_truth = robot.truthAt(result.trajectory);
   result.map = robot.estimator().mapSnapshot();
@@ -173,6 +187,8 @@ Result<void> writeNavigateOutputs(const std::string& dir, const NavigateResult& 
                               std::string(kResultHeader) + "\n" + resultLine(r.measures) + "\n");
       !w)
     return w;
+  if (!r.trace.empty())
+    if (auto w = writeWholeFile(sinks, (base / "trace.txt").string(), r.trace); !w) return w;
   return writeTagOutputs(dir, r.map, r.trajectory, tagTable(r.landmarks, r.names), title);
 }
 

@@ -29,6 +29,7 @@ struct NavigateOptions {
   std::optional<double> timeout_s;                     // simulated seconds for the goal; none: scaled to the world
   bool ptys = false;
   double time_scale = 1.0;  // ptys: the simulator's speed
+  bool trace = false;       // in-process: keep a line per navigator step (navigate_trace.h)
   SlamOptions slam;
 };
 
@@ -43,6 +44,7 @@ struct NavigateResult {
   double lap_s = 0.0;              // simulated seconds of the lap
   double timeout_s = 0.0;
   double wall_s = 0.0;
+  std::string trace;  // the trace's text when asked for, else empty
 };
 
 // Checks the world and the goal before running: an unknown world or tag is an error, no run.
@@ -50,7 +52,8 @@ Result<NavigateResult> runNavigate(const NavigateOptions& options);
 // The pty path: needs a QCoreApplication (navigate_pty.cpp).
 Result<NavigateResult> runNavigateOverPtys(const NavigateOptions& options);
 
-// DIR/trajectory.txt, ground_truth.txt, map.pgm/.yaml, tags.csv, map.png/.svg and result.txt (the result line).
+// DIR/trajectory.txt, ground_truth.txt, map.pgm/.yaml, tags.csv, map.png/.svg and result.txt (the result line);
+// DIR/trace.txt when the run kept a trace.
 Result<void> writeNavigateOutputs(const std::string& dir, const NavigateResult& result, const std::string& title);
 
 }  // namespace slamr::cli

@@ -262,7 +262,10 @@ NavOutput Navigator::stepRecovering(const NavInput& input) {
                                  : blockedFor(m_options.blocked_timeout_s));
   }
   VelocityCommand command = m_recovery.step(input.time_s, input.pose);
-  if (command.linear_mps < 0.0 && !clearBehind(input.pose)) command = {};  // the phase times out instead
+  if (command.linear_mps < 0.0 && !clearBehind(input.pose)) {
+    m_recovery.skipBackOff();  // the turn may have opened a way ahead: replan now, not after the phase's 5 s
+    command = {};
+  }
   if (m_recovery.finished()) {
     m_state = NavState::Planning;
     return stepPlanning(input);
@@ -311,7 +314,7 @@ bool Navigator::frontierExplored(const Pose2D& target) const {
 NavOutput Navigator::output(const NavInput& input, const VelocityCommand& wanted) {
   const SafetyVerdict verdict = m_safety.apply(wanted, input.scan, input.time_s);
   m_follower.setCurrentVelocity(verdict.command);  // the ramp goes on from what the base was really told
-  return {verdict.command, m_state, m_reason, verdict.limited};
+  return {verdict.command, m_state, m_reason, verdict.limited, verdict.free_distance_m};
 }
 
 void Navigator::notBlocked(const NavInput& input) {

@@ -219,6 +219,24 @@ TEST(Navigator, RecoveryDoesNotBackIntoWhatTheMapShowsBehind) {
   EXPECT_GT(h.minGapToBoxes_m(), 0.0);
 }
 
+// Stopped by something only the laser sees, with an object on the map right behind: recovery turns, and since it
+// may not back off it replans at once instead of waiting out the back-off phase while the blocked clock runs.
+TEST(Navigator, RecoveryThatMayNotBackOffReplansRightAfterTheTurn) {
+  Harness h({2.0, 3.0, 0.0});
+  h.addBox(1.2, 2.5, 1.68, 3.5, true, true);    // behind: 6 cm from the body
+  h.addBox(2.32, 2.0, 2.5, 4.0, false, true);   // ahead, not on the map: 6 cm from the body
+  h.navigator().setGoal(NavGoal::point(6.0, 3.0));
+  double recovering_s = 0.0;
+  while (h.time_s() < 20.0 && h.navigator().state() != NavState::Failed) {
+    h.stepOnce();
+    if (h.navigator().state() == NavState::Recovering) recovering_s += kDt_s;
+  }
+  EXPECT_GT(recovering_s, 0.0);
+  // A quarter turn at 0.5 rad/s is about 3.2 s; with the back-off phase waited out it was over 8 s per recovery.
+  EXPECT_LT(recovering_s, 7.0);
+  EXPECT_GT(h.minGapToBoxes_m(), 0.0);
+}
+
 // The laser's ray update leaves free cells just behind a wall it hit, beside the unknown beyond: a frontier whose
 // goal is on the floor inside. Once the robot has stood there it is done with: explore ends back at the start
 // instead of returning to the wall for ever.

@@ -25,6 +25,11 @@ class Recovery {
   // The command for this instant; finished() once both phases are done.
   VelocityCommand step(double time_s, const Pose2D& pose);
   bool finished() const { return m_phase == Phase::Done; }
+  // The caller refuses the back-off (no room behind on the map): done after the turn, instead of waiting out the
+  // phase's timeout while the blocked clock runs.
+  void skipBackOff() {
+    if (m_phase == Phase::BackOff) m_phase = Phase::Done;
+  }
 
  private:
   enum class Phase { Turn, BackOff, Done };

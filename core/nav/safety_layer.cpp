@@ -26,8 +26,8 @@ SafetyVerdict SafetyLayer::apply(const VelocityCommand& command, const LaserScan
     return verdict;
   }
   verdict.free_distance_m = freeDistance_m(*scan, command.linear_mps, command.angular_radps);
-  // The fastest speed from which the base still stops with the margin left: v² / 2a + margin = free.
-  double allowed = std::sqrt(2.0 * m_options.decel_mps2 * std::max(0.0, verdict.free_distance_m - m_options.stop_margin_m));
+  const double latency_s = m_options.control_latency_s + std::max(0.0, time_s - scan->time_s);
+  double allowed = allowedSpeed_mps(verdict.free_distance_m, latency_s);
   if (command.linear_mps < 0.0 && !seesBehind(*scan)) allowed = std::min(allowed, m_options.blind_reverse_mps);
   if (std::abs(command.linear_mps) <= allowed) return verdict;
   verdict.limited = true;
@@ -40,6 +40,15 @@ SafetyVerdict SafetyLayer::apply(const VelocityCommand& command, const LaserScan
   const double scale = allowed / std::abs(command.linear_mps);
   verdict.command = {command.linear_mps * scale, command.angular_radps * scale};
   return verdict;
+}
+
+// The fastest speed from which the base still stops with the margin left, having gone on for the latency first:
+// v·t + v²/2a + margin = free, solved for v.
+double SafetyLayer::allowedSpeed_mps(double free_m, double latency_s) const {
+  const double a = m_options.decel_mps2, room_m = std::max(0.0, free_m - m_options.stop_margin_m);
+  if (!std::isfinite(room_m)) return kFar_m;
+  const double at = a * latency_s;
+  return std::sqrt(at * at + 2.0 * a * room_m) - at;
 }
 
 double SafetyLayer::freeDistance_m(const LaserScan& scan, double linear_mps, double angular_radps) const {
@@ -59,10 +68,20 @@ double SafetyLayer::freeDistance_m(const LaserScan& scan, double linear_mps, dou
   return free_m;
 }
 
-// The body's leading edge meets a point at lateral offset y when the centre is sqrt(r² - y²) short of it; a
-// point in the lateral margin (just outside the body's width) is met, grazing, at its own distance.
+// The body's leading edge meets a point at lateral offset y when the centre is sqrt(r² - y²) short of it.
 double contactSetback_m(double radius_m, double lateral_m) {
   return std::abs(lateral_m) < radius_m ? std::sqrt(radius_m * radius_m - lateral_m * lateral_m) : 0.0;
+}
+
+// A point `along_m` ahead on the track, `lateral_m` off it, already known to lie in the swept band. One inside the
+// body's width is met after along − setback. One in the lateral margin (just outside the width) is never met on
+// this arc: ahead of the body's front it counts, grazing, at its own distance (the arc may tighten); alongside
+// the body it does not, since the body passes it with the clearance it has now. Counting those stopped a robot
+// that the mapping lap had left 6 cm beside an object: every arc out grazed it, and nothing moved.
+double SafetyLayer::clearanceInBand_m(double along_m, double lateral_m) const {
+  const double radius_m = m_options.robot_radius_m;
+  if (std::abs(lateral_m) < radius_m) return std::max(0.0, along_m - contactSetback_m(radius_m, lateral_m));
+  return along_m >= radius_m ? along_m : kFar_m;
 }
 
 // A point in the robot frame against the band the body sweeps driving straight (forwards or back).
@@ -70,7 +89,7 @@ double SafetyLayer::clearanceStraight_m(double x_m, double y_m, double direction
   const double half_width = m_options.robot_radius_m + m_options.lateral_margin_m;
   const double ahead = direction * x_m;
   if (ahead <= 0.0 || std::abs(y_m) >= half_width) return kFar_m;
-  return std::max(0.0, ahead - contactSetback_m(m_options.robot_radius_m, y_m));
+  return clearanceInBand_m(ahead, y_m);
 }
 
 // The centre drives a circle of radius |radius_m| round (0, radius_m); every point of the body turns about it at
@@ -86,8 +105,7 @@ double SafetyLayer::clearanceOnArc_m(double x_m, double y_m, double radius_m, do
   double swept = angular_sign * (point_angle - robot_angle);
   swept = std::fmod(swept + 4.0 * std::numbers::pi, 2.0 * std::numbers::pi);
   if (swept > std::numbers::pi) return kFar_m;  // behind on the circle: the robot moves away from it
-  const double arc_m = std::abs(radius_m) * swept;
-  return std::max(0.0, arc_m - contactSetback_m(m_options.robot_radius_m, off_track));
+  return clearanceInBand_m(std::abs(radius_m) * swept, off_track);
 }
 
 // Whether the scan covers the rear (a full-circle laser): otherwise backing off is blind.

@@ -1,7 +1,7 @@
 #pragma once
 // The laser as the last word: whatever the map and the planner say, the commanded velocity is scaled down so the
-// base can stop (v²/2a plus a margin) before anything the latest scan sees on the arc it is about to drive,
-// and stopped when that is too close. Turning on the spot is left alone: the body is taken as a circle. The
+// base can stop (the distance it covers before a new command takes effect, v·latency, then v²/2a, plus a margin)
+// before anything the latest scan sees on the arc it is about to drive, and stopped when that is too close. Turning on the spot is left alone: the body is taken as a circle. The
 // scan must be recent; without one the robot may only turn.
 #include "core/nav/velocity_command.h"
 #include "core/types/measurements.h"
@@ -15,6 +15,10 @@ struct SafetyOptions {
   double decel_mps2 = 0.3;         // the base's deceleration (TransDecel 300 mm/s²)
   double min_speed_mps = 0.03;     // slower than this is a stop
   double max_scan_age_s = 0.5;     // an older scan is no evidence of free space
+  // Sensor to command: from the scan being taken until this command moves the base, less the scan's age at the
+  // step (measured, added). In-process the command holds one scan period (0.1 s) before the next can brake; the
+  // live path adds the serial links and the base's SIP cycle (slamr navigate --ptys sets its own).
+  double control_latency_s = 0.1;
   double blind_reverse_mps = 0.1;  // backing off where the laser cannot see (the URG covers ±120°)
 };
 
@@ -40,6 +44,8 @@ class SafetyLayer {
  private:
   double clearanceStraight_m(double x_m, double y_m, double direction) const;
   double clearanceOnArc_m(double x_m, double y_m, double radius_m, double angular_sign) const;
+  double clearanceInBand_m(double along_m, double lateral_m) const;
+  double allowedSpeed_mps(double free_m, double latency_s) const;
   bool seesBehind(const LaserScan& scan) const;
 
   SafetyOptions m_options;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/nav/testing/fake_scan.h"
 #include "core/nav/testing/unicycle.h"
 
@@ -62,6 +64,40 @@ TEST(SafetyLayer, AnObstacleBesideTheStraightPathDoesNotSlowItButOneOnTheArcDoes
   EXPECT_TRUE(turning_left.limited);
   EXPECT_LT(turning_left.free_distance_m, 0.6);
   EXPECT_FALSE(safety.apply({0.6, -0.75}, &scan, 0.0).limited);
+}
+
+// The mapping lap can end with the body a few centimetres beside an object (gen_mixed_3's start is 6 cm from a
+// cabinet; its face showed 4–5 cm off in the scan). The face lies in the swept band's lateral margin, alongside
+// the body: no arc the robot can drive out on touches it, so it must not stop the robot (it did, free distance
+// 0.01 m on every arc, until "blocked for 10 s"). Ahead of the body the margin still counts.
+TEST(SafetyLayer, AnObjectAlongsideInTheLateralMarginDoesNotStopTheRobot) {
+  const SafetyLayer safety;
+  const LaserScan beside = fakeScan({}, {{-0.6, -0.30, 0.2, -0.30}}, 0.0);
+  for (const VelocityCommand& c : {VelocityCommand{0.03, 0.0}, VelocityCommand{0.03, 0.068}, VelocityCommand{0.03, -0.02}}) {
+    const SafetyVerdict v = safety.apply(c, &beside, 0.0);
+    EXPECT_FALSE(v.stopped) << c.linear_mps << ", " << c.angular_radps << ": free " << v.free_distance_m;
+    EXPECT_DOUBLE_EQ(v.command.linear_mps, c.linear_mps);
+  }
+  const LaserScan ahead = fakeScan({}, {{0.5, -0.30, 1.0, -0.30}}, 0.0);  // the same margin, 0.5 m on
+  EXPECT_NEAR(safety.freeDistance_m(ahead, 0.3, 0.0), 0.5, 0.02);
+}
+
+// The base goes on with a command until the next one takes effect: the stopping distance includes that stretch,
+// v·latency, so a slower or later control loop (the live path's serial links) stops as short of a wall.
+TEST(SafetyLayer, TheStoppingDistanceIncludesTheControlLatency) {
+  const LaserScan scan = wallAhead(0.9);  // free 0.64 m: 0.54 m after the margin
+  SafetyOptions none;
+  none.control_latency_s = 0.0;
+  SafetyOptions slow = none;
+  slow.control_latency_s = 0.4;
+  const double a = none.decel_mps2;
+  const double v0 = SafetyLayer(none).apply({0.6, 0.0}, &scan, 0.0).command.linear_mps;
+  const double v4 = SafetyLayer(slow).apply({0.6, 0.0}, &scan, 0.0).command.linear_mps;
+  EXPECT_NEAR(v0, std::sqrt(2.0 * a * 0.54), 0.01);
+  EXPECT_NEAR(v4 * 0.4 + v4 * v4 / (2.0 * a), 0.54, 0.01);  // goes on for the latency, then brakes
+  // The scan's own age at the step counts as latency too: a scan 0.4 s old is as slow as a 0.4 s loop.
+  const LaserScan old = wallAhead(0.9, -0.4);
+  EXPECT_NEAR(SafetyLayer(none).apply({0.6, 0.0}, &old, 0.0).command.linear_mps, v4, 1e-9);
 }
 
 TEST(SafetyLayer, BackingOffIgnoresWhatIsAheadButStaysSlowWhereBlind) {

@@ -108,12 +108,13 @@ Result<double> runLap(InProcessRobot& robot, const sim::DriveScript& drive) {
 
 bool terminal(nav::NavState s) { return s == nav::NavState::Reached || s == nav::NavState::Failed; }
 
-void traceStep(NavTrace& trace, InProcessRobot& robot, const nav::NavOutput& out, double radius_m) {
+void traceStep(NavTrace& trace, InProcessRobot& robot, const nav::Navigator& navigator, const nav::NavOutput& out,
+               double radius_m) {
   const sim::DiffDriveRobot& base = robot.runner().robot();
   const Pose2D truth = base.truePose();
   const double clearance_m = robot.runner().geometry().clearance_m({truth.x_m, truth.y_m}) - radius_m;
   trace.add({robot.runner().time_s(), truth, robot.estimator().pose(), out, base.linear_mps(), base.angular_radps(),
-             clearance_m},
+             clearance_m, navigator.target(), static_cast<int>(navigator.frontiers().size())},
             &robot.scan());
 }
 
@@ -131,7 +132,7 @@ NavigateMeasures runGoal(InProcessRobot& robot, const NavigateSetup& setup, nav:
     if (!robot.advance(&monitor)) continue;
     out = navigator.step({runner.time_s(), robot.estimator().pose(), &robot.scan(), robot.grid()});
     runner.setVelocityCommand(out.command.linear_mps, out.command.angular_radps);
-    if (trace) traceStep(*trace, robot, out, radius_m);
+    if (trace) traceStep(*trace, robot, navigator, out, radius_m);
     if (terminal(out.state) && !runner.robot().moving()) break;
   }
   runner.setVelocityCommand(0.0, 0.0);

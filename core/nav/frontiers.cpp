@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <unordered_map>
 
 #include "core/nav/distance_field.h"
 
@@ -76,6 +77,36 @@ bool chooseGoal(const CostMap& map, const DistanceField& field, const Cluster& c
   return best < 1e300;
 }
 
+// Breadth-first through unknown cells from those beside the cluster, 4-connected, never into an occupied cell,
+// out to the radius (in steps): the area that standing at the frontier could reveal. Stops counting at the cap
+// (enough to be worth it) so a frontier onto a large unknown region costs little.
+double informationGain_m2(const CostMap& map, const Cluster& cluster, double radius_m, double cap_m2) {
+  constexpr int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+  const double cell_m2 = map.resolution_m() * map.resolution_m();
+  const int max_steps = static_cast<int>(std::ceil(radius_m / map.resolution_m()));
+  const std::size_t cap = static_cast<std::size_t>(cap_m2 / cell_m2) + 1;
+  std::unordered_map<std::size_t, int> steps;  // cell index -> steps from the frontier
+  std::deque<std::pair<int, int>> open;
+  for (const auto& [c, r] : cluster.cells)
+    for (int k = 0; k < 4; ++k) {
+      const int nc = c + dx[k], nr = r + dy[k];
+      if (map.contains(nc, nr) && map.cellClass(nc, nr) == CellClass::Unknown && steps.emplace(map.index(nc, nr), 1).second)
+        open.push_back({nc, nr});
+    }
+  while (!open.empty() && steps.size() < cap) {
+    const auto [c, r] = open.front();
+    open.pop_front();
+    const int here = steps[map.index(c, r)];
+    if (here >= max_steps) continue;
+    for (int k = 0; k < 4; ++k) {
+      const int nc = c + dx[k], nr = r + dy[k];
+      if (!map.contains(nc, nr) || map.cellClass(nc, nr) != CellClass::Unknown) continue;
+      if (steps.emplace(map.index(nc, nr), here + 1).second) open.push_back({nc, nr});
+    }
+  }
+  return static_cast<double>(steps.size()) * cell_m2;
+}
+
 }  // namespace
 
 std::vector<Frontier> findFrontiers(const CostMap& map, const Pose2D& robot, const FrontierOptions& options) {
@@ -86,6 +117,9 @@ std::vector<Frontier> findFrontiers(const CostMap& map, const Pose2D& robot, con
     Frontier f;
     f.cells = static_cast<int>(cluster.cells.size());
     f.size_m = f.cells * map.resolution_m();
+    if (f.size_m < options.min_size_m) continue;
+    f.gain_m2 = informationGain_m2(map, cluster, options.gain_radius_m, options.min_gain_m2);
+    if (f.gain_m2 < options.min_gain_m2) continue;
     for (const auto& [c, r] : cluster.cells) {
       double x = 0.0, y = 0.0;
       map.cellCentre(c, r, x, y);

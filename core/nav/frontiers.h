@@ -11,6 +11,13 @@ namespace slamr::nav {
 
 struct FrontierOptions {
   int min_cells = 8;               // smaller clusters are speckle, not openings
+  double min_size_m = 0.3;         // and so are shorter ones, whatever the cell size (8 cells are 0.2 m at 2.5 cm)
+  // Information gain: the unknown area reachable from the frontier within gain_radius_m without crossing an
+  // occupied cell (4-connected, so a wall's diagonal gaps do not leak). The unknown inside an object, or in the
+  // fuzz of a wall, is closed in and small; an opening into unmapped floor is not. Below min_gain_m2 the frontier
+  // is not worth visiting: explore ends instead of touring speckle until its timeout.
+  double gain_radius_m = 1.0;
+  double min_gain_m2 = 0.5;
   double size_weight = 1.0;        // score per metre of frontier...
   double distance_weight = 0.5;    // ...less this per metre of path to it
   double goal_search_radius_m = 0.6;  // a frontier in an obstacle's inflation is reached from a cell this close
@@ -23,6 +30,7 @@ struct Frontier {
   double centroid_y_m = 0.0;
   int cells = 0;
   double size_m = 0.0;
+  double gain_m2 = 0.0;          // unknown area behind it (see FrontierOptions)
   double path_distance_m = 0.0;  // from the robot to the goal
   double score = 0.0;
 };

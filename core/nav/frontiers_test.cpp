@@ -66,6 +66,26 @@ TEST(Frontiers, PrefersTheLargeNearOneAndDropsTheUnreachable) {
   for (std::size_t i = 1; i < frontiers.size(); ++i) EXPECT_GE(frontiers[i - 1].score, frontiers[i].score);
 }
 
+// An object the laser saw from three sides: its inside is unknown, open to the floor on the fourth side. The
+// frontier there is long enough to count, yet standing at it can reveal only the object's inside (closed in by
+// occupied cells): not worth a visit. Touring such frontiers ran explore into its timeout with the map complete.
+TEST(Frontiers, AnObjectsClosedInInsideIsNotWorthVisiting) {
+  GridSnapshot grid = makeGrid(100, 100, 0.05);
+  testing::paintBorderWalls(grid);
+  paintBox(grid, 2.0, 2.0, 2.6, 2.4, GridSnapshot::kUnknown);
+  paintOccupied(grid, 2.0, 2.0, 2.6, 2.0);
+  paintOccupied(grid, 2.0, 2.0, 2.0, 2.4);
+  paintOccupied(grid, 2.6, 2.0, 2.6, 2.4);
+  const CostMap map = build(grid);
+  EXPECT_TRUE(findFrontiers(map, {1.0, 4.0, 0.0}).empty());
+  FrontierOptions any_gain;
+  any_gain.min_gain_m2 = 0.0;
+  const auto all = findFrontiers(map, {1.0, 4.0, 0.0}, any_gain);
+  ASSERT_EQ(all.size(), 1u);  // the same frontier, kept when gain is not asked for
+  EXPECT_GE(all.front().size_m, FrontierOptions{}.min_size_m);
+  EXPECT_LT(all.front().gain_m2, 0.3);
+}
+
 TEST(Frontiers, NoneOnAFullyMappedRoom) {
   GridSnapshot grid = makeGrid(60, 60, 0.1);
   testing::paintBorderWalls(grid);

@@ -201,7 +201,7 @@ std::optional<Navigator::Target> Navigator::resolveTarget(const NavInput& input)
 // left, back to where exploring began.
 std::optional<Navigator::Target> Navigator::nextFrontier(const NavInput& input) {
   if (!m_explore_start) m_explore_start = input.pose;
-  if (m_returning) return Target{*m_explore_start, false};
+  if (m_returning) return Target{returnPoint(*m_explore_start), false};
   if (m_target && !frontierExplored(*m_target)) return Target{*m_target, false};
   m_frontiers = findFrontiers(*m_cost_map, input.pose, m_options.frontiers);
   for (const Frontier& f : m_frontiers) {
@@ -210,7 +210,27 @@ std::optional<Navigator::Target> Navigator::nextFrontier(const NavInput& input) 
     if (!given_up) return Target{{f.goal_x_m, f.goal_y_m, 0.0}, false};
   }
   m_returning = true;
-  return Target{*m_explore_start, false};
+  return Target{returnPoint(*m_explore_start), false};
+}
+
+// Where to go back to: the start itself, or, when the map now puts it inside an object's inflation (the robot
+// stood there, yet the inflation keeps a margin beyond the body), the traversable cell nearest it. Driving into
+// the inflation to reach the start exactly failed "the goal is inside an obstacle" or never got within tolerance.
+Pose2D Navigator::returnPoint(const Pose2D& start) const {
+  const CostMap& map = *m_cost_map;
+  int col = 0, row = 0;
+  if (!map.worldToCell(start.x_m, start.y_m, col, row) || map.traversable(col, row)) return start;
+  const int reach = static_cast<int>(std::ceil(m_options.return_search_m / map.resolution_m()));
+  Pose2D best = start;
+  double best_d = 1e300;
+  for (int r = row - reach; r <= row + reach; ++r)
+    for (int c = col - reach; c <= col + reach; ++c) {
+      const double d = std::hypot(c - col, r - row);
+      if (d > reach || d >= best_d || !map.traversable(c, r)) continue;
+      best_d = d;
+      map.cellCentre(c, r, best.x_m, best.y_m);
+    }
+  return best;
 }
 
 NavOutput Navigator::stepFollowing(const NavInput& input, bool map_changed) {

@@ -61,6 +61,7 @@ struct NavigatorOptions {
   double blocked_timeout_s = 10.0;      // no progress for this long: fail with "blocked for 10 s"
   double progress_m = 0.3;              // driving this far clears the blocked clock
   double explore_done_radius_m = 0.5;   // a frontier goal with no unknown cell this close is explored
+  double return_search_m = 0.6;         // a start inside an inflation is returned to at the nearest cell this close
 };
 
 struct NavInput {
@@ -109,6 +110,7 @@ class Navigator {
   NavOutput stepRecovering(const NavInput& input);
   std::optional<Target> resolveTarget(const NavInput& input);
   std::optional<Target> nextFrontier(const NavInput& input);
+  Pose2D returnPoint(const Pose2D& start) const;
   bool planTo(const NavInput& input, const Target& target);
   std::expected<NavPath, PlanFailure> planFor(const NavInput& input, const Pose2D& target);
   bool pathBlocked() const;

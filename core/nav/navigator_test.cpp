@@ -251,6 +251,24 @@ TEST(Navigator, ExploreGivesUpAFrontierBehindAWallOnceItsGoalIsReached) {
   EXPECT_GT(h.minGapToBoxes_m(), 0.0);
 }
 
+// Explore ends back at its start; when the start lies inside an object's inflation (gen_mixed_4's and
+// gen_mixed_10's do: the robot stood there, the inflation keeps a margin beyond the body), the return goal is the
+// traversable cell nearest it, which the planner can reach and the robot can stop at.
+TEST(Navigator, ExploreReturnsToTheNearestFreeCellWhenItsStartLiesInAnInflation) {
+  Harness h({1.0, 3.0, 0.0}, 6.0);
+  h.addBox(1.3, 2.5, 1.5, 3.5, true, true);  // 0.04 m from the body: inside the 0.36 m inflation
+  h.navigator().setGoal(NavGoal::explore());
+  const NavOutput out = h.run(60.0);
+  ASSERT_EQ(out.state, NavState::Reached) << out.reason;
+  ASSERT_TRUE(h.navigator().target().has_value());
+  const Pose2D target = *h.navigator().target();
+  ASSERT_NE(h.navigator().costMap(), nullptr);
+  EXPECT_TRUE(h.navigator().costMap()->traversableAt(target.x_m, target.y_m));
+  EXPECT_LT(std::hypot(target.x_m - 1.0, target.y_m - 3.0), NavigatorOptions{}.return_search_m);
+  EXPECT_LT(std::hypot(h.pose().x_m - target.x_m, h.pose().y_m - target.y_m), 0.15);
+  EXPECT_GT(h.minGapToBoxes_m(), 0.0);
+}
+
 // Explore on a map that is only known where a 2 m, 360° range sensor has looked (ray-cast on the true grid each
 // second): frontier after frontier, then back to the start; nearly all the reachable floor ends up known.
 constexpr double kRange_m = 2.0;

@@ -108,6 +108,9 @@ int runNavigateCommand(const Args& words) {
   if (!args->has("-q"))
     std::fprintf(stderr, "slamr navigate: lap %s (%.1f s), goal timeout %.0f s, %.1f s wall\n",
                  result->lap ? result->lap->c_str() : "none", result->lap_s, result->timeout_s, result->wall_s);
+  if (!args->has("-q") && result->scan_age_s)
+    std::fprintf(stderr, "slamr navigate: the scan's age at a navigator step: mean %.3f s, max %.3f s (sim time)\n",
+                 result->scan_age_s->first, result->scan_age_s->second);
   return result->measures.reached ? 0 : 3;
 }
 

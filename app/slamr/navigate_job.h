@@ -45,6 +45,7 @@ struct NavigateResult {
   double timeout_s = 0.0;
   double wall_s = 0.0;
   std::string trace;  // the trace's text when asked for, else empty
+  std::optional<std::pair<double, double>> scan_age_s;  // ptys: mean and max age of the scan at a step (sim s)
 };
 
 // Checks the world and the goal before running: an unknown world or tag is an error, no run.

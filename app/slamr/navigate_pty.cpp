@@ -6,6 +6,7 @@
 #include <QEventLoop>
 #include <QTimer>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 
@@ -80,9 +81,21 @@ struct PtyRun {
   std::optional<double> goal_start_s;
   std::optional<double> goal_end_s;
   nav::NavOutput last;
+  double scan_age_sum_s = 0.0;  // how old the scan was at each step (sim time): the measured part of the latency
+  double scan_age_max_s = 0.0;
+  int steps = 0;
   bool timed_out = false;
   std::string error;
 };
+
+// The command's way to the base: the event loop's tick (20 ms), the serial link and the ARCOS emulator's cycle,
+// about 50 ms of wall time, so time_scale times that in sim time; plus the one scan period a command holds.
+// The scan's own age is measured at each step and added by the safety layer.
+nav::NavigatorOptions ptyNavigatorOptions(double time_scale) {
+  nav::NavigatorOptions o;
+  o.safety.control_latency_s = 0.1 + 0.05 * time_scale;
+  return o;
+}
 
 bool terminal(nav::NavState s) { return s == nav::NavState::Reached || s == nav::NavState::Failed; }
 
@@ -117,7 +130,14 @@ bool tick(PtyRun& run, const NavigateSetup& setup, sim::SimDeviceServer& server,
   const LaserScanPtr scan = tap.latest();
   if (!view.fresh_pose || !scan) return true;
   view.fresh_pose = false;
-  run.last = navigator.step({scan->time_s, view.pose, scan.get(), view.map});
+  // Stepped at the sim clock's now, not the scan's time: the scan's age (serial link, the worker's queue and
+  // matching) is then part of the safety layer's latency, as it is of the robot's motion.
+  // scan->time_s is the host's stamp (on the workstation's clock, scaled); the sensor's own stamp is sim time.
+  const double age_s = std::max(0.0, sim_s - scan->sensor_time_s);
+  run.scan_age_sum_s += age_s;
+  run.scan_age_max_s = std::max(run.scan_age_max_s, age_s);
+  ++run.steps;
+  run.last = navigator.step({scan->time_s + age_s, view.pose, scan.get(), view.map});
   hub.setVelocity(run.last.command.linear_mps, run.last.command.angular_radps);
   if (terminal(run.last.state)) run.goal_end_s = sim_s;
   return true;
@@ -169,7 +189,7 @@ Result<NavigateResult> runNavigateOverPtys(const NavigateOptions& options) {
   listen(worker, &context, view);
   host.start();
   ScanTap tap;
-  nav::Navigator navigator;
+  nav::Navigator navigator(ptyNavigatorOptions(options.time_scale));
   PtyRun run;
   {
     devices::DeviceHub hub(simHubOptions(**server, options.time_scale));
@@ -205,6 +225,7 @@ Result<NavigateResult> runNavigateOverPtys(const NavigateOptions& options) {
   if (view.map) result.map = *view.map;
   if (view.landmarks) result.landmarks = *view.landmarks;
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (run.steps > 0) result.scan_age_s = std::pair{run.scan_age_sum_s / run.steps, run.scan_age_max_s};
   return result;
 }
 

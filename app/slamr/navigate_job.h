@@ -44,7 +44,7 @@ struct NavigateResult {
   double lap_s = 0.0;              // simulated seconds of the lap
   double timeout_s = 0.0;
   double wall_s = 0.0;
-  std::string trace;  // the trace's text when asked for, else empty
+  std::string trace;                                    // the trace's text when asked for, else empty
   std::optional<std::pair<double, double>> scan_age_s;  // ptys: mean and max age of the scan at a step (sim s)
 };
 

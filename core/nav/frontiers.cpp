@@ -90,7 +90,8 @@ double informationGain_m2(const CostMap& map, const Cluster& cluster, double rad
   for (const auto& [c, r] : cluster.cells)
     for (int k = 0; k < 4; ++k) {
       const int nc = c + dx[k], nr = r + dy[k];
-      if (map.contains(nc, nr) && map.cellClass(nc, nr) == CellClass::Unknown && steps.emplace(map.index(nc, nr), 1).second)
+      if (map.contains(nc, nr) && map.cellClass(nc, nr) == CellClass::Unknown &&
+          steps.emplace(map.index(nc, nr), 1).second)
         open.push_back({nc, nr});
     }
   while (!open.empty() && steps.size() < cap) {

@@ -76,7 +76,7 @@ struct NavOutput {
   NavState state = NavState::Idle;
   std::string reason;          // why it failed (or "cancelled"), else empty
   bool safety_limited = false; // the laser slowed or stopped this command
-  double free_distance_m = 0.0; // the safety layer's free distance along the wanted arc (infinite when clear)
+  double free_distance_m = 0.0;  // the safety layer's free distance along the wanted arc (infinite when clear)
 };
 
 class Navigator {

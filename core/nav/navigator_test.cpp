@@ -223,8 +223,8 @@ TEST(Navigator, RecoveryDoesNotBackIntoWhatTheMapShowsBehind) {
 // may not back off it replans at once instead of waiting out the back-off phase while the blocked clock runs.
 TEST(Navigator, RecoveryThatMayNotBackOffReplansRightAfterTheTurn) {
   Harness h({2.0, 3.0, 0.0});
-  h.addBox(1.2, 2.5, 1.68, 3.5, true, true);    // behind: 6 cm from the body
-  h.addBox(2.32, 2.0, 2.5, 4.0, false, true);   // ahead, not on the map: 6 cm from the body
+  h.addBox(1.2, 2.5, 1.68, 3.5, true, true);   // behind: 6 cm from the body
+  h.addBox(2.32, 2.0, 2.5, 4.0, false, true);  // ahead, not on the map: 6 cm from the body
   h.navigator().setGoal(NavGoal::point(6.0, 3.0));
   double recovering_s = 0.0;
   while (h.time_s() < 20.0 && h.navigator().state() != NavState::Failed) {

@@ -1,8 +1,8 @@
 #pragma once
 // The laser as the last word: whatever the map and the planner say, the commanded velocity is scaled down so the
 // base can stop (the distance it covers before a new command takes effect, v·latency, then v²/2a, plus a margin)
-// before anything the latest scan sees on the arc it is about to drive, and stopped when that is too close. Turning on the spot is left alone: the body is taken as a circle. The
-// scan must be recent; without one the robot may only turn.
+// before anything the latest scan sees on the arc it is about to drive, and stopped when that is too close. Turning on
+// the spot is left alone: the body is taken as a circle. The scan must be recent; without one the robot may only turn.
 #include "core/nav/velocity_command.h"
 #include "core/types/measurements.h"
 

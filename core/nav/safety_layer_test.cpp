@@ -73,7 +73,8 @@ TEST(SafetyLayer, AnObstacleBesideTheStraightPathDoesNotSlowItButOneOnTheArcDoes
 TEST(SafetyLayer, AnObjectAlongsideInTheLateralMarginDoesNotStopTheRobot) {
   const SafetyLayer safety;
   const LaserScan beside = fakeScan({}, {{-0.6, -0.30, 0.2, -0.30}}, 0.0);
-  for (const VelocityCommand& c : {VelocityCommand{0.03, 0.0}, VelocityCommand{0.03, 0.068}, VelocityCommand{0.03, -0.02}}) {
+  for (const VelocityCommand& c :
+       {VelocityCommand{0.03, 0.0}, VelocityCommand{0.03, 0.068}, VelocityCommand{0.03, -0.02}}) {
     const SafetyVerdict v = safety.apply(c, &beside, 0.0);
     EXPECT_FALSE(v.stopped) << c.linear_mps << ", " << c.angular_radps << ": free " << v.free_distance_m;
     EXPECT_DOUBLE_EQ(v.command.linear_mps, c.linear_mps);

@@ -201,7 +201,7 @@ std::optional<Navigator::Target> Navigator::resolveTarget(const NavInput& input)
 // left, back to where exploring began.
 std::optional<Navigator::Target> Navigator::nextFrontier(const NavInput& input) {
   if (!m_explore_start) m_explore_start = input.pose;
-  if (m_returning) return Target{*m_explore_start, false};
+  if (m_returning) return Target{returnPoint(*m_explore_start), false};
   if (m_target && !frontierExplored(*m_target)) return Target{*m_target, false};
   m_frontiers = findFrontiers(*m_cost_map, input.pose, m_options.frontiers);
   for (const Frontier& f : m_frontiers) {
@@ -210,7 +210,27 @@ std::optional<Navigator::Target> Navigator::nextFrontier(const NavInput& input) 
     if (!given_up) return Target{{f.goal_x_m, f.goal_y_m, 0.0}, false};
   }
   m_returning = true;
-  return Target{*m_explore_start, false};
+  return Target{returnPoint(*m_explore_start), false};
+}
+
+// Where to go back to: the start itself, or, when the map now puts it inside an object's inflation (the robot
+// stood there, yet the inflation keeps a margin beyond the body), the traversable cell nearest it. Driving into
+// the inflation to reach the start exactly failed "the goal is inside an obstacle" or never got within tolerance.
+Pose2D Navigator::returnPoint(const Pose2D& start) const {
+  const CostMap& map = *m_cost_map;
+  int col = 0, row = 0;
+  if (!map.worldToCell(start.x_m, start.y_m, col, row) || map.traversable(col, row)) return start;
+  const int reach = static_cast<int>(std::ceil(m_options.return_search_m / map.resolution_m()));
+  Pose2D best = start;
+  double best_d = 1e300;
+  for (int r = row - reach; r <= row + reach; ++r)
+    for (int c = col - reach; c <= col + reach; ++c) {
+      const double d = std::hypot(c - col, r - row);
+      if (d > reach || d >= best_d || !map.traversable(c, r)) continue;
+      best_d = d;
+      map.cellCentre(c, r, best.x_m, best.y_m);
+    }
+  return best;
 }
 
 NavOutput Navigator::stepFollowing(const NavInput& input, bool map_changed) {
@@ -262,7 +282,10 @@ NavOutput Navigator::stepRecovering(const NavInput& input) {
                                  : blockedFor(m_options.blocked_timeout_s));
   }
   VelocityCommand command = m_recovery.step(input.time_s, input.pose);
-  if (command.linear_mps < 0.0 && !clearBehind(input.pose)) command = {};  // the phase times out instead
+  if (command.linear_mps < 0.0 && !clearBehind(input.pose)) {
+    m_recovery.skipBackOff();  // the turn may have opened a way ahead: replan now, not after the phase's 5 s
+    command = {};
+  }
   if (m_recovery.finished()) {
     m_state = NavState::Planning;
     return stepPlanning(input);
@@ -311,7 +334,7 @@ bool Navigator::frontierExplored(const Pose2D& target) const {
 NavOutput Navigator::output(const NavInput& input, const VelocityCommand& wanted) {
   const SafetyVerdict verdict = m_safety.apply(wanted, input.scan, input.time_s);
   m_follower.setCurrentVelocity(verdict.command);  // the ramp goes on from what the base was really told
-  return {verdict.command, m_state, m_reason, verdict.limited};
+  return {verdict.command, m_state, m_reason, verdict.limited, verdict.free_distance_m};
 }
 
 void Navigator::notBlocked(const NavInput& input) {

@@ -1,0 +1,341 @@
+#include "core/types/slam_option_table.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "core/types/slam_option_leaves.h"
+
+namespace slamr {
+namespace {
+
+// lupdate finds the labels by this marker's name (app/workstation/CMakeLists.txt lists this file among its
+// sources); here it is only the text. Nothing of Qt is included.
+#define QT_TRANSLATE_NOOP(context, text) text
+#define SLAMR_TR(text) QT_TRANSLATE_NOOP("SlamOption", text)
+
+// One row per leaf. The key is the member's own name, so it cannot drift from the leaf it names; it is not the
+// nesting path (front_end.map...), as it was when SlamOptions was one flat struct: old sessions and settings read.
+// Ranges are what the estimator can run with, wide enough for any robot we know; 3.1416 rad is π.
+#define SLAMR_ROW(group, name, flag, label, help, module, min, max, unit)                                          \
+  SlamOptionRow {                                                                                                  \
+    #name, flag, label, help, SlamOptionModule::module, min, max, unit, SLAMR_SLAM_OPTION(group.name)              \
+  }
+constexpr double kPi = 3.1416;
+constexpr double kSeedMax = 18446744073709551615.0;
+
+constexpr auto kRows = std::to_array<SlamOptionRow>({
+    // The front end's map (core/types/map_options.h).
+    SLAMR_ROW(front_end.map, resolution_m, "--resolution", SLAMR_TR("Map resolution"), "map cell size", FrontEnd,
+              0.005, 1.0, "m"),
+    SLAMR_ROW(front_end.map, initial_size_m, "--initial-size", SLAMR_TR("Initial map size"),
+              "side of the square map at start; it grows as the robot leaves it", FrontEnd, 1, 2000, "m"),
+    SLAMR_ROW(front_end.map, hole_width_m, "--hole-width", SLAMR_TR("Hole width"), "tinySLAM hole width", FrontEnd,
+              0.01, 5, "m"),
+    SLAMR_ROW(front_end.map, hit_quality, "--quality", SLAMR_TR("Hit quality"), "map blend weight of a hit, out of 256",
+              FrontEnd, 1, 256, ""),
+    SLAMR_ROW(front_end.map, no_return_quality, "--no-return-quality", SLAMR_TR("No-return quality"),
+              "map blend weight of a ray without a hit, out of 256", FrontEnd, 0, 256, ""),
+    SLAMR_ROW(front_end.map, no_return_clip_m, "--no-return-clip", SLAMR_TR("No-return clearing"),
+              "how far a ray without a hit clears space", FrontEnd, 0, 100, "m"),
+    SLAMR_ROW(front_end.map, max_range_m, "--max-range", SLAMR_TR("Maximum range"), "ignore hits beyond", FrontEnd,
+              0.5, 200, "m"),
+    SLAMR_ROW(front_end.map, short_range_resolution_m, "--short-range-resolution", SLAMR_TR("Short-range resolution"),
+              "cell size for a short-range laser (0 = the map resolution)", FrontEnd, 0, 1.0, "m"),
+    SLAMR_ROW(front_end.map, short_range_hole_width_m, "--short-range-hole-width", SLAMR_TR("Short-range hole width"),
+              "hole width for a short-range laser (0 = the hole width)", FrontEnd, 0, 5, "m"),
+    SLAMR_ROW(front_end.map, coarse_match_resolution_m, "--coarse-match-resolution",
+              SLAMR_TR("Coarse search resolution"), "cell size of a second map for the pose search (0 = off)",
+              FrontEnd, 0, 1.0, "m"),
+    // The front end: when a scan is written into the map.
+    SLAMR_ROW(front_end, min_travel_m, "--min-travel", SLAMR_TR("Minimum travel"),
+              "motion before a scan is integrated", FrontEnd, 0, 10, "m"),
+    SLAMR_ROW(front_end, min_rotation_rad, "--min-rotation", SLAMR_TR("Minimum rotation"),
+              "rotation before a scan is integrated", FrontEnd, 0, kPi, "rad"),
+    // The pose search (core/types/matcher_options.h).
+    SLAMR_ROW(front_end.matcher, search_sigma_xy_m, "--sigma-xy", SLAMR_TR("Search step xy"), "first search step",
+              Matcher, 0.001, 2, "m"),
+    SLAMR_ROW(front_end.matcher, search_sigma_heading_rad, "--sigma-heading", SLAMR_TR("Search step heading"),
+              "first search step", Matcher, 0.001, kPi, "rad"),
+    SLAMR_ROW(front_end.matcher, search_max_failures, "--search-failures", SLAMR_TR("Search failures"),
+              "failed mutations before the search stops", Matcher, 0, 100000, ""),
+    SLAMR_ROW(front_end.matcher, search_halve_after, "--search-halve-after", SLAMR_TR("Halve steps after"),
+              "failed mutations before the search steps are halved", Matcher, 1, 10000, ""),
+    SLAMR_ROW(front_end.matcher, search_max_halvings, "--search-max-halvings", SLAMR_TR("Maximum halvings"),
+              "halvings before the random search stops and Gauss-Newton takes over", Matcher, 0, 30, ""),
+    SLAMR_ROW(front_end.matcher, refine_iterations, "--refine-iterations", SLAMR_TR("Refinement iterations"),
+              "Gauss-Newton steps on the interpolated map after the random search", Matcher, 0, 100, ""),
+    SLAMR_ROW(front_end.matcher, refine_first, "--refine-first", SLAMR_TR("Refine first"),
+              "Gauss-Newton from the prediction before the random search too", Matcher, 0, 1, ""),
+    SLAMR_ROW(front_end.matcher, match_point_spacing_m, "--match-point-spacing", SLAMR_TR("Match point spacing"),
+              "thin hits closer than this before matching (0 = use every hit)", Matcher, 0, 1, "m"),
+    SLAMR_ROW(front_end.matcher, search_from_last_motion, "--odometry-start-only", SLAMR_TR("Search from last motion"),
+              "a second search from the last scan's motion repeated, the better fit wins (long-range lasers)", Matcher,
+              0, 1, ""),
+    // The front end: which matches it trusts.
+    SLAMR_ROW(front_end, max_match_correction_m, "--max-match-correction", SLAMR_TR("Maximum match correction"),
+              "a match farther than this from the odometry prediction keeps odometry", FrontEnd, 0.01, 20, "m"),
+    SLAMR_ROW(front_end, max_match_correction_rad, "--max-match-turn", SLAMR_TR("Maximum match turn"),
+              "a match turned more than this from the odometry prediction keeps odometry", FrontEnd, 0.01, kPi, "rad"),
+    SLAMR_ROW(front_end, max_match_distance, "--max-match-distance", SLAMR_TR("Maximum match distance"),
+              "a match whose mean map value is worse than this keeps odometry (unknown = 32768)", FrontEnd, 0, 65535,
+              ""),
+    SLAMR_ROW(front_end, match_weak_ratio, "--match-weak-ratio", SLAMR_TR("Weak match ratio"),
+              "keep odometry along match directions weaker than this fraction of the strongest", FrontEnd, 0, 1, ""),
+    SLAMR_ROW(front_end, match_weak_max_range_m, "--match-weak-max-range", SLAMR_TR("Weak match maximum range"),
+              "the weak match ratio holds for sensors whose maximum range is at most this", FrontEnd, 0, 200, "m"),
+    SLAMR_ROW(front_end, long_range_match_weak_ratio, "--long-range-match-weak-ratio",
+              SLAMR_TR("Long-range weak match ratio"), "the same for sensors of longer range (0 = off)", FrontEnd, 0, 1,
+              ""),
+    SLAMR_ROW(front_end, min_match_points, "--min-match-points", SLAMR_TR("Minimum match points"),
+              "a scan with fewer hits than this keeps odometry", FrontEnd, 0, 100000, ""),
+    SLAMR_ROW(front_end, max_odometry_jump_m, "--max-odometry-jump", SLAMR_TR("Maximum odometry jump"),
+              "an odometry step longer than this between scans is ignored as broken", FrontEnd, 0.1, 1000, "m"),
+    SLAMR_ROW(front_end.matcher, seed, "--seed", SLAMR_TR("Seed"),
+              "random seed of the pose search (a fixed seed repeats a run)", Matcher, 0, kSeedMax, ""),
+    // The back end (core/types/back_end_options.h), its loop search and pruning.
+    SLAMR_ROW(back_end, use_loop_closure, "--no-loop-closure", SLAMR_TR("Loop closure"),
+              "a pose graph closes loops behind the front end (off = the plain tinySLAM filter)", BackEnd, 0, 1, ""),
+    SLAMR_ROW(back_end, keyframe_travel_m, "--keyframe-travel", SLAMR_TR("Keyframe travel"),
+              "a new keyframe after this much motion", BackEnd, 0.01, 20, "m"),
+    SLAMR_ROW(back_end, keyframe_rotation_rad, "--keyframe-rotation", SLAMR_TR("Keyframe rotation"),
+              "a new keyframe after this much turning", BackEnd, 0.01, kPi, "rad"),
+    SLAMR_ROW(back_end, sequential_sigma_xy_m, "--sequential-sigma-xy", SLAMR_TR("Sequential edge sigma xy"),
+              "assumed std of a front-end edge between keyframes", BackEnd, 0.0001, 10, "m"),
+    SLAMR_ROW(back_end, sequential_sigma_heading_rad, "--sequential-sigma-heading",
+              SLAMR_TR("Sequential edge sigma heading"), "assumed std of a front-end edge between keyframes", BackEnd,
+              0.0001, kPi, "rad"),
+    SLAMR_ROW(back_end.loop_search, loop_search_every, "--loop-every", SLAMR_TR("Loop search every"),
+              "search for a loop closure at every n-th keyframe", BackEnd, 1, 1000, ""),
+    SLAMR_ROW(back_end.loop_search, loop_search_radius_m, "--loop-search-radius", SLAMR_TR("Loop search radius"),
+              "old keyframes this close to the estimate are loop candidates", BackEnd, 0.1, 100, "m"),
+    SLAMR_ROW(back_end.loop_search, loop_min_travel_gap_m, "--loop-min-travel-gap", SLAMR_TR("Loop travel gap"),
+              "a loop candidate was driven past at least this much path ago", BackEnd, 0, 10000, "m"),
+    SLAMR_ROW(back_end.loop_search, loop_window_xy_m, "--loop-window-xy", SLAMR_TR("Loop window xy"),
+              "branch-and-bound window around the estimate, plus or minus in x and y", BackEnd, 0.01, 20, "m"),
+    SLAMR_ROW(back_end.loop_search, loop_window_heading_rad, "--loop-window-heading", SLAMR_TR("Loop window heading"),
+              "branch-and-bound window around the estimate, plus or minus in heading", BackEnd, 0.01, kPi, "rad"),
+    SLAMR_ROW(back_end.loop_search, loop_recent_window_xy_m, "--loop-recent-window-xy",
+              SLAMR_TR("Recent loop window xy"), "the narrower window while closures keep coming, in x and y", BackEnd,
+              0.01, 20, "m"),
+    SLAMR_ROW(back_end.loop_search, loop_recent_window_heading_rad, "--loop-recent-window-heading",
+              SLAMR_TR("Recent loop window heading"), "the narrower window while closures keep coming, in heading",
+              BackEnd, 0.01, kPi, "rad"),
+    SLAMR_ROW(back_end.loop_search, loop_recent_keyframes, "--loop-recent-keyframes",
+              SLAMR_TR("Recent closure keyframes"), "closures keep coming while one was accepted within this many keyframes",
+              BackEnd, 0, 100000, ""),
+    SLAMR_ROW(back_end.loop_search, loop_max_range_m, "--loop-max-range", SLAMR_TR("Loop search range"),
+              "hits used by the loop search", BackEnd, 0.5, 200, "m"),
+    SLAMR_ROW(back_end.loop_search, loop_min_score, "--loop-min-score", SLAMR_TR("Loop minimum score"),
+              "mean likelihood a loop closure needs (0..1)", BackEnd, 0, 1, ""),
+    SLAMR_ROW(back_end.loop_search, loop_rival_ratio, "--loop-rival-ratio", SLAMR_TR("Loop rival ratio"),
+              "reject a closure when a different pose scores this fraction of the best", BackEnd, 0, 1, ""),
+    SLAMR_ROW(back_end.loop_search, loop_sigma_xy_m, "--loop-sigma-xy", SLAMR_TR("Loop edge sigma xy"),
+              "assumed std of a loop-closure edge", BackEnd, 0.0001, 10, "m"),
+    SLAMR_ROW(back_end.loop_search, loop_sigma_heading_rad, "--loop-sigma-heading", SLAMR_TR("Loop edge sigma heading"),
+              "assumed std of a loop-closure edge", BackEnd, 0.0001, kPi, "rad"),
+    SLAMR_ROW(back_end, robust_kernel_width, "--robust-kernel-width", SLAMR_TR("Robust kernel width"),
+              "Cauchy kernel width on loop edges, in sigmas", BackEnd, 0.1, 100, ""),
+    SLAMR_ROW(back_end, robust_sequential_edges, "--robust-sequential-edges", SLAMR_TR("Robust sequential edges"),
+              "the robust kernel on front-end edges too (lets closures overrule a bad match)", BackEnd, 0, 1, ""),
+    SLAMR_ROW(back_end, optimize_iterations, "--optimize-iterations", SLAMR_TR("Optimisation iterations"),
+              "Levenberg-Marquardt iterations per optimisation", BackEnd, 0, 1000, ""),
+    SLAMR_ROW(back_end, optimize_min_correction_m, "--optimize-min-correction", SLAMR_TR("Optimise at correction"),
+              "optimise at once when a closure disagrees with the estimate by this", BackEnd, 0, 10, "m"),
+    SLAMR_ROW(back_end, optimize_min_correction_rad, "--optimize-min-turn", SLAMR_TR("Optimise at turn"),
+              "optimise at once when a closure disagrees with the estimate by this", BackEnd, 0, kPi, "rad"),
+    SLAMR_ROW(back_end, optimize_max_pending, "--optimize-max-pending", SLAMR_TR("Pending closures"),
+              "otherwise optimise once this many agreeing closures have piled up", BackEnd, 1, 10000, ""),
+    SLAMR_ROW(back_end, rebuild_min_shift_m, "--rebuild-min-shift", SLAMR_TR("Rebuild shift"),
+              "rebuild the map once a keyframe moved this far since it was drawn", BackEnd, 0, 10, "m"),
+    SLAMR_ROW(back_end, odometry_smoothing_weight, "--odometry-smoothing", SLAMR_TR("Odometry smoothing"),
+              "weight of the odometry between scans in the trajectory's positions (0 = off)", BackEnd, 0, 1000, ""),
+    SLAMR_ROW(back_end, odometry_smoothing_width_m, "--odometry-smoothing-width",
+              SLAMR_TR("Odometry smoothing width"), "Cauchy width on a step's disagreement with odometry", BackEnd, 0,
+              10, "m"),
+    SLAMR_ROW(back_end.pruning, prune_history, "--no-pruning", SLAMR_TR("Prune history"),
+              "drop the scans of keyframes whose place earlier passes already hold (bounded memory)", BackEnd, 0, 1,
+              ""),
+    SLAMR_ROW(back_end.pruning, prune_radius_m, "--prune-radius", SLAMR_TR("Prune radius"),
+              "keyframes this close hold the same place", BackEnd, 0.01, 10, "m"),
+    SLAMR_ROW(back_end.pruning, prune_heading_rad, "--prune-heading", SLAMR_TR("Prune heading"),
+              "...when they face within this angle", BackEnd, 0.01, kPi, "rad"),
+    SLAMR_ROW(back_end.pruning, prune_max_covering, "--prune-covering", SLAMR_TR("Passes kept"),
+              "keep the scans of this many passes per place and heading; 0 keeps every scan", BackEnd, 0, 1000, ""),
+    SLAMR_ROW(back_end.pruning, prune_min_travel_gap_m, "--prune-min-travel-gap", SLAMR_TR("Pass travel gap"),
+              "passes are told apart by at least this much path", BackEnd, 0, 10000, "m"),
+    // RFID landmarks (core/types/tag_options.h).
+    SLAMR_ROW(tags, use_tags, "--no-tags", SLAMR_TR("Use tags"),
+              "RFID tags correct the robot's pose as landmarks (off: they are only placed and named)", Tags, 0, 1, ""),
+    SLAMR_ROW(tags, rfid_read_range_m, "--rfid-read-range", SLAMR_TR("Read range"),
+              "the reader's maximum read range", Tags, 0.01, 10, "m"),
+    SLAMR_ROW(tags, rfid_mean_read_range_m, "--rfid-mean-read-range", SLAMR_TR("Typical read distance"),
+              "where a tag typically is when first read (within the read range)", Tags, 0, 10, "m"),
+    SLAMR_ROW(tags, rfid_mount_x_m, "--rfid-mount-x", SLAMR_TR("Antenna x"),
+              "the reader antenna in the robot frame, forward", Tags, -5, 5, "m"),
+    SLAMR_ROW(tags, rfid_mount_y_m, "--rfid-mount-y", SLAMR_TR("Antenna y"),
+              "the reader antenna in the robot frame, to the left", Tags, -5, 5, "m"),
+    SLAMR_ROW(tags, rfid_mount_heading_rad, "--rfid-mount-heading", SLAMR_TR("Antenna heading"),
+              "where the reader antenna faces in the robot frame", Tags, -kPi, kPi, "rad"),
+    SLAMR_ROW(tags, rfid_read_sigma_m, "--rfid-read-sigma", SLAMR_TR("Read spread"),
+              "spread of a tag around the reader at one read", Tags, 0.0001, 5, "m"),
+    SLAMR_ROW(tags, rfid_max_object_radius_m, "--rfid-max-object-radius", SLAMR_TR("Largest object radius"),
+              "larger blobs around a tag are walls, not tagged objects", Tags, 0.01, 10, "m"),
+});
+#undef SLAMR_ROW
+// Every leaf has its row: a new option stops the build here until it is described.
+static_assert(kRows.size() == slamOptionLeafCount(), "SlamOptions changed: describe the new option in kRows");
+
+constexpr std::array kModuleTitles{SLAMR_TR("Front end"), SLAMR_TR("Matcher"), SLAMR_TR("Back end"),
+                                   SLAMR_TR("Tags")};
+#undef SLAMR_TR
+#undef QT_TRANSLATE_NOOP
+
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+template <typename T>
+std::string toText(T value) {
+  std::array<char, 64> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+std::string toText(bool value) { return value ? "true" : "false"; }
+
+template <typename T>
+bool readWhole(std::string_view text, T& value) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+std::string outOfRange(const SlamOptionRow& row, std::string_view got) {
+  const std::string unit = row.unit.empty() ? "" : " " + std::string(row.unit);
+  return "must be between " + shortNumber(row.min) + " and " + shortNumber(row.max) + unit + ", got " +
+         std::string(got);
+}
+
+bool inRange(const SlamOptionRow& row, double value) { return value >= row.min && value <= row.max; }
+
+// Each kind's reading: the parsed value, or what is wrong with the text.
+Result<double> readDouble(const SlamOptionRow& row, std::string_view text) {
+  double value = 0.0;
+  if (!readWhole(text, value) || !std::isfinite(value))
+    return makeError("expects a number, got '" + std::string(text) + "'");
+  if (!inRange(row, value)) return makeError(outOfRange(row, text));
+  return value;
+}
+
+Result<int> readInt(const SlamOptionRow& row, std::string_view text) {
+  long long value = 0;
+  if (!readWhole(text, value)) return makeError("expects a whole number, got '" + std::string(text) + "'");
+  if (!inRange(row, static_cast<double>(value))) return makeError(outOfRange(row, text));
+  return static_cast<int>(value);
+}
+
+Result<bool> readBool(std::string_view text) {
+  if (text == "true" || text == "1") return true;
+  if (text == "false" || text == "0") return false;
+  return makeError("expects true or false, got '" + std::string(text) + "'");
+}
+
+Result<std::uint64_t> readSeed(std::string_view text) {
+  std::uint64_t value = 0;
+  if (!readWhole(text, value))  // from_chars takes no sign for an unsigned type: "-1" is refused, not wrapped
+    return makeError("expects a whole number from 0 to 18446744073709551615, got '" + std::string(text) + "'");
+  return value;
+}
+
+template <typename T>
+Result<T> readAs(const SlamOptionRow& row, std::string_view text) {
+  if constexpr (std::is_same_v<T, double>) return readDouble(row, text);
+  else if constexpr (std::is_same_v<T, int>) return readInt(row, text);
+  else if constexpr (std::is_same_v<T, bool>) return readBool(text);
+  else return readSeed(text);
+}
+
+}  // namespace
+
+std::span<const SlamOptionRow> slamOptionTable() { return kRows; }
+
+const SlamOptionRow* findSlamOption(std::string_view key) {
+  for (const SlamOptionRow& row : kRows) {
+    if (row.key == key) return &row;
+  }
+  return nullptr;
+}
+
+// SlamOptionKind lists the kinds in SlamOptionLeaf's order.
+SlamOptionKind slamOptionKind(const SlamOptionRow& row) { return static_cast<SlamOptionKind>(row.leaf.index()); }
+
+std::string_view slamOptionModuleTitle(SlamOptionModule module) {
+  return kModuleTitles[static_cast<std::size_t>(module)];
+}
+
+std::string slamOptionText(const SlamOptions& options, const SlamOptionRow& row) {
+  return std::visit([&](auto leaf) { return toText(leaf(options)); }, row.leaf);
+}
+
+std::string slamOptionDefaultText(const SlamOptionRow& row) { return slamOptionText(SlamOptions{}, row); }
+
+Result<void> setSlamOptionText(SlamOptions& options, const SlamOptionRow& row, std::string_view text) {
+  return std::visit(
+      [&](auto leaf) -> Result<void> {
+        auto value = readAs<typename decltype(leaf)::Value>(row, text);
+        if (!value) return std::unexpected(value.error());
+        leaf(options) = *value;
+        return {};
+      },
+      row.leaf);
+}
+
+double slamOptionNumber(const SlamOptions& options, const SlamOptionRow& row) {
+  return std::visit([&](auto leaf) { return static_cast<double>(leaf(options)); }, row.leaf);
+}
+
+void setSlamOptionNumber(SlamOptions& options, const SlamOptionRow& row, double value) {
+  std::visit(
+      [&](auto leaf) {
+        using T = typename decltype(leaf)::Value;
+        if constexpr (std::is_same_v<T, bool>) leaf(options) = value != 0.0;
+        else if constexpr (std::is_same_v<T, double>) leaf(options) = value;
+        else if constexpr (std::is_same_v<T, int>) leaf(options) = static_cast<int>(std::lround(value));
+        else leaf(options) = value <= 0.0 ? 0 : value >= kSeedMax ? UINT64_MAX : static_cast<T>(value);
+      },
+      row.leaf);
+}
+
+std::optional<std::string> slamOptionRangeProblem(const SlamOptions& options, const SlamOptionRow& row) {
+  const SlamOptionKind kind = slamOptionKind(row);
+  if (kind == SlamOptionKind::Bool || kind == SlamOptionKind::Seed) return std::nullopt;  // every value is valid
+  if (inRange(row, slamOptionNumber(options, row))) return std::nullopt;
+  return outOfRange(row, slamOptionText(options, row));
+}
+
+std::string slamOptionRangeText(const SlamOptionRow& row) { return shortNumber(row.min) + ".." + shortNumber(row.max); }
+
+std::vector<SlamOptionConflict> slamOptionConflicts(const SlamOptions& options) {
+  // The typical first-read distance lies inside the read range, and the window used while closures keep coming
+  // is the narrower one. The keys are the members' names, as in kRows.
+#define SLAMR_PAIR(larger, limit) std::pair<std::string_view, std::string_view>(#larger, #limit)
+  static constexpr std::array kPairs{
+      SLAMR_PAIR(rfid_mean_read_range_m, rfid_read_range_m),
+      SLAMR_PAIR(loop_recent_window_xy_m, loop_window_xy_m),
+      SLAMR_PAIR(loop_recent_window_heading_rad, loop_window_heading_rad),
+  };
+#undef SLAMR_PAIR
+  std::vector<SlamOptionConflict> out;
+  for (const auto& [larger_key, limit_key] : kPairs) {
+    const SlamOptionRow* larger = findSlamOption(larger_key);
+    const SlamOptionRow* limit = findSlamOption(limit_key);
+    if (slamOptionNumber(options, *larger) > slamOptionNumber(options, *limit)) out.push_back({larger, limit});
+  }
+  return out;
+}
+
+}  // namespace slamr

@@ -13,7 +13,7 @@ add_library(slamr_session STATIC
   session_reader.cpp
   session_save_as.cpp
 )
-target_link_libraries(slamr_session PUBLIC slamr_io SQLite::SQLite3 Threads::Threads PRIVATE slamr_warnings)
+target_link_libraries(slamr_session PUBLIC slamr_io slamr_option_table SQLite::SQLite3 Threads::Threads PRIVATE slamr_warnings)
 
 slamr_add_gtest(session_test
   SOURCES

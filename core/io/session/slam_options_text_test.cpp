@@ -100,6 +100,21 @@ TEST(SlamOptionsText, BadLinesAreLoggedCountedAndSkipped) {
   EXPECT_TRUE(log.anyContains("min_travel_m"));
 }
 
+// The option table's range holds in a session too: a session edited by hand (or written by a build with wider
+// ranges) runs with the default and says so, as the settings and the command line refuse the same value.
+TEST(SlamOptionsText, OutOfRangeValuesAreReportedAndKeepTheDefault) {
+  testing::CollectedLog log;
+  std::size_t skipped = 0;
+  const SlamOptions o =
+      parseSlamOptionsText("hit_quality=1000000000\nmax_range_m=0\nloop_min_score=0.75\n", "s.slamr", log.sink(), &skipped);
+  EXPECT_EQ(skipped, 2u);
+  EXPECT_EQ(o.front_end.map.hit_quality, SlamOptions{}.front_end.map.hit_quality);
+  EXPECT_EQ(o.front_end.map.max_range_m, SlamOptions{}.front_end.map.max_range_m);
+  EXPECT_EQ(o.back_end.loop_search.loop_min_score, 0.75);
+  EXPECT_TRUE(log.anyContains("option 'hit_quality': must be between 1 and 256, got 1000000000"));
+  EXPECT_TRUE(log.anyContains("option 'max_range_m': must be between 0.5 and 200 m, got 0"));
+}
+
 TEST(SlamOptionsText, SetRefusesNonFiniteAndTrailingJunk) {
   SlamOptions o;
   EXPECT_FALSE(setSlamOption(o, "resolution_m", "nan"));

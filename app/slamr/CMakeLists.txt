@@ -24,7 +24,7 @@ add_library(slamr_cli STATIC
   navigate_pty.cpp
   navigate_command.cpp
   cli_main.cpp)
-target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_io slamr_render slamr_eval slamr_sim_world slamr_sim_emulators slamr_nav PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
+target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_option_table slamr_io slamr_render slamr_eval slamr_sim_world slamr_sim_emulators slamr_nav PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
 target_link_libraries(slamr_cli PRIVATE slamr_version)  # app/slamr_version.h, from project(VERSION)
 
 add_executable(slamr main.cpp)

@@ -1,5 +1,6 @@
 #pragma once
-// The estimator's main parameters as command-line options, shared by every command that runs SLAM.
+// Every SLAM option as a command-line option, shared by every command that runs SLAM: the flags, their --help
+// lines and their range checks come from the option table (core/types/slam_option_table.h).
 #include <string>
 
 #include "app/slamr/arg_list.h"

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/types/slam_option_table.h"
+
 namespace slamr::cli {
 namespace {
 
@@ -66,7 +68,7 @@ TEST(SlamOptionArgs, ValuesOutsideTheirRangeAreRefusedWithTheRange) {
   EXPECT_TRUE(optionsFrom({"--quality", "256", "--max-range", "0.5"}));
 }
 
-// Every valued option has an upper bound, and the defaults are inside every range.
+// Every valued option has an upper bound and a lower one, and the defaults are inside every range.
 TEST(SlamOptionArgs, EveryOptionIsRangeChecked) {
   ArgSpec spec;
   addSlamOptionArgs(spec);
@@ -77,9 +79,54 @@ TEST(SlamOptionArgs, EveryOptionIsRangeChecked) {
     if (!o) {
       EXPECT_NE(o.error().message.find(name), std::string::npos) << o.error().message;
     }
-    EXPECT_FALSE(optionsFrom({name, "-1"})) << name << " accepted -1";
+  }
+  // Below the range: -1, or for the few options that may be negative (the antenna's mount) -1000.
+  for (const SlamOptionRow& row : slamOptionTable()) {
+    if (slamOptionKind(row) == SlamOptionKind::Bool) continue;
+    const std::string below = row.min > -1 ? "-1" : "-1000";
+    EXPECT_FALSE(optionsFrom({std::string(row.cli_flag), below})) << row.cli_flag << " accepted " << below;
   }
   EXPECT_TRUE(optionsFrom({}));
+}
+
+// Every row of the option table is on the command line: a value, or for a bool a flag that flips its default.
+TEST(SlamOptionArgs, EveryOptionHasItsFlag) {
+  ArgSpec spec;
+  addSlamOptionArgs(spec);
+  const std::string help = slamOptionsHelp();
+  for (const SlamOptionRow& row : slamOptionTable()) {
+    const std::string flag(row.cli_flag);
+    const bool is_flag = slamOptionKind(row) == SlamOptionKind::Bool;
+    EXPECT_EQ(spec.flags.contains(flag), is_flag) << flag;
+    EXPECT_EQ(spec.valued.contains(flag), !is_flag) << flag;
+    EXPECT_NE(help.find("  " + flag + (is_flag ? "\t" : " ")), std::string::npos) << flag;
+  }
+  const auto o = optionsFrom({"--no-tags", "--refine-first", "--odometry-start-only"});
+  ASSERT_TRUE(o);
+  EXPECT_FALSE(o->tags.use_tags);
+  EXPECT_TRUE(o->front_end.matcher.refine_first);
+  EXPECT_FALSE(o->front_end.matcher.search_from_last_motion);
+}
+
+// Pairs that only make sense one way round are refused on the command line as in the preferences.
+TEST(SlamOptionArgs, InconsistentPairsAreRefused) {
+  const auto o = optionsFrom({"--rfid-mean-read-range", "0.5"});
+  ASSERT_FALSE(o);
+  EXPECT_EQ(o.error().message, "--rfid-mean-read-range must not be larger than --rfid-read-range");
+  EXPECT_TRUE(optionsFrom({"--rfid-mean-read-range", "0.5", "--rfid-read-range", "0.5"}));
+}
+
+// `--` ends the options: a log whose name starts with '-' is positional, not an unknown option.
+TEST(SlamOptionArgs, DoubleDashEndsTheOptions) {
+  ArgSpec spec;
+  addSlamOptionArgs(spec);
+  const auto args = parseArgs({"--quality", "60", "--", "--hole-width", "-x.clf"}, spec);
+  ASSERT_TRUE(args);
+  EXPECT_EQ(args->positional, (std::vector<std::string>{"--hole-width", "-x.clf"}));
+  const auto o = slamOptionsFromArgs(*args);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->front_end.map.hit_quality, 60);
+  EXPECT_EQ(o->front_end.map.hole_width_m, SlamOptions{}.front_end.map.hole_width_m);
 }
 
 TEST(SlamOptionArgs, SeedIsReadExactly) {

@@ -7,7 +7,7 @@ add_library(slamr_runtime
   device_feed.cpp
   log_replay.cpp)
 set_target_properties(slamr_runtime PROPERTIES AUTOMOC ON)
-target_link_libraries(slamr_runtime PUBLIC Qt6::Core slamr_types slamr_common slamr_slam slamr_devices PRIVATE slamr_warnings)
+target_link_libraries(slamr_runtime PUBLIC Qt6::Core slamr_types slamr_option_table slamr_common slamr_slam slamr_devices PRIVATE slamr_warnings)
 
 slamr_add_qtest(slam_worker_test SOURCES slam_worker_test.cpp LIBS slamr_runtime slamr_slam)
 slamr_add_qtest(settings_adapter_test SOURCES settings_adapter_test.cpp LIBS slamr_runtime)

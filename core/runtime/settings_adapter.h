@@ -1,41 +1,26 @@
 #pragma once
-// The one place QSettings meets SlamOptions. Keys live under "slam/"; a missing, unreadable or
-// out-of-range value keeps the struct's default. The group carries a version for future migrations.
-// The field table (key, type, valid range, section) is public so the preferences dialog is
-// generated from it rather than repeating the options.
+// The one place QSettings meets SlamOptions. Keys are "slam/" + the option table's keys
+// (core/types/slam_option_table.h), which also gives each value's kind and range: a missing value keeps the
+// struct's default, and an unreadable or out-of-range one keeps it too and is named, never clamped. The group
+// carries a version for future migrations.
 #include <QSettings>
 #include <QStringList>
 
-#include <span>
-#include <variant>
-
-#include "core/types/slam_option_member.h"
+#include "core/types/slam_option_table.h"
 
 namespace slamr {
 
 inline constexpr int kSlamSettingsVersion = 1;
 
-// One tunable of SlamOptions (the seed apart: it is any 64-bit number).
-struct SlamOptionField {
-  const char* key;  // "slam/" + the leaf's name, whose suffix is the unit (_m, _rad)
-  std::variant<SlamOptionMember<double>, SlamOptionMember<int>, SlamOptionMember<bool>> member;
-  double min = 0.0;  // valid range, inclusive (numbers only)
-  double max = 0.0;
-  const char* section = "";  // as slam_options.h groups them; translate in context "slamr::SlamOptionField"
-};
-inline constexpr auto kSlamSeedKey = "slam/seed";
+// "slam/resolution_m".
+QString slamSettingsKey(const SlamOptionRow& row);
 
-// Every field but the seed, in slam_options.h order.
-std::span<const SlamOptionField> slamOptionFields();
-// "search_sigma_xy_m" → "m"; "" when the name carries no unit.
-QString slamOptionUnit(const SlamOptionField& field);
-
-// Reads the options; every key that is present but not a number or out of its range is named in
-// `problems` (if given).
+// Reads the options; every key that is present but not readable as its option or out of its range is named in
+// `problems` (if given), with the default kept.
 SlamOptions slamOptionsFromSettings(const QSettings& settings, QStringList* problems = nullptr);
 void writeSlamOptions(QSettings& settings, const SlamOptions& options);
-// What is wrong with a set of options, one line per problem naming the key: ranges, and the few
-// fields that must agree with each other. Empty when they can be used.
+// What is wrong with a set of options, one line per problem naming the key: the table's ranges, and the pairs
+// that must agree with each other. Empty when they can be used.
 QStringList slamOptionProblems(const SlamOptions& options);
 
 }  // namespace slamr

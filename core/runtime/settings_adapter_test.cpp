@@ -1,6 +1,6 @@
 // QSettings ⇄ SlamOptions: a round trip keeps every field, bad or out-of-range values keep defaults and are
-// named; the field table behind the preferences dialog is complete and consistent.
-#include <QSet>
+// named with the option table's message; every row is written under its old key.
+#include <QFile>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
@@ -64,8 +64,9 @@ class SettingsAdapterTest : public QObject {
     QCOMPARE(options.front_end.map.hit_quality, SlamOptions{}.front_end.map.hit_quality);
     QCOMPARE(options.back_end.loop_search.loop_min_score, 0.75);
     QCOMPARE(problems.size(), 2);
-    QVERIFY(problems[0].contains("slam/resolution_m") && problems[0].contains("outside"));
-    QVERIFY(problems[1].contains("slam/hit_quality"));
+    // The option table's own range and message, as `slamr map --resolution 5` says it.
+    QCOMPARE(problems[0], QStringLiteral("slam/resolution_m: must be between 0.005 and 1 m, got 5"));
+    QCOMPARE(problems[1], QStringLiteral("slam/hit_quality: expects a whole number, got '2.5'"));
   }
 
   void defaultsAreValidAndProblemsAreNamed() {
@@ -79,22 +80,33 @@ class SettingsAdapterTest : public QObject {
     QVERIFY(problems[1].startsWith("slam/rfid_mean_read_range_m"));
   }
 
-  void fieldTableNamesEveryOptionWithItsUnit() {
-    const auto fields = slamOptionFields();
-    QVERIFY(fields.size() > 50);
-    QSet<QString> keys;
-    for (const SlamOptionField& field : fields) {
-      QVERIFY(QString::fromLatin1(field.key).startsWith("slam/"));
-      keys.insert(QString::fromLatin1(field.key));
-      QVERIFY2(field.min <= field.max, field.key);
-      QVERIFY(*field.section != '\0');
-    }
-    QCOMPARE(keys.size(), qsizetype(fields.size()));  // no key twice
-    QCOMPARE(slamOptionUnit(fields.front()), QStringLiteral("m"));  // resolution_m
-    for (const SlamOptionField& field : fields) {
-      if (QLatin1String(field.key) == QLatin1String("slam/search_sigma_heading_rad")) QCOMPARE(slamOptionUnit(field), QStringLiteral("rad"));
-      if (QLatin1String(field.key) == QLatin1String("slam/hit_quality")) QCOMPARE(slamOptionUnit(field), QString());
-    }
+  // Every row is written under "slam/" + its key, byte for byte the keys older builds wrote, and as its type.
+  void everyRowIsWrittenUnderItsKey() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+    writeSlamOptions(settings, SlamOptions{});
+    for (const SlamOptionRow& row : slamOptionTable()) QVERIFY2(settings.contains(slamSettingsKey(row)), row.key.data());
+    QCOMPARE(settings.allKeys().size(), qsizetype(slamOptionTable().size() + 1));  // + slam/version
+    QVERIFY(settings.contains("slam/hole_width_m"));
+    QVERIFY(settings.contains("slam/seed"));
+    QCOMPARE(settings.value("slam/use_tags").typeId(), QMetaType::Bool);
+  }
+
+  // A settings file as older builds left it on disk (text values) reads the same.
+  void textWrittenByOlderBuildsReads() {
+    QTemporaryDir dir;
+    QFile file(dir.filePath("old.ini"));
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("[slam]\nversion=1\nhole_width_m=0.4\nhit_quality=60\nuse_tags=false\nseed=18446744073709551615\n");
+    file.close();
+    QSettings settings(dir.filePath("old.ini"), QSettings::IniFormat);
+    QStringList problems;
+    const SlamOptions options = slamOptionsFromSettings(settings, &problems);
+    QVERIFY2(problems.isEmpty(), qPrintable(problems.join('\n')));
+    QCOMPARE(options.front_end.map.hole_width_m, 0.4);
+    QCOMPARE(options.front_end.map.hit_quality, 60);
+    QCOMPARE(options.tags.use_tags, false);
+    QCOMPARE(options.front_end.matcher.seed, 18446744073709551615ULL);
   }
 };
 

@@ -214,6 +214,569 @@ Recover the session from %2?</source>
     </message>
 </context>
 <context>
+    <name>SlamOption</name>
+    <message>
+        <source>Map resolution</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>map cell size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial map size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>side of the square map at start; it grows as the robot leaves it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hole width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tinySLAM hole width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hit quality</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>map blend weight of a hit, out of 256</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No-return quality</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>map blend weight of a ray without a hit, out of 256</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No-return clearing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>how far a ray without a hit clears space</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ignore hits beyond</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Short-range resolution</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cell size for a short-range laser (0 = the map resolution)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Short-range hole width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hole width for a short-range laser (0 = the hole width)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coarse search resolution</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cell size of a second map for the pose search (0 = off)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum travel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>motion before a scan is integrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rotation before a scan is integrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search step xy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>first search step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search step heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search failures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>failed mutations before the search stops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Halve steps after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>failed mutations before the search steps are halved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum halvings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>halvings before the random search stops and Gauss-Newton takes over</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement iterations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gauss-Newton steps on the interpolated map after the random search</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refine first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gauss-Newton from the prediction before the random search too</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Match point spacing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>thin hits closer than this before matching (0 = use every hit)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search from last motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a second search from the last scan&apos;s motion repeated, the better fit wins (long-range lasers)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum match correction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a match farther than this from the odometry prediction keeps odometry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum match turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a match turned more than this from the odometry prediction keeps odometry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum match distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a match whose mean map value is worse than this keeps odometry (unknown = 32768)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Weak match ratio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>keep odometry along match directions weaker than this fraction of the strongest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Weak match maximum range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the weak match ratio holds for sensors whose maximum range is at most this</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Long-range weak match ratio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the same for sensors of longer range (0 = off)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum match points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a scan with fewer hits than this keeps odometry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum odometry jump</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an odometry step longer than this between scans is ignored as broken</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>random seed of the pose search (a fixed seed repeats a run)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop closure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a pose graph closes loops behind the front end (off = the plain tinySLAM filter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keyframe travel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a new keyframe after this much motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keyframe rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a new keyframe after this much turning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sequential edge sigma xy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>assumed std of a front-end edge between keyframes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sequential edge sigma heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop search every</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>search for a loop closure at every n-th keyframe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop search radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>old keyframes this close to the estimate are loop candidates</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop travel gap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a loop candidate was driven past at least this much path ago</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop window xy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>branch-and-bound window around the estimate, plus or minus in x and y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop window heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>branch-and-bound window around the estimate, plus or minus in heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recent loop window xy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the narrower window while closures keep coming, in x and y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recent loop window heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the narrower window while closures keep coming, in heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recent closure keyframes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>closures keep coming while one was accepted within this many keyframes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop search range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hits used by the loop search</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop minimum score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop rival ratio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reject a closure when a different pose scores this fraction of the best</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop edge sigma xy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>assumed std of a loop-closure edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop edge sigma heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robust kernel width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cauchy kernel width on loop edges, in sigmas</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robust sequential edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the robust kernel on front-end edges too (lets closures overrule a bad match)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Optimisation iterations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Levenberg-Marquardt iterations per optimisation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Optimise at correction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>optimise at once when a closure disagrees with the estimate by this</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Optimise at turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pending closures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>otherwise optimise once this many agreeing closures have piled up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rebuild shift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rebuild the map once a keyframe moved this far since it was drawn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Odometry smoothing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>weight of the odometry between scans in the trajectory&apos;s positions (0 = off)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Odometry smoothing width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cauchy width on a step&apos;s disagreement with odometry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prune history</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>drop the scans of keyframes whose place earlier passes already hold (bounded memory)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prune radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>keyframes this close hold the same place</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prune heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>...when they face within this angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passes kept</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>keep the scans of this many passes per place and heading; 0 keeps every scan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass travel gap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>passes are told apart by at least this much path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use tags</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RFID tags correct the robot&apos;s pose as landmarks (off: they are only placed and named)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the reader&apos;s maximum read range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Typical read distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>where a tag typically is when first read (within the read range)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Antenna x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the reader antenna in the robot frame, forward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Antenna y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the reader antenna in the robot frame, to the left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Antenna heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>where the reader antenna faces in the robot frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read spread</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>spread of a tag around the reader at one read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest object radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>larger blobs around a tag are walls, not tagged objects</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Front end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Matcher</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tags</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean likelihood a loop closure needs</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>SLAM-R mapping workstation</source>
@@ -1128,14 +1691,6 @@ Recover the session from %2?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The pose search is repeatable for a fixed seed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Seed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Restore defaults</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1145,10 +1700,6 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>Changes apply from the next replay, simulation or device session.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 to %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -215,6 +215,569 @@ Recover the session from %2?</source>
     </message>
 </context>
 <context>
+    <name>SlamOption</name>
+    <message>
+        <source>Map resolution</source>
+        <translation>Resolución del mapa</translation>
+    </message>
+    <message>
+        <source>map cell size</source>
+        <translation>tamaño de celda del mapa</translation>
+    </message>
+    <message>
+        <source>Initial map size</source>
+        <translation>Tamaño inicial del mapa</translation>
+    </message>
+    <message>
+        <source>side of the square map at start; it grows as the robot leaves it</source>
+        <translation>lado del mapa cuadrado al empezar; crece cuando el robot sale de él</translation>
+    </message>
+    <message>
+        <source>Hole width</source>
+        <translation>Anchura del hueco</translation>
+    </message>
+    <message>
+        <source>tinySLAM hole width</source>
+        <translation>anchura del hueco de tinySLAM</translation>
+    </message>
+    <message>
+        <source>Hit quality</source>
+        <translation>Calidad de un impacto</translation>
+    </message>
+    <message>
+        <source>map blend weight of a hit, out of 256</source>
+        <translation>peso de mezcla en el mapa de un impacto, sobre 256</translation>
+    </message>
+    <message>
+        <source>No-return quality</source>
+        <translation>Calidad sin retorno</translation>
+    </message>
+    <message>
+        <source>map blend weight of a ray without a hit, out of 256</source>
+        <translation>peso de mezcla en el mapa de un rayo sin impacto, sobre 256</translation>
+    </message>
+    <message>
+        <source>No-return clearing</source>
+        <translation>Despeje sin retorno</translation>
+    </message>
+    <message>
+        <source>how far a ray without a hit clears space</source>
+        <translation>hasta dónde despeja el espacio un rayo sin impacto</translation>
+    </message>
+    <message>
+        <source>Maximum range</source>
+        <translation>Alcance máximo</translation>
+    </message>
+    <message>
+        <source>ignore hits beyond</source>
+        <translation>ignorar los impactos más allá</translation>
+    </message>
+    <message>
+        <source>Short-range resolution</source>
+        <translation>Resolución de corto alcance</translation>
+    </message>
+    <message>
+        <source>cell size for a short-range laser (0 = the map resolution)</source>
+        <translation>tamaño de celda para un láser de corto alcance (0 = la resolución del mapa)</translation>
+    </message>
+    <message>
+        <source>Short-range hole width</source>
+        <translation>Anchura del hueco de corto alcance</translation>
+    </message>
+    <message>
+        <source>hole width for a short-range laser (0 = the hole width)</source>
+        <translation>anchura del hueco para un láser de corto alcance (0 = la anchura del hueco)</translation>
+    </message>
+    <message>
+        <source>Coarse search resolution</source>
+        <translation>Resolución de la búsqueda gruesa</translation>
+    </message>
+    <message>
+        <source>cell size of a second map for the pose search (0 = off)</source>
+        <translation>tamaño de celda de un segundo mapa para la búsqueda de pose (0 = desactivado)</translation>
+    </message>
+    <message>
+        <source>Minimum travel</source>
+        <translation>Desplazamiento mínimo</translation>
+    </message>
+    <message>
+        <source>motion before a scan is integrated</source>
+        <translation>movimiento antes de integrar un barrido</translation>
+    </message>
+    <message>
+        <source>Minimum rotation</source>
+        <translation>Giro mínimo</translation>
+    </message>
+    <message>
+        <source>rotation before a scan is integrated</source>
+        <translation>giro antes de integrar un barrido</translation>
+    </message>
+    <message>
+        <source>Search step xy</source>
+        <translation>Paso de búsqueda xy</translation>
+    </message>
+    <message>
+        <source>first search step</source>
+        <translation>primer paso de la búsqueda</translation>
+    </message>
+    <message>
+        <source>Search step heading</source>
+        <translation>Paso de búsqueda de orientación</translation>
+    </message>
+    <message>
+        <source>Search failures</source>
+        <translation>Fallos de la búsqueda</translation>
+    </message>
+    <message>
+        <source>failed mutations before the search stops</source>
+        <translation>mutaciones fallidas antes de que la búsqueda se detenga</translation>
+    </message>
+    <message>
+        <source>Halve steps after</source>
+        <translation>Reducir los pasos a la mitad tras</translation>
+    </message>
+    <message>
+        <source>failed mutations before the search steps are halved</source>
+        <translation>mutaciones fallidas antes de reducir los pasos de búsqueda a la mitad</translation>
+    </message>
+    <message>
+        <source>Maximum halvings</source>
+        <translation>Reducciones a la mitad máximas</translation>
+    </message>
+    <message>
+        <source>halvings before the random search stops and Gauss-Newton takes over</source>
+        <translation>reducciones a la mitad antes de que la búsqueda aleatoria se detenga y siga Gauss-Newton</translation>
+    </message>
+    <message>
+        <source>Refinement iterations</source>
+        <translation>Iteraciones de refinamiento</translation>
+    </message>
+    <message>
+        <source>Gauss-Newton steps on the interpolated map after the random search</source>
+        <translation>pasos de Gauss-Newton sobre el mapa interpolado tras la búsqueda aleatoria</translation>
+    </message>
+    <message>
+        <source>Refine first</source>
+        <translation>Refinar primero</translation>
+    </message>
+    <message>
+        <source>Gauss-Newton from the prediction before the random search too</source>
+        <translation>Gauss-Newton desde la predicción también antes de la búsqueda aleatoria</translation>
+    </message>
+    <message>
+        <source>Match point spacing</source>
+        <translation>Separación de los puntos de ajuste</translation>
+    </message>
+    <message>
+        <source>thin hits closer than this before matching (0 = use every hit)</source>
+        <translation>aclarar los impactos más cercanos que esto antes del ajuste (0 = usar todos)</translation>
+    </message>
+    <message>
+        <source>Search from last motion</source>
+        <translation>Buscar desde el último movimiento</translation>
+    </message>
+    <message>
+        <source>a second search from the last scan&apos;s motion repeated, the better fit wins (long-range lasers)</source>
+        <translation>una segunda búsqueda repitiendo el movimiento del último barrido; gana el mejor ajuste (láseres de largo alcance)</translation>
+    </message>
+    <message>
+        <source>Maximum match correction</source>
+        <translation>Corrección máxima del ajuste</translation>
+    </message>
+    <message>
+        <source>a match farther than this from the odometry prediction keeps odometry</source>
+        <translation>un ajuste más lejos que esto de la predicción de la odometría conserva la odometría</translation>
+    </message>
+    <message>
+        <source>Maximum match turn</source>
+        <translation>Giro máximo del ajuste</translation>
+    </message>
+    <message>
+        <source>a match turned more than this from the odometry prediction keeps odometry</source>
+        <translation>un ajuste girado más que esto respecto a la predicción de la odometría conserva la odometría</translation>
+    </message>
+    <message>
+        <source>Maximum match distance</source>
+        <translation>Distancia máxima del ajuste</translation>
+    </message>
+    <message>
+        <source>a match whose mean map value is worse than this keeps odometry (unknown = 32768)</source>
+        <translation>un ajuste cuyo valor medio en el mapa es peor que esto conserva la odometría (desconocido = 32768)</translation>
+    </message>
+    <message>
+        <source>Weak match ratio</source>
+        <translation>Proporción de ajuste débil</translation>
+    </message>
+    <message>
+        <source>keep odometry along match directions weaker than this fraction of the strongest</source>
+        <translation>conservar la odometría en las direcciones del ajuste más débiles que esta fracción de la más fuerte</translation>
+    </message>
+    <message>
+        <source>Weak match maximum range</source>
+        <translation>Alcance máximo para el ajuste débil</translation>
+    </message>
+    <message>
+        <source>the weak match ratio holds for sensors whose maximum range is at most this</source>
+        <translation>la proporción de ajuste débil vale para sensores cuyo alcance máximo no supera esto</translation>
+    </message>
+    <message>
+        <source>Long-range weak match ratio</source>
+        <translation>Proporción de ajuste débil de largo alcance</translation>
+    </message>
+    <message>
+        <source>the same for sensors of longer range (0 = off)</source>
+        <translation>lo mismo para sensores de mayor alcance (0 = desactivado)</translation>
+    </message>
+    <message>
+        <source>Minimum match points</source>
+        <translation>Puntos mínimos del ajuste</translation>
+    </message>
+    <message>
+        <source>a scan with fewer hits than this keeps odometry</source>
+        <translation>un barrido con menos impactos que esto conserva la odometría</translation>
+    </message>
+    <message>
+        <source>Maximum odometry jump</source>
+        <translation>Salto máximo de odometría</translation>
+    </message>
+    <message>
+        <source>an odometry step longer than this between scans is ignored as broken</source>
+        <translation>un paso de odometría entre barridos más largo que esto se ignora por erróneo</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <source>random seed of the pose search (a fixed seed repeats a run)</source>
+        <translation>semilla aleatoria de la búsqueda de pose (una semilla fija repite la ejecución)</translation>
+    </message>
+    <message>
+        <source>Loop closure</source>
+        <translation>Cierre de bucles</translation>
+    </message>
+    <message>
+        <source>a pose graph closes loops behind the front end (off = the plain tinySLAM filter)</source>
+        <translation>un grafo de poses cierra bucles tras el front end (desactivado = el filtro tinySLAM simple)</translation>
+    </message>
+    <message>
+        <source>Keyframe travel</source>
+        <translation>Desplazamiento entre fotogramas clave</translation>
+    </message>
+    <message>
+        <source>a new keyframe after this much motion</source>
+        <translation>un nuevo fotograma clave tras este movimiento</translation>
+    </message>
+    <message>
+        <source>Keyframe rotation</source>
+        <translation>Giro entre fotogramas clave</translation>
+    </message>
+    <message>
+        <source>a new keyframe after this much turning</source>
+        <translation>un nuevo fotograma clave tras este giro</translation>
+    </message>
+    <message>
+        <source>Sequential edge sigma xy</source>
+        <translation>Sigma xy de la arista secuencial</translation>
+    </message>
+    <message>
+        <source>assumed std of a front-end edge between keyframes</source>
+        <translation>desviación típica supuesta de una arista del front end entre fotogramas clave</translation>
+    </message>
+    <message>
+        <source>Sequential edge sigma heading</source>
+        <translation>Sigma de orientación de la arista secuencial</translation>
+    </message>
+    <message>
+        <source>Loop search every</source>
+        <translation>Buscar bucles cada</translation>
+    </message>
+    <message>
+        <source>search for a loop closure at every n-th keyframe</source>
+        <translation>buscar un cierre de bucle cada n fotogramas clave</translation>
+    </message>
+    <message>
+        <source>Loop search radius</source>
+        <translation>Radio de búsqueda de bucles</translation>
+    </message>
+    <message>
+        <source>old keyframes this close to the estimate are loop candidates</source>
+        <translation>los fotogramas clave antiguos así de cerca de la estimación son candidatos de bucle</translation>
+    </message>
+    <message>
+        <source>Loop travel gap</source>
+        <translation>Recorrido mínimo del bucle</translation>
+    </message>
+    <message>
+        <source>a loop candidate was driven past at least this much path ago</source>
+        <translation>un candidato de bucle se pasó hace al menos este recorrido</translation>
+    </message>
+    <message>
+        <source>Loop window xy</source>
+        <translation>Ventana de bucle xy</translation>
+    </message>
+    <message>
+        <source>branch-and-bound window around the estimate, plus or minus in x and y</source>
+        <translation>ventana de ramificación y poda alrededor de la estimación, más o menos en x e y</translation>
+    </message>
+    <message>
+        <source>Loop window heading</source>
+        <translation>Ventana de bucle de orientación</translation>
+    </message>
+    <message>
+        <source>branch-and-bound window around the estimate, plus or minus in heading</source>
+        <translation>ventana de ramificación y poda alrededor de la estimación, más o menos en orientación</translation>
+    </message>
+    <message>
+        <source>Recent loop window xy</source>
+        <translation>Ventana de bucle reciente xy</translation>
+    </message>
+    <message>
+        <source>the narrower window while closures keep coming, in x and y</source>
+        <translation>la ventana más estrecha mientras siguen llegando cierres, en x e y</translation>
+    </message>
+    <message>
+        <source>Recent loop window heading</source>
+        <translation>Ventana de bucle reciente de orientación</translation>
+    </message>
+    <message>
+        <source>the narrower window while closures keep coming, in heading</source>
+        <translation>la ventana más estrecha mientras siguen llegando cierres, en orientación</translation>
+    </message>
+    <message>
+        <source>Recent closure keyframes</source>
+        <translation>Fotogramas clave de cierre reciente</translation>
+    </message>
+    <message>
+        <source>closures keep coming while one was accepted within this many keyframes</source>
+        <translation>siguen llegando cierres mientras se aceptó uno en estos fotogramas clave</translation>
+    </message>
+    <message>
+        <source>Loop search range</source>
+        <translation>Alcance de la búsqueda de bucles</translation>
+    </message>
+    <message>
+        <source>hits used by the loop search</source>
+        <translation>impactos que usa la búsqueda de bucles</translation>
+    </message>
+    <message>
+        <source>Loop minimum score</source>
+        <translation>Puntuación mínima del bucle</translation>
+    </message>
+    <message>
+        <source>Loop rival ratio</source>
+        <translation>Proporción del rival del bucle</translation>
+    </message>
+    <message>
+        <source>reject a closure when a different pose scores this fraction of the best</source>
+        <translation>rechazar un cierre cuando otra pose puntúa esta fracción de la mejor</translation>
+    </message>
+    <message>
+        <source>Loop edge sigma xy</source>
+        <translation>Sigma xy de la arista de bucle</translation>
+    </message>
+    <message>
+        <source>assumed std of a loop-closure edge</source>
+        <translation>desviación típica supuesta de una arista de cierre de bucle</translation>
+    </message>
+    <message>
+        <source>Loop edge sigma heading</source>
+        <translation>Sigma de orientación de la arista de bucle</translation>
+    </message>
+    <message>
+        <source>Robust kernel width</source>
+        <translation>Anchura del núcleo robusto</translation>
+    </message>
+    <message>
+        <source>Cauchy kernel width on loop edges, in sigmas</source>
+        <translation>anchura del núcleo de Cauchy en las aristas de bucle, en sigmas</translation>
+    </message>
+    <message>
+        <source>Robust sequential edges</source>
+        <translation>Aristas secuenciales robustas</translation>
+    </message>
+    <message>
+        <source>the robust kernel on front-end edges too (lets closures overrule a bad match)</source>
+        <translation>el núcleo robusto también en las aristas del front end (los cierres pueden corregir un mal ajuste)</translation>
+    </message>
+    <message>
+        <source>Optimisation iterations</source>
+        <translation>Iteraciones de optimización</translation>
+    </message>
+    <message>
+        <source>Levenberg-Marquardt iterations per optimisation</source>
+        <translation>iteraciones de Levenberg-Marquardt por optimización</translation>
+    </message>
+    <message>
+        <source>Optimise at correction</source>
+        <translation>Optimizar a partir de una corrección de</translation>
+    </message>
+    <message>
+        <source>optimise at once when a closure disagrees with the estimate by this</source>
+        <translation>optimizar en seguida cuando un cierre discrepa de la estimación en esto</translation>
+    </message>
+    <message>
+        <source>Optimise at turn</source>
+        <translation>Optimizar a partir de un giro de</translation>
+    </message>
+    <message>
+        <source>Pending closures</source>
+        <translation>Cierres pendientes</translation>
+    </message>
+    <message>
+        <source>otherwise optimise once this many agreeing closures have piled up</source>
+        <translation>si no, optimizar cuando se acumulen estos cierres concordantes</translation>
+    </message>
+    <message>
+        <source>Rebuild shift</source>
+        <translation>Desplazamiento para reconstruir</translation>
+    </message>
+    <message>
+        <source>rebuild the map once a keyframe moved this far since it was drawn</source>
+        <translation>reconstruir el mapa cuando un fotograma clave se movió esto desde que se dibujó</translation>
+    </message>
+    <message>
+        <source>Odometry smoothing</source>
+        <translation>Suavizado con odometría</translation>
+    </message>
+    <message>
+        <source>weight of the odometry between scans in the trajectory&apos;s positions (0 = off)</source>
+        <translation>peso de la odometría entre barridos en las posiciones de la trayectoria (0 = desactivado)</translation>
+    </message>
+    <message>
+        <source>Odometry smoothing width</source>
+        <translation>Anchura del suavizado con odometría</translation>
+    </message>
+    <message>
+        <source>Cauchy width on a step&apos;s disagreement with odometry</source>
+        <translation>anchura de Cauchy de la discrepancia de un paso con la odometría</translation>
+    </message>
+    <message>
+        <source>Prune history</source>
+        <translation>Podar el historial</translation>
+    </message>
+    <message>
+        <source>drop the scans of keyframes whose place earlier passes already hold (bounded memory)</source>
+        <translation>descartar los barridos de fotogramas clave cuyo lugar ya guardan pasadas anteriores (memoria acotada)</translation>
+    </message>
+    <message>
+        <source>Prune radius</source>
+        <translation>Radio de poda</translation>
+    </message>
+    <message>
+        <source>keyframes this close hold the same place</source>
+        <translation>los fotogramas clave así de cerca guardan el mismo lugar</translation>
+    </message>
+    <message>
+        <source>Prune heading</source>
+        <translation>Orientación de poda</translation>
+    </message>
+    <message>
+        <source>...when they face within this angle</source>
+        <translation>...si miran dentro de este ángulo</translation>
+    </message>
+    <message>
+        <source>Passes kept</source>
+        <translation>Pasadas conservadas</translation>
+    </message>
+    <message>
+        <source>keep the scans of this many passes per place and heading; 0 keeps every scan</source>
+        <translation>conservar los barridos de estas pasadas por lugar y orientación; 0 conserva todos</translation>
+    </message>
+    <message>
+        <source>Pass travel gap</source>
+        <translation>Recorrido entre pasadas</translation>
+    </message>
+    <message>
+        <source>passes are told apart by at least this much path</source>
+        <translation>las pasadas se distinguen por al menos este recorrido</translation>
+    </message>
+    <message>
+        <source>Use tags</source>
+        <translation>Usar etiquetas</translation>
+    </message>
+    <message>
+        <source>RFID tags correct the robot&apos;s pose as landmarks (off: they are only placed and named)</source>
+        <translation>las etiquetas RFID corrigen la pose del robot como puntos de referencia (desactivado: solo se sitúan y se nombran)</translation>
+    </message>
+    <message>
+        <source>Read range</source>
+        <translation>Alcance de lectura</translation>
+    </message>
+    <message>
+        <source>the reader&apos;s maximum read range</source>
+        <translation>el alcance máximo de lectura del lector</translation>
+    </message>
+    <message>
+        <source>Typical read distance</source>
+        <translation>Distancia de lectura típica</translation>
+    </message>
+    <message>
+        <source>where a tag typically is when first read (within the read range)</source>
+        <translation>dónde suele estar una etiqueta en su primera lectura (dentro del alcance)</translation>
+    </message>
+    <message>
+        <source>Antenna x</source>
+        <translation>Antena x</translation>
+    </message>
+    <message>
+        <source>the reader antenna in the robot frame, forward</source>
+        <translation>la antena del lector en el sistema del robot, hacia delante</translation>
+    </message>
+    <message>
+        <source>Antenna y</source>
+        <translation>Antena y</translation>
+    </message>
+    <message>
+        <source>the reader antenna in the robot frame, to the left</source>
+        <translation>la antena del lector en el sistema del robot, hacia la izquierda</translation>
+    </message>
+    <message>
+        <source>Antenna heading</source>
+        <translation>Orientación de la antena</translation>
+    </message>
+    <message>
+        <source>where the reader antenna faces in the robot frame</source>
+        <translation>hacia dónde mira la antena del lector en el sistema del robot</translation>
+    </message>
+    <message>
+        <source>Read spread</source>
+        <translation>Dispersión de lectura</translation>
+    </message>
+    <message>
+        <source>spread of a tag around the reader at one read</source>
+        <translation>dispersión de una etiqueta alrededor del lector en una lectura</translation>
+    </message>
+    <message>
+        <source>Largest object radius</source>
+        <translation>Radio máximo de un objeto</translation>
+    </message>
+    <message>
+        <source>larger blobs around a tag are walls, not tagged objects</source>
+        <translation>las manchas mayores alrededor de una etiqueta son paredes, no objetos etiquetados</translation>
+    </message>
+    <message>
+        <source>Front end</source>
+        <translation>Front end</translation>
+    </message>
+    <message>
+        <source>Matcher</source>
+        <translation>Ajuste de barridos</translation>
+    </message>
+    <message>
+        <source>Back end</source>
+        <translation>Back end</translation>
+    </message>
+    <message>
+        <source>Tags</source>
+        <translation>Etiquetas</translation>
+    </message>
+    <message>
+        <source>mean likelihood a loop closure needs</source>
+        <translation>verosimilitud media que necesita un cierre de bucle</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>SLAM-R mapping workstation</source>
@@ -1131,14 +1694,6 @@ Recover the session from %2?</source>
         <translation>General</translation>
     </message>
     <message>
-        <source>The pose search is repeatable for a fixed seed</source>
-        <translation>La búsqueda de pose es reproducible con una semilla fija</translation>
-    </message>
-    <message>
-        <source>Seed</source>
-        <translation>Semilla</translation>
-    </message>
-    <message>
         <source>Restore defaults</source>
         <translation>Restaurar valores predeterminados</translation>
     </message>
@@ -1149,10 +1704,6 @@ Recover the session from %2?</source>
     <message>
         <source>Changes apply from the next replay, simulation or device session.</source>
         <translation>Los cambios se aplican a partir de la próxima reproducción, simulación o sesión con dispositivos.</translation>
-    </message>
-    <message>
-        <source>%1 to %2</source>
-        <translation>de %1 a %2</translation>
     </message>
     <message>
         <source>What the device panels start with; you can still change them there before connecting.</source>

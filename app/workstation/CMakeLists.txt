@@ -48,13 +48,14 @@ endif()
 file(GLOB slamr_translated_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
   ${PROJECT_SOURCE_DIR}/core/devices/*.cpp  # the drivers' log lines
+  ${PROJECT_SOURCE_DIR}/core/types/slam_option_table.cpp  # the SLAM options' labels and module titles
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 list(FILTER slamr_translated_sources EXCLUDE REGEX "_test\\.cpp$")
 qt_add_translations(slamr-workstation
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/slamr_en.ts ${PROJECT_SOURCE_DIR}/translations/slamr_es.ts
   SOURCES ${slamr_translated_sources}
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
-  LUPDATE_OPTIONS -no-obsolete -locations none)
+  LUPDATE_OPTIONS -no-obsolete -locations none -tr-function-alias QT_TRANSLATE_NOOP+=SLAMR_TRANSLATE_NOOP)
 
 slamr_add_qtest(language_test SOURCES language_test.cpp language.cpp LIBS Qt6::Core)
 slamr_add_qtest(status_bar_controller_test SOURCES status_bar_controller_test.cpp LIBS slamr_workstation_ui)

@@ -16,7 +16,7 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
-#include <cmath>
+#include <string>
 
 #include "core/runtime/settings_adapter.h"
 
@@ -24,31 +24,13 @@ namespace slamr {
 namespace {
 
 constexpr int kDecimals = 4;
+constexpr const char* kTranslationContext = "SlamOption";  // the option table's texts (lupdate reads them there)
 
-// "slam/search_sigma_xy_m" → "Search sigma xy (m)": the struct's own names, so the page follows the struct.
-QString labelFor(const SlamOptionField& field) {
-  QString name = QLatin1String(field.key).mid(5);  // after "slam/"
-  const QString unit = slamOptionUnit(field);
-  if (!unit.isEmpty()) name.chop(unit.size() + 1);
-  name.replace(u'_', u' ');
-  if (!name.isEmpty()) name[0] = name[0].toUpper();
-  return unit.isEmpty() ? name : QStringLiteral("%1 (%2)").arg(name, unit);
+QString translated(std::string_view english) {
+  return QCoreApplication::translate(kTranslationContext, std::string(english).c_str());
 }
 
-double valueOf(const SlamOptions& options, const SlamOptionField& field) {
-  return std::visit([&](auto member) { return static_cast<double>(member(options)); }, field.member);
-}
-
-void setValueOf(SlamOptions& options, const SlamOptionField& field, double value) {
-  std::visit(
-      [&](auto member) {
-        using T = typename decltype(member)::Value;
-        if constexpr (std::is_same_v<T, int>) member(options) = static_cast<int>(std::lround(value));
-        else if constexpr (std::is_same_v<T, bool>) member(options) = value != 0.0;
-        else member(options) = value;
-      },
-      field.member);
-}
+QString unitOf(const SlamOptionRow& row) { return QString::fromUtf8(row.unit.data(), qsizetype(row.unit.size())); }
 
 QString speedName(double speed) {
   return speed == 0.0 ? PreferencesDialog::tr("As fast as possible") : PreferencesDialog::tr("%1×").arg(speed);
@@ -82,23 +64,10 @@ PreferencesDialog::PreferencesDialog(QSettings& settings, std::vector<DeviceChoi
 QWidget* PreferencesDialog::createSlamPage() {
   auto* fields_box = new QWidget;
   auto* fields_layout = new QVBoxLayout(fields_box);
-  QFormLayout* form = nullptr;
-  QString section;
-  for (const SlamOptionField& field : slamOptionFields()) {
-    if (!form || section != QLatin1String(field.section)) {
-      section = QLatin1String(field.section);
-      auto* group = new QGroupBox(QCoreApplication::translate("slamr::SlamOptionField", field.section));
-      form = new QFormLayout(group);
-      fields_layout->addWidget(group);
-    }
-    form->addRow(labelFor(field), createEditor(field));
+  for (const SlamOptionModule module :
+       {SlamOptionModule::FrontEnd, SlamOptionModule::Matcher, SlamOptionModule::BackEnd, SlamOptionModule::Tags}) {
+    fields_layout->addWidget(createModuleGroup(static_cast<int>(module)));
   }
-  m_seed = new QLineEdit;
-  m_seed->setObjectName(QLatin1String(kSlamSeedKey));
-  m_seed->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("\\d{1,20}")), m_seed));
-  m_seed->setToolTip(tr("The pose search is repeatable for a fixed seed"));
-  connect(m_seed, &QLineEdit::textChanged, this, &PreferencesDialog::updateProblems);
-  form->addRow(tr("Seed"), m_seed);
   fields_layout->addStretch();
 
   auto* scroll = new QScrollArea;
@@ -118,34 +87,59 @@ QWidget* PreferencesDialog::createSlamPage() {
   return page;
 }
 
-QWidget* PreferencesDialog::createEditor(const SlamOptionField& field) {
-  QWidget* editor = nullptr;
-  const QString range = tr("%1 to %2").arg(field.min).arg(field.max);
-  if (std::holds_alternative<SlamOptionMember<bool>>(field.member)) {
-    auto* box = new QCheckBox;
-    connect(box, &QCheckBox::toggled, this, &PreferencesDialog::updateProblems);
-    editor = box;
-    editor->setToolTip(QLatin1String(field.key));
-  } else if (std::holds_alternative<SlamOptionMember<int>>(field.member)) {
-    auto* spin = new QSpinBox;
-    spin->setRange(static_cast<int>(field.min), static_cast<int>(field.max));
-    connect(spin, &QSpinBox::valueChanged, this, &PreferencesDialog::updateProblems);
-    editor = spin;
-    editor->setToolTip(QStringLiteral("%1 (%2)").arg(QLatin1String(field.key), range));
-  } else {
-    auto* spin = new QDoubleSpinBox;
-    spin->setDecimals(kDecimals);
-    spin->setRange(field.min, field.max);
-    spin->setSingleStep(field.max <= 10.0 ? 0.01 : 1.0);
-    const QString unit = slamOptionUnit(field);
-    if (!unit.isEmpty()) spin->setSuffix(u' ' + unit);
-    connect(spin, &QDoubleSpinBox::valueChanged, this, &PreferencesDialog::updateProblems);
-    editor = spin;
-    editor->setToolTip(QStringLiteral("%1 (%2)").arg(QLatin1String(field.key), range));
+// One group box per module, its options in the table's order.
+QWidget* PreferencesDialog::createModuleGroup(int module_index) {
+  const auto module = static_cast<SlamOptionModule>(module_index);
+  auto* group = new QGroupBox(translated(slamOptionModuleTitle(module)));
+  auto* form = new QFormLayout(group);
+  for (const SlamOptionRow& row : slamOptionTable()) {
+    if (row.module == module) form->addRow(translated(row.label), createEditor(row));
   }
-  editor->setObjectName(QLatin1String(field.key));
-  m_slam_editors.push_back({&field, editor, 0.0, 0.0});
+  return group;
+}
+
+QWidget* PreferencesDialog::createEditor(const SlamOptionRow& row) {
+  QWidget* editor = nullptr;
+  switch (slamOptionKind(row)) {
+    case SlamOptionKind::Bool: {
+      auto* box = new QCheckBox;
+      connect(box, &QCheckBox::toggled, this, &PreferencesDialog::updateProblems);
+      editor = box;
+      break;
+    }
+    case SlamOptionKind::Int: {
+      auto* spin = new QSpinBox;
+      spin->setRange(static_cast<int>(row.min), static_cast<int>(row.max));
+      connect(spin, &QSpinBox::valueChanged, this, &PreferencesDialog::updateProblems);
+      editor = spin;
+      break;
+    }
+    case SlamOptionKind::Double: {
+      auto* spin = new QDoubleSpinBox;
+      spin->setDecimals(kDecimals);
+      spin->setRange(row.min, row.max);
+      spin->setSingleStep(row.max <= 10.0 ? 0.01 : 1.0);
+      if (!row.unit.empty()) spin->setSuffix(u' ' + unitOf(row));
+      connect(spin, &QDoubleSpinBox::valueChanged, this, &PreferencesDialog::updateProblems);
+      editor = spin;
+      break;
+    }
+    case SlamOptionKind::Seed:
+      return createSeedEditor(row);
+  }
+  editor->setToolTip(translated(row.help));
+  editor->setObjectName(slamSettingsKey(row));
+  m_slam_editors.push_back({&row, editor, 0.0, 0.0});
   return editor;
+}
+
+QWidget* PreferencesDialog::createSeedEditor(const SlamOptionRow& row) {
+  m_seed = new QLineEdit;
+  m_seed->setObjectName(slamSettingsKey(row));
+  m_seed->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("\\d{1,20}")), m_seed));
+  m_seed->setToolTip(translated(row.help));
+  connect(m_seed, &QLineEdit::textChanged, this, &PreferencesDialog::updateProblems);
+  return m_seed;
 }
 
 QWidget* PreferencesDialog::createDevicesPage() {
@@ -200,7 +194,7 @@ QWidget* PreferencesDialog::createGeneralPage() {
 
 void PreferencesDialog::showSlamOptions(const SlamOptions& options) {
   for (SlamEditor& editor : m_slam_editors) {
-    editor.loaded = valueOf(options, *editor.field);
+    editor.loaded = slamOptionNumber(options, *editor.row);
     if (auto* box = qobject_cast<QCheckBox*>(editor.widget)) box->setChecked(editor.loaded != 0.0);
     if (auto* spin = qobject_cast<QSpinBox*>(editor.widget)) spin->setValue(static_cast<int>(editor.loaded));
     if (auto* spin = qobject_cast<QDoubleSpinBox*>(editor.widget)) spin->setValue(editor.loaded);
@@ -218,7 +212,7 @@ SlamOptions PreferencesDialog::slamOptions() const {
     if (auto* box = qobject_cast<QCheckBox*>(editor.widget)) value = box->isChecked() ? 1.0 : 0.0;
     if (auto* spin = qobject_cast<QSpinBox*>(editor.widget)) value = spin->value();
     if (auto* spin = qobject_cast<QDoubleSpinBox*>(editor.widget)) value = spin->value();
-    setValueOf(out, *editor.field, value == editor.shown ? editor.loaded : value);
+    setSlamOptionNumber(out, *editor.row, value == editor.shown ? editor.loaded : value);
   }
   bool ok = false;
   const qulonglong seed = m_seed->text().toULongLong(&ok);
@@ -246,9 +240,9 @@ QStringList PreferencesDialog::problems() const {
 }
 
 QWidget* PreferencesDialog::editorFor(const QString& key) const {
-  if (key == QLatin1String(kSlamSeedKey)) return m_seed;
+  if (m_seed && key == m_seed->objectName()) return m_seed;
   for (const SlamEditor& editor : m_slam_editors) {
-    if (key == QLatin1String(editor.field->key)) return editor.widget;
+    if (key == editor.widget->objectName()) return editor.widget;
   }
   return nullptr;
 }

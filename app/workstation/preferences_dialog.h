@@ -1,6 +1,6 @@
 #pragma once
-// Edit ▸ Preferences: a "SLAM" page generated from the settings adapter's field table (units,
-// ranges, Restore defaults), a "Devices" page (default port and baud rate per device) and a
+// Edit ▸ Preferences: a "SLAM" page generated from the option table (core/types/slam_option_table.h: one
+// editor per option with its range, unit and help, grouped by module; Restore defaults), a "Devices" page (default port and baud rate per device) and a
 // "General" page (language, default replay speed). OK stays disabled while anything is invalid;
 // accepting writes QSettings. New SLAM options reach the worker at the next run or reset.
 #include <QDialog>
@@ -18,7 +18,7 @@ class QSettings;
 
 namespace slamr {
 
-struct SlamOptionField;
+struct SlamOptionRow;
 
 class PreferencesDialog : public QDialog {
   Q_OBJECT
@@ -41,7 +41,7 @@ class PreferencesDialog : public QDialog {
   // One SLAM option's editor and the value it was loaded with, so an untouched value is kept
   // exactly rather than rounded to the spin box's decimals.
   struct SlamEditor {
-    const SlamOptionField* field = nullptr;
+    const SlamOptionRow* row = nullptr;
     QWidget* widget = nullptr;
     double loaded = 0.0;
     double shown = 0.0;
@@ -50,7 +50,9 @@ class PreferencesDialog : public QDialog {
   QWidget* createSlamPage();
   QWidget* createDevicesPage();
   QWidget* createGeneralPage();
-  QWidget* createEditor(const SlamOptionField& field);
+  QWidget* createModuleGroup(int module);
+  QWidget* createEditor(const SlamOptionRow& row);
+  QWidget* createSeedEditor(const SlamOptionRow& row);
   void showSlamOptions(const SlamOptions& options);
   SlamOptions slamOptions() const;
   void updateProblems();
@@ -59,7 +61,7 @@ class PreferencesDialog : public QDialog {
   std::vector<DeviceChoice> m_devices;
   Preferences m_loaded;
   std::vector<SlamEditor> m_slam_editors;
-  QLineEdit* m_seed = nullptr;
+  QLineEdit* m_seed = nullptr;  // the seed's editor: any 64-bit number, more than a spin box holds
   std::vector<QLineEdit*> m_ports;
   std::vector<QComboBox*> m_bauds;
   QComboBox* m_language = nullptr;

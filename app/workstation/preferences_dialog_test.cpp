@@ -4,8 +4,10 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSet>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -139,11 +141,54 @@ class PreferencesDialogTest : public QObject {
     QCOMPARE(back.tags.rfid_mount_heading_rad, SlamOptions{}.tags.rfid_mount_heading_rad);
   }
 
-  void pageListsEveryOptionWithItsUnit() {
+  // The page is the option table: one editor per row, of the row's kind, with its range, unit and help, in the
+  // group box of its module.
+  void pageHasOneEditorPerRowWithItsRange() {
     QTemporaryDir dir;
     QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
     PreferencesDialog dialog(settings, devices());
-    for (const SlamOptionField& field : slamOptionFields()) QVERIFY2(dialog.editorFor(field.key), field.key);
+    QSet<QWidget*> editors;
+    for (const SlamOptionRow& row : slamOptionTable()) {
+      const QString key = slamSettingsKey(row);
+      QWidget* widget = dialog.editorFor(key);
+      QVERIFY2(widget, qPrintable(key));
+      editors.insert(widget);
+      QCOMPARE(widget->toolTip(), QString::fromUtf8(row.help.data(), qsizetype(row.help.size())));
+      auto* group = qobject_cast<QGroupBox*>(widget->parentWidget());
+      QVERIFY2(group, qPrintable(key));
+      QCOMPARE(group->title(), QString::fromUtf8(slamOptionModuleTitle(row.module).data()));
+      switch (slamOptionKind(row)) {
+        case SlamOptionKind::Double: {
+          auto* spin = qobject_cast<QDoubleSpinBox*>(widget);
+          QVERIFY2(spin, qPrintable(key));
+          QCOMPARE(spin->minimum(), row.min);
+          QCOMPARE(spin->maximum(), row.max);
+          QCOMPARE(spin->suffix(), row.unit.empty() ? QString() : QStringLiteral(" ") + row.unit.data());
+          break;
+        }
+        case SlamOptionKind::Int: {
+          auto* spin = qobject_cast<QSpinBox*>(widget);
+          QVERIFY2(spin, qPrintable(key));
+          QCOMPARE(spin->minimum(), int(row.min));
+          QCOMPARE(spin->maximum(), int(row.max));
+          break;
+        }
+        case SlamOptionKind::Bool: QVERIFY2(qobject_cast<QCheckBox*>(widget), qPrintable(key)); break;
+        case SlamOptionKind::Seed: QVERIFY2(qobject_cast<QLineEdit*>(widget), qPrintable(key)); break;
+      }
+    }
+    QCOMPARE(editors.size(), qsizetype(slamOptionTable().size()));
+    // Nothing else on the page edits an option: every spin box and check box there is a row's.
+    const QWidget* page = dialog.editorFor("slam/resolution_m")->window();
+    qsizetype slam_editors = 0;
+    for (const QGroupBox* group : page->findChildren<QGroupBox*>()) {
+      if (group->title() == QStringLiteral("Front end") || group->title() == QStringLiteral("Matcher") ||
+          group->title() == QStringLiteral("Back end") || group->title() == QStringLiteral("Tags")) {
+        slam_editors += group->findChildren<QAbstractSpinBox*>().size() + group->findChildren<QCheckBox*>().size() +
+                        group->findChildren<QLineEdit*>(Qt::FindDirectChildrenOnly).size();
+      }
+    }
+    QCOMPARE(slam_editors, qsizetype(slamOptionTable().size()));
     QCOMPARE(editor<QDoubleSpinBox>(dialog, "slam/search_sigma_heading_rad")->suffix(), QStringLiteral(" rad"));
     QCOMPARE(editor<QDoubleSpinBox>(dialog, "slam/max_range_m")->maximum(), 200.0);
   }

@@ -9,6 +9,7 @@
 #include "app/workstation/navigation_text.h"
 #include "core/devices/device_driver.h"
 #include "core/devices/pioneer_driver.h"
+#include "core/types/slam_option_table.h"
 #include "widgets/device_detection_panel.h"
 #include "widgets/device_panel.h"
 
@@ -91,6 +92,23 @@ class TranslationTest : public QObject {
     QCoreApplication::removeTranslator(&spanish);
     QCOMPARE(navigationStatusText(failed), QStringLiteral("Failed: blocked for 10 s"));
     QCOMPARE(navigationReasonText("something new"), QStringLiteral("something new"));  // unknown: as core/nav said
+  }
+
+  // The preferences page's SLAM options: every label and help of the option table (Qt-free English) reads in
+  // Spanish through the "SlamOption" context.
+  void spanishSlamOptions() {
+    QTranslator spanish;
+    QVERIFY(spanish.load(QStringLiteral(SLAMR_QM_DIR "/slamr_es.qm")));
+    QCoreApplication::installTranslator(&spanish);
+    for (const SlamOptionRow& row : slamOptionTable()) {
+      for (const std::string_view english : {row.label, row.help}) {
+        const std::string text(english);
+        QVERIFY2(QCoreApplication::translate("SlamOption", text.c_str()) != QString::fromStdString(text), text.c_str());
+      }
+    }
+    QCOMPARE(QCoreApplication::translate("SlamOption", "Hole width"), QStringLiteral("Anchura del hueco"));
+    QCOMPARE(QCoreApplication::translate("SlamOption", "Tags"), QStringLiteral("Etiquetas"));
+    QCoreApplication::removeTranslator(&spanish);
   }
 
   // lupdate (target update_translations) adds new tr() texts as unfinished: none may stay so in Spanish.

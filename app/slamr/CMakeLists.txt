@@ -39,3 +39,6 @@ slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_c
 
 # The live path (ptys, drivers, worker) against the session rebuild and `slamr map` of its recording.
 slamr_add_qtest(live_agreement_test SOURCES live_agreement_test.cpp LIBS slamr_cli slamr_runtime slamr_session)
+
+# Every SLAM option through the command line, the session's option text and the settings (issue 19).
+slamr_add_qtest(slam_option_surfaces_test SOURCES slam_option_surfaces_test.cpp LIBS slamr_cli slamr_runtime slamr_session)

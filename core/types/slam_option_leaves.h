@@ -1,7 +1,8 @@
 #pragma once
-// How many leaves the nested SlamOptions has, at compile time: each table that names every option (the session's
-// option text, the settings) asserts its length against it, so a new option cannot be left out of one silently
-// (the session text once missed two, and a reopened session then ran with their defaults).
+// How many leaves the nested SlamOptions has, at compile time: the option table (slam_option_table.cpp), from which
+// the command line, the settings and the session text are generated, asserts its length against it, so a new
+// option cannot be left out silently (the session text once missed two, and a reopened session then ran with
+// their defaults).
 #include <cstddef>
 
 #include "core/types/slam_options.h"

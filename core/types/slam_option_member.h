@@ -1,6 +1,6 @@
 #pragma once
 // One leaf of the nested SlamOptions as a value a table can hold: a pointer to member cannot reach into a nested
-// struct, a plain function can. The option tables (session text, settings, command line) name each leaf once
+// struct, a plain function can. The option table (core/types/slam_option_table.cpp) names each leaf once
 // through SLAMR_SLAM_OPTION(front_end.map.resolution_m).
 #include <type_traits>
 

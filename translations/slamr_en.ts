@@ -1085,6 +1085,10 @@ Recover the session from %2?</source>
         <source>host clock minus device clock: %1 s (the device counts from its power-up)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 (stale)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>slamr::EvaluateController</name>

@@ -1086,6 +1086,10 @@ Recover the session from %2?</source>
         <source>host clock minus device clock: %1 s (the device counts from its power-up)</source>
         <translation>reloj del equipo menos reloj del dispositivo: %1 s (el dispositivo cuenta desde su encendido)</translation>
     </message>
+    <message>
+        <source>%1 (stale)</source>
+        <translation>%1 (desactualizado)</translation>
+    </message>
 </context>
 <context>
     <name>slamr::EvaluateController</name>

@@ -153,19 +153,25 @@ QString DevicePanel::indicatorColour(LinkIndicator indicator) {
   return QStringLiteral("#808080");
 }
 
-// The base's battery and wheels, with a warning in red when the battery is low or a wheel stalls.
+// The base's battery and wheels, with a warning in red when the battery is low or a wheel stalls. While the link
+// is lost they are the last report, not the robot's state now: greyed and marked "(stale)", warnings included.
 QString DevicePanel::healthText() const {
-  const auto warning = [](const QString& text) {
-    return QStringLiteral("<span style=\"color:#c00000\">\u26A0 %1</span>").arg(text.toHtmlEscaped());
+  const bool stale = indicator() == LinkIndicator::Lost;
+  const auto line = [stale](const QString& text, bool warning) {
+    const QString shown = warning ? QStringLiteral("\u26A0 ") + text : text;
+    if (stale)
+      return QStringLiteral("<span style=\"color:#808080\">%1</span>").arg(tr("%1 (stale)").arg(shown).toHtmlEscaped());
+    if (warning) return QStringLiteral("<span style=\"color:#c00000\">%1</span>").arg(shown.toHtmlEscaped());
+    return shown.toHtmlEscaped();
   };
   QStringList lines;
   const QString volts = QString::number(m_status.battery_v, 'f', 1);
-  if (m_status.battery_v <= 0.0) lines << tr("battery: not reported").toHtmlEscaped();
-  else if (m_status.low_battery) lines << warning(tr("battery low: %1 V, charge soon").arg(volts));
-  else lines << tr("battery %1 V").arg(volts).toHtmlEscaped();
-  if (m_status.left_stall && m_status.right_stall) lines << warning(tr("both wheels stalled"));
-  else if (m_status.left_stall) lines << warning(tr("left wheel stalled"));
-  else if (m_status.right_stall) lines << warning(tr("right wheel stalled"));
+  if (m_status.battery_v <= 0.0) lines << line(tr("battery: not reported"), false);
+  else if (m_status.low_battery) lines << line(tr("battery low: %1 V, charge soon").arg(volts), true);
+  else lines << line(tr("battery %1 V").arg(volts), false);
+  if (m_status.left_stall && m_status.right_stall) lines << line(tr("both wheels stalled"), true);
+  else if (m_status.left_stall) lines << line(tr("left wheel stalled"), true);
+  else if (m_status.right_stall) lines << line(tr("right wheel stalled"), true);
   return lines.join(QStringLiteral("<br>"));
 }
 

@@ -138,6 +138,45 @@ class DevicePanelTest : public QObject {
     QVERIFY(health->text().contains(QStringLiteral("both wheels stalled")));
   }
 
+  // Issue 19: while the base's link is lost, its battery and stall flags are the last report, not the robot's
+  // state: greyed and marked "(stale)" (the warnings too, not red), and current again once it streams.
+  void baseHealthIsMarkedStaleWhileTheLinkIsLost() {
+    DevicePanel panel("Base", {9600}, 9600);
+    auto* health = panel.findChild<QLabel*>(QStringLiteral("baseHealth"));
+    QVERIFY(health);
+    DeviceStatus status;
+    status.state = DeviceState::Connected;
+    status.was_up = true;
+    status.receiving = true;
+    status.has_base_health = true;
+    status.battery_v = 11.1;
+    status.low_battery = true;
+    status.left_stall = true;
+    panel.setStatus(status);
+    QCOMPARE(panel.indicator(), LinkIndicator::Streaming);
+    QVERIFY(!health->text().contains(QStringLiteral("(stale)")));
+    QVERIFY(health->text().contains(QStringLiteral("#c00000")));
+
+    status.state = DeviceState::Error;
+    status.receiving = false;
+    status.lost = true;
+    panel.setStatus(status);
+    QCOMPARE(panel.indicator(), LinkIndicator::Lost);
+    QVERIFY2(health->text().contains(QStringLiteral("battery low: 11.1 V, charge soon (stale)")), qPrintable(health->text()));
+    QVERIFY(health->text().contains(QStringLiteral("left wheel stalled (stale)")));
+    QVERIFY2(!health->text().contains(QStringLiteral("#c00000")), qPrintable(health->text()));  // grey, not red
+    QVERIFY(health->text().contains(QStringLiteral("#808080")));
+
+    status.state = DeviceState::Connected;
+    status.lost = false;
+    status.receiving = true;
+    status.battery_v = 12.8;
+    status.low_battery = false;
+    status.left_stall = false;
+    panel.setStatus(status);
+    QCOMPARE(health->text(), QStringLiteral("battery 12.8 V"));
+  }
+
   // The clock line says whether the device's own time is used and how much jitter it removed; the offset (host
   // epoch minus a power-up counter) is only in the tooltip, not an epoch-sized number in the panel.
   void clockLineShowsJitterAndKeepsTheOffsetInTheToolTip() {

@@ -69,6 +69,7 @@ class TranslationTest : public QObject {
     QCOMPARE(DevicePanel::tr("lost, reconnecting…"), QStringLiteral("perdido, reconectando…"));
     QCOMPARE(DevicePanel::tr("battery low: %1 V, charge soon").arg("11.1"),
              QStringLiteral("batería baja: 11.1 V, cárguela pronto"));
+    QCOMPARE(DevicePanel::tr("%1 (stale)").arg("batería 12.8 V"), QStringLiteral("batería 12.8 V (desactualizado)"));
     DetectedPort silent{QStringLiteral("/dev/ttyUSB1"), DetectedKind::Silent, {}, {}, {}, 0, 0};
     QVERIFY(DeviceDetectionPanel::describe(silent).contains(QStringLiteral("puede ser el lector RFID")));
     QCOMPARE(DeviceDetectionPanel::tr("Probing %n port(s)…", nullptr, 3), QStringLiteral("Sondeando 3 puertos…"));

@@ -162,7 +162,8 @@ class DevicePanelTest : public QObject {
     status.lost = true;
     panel.setStatus(status);
     QCOMPARE(panel.indicator(), LinkIndicator::Lost);
-    QVERIFY2(health->text().contains(QStringLiteral("battery low: 11.1 V, charge soon (stale)")), qPrintable(health->text()));
+    QVERIFY2(health->text().contains(QStringLiteral("battery low: 11.1 V, charge soon (stale)")),
+             qPrintable(health->text()));
     QVERIFY(health->text().contains(QStringLiteral("left wheel stalled (stale)")));
     QVERIFY2(!health->text().contains(QStringLiteral("#c00000")), qPrintable(health->text()));  // grey, not red
     QVERIFY(health->text().contains(QStringLiteral("#808080")));

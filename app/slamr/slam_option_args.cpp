@@ -33,8 +33,7 @@ std::string helpLine(const SlamOptionRow& row) {
     case SlamOptionKind::Seed:
       return flag + " N\t" + std::string(row.help) + " (default " + slamOptionDefaultText(row) + ")\n";
     case SlamOptionKind::Int:
-    case SlamOptionKind::Double:
-      break;
+    case SlamOptionKind::Double: break;
   }
   const std::string unit = row.unit.empty() ? "" : ", " + std::string(row.unit);
   const char* value = slamOptionKind(row) == SlamOptionKind::Int ? " N\t" : " X\t";
@@ -66,7 +65,8 @@ Result<SlamOptions> slamOptionsFromArgs(const ArgList& args) {
       !(options.front_end.map.coarse_match_resolution_m > options.front_end.map.resolution_m))
     return makeError("--coarse-match-resolution must be 0 (off) or coarser than --resolution");
   if (const auto conflicts = slamOptionConflicts(options); !conflicts.empty())
-    return makeError(flagOf(*conflicts.front().larger) + " must not be larger than " + flagOf(*conflicts.front().limit));
+    return makeError(flagOf(*conflicts.front().larger) + " must not be larger than " +
+                     flagOf(*conflicts.front().limit));
   return options;
 }
 

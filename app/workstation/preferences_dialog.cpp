@@ -124,8 +124,7 @@ QWidget* PreferencesDialog::createEditor(const SlamOptionRow& row) {
       editor = spin;
       break;
     }
-    case SlamOptionKind::Seed:
-      return createSeedEditor(row);
+    case SlamOptionKind::Seed: return createSeedEditor(row);
   }
   editor->setToolTip(translated(row.help));
   editor->setObjectName(slamSettingsKey(row));

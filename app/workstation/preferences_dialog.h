@@ -1,8 +1,8 @@
 #pragma once
 // Edit ▸ Preferences: a "SLAM" page generated from the option table (core/types/slam_option_table.h: one
-// editor per option with its range, unit and help, grouped by module; Restore defaults), a "Devices" page (default port and baud rate per device) and a
-// "General" page (language, default replay speed). OK stays disabled while anything is invalid;
-// accepting writes QSettings. New SLAM options reach the worker at the next run or reset.
+// editor per option with its range, unit and help, grouped by module; Restore defaults), a "Devices" page (default port
+// and baud rate per device) and a "General" page (language, default replay speed). OK stays disabled while anything is
+// invalid; accepting writes QSettings. New SLAM options reach the worker at the next run or reset.
 #include <QDialog>
 
 #include <vector>

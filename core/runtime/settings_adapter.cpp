@@ -44,7 +44,8 @@ SlamOptions slamOptionsFromSettings(const QSettings& settings, QStringList* prob
 
 void writeSlamOptions(QSettings& settings, const SlamOptions& options) {
   settings.setValue(QStringLiteral("slam/version"), kSlamSettingsVersion);
-  for (const SlamOptionRow& row : slamOptionTable()) settings.setValue(slamSettingsKey(row), settingValue(options, row));
+  for (const SlamOptionRow& row : slamOptionTable())
+    settings.setValue(slamSettingsKey(row), settingValue(options, row));
 }
 
 QStringList slamOptionProblems(const SlamOptions& options) {

@@ -85,7 +85,8 @@ class SettingsAdapterTest : public QObject {
     QTemporaryDir dir;
     QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
     writeSlamOptions(settings, SlamOptions{});
-    for (const SlamOptionRow& row : slamOptionTable()) QVERIFY2(settings.contains(slamSettingsKey(row)), row.key.data());
+    for (const SlamOptionRow& row : slamOptionTable())
+      QVERIFY2(settings.contains(slamSettingsKey(row)), row.key.data());
     QCOMPARE(settings.allKeys().size(), qsizetype(slamOptionTable().size() + 1));  // + slam/version
     QVERIFY(settings.contains("slam/hole_width_m"));
     QVERIFY(settings.contains("slam/seed"));

@@ -33,9 +33,9 @@ struct SlamOptionRow {
   std::string_view label;  // English; the preferences page translates it in context "SlamOption"
   std::string_view help;   // English, for --help and the editor's tooltip; says what the option does when on
   SlamOptionModule module;
-  double min;              // valid range, inclusive (not used for bool and seed)
+  double min;  // valid range, inclusive (not used for bool and seed)
   double max;
-  std::string_view unit;   // "m", "rad" or "" (the key's suffix says the same)
+  std::string_view unit;  // "m", "rad" or "" (the key's suffix says the same)
   SlamOptionLeaf leaf;
 };
 

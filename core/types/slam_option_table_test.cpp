@@ -37,8 +37,9 @@ TEST(SlamOptionTable, EveryDefaultLiesInsideItsRange) {
 
 TEST(SlamOptionTable, UnitAgreesWithTheKeySuffix) {
   for (const SlamOptionRow& row : slamOptionTable()) {
-    const std::string_view expected =
-        row.key.ends_with("_m") ? "m" : row.key.ends_with("_rad") ? "rad" : std::string_view{};
+    const std::string_view expected = row.key.ends_with("_m")     ? "m"
+                                      : row.key.ends_with("_rad") ? "rad"
+                                                                  : std::string_view{};
     EXPECT_EQ(row.unit, expected) << row.key;
   }
 }

@@ -18,7 +18,8 @@ std::string_view trim(std::string_view s) {
 KeyValues slamOptionsToKeyValues(const SlamOptions& options) {
   KeyValues out;
   out.reserve(slamOptionTable().size());
-  for (const SlamOptionRow& row : slamOptionTable()) out.emplace_back(std::string(row.key), slamOptionText(options, row));
+  for (const SlamOptionRow& row : slamOptionTable())
+    out.emplace_back(std::string(row.key), slamOptionText(options, row));
   return out;
 }
 

@@ -20,8 +20,8 @@ KeyValues slamOptionsToKeyValues(const SlamOptions& options);
 // Sets one member; fails on an unknown key, a value that does not parse as the member's type or one outside the
 // option's range (the option table's: the same the command line and the settings refuse).
 Result<void> setSlamOption(SlamOptions& options, std::string_view key, std::string_view value);
-// Starts from the defaults; bad, out-of-range or unknown pairs are logged (naming `source` and the key), counted and skipped,
-// so a session written by a build with more options still loads.
+// Starts from the defaults; bad, out-of-range or unknown pairs are logged (naming `source` and the key), counted and
+// skipped, so a session written by a build with more options still loads.
 SlamOptions slamOptionsFromKeyValues(const KeyValues& pairs, const std::string& source, const LogSink& log,
                                      std::size_t* skipped = nullptr);
 

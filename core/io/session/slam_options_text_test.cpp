@@ -105,8 +105,8 @@ TEST(SlamOptionsText, BadLinesAreLoggedCountedAndSkipped) {
 TEST(SlamOptionsText, OutOfRangeValuesAreReportedAndKeepTheDefault) {
   testing::CollectedLog log;
   std::size_t skipped = 0;
-  const SlamOptions o =
-      parseSlamOptionsText("hit_quality=1000000000\nmax_range_m=0\nloop_min_score=0.75\n", "s.slamr", log.sink(), &skipped);
+  const SlamOptions o = parseSlamOptionsText("hit_quality=1000000000\nmax_range_m=0\nloop_min_score=0.75\n", "s.slamr",
+                                             log.sink(), &skipped);
   EXPECT_EQ(skipped, 2u);
   EXPECT_EQ(o.front_end.map.hit_quality, SlamOptions{}.front_end.map.hit_quality);
   EXPECT_EQ(o.front_end.map.max_range_m, SlamOptions{}.front_end.map.max_range_m);

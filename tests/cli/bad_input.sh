@@ -71,5 +71,6 @@ grep -q -- "-missing.clf" "$work/dash.err" && ! grep -q "unknown option" "$work/
   { echo "FAIL: -- did not end the options:"; cat "$work/dash.err"; failures=$((failures + 1)); }
 "$slamr" --help | grep -q "usage: slamr" || { echo "FAIL: --help"; failures=$((failures + 1)); }
 "$slamr" --version | grep -Eq "^slamr [0-9]+\.[0-9]+" || { echo "FAIL: --version"; failures=$((failures + 1)); }
-"$slamr" map --help | grep -q -- "--resolution" || { echo "FAIL: map --help lists options"; failures=$((failures + 1)); }
+# Read the whole help (grep -q would stop early and, under pipefail, fail on slamr's SIGPIPE: the help is long).
+"$slamr" map --help | grep -- "--resolution" > /dev/null || { echo "FAIL: map --help lists options"; failures=$((failures + 1)); }
 [ "$failures" -eq 0 ] && echo "PASS" || exit 1

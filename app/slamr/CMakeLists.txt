@@ -25,7 +25,7 @@ add_library(slamr_cli STATIC
   navigate_pty.cpp
   navigate_command.cpp
   cli_main.cpp)
-target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_io slamr_render slamr_eval slamr_sim_world slamr_sim_emulators slamr_nav PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
+target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_option_table slamr_io slamr_render slamr_eval slamr_sim_world slamr_sim_emulators slamr_nav PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
 target_link_libraries(slamr_cli PRIVATE slamr_version)  # app/slamr_version.h, from project(VERSION)
 
 add_executable(slamr main.cpp)
@@ -40,3 +40,6 @@ slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_c
 
 # The live path (ptys, drivers, worker) against the session rebuild and `slamr map` of its recording.
 slamr_add_qtest(live_agreement_test SOURCES live_agreement_test.cpp LIBS slamr_cli slamr_runtime slamr_session)
+
+# Every SLAM option through the command line, the session's option text and the settings (issue 19).
+slamr_add_qtest(slam_option_surfaces_test SOURCES slam_option_surfaces_test.cpp LIBS slamr_cli slamr_runtime slamr_session)

@@ -138,14 +138,18 @@ double DiffDriveRobot::turnSlip() {
 }
 
 SipOdometry DiffDriveRobot::sipOdometry() const {
+  return toSipOdometry(m_odometry, m_linear_mps, m_angular_radps, m_options.wheel_base_m);
+}
+
+SipOdometry toSipOdometry(const Pose2D& odometry, double linear_mps, double angular_radps, double wheel_base_m) {
   SipOdometry sip;
-  sip.x_mm = static_cast<std::int32_t>(std::lround(m_odometry.x_m * 1000.0));
-  sip.y_mm = static_cast<std::int32_t>(std::lround(m_odometry.y_m * 1000.0));
-  const double turns = m_odometry.heading_rad / (2.0 * std::numbers::pi);
+  sip.x_mm = static_cast<std::int32_t>(std::lround(odometry.x_m * 1000.0));
+  sip.y_mm = static_cast<std::int32_t>(std::lround(odometry.y_m * 1000.0));
+  const double turns = odometry.heading_rad / (2.0 * std::numbers::pi);
   sip.heading_units = static_cast<std::int32_t>(std::lround(turns * 4096.0)) & 4095;
-  const double half = m_angular_radps * m_options.wheel_base_m / 2.0;
-  sip.left_mmps = static_cast<std::int32_t>(std::lround((m_linear_mps - half) * 1000.0));
-  sip.right_mmps = static_cast<std::int32_t>(std::lround((m_linear_mps + half) * 1000.0));
+  const double half = angular_radps * wheel_base_m / 2.0;
+  sip.left_mmps = static_cast<std::int32_t>(std::lround((linear_mps - half) * 1000.0));
+  sip.right_mmps = static_cast<std::int32_t>(std::lround((linear_mps + half) * 1000.0));
   return sip;
 }
 

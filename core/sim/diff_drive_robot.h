@@ -52,6 +52,9 @@ struct SipOdometry {
   std::int32_t right_mmps = 0;
 };
 
+// The SIP units of an odometry pose and the wheel speeds of a body velocity (track width wheel_base_m).
+SipOdometry toSipOdometry(const Pose2D& odometry, double linear_mps, double angular_radps, double wheel_base_m);
+
 class DiffDriveRobot {
  public:
   // world is borrowed and may be null (no collisions); it must outlive the robot.

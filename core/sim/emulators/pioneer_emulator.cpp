@@ -106,6 +106,7 @@ p2os::Bytes PioneerEmulator::onHandshake(const p2os::ClientCommand& command) {
 
 p2os::Bytes PioneerEmulator::onOpenCommand(const p2os::ClientCommand& c, DiffDriveRobot& robot) {
   ++m_counters.commands;
+  ++m_open_commands[c.number];
   if (!m_options.host_drives && isMotionCommand(c.number)) return {};
   const double arg = c.int_arg;
   switch (c.number) {
@@ -147,6 +148,7 @@ p2os::Bytes PioneerEmulator::onOpenCommand(const p2os::ClientCommand& c, DiffDri
       applyLimit(c, robot);
       return {};
     case cmd::kConfig:
+      if (!m_options.answers_config) return {};
       return p2os::encodeConfig(m_options.config);
     default:
       // BATTERYINFO (62) is also the old "simulator exit": like HOSTBAUD, SONAR and the rest it changes

@@ -4,6 +4,7 @@
 // bytes the controller would send come out. Handshake SYNC0 → SYNC1 → SYNC2 (name, class, subclass),
 // OPEN starts the SIPs, CONFIG (18) answers the CONFIG packet ARIA waits for, CLOSE returns to the
 // handshake. Every packet feeds the robot's watchdog; when the client goes quiet the robot stops.
+#include <array>
 #include <cstdint>
 #include <span>
 
@@ -24,6 +25,7 @@ struct PioneerEmulatorOptions {
   // False when an autopilot drives the robot: sessions then never stop it or switch its motors off, so
   // a client connecting or leaving does not disturb the scripted run.
   bool host_drives = true;
+  bool answers_config = true;  // false: old firmware without CONFIG (18), so the client goes on without it
 };
 
 PioneerEmulatorOptions pioneerEmulatorOptions(RobotModel model);
@@ -56,6 +58,8 @@ class PioneerEmulator {
   State state() const { return m_state; }
   bool open() const { return m_state == State::Open; }
   const Counters& counters() const { return m_counters; }
+  // Client packets with this command number received in open sessions (PULSE, CLOSE, E_STOP, ...).
+  std::uint64_t openCommands(std::uint8_t number) const { return m_open_commands[number]; }
   const protocol::CodecCounters& decoderCounters() const { return m_decoder.counters(); }
 
  private:
@@ -68,6 +72,7 @@ class PioneerEmulator {
   p2os::PacketDecoder m_decoder;
   State m_state = State::WaitSync0;
   Counters m_counters;
+  std::array<std::uint64_t, 256> m_open_commands{};
 };
 
 // The standard SIP for an odometry snapshot, wrapped to `position_bits`.

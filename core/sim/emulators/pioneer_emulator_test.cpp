@@ -107,6 +107,36 @@ TEST_F(PioneerFixture, ConfigRequestAnswersTheConfigPacket) {
   EXPECT_EQ(config->watchdog, 2000);
 }
 
+// Old firmware without CONFIG: the request is taken (it feeds the watchdog) and not answered.
+TEST(PioneerConfig, FirmwareWithoutConfigLeavesTheRequestUnanswered) {
+  SimWorldRunner runner(openWorld(), SimRunnerOptions{});
+  PioneerEmulatorOptions options;
+  options.answers_config = false;
+  PioneerEmulator pioneer(options);
+  pioneer.powerUp(runner.robot());
+  for (std::uint8_t number : {cmd::kSync0, cmd::kSync1, cmd::kSync2})
+    pioneer.onHostBytes(p2os::encodeCommand(number), runner.robot());
+  pioneer.onHostBytes(p2os::encodeCommand(cmd::kOpen), runner.robot());
+  ASSERT_TRUE(pioneer.open());
+  EXPECT_TRUE(pioneer.onHostBytes(p2os::encodeCommand(cmd::kConfig, 1), runner.robot()).empty());
+  EXPECT_EQ(pioneer.openCommands(cmd::kConfig), 1u);
+}
+
+// What the client sent in open sessions, by command (the handshake's SYNCs share numbers with PULSE, OPEN and
+// CLOSE, and are not counted).
+TEST_F(PioneerFixture, CountsEachCommandOfAnOpenSession) {
+  connect();
+  send(cmd::kPulse);
+  send(cmd::kPulse);
+  send(cmd::kEStop);
+  send(cmd::kClose);
+  EXPECT_EQ(pioneer.openCommands(cmd::kPulse), 2u);
+  EXPECT_EQ(pioneer.openCommands(cmd::kEStop), 1u);
+  EXPECT_EQ(pioneer.openCommands(cmd::kClose), 1u);
+  EXPECT_EQ(pioneer.openCommands(cmd::kEnable), 1u);
+  EXPECT_EQ(pioneer.openCommands(cmd::kConfig), 0u);
+}
+
 TEST_F(PioneerFixture, VelocityCommandsMoveTheRobotAndSipsReportIt) {
   connect();
   send(cmd::kVel, 300);

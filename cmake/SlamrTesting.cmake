@@ -30,6 +30,13 @@ function(slamr_gtest_pch name)
   target_precompile_headers(${name} REUSE_FROM slamr_gtest_pch)
 endfunction()
 
+# slamr_mark_test_only(TARGET): a target that exists for tests or benchmarks (a test binary, a helper program a
+# test runs), so it may link a testing library (*_testing). Every other target may not: the link table written at
+# the end of configuration (tests/CMakeLists.txt) is checked by ctest testing_libraries_only_in_tests.
+function(slamr_mark_test_only name)
+  set_property(TARGET ${name} PROPERTY SLAMR_TEST_ONLY TRUE)
+endfunction()
+
 function(slamr_test_definitions name)
   target_compile_definitions(${name} PRIVATE SLAMR_DATASETS_DIR="${SLAMR_DATASETS_DIR}"
                                              SLAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -38,6 +45,7 @@ endfunction()
 function(slamr_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  slamr_mark_test_only(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main slamr_warnings)
   slamr_test_definitions(${name})
   slamr_gtest_pch(${name})
@@ -50,6 +58,7 @@ endfunction()
 function(slamr_add_qtest name)
   cmake_parse_arguments(ARG "SPLIT" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  slamr_mark_test_only(${name})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test slamr_warnings)
   if(SLAMR_TSAN_QT_SHIM)

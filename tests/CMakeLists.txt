@@ -18,6 +18,64 @@ add_test(NAME layering_check_detects_offences
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering_trees -DQT_INCLUDE_DIR=${slamr_qt_include_dir}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_test.cmake)
 
+# The testing libraries (*_testing) are linked by tests and benchmarks only: once every folder is configured, each
+# target's links go into a table (name|test_only|links) that check_testing_links.cmake reads. Test-only targets are
+# those marked by slamr_mark_test_only (every slamr_add_gtest/qtest) and those defined under bench/ and tests/.
+function(slamr_collect_targets dir out)
+  get_property(targets DIRECTORY "${dir}" PROPERTY BUILDSYSTEM_TARGETS)
+  get_property(subdirs DIRECTORY "${dir}" PROPERTY SUBDIRECTORIES)
+  foreach(sub ${subdirs})
+    slamr_collect_targets("${sub}" more)
+    list(APPEND targets ${more})
+  endforeach()
+  set(${out} ${targets} PARENT_SCOPE)
+endfunction()
+function(slamr_write_link_table table)
+  slamr_collect_targets("${PROJECT_SOURCE_DIR}" targets)
+  set(lines "")
+  foreach(target ${targets})
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "UTILITY")
+      continue()
+    endif()
+    set(links "")
+    if(NOT type STREQUAL "INTERFACE_LIBRARY")
+      get_target_property(links ${target} LINK_LIBRARIES)
+    endif()
+    get_target_property(interface_links ${target} INTERFACE_LINK_LIBRARIES)
+    set(names "")
+    foreach(link ${links} ${interface_links})
+      # $<LINK_ONLY:name> and other generator expressions: keep the target names inside them.
+      string(REGEX MATCHALL "[A-Za-z0-9_.+-]+(::[A-Za-z0-9_.+-]+)*" words "${link}")
+      list(APPEND names ${words})
+    endforeach()
+    list(REMOVE_DUPLICATES names)
+    list(FILTER names EXCLUDE REGEX "NOTFOUND$|^[A-Z_]+$")  # not found, or a generator expression's name
+    get_target_property(dir ${target} SOURCE_DIR)
+    get_target_property(test_only ${target} SLAMR_TEST_ONLY)
+    if(dir MATCHES "^${PROJECT_SOURCE_DIR}/(bench|tests)(/|$)")
+      set(test_only TRUE)
+    endif()
+    if(test_only)
+      set(test_only 1)
+    else()
+      set(test_only 0)
+    endif()
+    list(JOIN names "," names)
+    string(APPEND lines "${target}|${test_only}|${names}\n")
+  endforeach()
+  file(WRITE "${table}" "${lines}")
+endfunction()
+set(slamr_link_table "${CMAKE_BINARY_DIR}/link_table.txt")
+cmake_language(EVAL CODE
+  "cmake_language(DEFER DIRECTORY \"${PROJECT_SOURCE_DIR}\" CALL slamr_write_link_table \"${slamr_link_table}\")")
+add_test(NAME testing_libraries_only_in_tests
+         COMMAND ${CMAKE_COMMAND} -DTABLE=${slamr_link_table} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_testing_links.cmake)
+add_test(NAME testing_link_check_detects_offences
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_testing_links.cmake
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/testing_link_tables
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_testing_links_test.cmake)
+
 # The C++ lines changed since SLAMR_FORMAT_BASE (default: where the branch left main) follow .clang-format; the
 # self-test proves the check fails on a changed off-style line and ignores untouched ones. Both skip (77) with a
 # message when clang-format or git is missing, or the source is not a git checkout.
@@ -25,6 +83,27 @@ add_test(NAME format_changed_lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/chec
 add_test(NAME format_check_detects_offences
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format_test.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(format_changed_lines format_check_detects_offences PROPERTIES SKIP_RETURN_CODE 77)
+
+# The drivers end to end against the simulator's device server and, when the app is built, `slamr record` +
+# `slamr map` through the real binary, scored on the ground truth: devices, sim, io, eval and slam together.
+if(TARGET slamr_devices AND TARGET slamr_sim_emulators AND TARGET slamr_eval AND TARGET slamr_io)
+  slamr_add_qtest(devices_sim_test SPLIT SOURCES sim_end_to_end_test.cpp
+                  LIBS slamr_devices slamr_sim_emulators slamr_sim_world slamr_eval slamr_io slamr_slam)
+  set(record_cases "")
+  if(TARGET slamr)
+    target_compile_definitions(devices_sim_test PRIVATE SLAMR_BINARY="$<TARGET_FILE:slamr>")
+    add_dependencies(devices_sim_test slamr)
+    set(record_cases recordThenMapMatchesGroundTruth:empty_square recordThenMapMatchesGroundTruth:square_8_objects
+                     recordThenMapMatchesGroundTruth:semi_rectangular recordThenMapMatchesGroundTruth:office_loop
+                     recordSurvivesEachDeviceUnpluggedAndReplugged recordStopsOnSignalAndSurvivesKill)
+  endif()
+  # Case by case: the recordings are real time (scaled), so side by side they take the longest one's time.
+  # QtTest's default 300 s per test function is too close for the office-loop recording on a loaded machine (it
+  # aborted the whole binary once under load 12 at a 2x clock).
+  slamr_split_qtest(devices_sim_test CASES streamsFromTheSimulator readsTagsOnlyNearTheirObjects reconnectsAfterUnplug
+                    decodesEveryIntactFrameUnderOnePercentFaults ${record_cases}
+                    ENVIRONMENT QTEST_FUNCTION_TIMEOUT=900000)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

@@ -50,11 +50,14 @@ plant(widgets_in_runtime "core/runtime/d.cpp=#include <QtCore/QObject>\n#include
 expect_check(widgets_in_runtime "core/runtime/d.cpp: core/runtime may not include <QWidget> \\(QtWidgets\\)")
 
 # A test helper may use what the folder's tests may; the same include in library code may not.
-plant(test_only "tests/support/s.h=#pragma once" "core/slam/e_test.cpp=#include \"tests/support/s.h\""
-      "core/slam/e.cpp=#include \"tests/support/s.h\"")
-expect_check(test_only "core/slam/e.cpp: core/slam may not include tests/support/s.h")
-plant(test_allowed "tests/support/s.h=#pragma once" "core/slam/e_test.cpp=#include \"tests/support/s.h\"")
+plant(test_only "core/slam/testing/s.h=#pragma once" "core/slam/e_test.cpp=#include \"core/slam/testing/s.h\""
+      "core/slam/e.cpp=#include \"core/slam/testing/s.h\"")
+expect_check(test_only "core/slam/e.cpp: core/slam may not include core/slam/testing/s.h")
+plant(test_allowed "core/slam/testing/s.h=#pragma once" "core/slam/e_test.cpp=#include \"core/slam/testing/s.h\"")
 expect_check(test_allowed PASS)
+# Another layer's test support is not for this layer's tests.
+plant(foreign_testing "core/io/testing/t.h=#pragma once" "core/slam/f_test.cpp=#include \"core/io/testing/t.h\"")
+expect_check(foreign_testing "core/slam/f_test.cpp: core/slam may not include core/io/testing/t.h")
 
 plant(no_row "core/nowhere/t.h=#pragma once")
 expect_check(no_row "core/nowhere/t.h: its folder has no row")

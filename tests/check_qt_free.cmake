@@ -9,34 +9,40 @@
 # include what the last column lists. A source file outside every folder of the table fails the check (a new
 # folder needs its row), and so does a tree with no source files at all (a wrong SOURCE_DIR).
 #
-# Where today's code breaks the intended layering the row allows it with "TODO issue 16": the debt, named.
-#   tests/: core/devices/sim_end_to_end_test.cpp is a cross-layer test that belongs in tests/.
+# Test support lives in a testing/ folder beside the code it serves (core/io/testing, app/workstation/testing, ...):
+# each has its row, and only the tests of its layer list it. Cross-layer tests live in tests/ (its own row).
 cmake_minimum_required(VERSION 3.25)  # policies of a script run with -P (empty list elements kept)
 set(layering_rules
-  # folder                 | may include                                                           | tests may also include
-  "core/common            |                                                                      |"
-  "core/types             | core/common                                                          |"
-  "core/slam              | core/common core/types                                               | tests/support"
-  "core/io                | core/common core/types                                               |"
-  "core/io/session        | core/common core/types core/io                                       |"
-  "core/eval              | core/common core/io                                                  |"
-  "core/devices/protocol  | core/common                                                          |"
-  "core/devices           | core/common core/types core/devices/protocol QtCore QtSerialPort     | core/devices/testing tests/support QtTest core/eval core/io core/sim core/sim/emulators core/slam"  # TODO issue 16: tests/ (sim_end_to_end_test.cpp is a cross-layer test)
-  "core/devices/testing   | core/common core/devices/protocol core/sim/emulators QtCore          |"
-  "core/sim               | core/common core/types                                               |"
-  "core/sim/emulators     | core/common core/devices/protocol core/sim                           |"
-  "core/nav               | core/common core/types                                               | core/nav/testing core/sim core/slam tests/support"
-  "core/nav/testing       | core/common core/types core/nav                                      |"
-  "core/render/layout     | core/common core/types                                               |"
-  "core/render            | core/common core/types core/io core/render/layout QtCore QtGui QtSvg | QtTest"
-  "core/runtime           | core/common core/types core/slam core/devices QtCore                 | tests/support QtTest"
-  "widgets                | core/common core/types core/io core/runtime QtCore QtGui QtWidgets QtSerialPort| QtTest"
-  "app                     |                                                                       |"  # app/slamr_version.h (generated from project(VERSION))
-  "app/slamr               | app core/common core/types core/slam core/nav core/io core/io/session core/eval core/render core/sim core/sim/emulators core/devices core/runtime QtCore QtGui | QtTest"
-  "app/workstation         | app core/common core/types core/slam core/nav core/io core/io/session core/devices core/eval core/render core/sim core/runtime widgets app/slamr QtCore QtGui QtWidgets | core/nav/testing tests/support QtTest core/sim/emulators"
-  "fuzz                    | core/common core/types core/slam core/io core/io/session core/eval core/devices/protocol core/sim |"
-  "bench                   | core/common core/types core/slam core/nav core/io core/io/session core/runtime widgets app/workstation QtCore QtGui QtWidgets |"
-  "tests/support           | core/common core/types QtCore                                         | QtTest"
+  # folder                        | may include                                                           | tests may also include
+  "core/common                   |                                                                      |"
+  "core/types                    | core/common                                                          |"
+  "core/slam                     | core/common core/types                                               | core/slam/testing"
+  "core/slam/testing             | core/common core/types                                               |"
+  "core/io                       | core/common core/types                                               | core/io/testing"
+  "core/io/testing               | core/common core/io                                                  |"
+  "core/io/session               | core/common core/types core/io                                       | core/io/testing core/io/session/testing"
+  "core/io/session/testing       | core/common core/types core/io core/io/session                       |"
+  "core/eval                     | core/common core/io                                                  |"
+  "core/devices/protocol         | core/common                                                          | core/devices/protocol/testing"
+  "core/devices/protocol/testing | core/common core/devices/protocol                                    |"
+  "core/devices                  | core/common core/types core/devices/protocol QtCore QtSerialPort     | core/devices/testing tests/support QtTest core/sim core/sim/emulators"
+  "core/devices/testing          | core/common core/devices/protocol core/sim core/sim/emulators QtCore |"
+  "core/sim                      | core/common core/types                                               |"
+  "core/sim/emulators            | core/common core/devices/protocol core/sim                           |"
+  "core/nav                      | core/common core/types                                               | core/nav/testing core/sim core/slam"
+  "core/nav/testing              | core/common core/types core/nav                                      |"
+  "core/render/layout            | core/common core/types                                               |"
+  "core/render                   | core/common core/types core/io core/render/layout QtCore QtGui QtSvg | QtTest"
+  "core/runtime                  | core/common core/types core/slam core/devices QtCore                 | tests/support QtTest"
+  "widgets                       | core/common core/types core/io core/runtime QtCore QtGui QtWidgets QtSerialPort| QtTest"
+  "app                           |                                                                      |"  # app/slamr_version.h (generated from project(VERSION))
+  "app/slamr                     | app core/common core/types core/slam core/nav core/io core/io/session core/eval core/render core/sim core/sim/emulators core/devices core/runtime QtCore QtGui | QtTest"
+  "app/workstation               | app core/common core/types core/slam core/nav core/io core/io/session core/devices core/eval core/render core/sim core/runtime widgets app/slamr QtCore QtGui QtWidgets | app/workstation/testing core/nav/testing core/slam/testing core/io/session/testing tests/support QtTest core/sim/emulators"
+  "app/workstation/testing       | app/workstation app core/common core/types core/slam core/nav core/io core/io/session core/devices core/runtime widgets core/nav/testing core/slam/testing core/io/session/testing QtCore QtGui QtWidgets QtTest |"
+  "fuzz                          | core/common core/types core/slam core/io core/io/session core/eval core/devices/protocol core/sim |"
+  "bench                         | core/common core/types core/slam core/nav core/io core/io/session core/runtime widgets app/workstation QtCore QtGui QtWidgets |"
+  "tests                         | core/common core/types core/slam core/io core/eval core/sim core/sim/emulators core/devices core/devices/protocol QtCore | tests/support QtTest"  # cross-layer tests
+  "tests/support                 | core/common core/types QtCore                                        | QtTest"
 )
 set(scanned_roots core widgets app fuzz bench tests)
 

@@ -56,19 +56,25 @@ qt_add_translations(slamr-workstation
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
   LUPDATE_OPTIONS -no-obsolete -locations none)
 
+# The workstation's test support (testing/): a Workstation without a window for the session tests, synthetic
+# CARMEN logs, the navigation tests' rooms. Linked by tests and benchmarks only, never by a program.
+add_library(slamr_workstation_testing STATIC testing/session_test_support.cpp testing/synthetic_log_test_util.cpp)
+target_link_libraries(slamr_workstation_testing PUBLIC slamr_workstation_ui slamr_core_testing
+                      PRIVATE slamr_warnings)
+
 slamr_add_qtest(language_test SOURCES language_test.cpp language.cpp LIBS Qt6::Core)
 slamr_add_qtest(status_bar_controller_test SOURCES status_bar_controller_test.cpp LIBS slamr_workstation_ui)
-slamr_add_qtest(main_window_test SOURCES main_window_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
-slamr_add_qtest(export_controller_test SOURCES export_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(main_window_test SOURCES main_window_test.cpp LIBS slamr_workstation_testing)
+slamr_add_qtest(export_controller_test SOURCES export_controller_test.cpp LIBS slamr_workstation_testing)
 # Reads the Spanish catalogue lrelease made for the workstation, and the .ts it came from.
 slamr_add_qtest(translation_test SOURCES translation_test.cpp LIBS slamr_workstation_ui)
 target_compile_definitions(translation_test PRIVATE SLAMR_QM_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(translation_test slamr-workstation_lrelease)
-slamr_add_qtest(evaluate_controller_test SOURCES evaluate_controller_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(evaluate_controller_test SOURCES evaluate_controller_test.cpp LIBS slamr_workstation_testing)
 slamr_add_qtest(preferences_test SOURCES preferences_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(preferences_dialog_test SOURCES preferences_dialog_test.cpp LIBS slamr_workstation_ui)
-slamr_add_qtest(replay_controller_test SOURCES replay_controller_test.cpp LIBS slamr_workstation_ui)
-slamr_add_qtest(workstation_app_test SOURCES workstation_app_test.cpp synthetic_log_test_util.cpp LIBS slamr_workstation_ui)
+slamr_add_qtest(replay_controller_test SOURCES replay_controller_test.cpp LIBS slamr_workstation_testing)
+slamr_add_qtest(workstation_app_test SOURCES workstation_app_test.cpp LIBS slamr_workstation_testing)
 
 # End to end against `slamr sim` (found beside this folder as ../slamr/slamr, like the application does).
 slamr_add_qtest(device_controller_test SOURCES device_controller_test.cpp LIBS slamr_workstation_ui)
@@ -78,19 +84,19 @@ if(TARGET slamr)
 endif()
 
 # Sessions: save → reopen identical, unsaved-changes prompts, and recovery of a helper process killed
-# with SIGKILL while it records (the helper is the Workstation the window uses, without the window).
-add_library(slamr_session_test_support STATIC session_test_support.cpp ${PROJECT_SOURCE_DIR}/core/io/session/session_test_util.cpp)
-target_link_libraries(slamr_session_test_support PUBLIC slamr_workstation_ui PRIVATE slamr_warnings)
-add_executable(session_record_helper session_record_helper.cpp)
-target_link_libraries(session_record_helper PRIVATE slamr_session_test_support slamr_warnings)
+# with SIGKILL while it records (the helper is the Workstation the window uses, without the window; a test
+# program, so it lives with the test support).
+add_executable(session_record_helper testing/session_record_helper.cpp)
+target_link_libraries(session_record_helper PRIVATE slamr_workstation_testing slamr_warnings)
+slamr_mark_test_only(session_record_helper)
 if(SLAMR_TSAN_QT_SHIM)  # a Qt test process too (see cmake/SlamrTsanQtShim.cmake)
   target_link_libraries(session_record_helper PRIVATE slamr_tsan_qt_shim)
 endif()
-slamr_add_qtest(session_controller_test SOURCES session_controller_test.cpp LIBS slamr_session_test_support)
+slamr_add_qtest(session_controller_test SOURCES session_controller_test.cpp LIBS slamr_workstation_testing)
 target_compile_definitions(session_controller_test PRIVATE SLAMR_SESSION_HELPER="$<TARGET_FILE:session_record_helper>")
 add_dependencies(session_controller_test session_record_helper)
 # SIGKILL at seeded moments during Save As (issue 7), through the same helper.
-slamr_add_qtest(session_save_kill_test SOURCES session_save_kill_test.cpp LIBS slamr_session_test_support)
+slamr_add_qtest(session_save_kill_test SOURCES session_save_kill_test.cpp LIBS slamr_workstation_testing)
 target_compile_definitions(session_save_kill_test PRIVATE SLAMR_SESSION_HELPER="$<TARGET_FILE:session_record_helper>")
 add_dependencies(session_save_kill_test session_record_helper)
 

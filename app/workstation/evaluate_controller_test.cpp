@@ -16,7 +16,7 @@
 #include "app/workstation/closure_result_dialog.h"
 #include "app/workstation/evaluate_controller.h"
 #include "app/workstation/main_window.h"
-#include "app/workstation/synthetic_log_test_util.h"
+#include "app/workstation/testing/synthetic_log_test_util.h"
 #include "core/io/session/session_writer.h"
 #include "core/io/trajectory_io.h"
 #include "core/sim/sim_recording.h"

@@ -20,7 +20,7 @@
 
 #include "app/workstation/export_controller.h"
 #include "app/workstation/main_window.h"
-#include "app/workstation/synthetic_log_test_util.h"
+#include "app/workstation/testing/synthetic_log_test_util.h"
 #include "core/io/map_export.h"
 #include "core/io/map_image.h"
 #include "core/io/tag_csv.h"

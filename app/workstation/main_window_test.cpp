@@ -22,7 +22,7 @@
 #include "widgets/log_console.h"
 #include "app/workstation/session_controller.h"
 #include "app/workstation/status_bar_controller.h"
-#include "app/workstation/synthetic_log_test_util.h"
+#include "app/workstation/testing/synthetic_log_test_util.h"
 #include "widgets/map_canvas.h"
 #include "widgets/replay_bar.h"
 #include "widgets/tag_table_model.h"

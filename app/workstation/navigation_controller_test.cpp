@@ -5,7 +5,7 @@
 #include <QTest>
 
 #include "app/workstation/navigation_controller.h"
-#include "app/workstation/navigation_test_util.h"
+#include "app/workstation/testing/navigation_test_util.h"
 #include "widgets/tag_table_model.h"
 
 namespace slamr {

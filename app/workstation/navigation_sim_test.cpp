@@ -14,7 +14,7 @@
 
 #include "app/workstation/device_controller.h"
 #include "app/workstation/navigation_controller.h"
-#include "app/workstation/navigation_test_util.h"
+#include "app/workstation/testing/navigation_test_util.h"
 #include "app/workstation/session_controller.h"
 #include "app/workstation/workstation_app.h"
 #include "core/io/trajectory_io.h"

@@ -12,7 +12,7 @@
 
 #include "app/workstation/main_window.h"
 #include "app/workstation/navigation_controller.h"
-#include "app/workstation/navigation_test_util.h"
+#include "app/workstation/testing/navigation_test_util.h"
 #include "app/workstation/navigation_ui.h"
 #include "app/workstation/workstation_app.h"
 #include "widgets/map_canvas.h"

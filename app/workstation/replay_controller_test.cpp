@@ -9,7 +9,7 @@
 
 #include "app/workstation/replay_controller.h"
 #include "core/slam/estimator_factory.h"
-#include "tests/support/synthetic_room.h"
+#include "core/slam/testing/synthetic_room.h"
 
 namespace slamr {
 namespace {

@@ -16,9 +16,9 @@
 
 #include "app/workstation/recent_files.h"
 #include "app/workstation/session_recorder.h"
-#include "app/workstation/session_test_support.h"
+#include "app/workstation/testing/session_test_support.h"
 #include "core/io/session/session_reader.h"
-#include "core/io/session/session_test_util.h"
+#include "core/io/session/testing/session_test_util.h"
 #include "core/io/session/session_writer.h"
 #include "core/io/session/slam_options_text.h"
 #include "core/runtime/slam_worker.h"

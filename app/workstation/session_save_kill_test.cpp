@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
-#include "app/workstation/session_test_support.h"
+#include "app/workstation/testing/session_test_support.h"
 #include "core/io/session/session_reader.h"
-#include "core/io/session/session_test_util.h"
+#include "core/io/session/testing/session_test_util.h"
 #include "tests/support/qt_core_test_main.h"
 
 namespace slamr {

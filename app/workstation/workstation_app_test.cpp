@@ -12,7 +12,7 @@
 #include "app/workstation/evaluate_controller.h"
 #include "app/workstation/replay_controller.h"
 #include "app/workstation/session_controller.h"
-#include "app/workstation/synthetic_log_test_util.h"
+#include "app/workstation/testing/synthetic_log_test_util.h"
 #include "app/workstation/workstation_app.h"
 #include "core/runtime/slam_worker_host.h"
 

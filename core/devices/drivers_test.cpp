@@ -12,7 +12,7 @@
 #include "core/devices/id12_driver.h"
 #include "core/devices/pioneer_driver.h"
 #include "core/devices/testing/fake_devices.h"
-#include "core/devices/testing/pty_port.h"
+#include "core/devices/testing/fake_device_port.h"
 #include "tests/support/qt_core_test_main.h"
 
 using namespace slamr;
@@ -51,7 +51,7 @@ class DriversTest : public QObject {
   }
 
   void hokuyoReadsParametersAndStreams() {
-    PtyPort port(portPath("urg"));
+    FakeDevicePort port(portPath("urg"));
     QVERIFY(port.plug());
     FakeUrgOptions fake_options;
     fake_options.params.dmax_mm = 5000;  // not the URG-04LX default: must come from PP
@@ -93,7 +93,7 @@ class DriversTest : public QObject {
   }
 
   void hokuyoSwitchesFromScip11() {
-    PtyPort port(portPath("urg11"));
+    FakeDevicePort port(portPath("urg11"));
     QVERIFY(port.plug());
     FakeUrgOptions fake_options;
     fake_options.starts_in_scip11 = true;
@@ -105,7 +105,7 @@ class DriversTest : public QObject {
   }
 
   void id12ReportsTagsAndRereads() {
-    PtyPort port(portPath("id12"));
+    FakeDevicePort port(portPath("id12"));
     QVERIFY(port.plug());
     FakeId12 reader(port);
     Id12Options options;
@@ -137,7 +137,7 @@ class DriversTest : public QObject {
   }
 
   void pioneerHandshakeOdometryAndLimits() {
-    PtyPort port(portPath("p3at"));
+    FakeDevicePort port(portPath("p3at"));
     QVERIFY(port.plug());
     FakePioneer robot(port, {});
     PioneerOptions options;
@@ -177,7 +177,7 @@ class DriversTest : public QObject {
 
   // The SIP's battery voltage and stall flags reach the driver's health, once per change.
   void pioneerReportsBatteryAndStalls() {
-    PtyPort port(portPath("p3at-health"));
+    FakeDevicePort port(portPath("p3at-health"));
     QVERIFY(port.plug());
     FakePioneer robot(port, {});
     PioneerOptions options;
@@ -204,7 +204,7 @@ class DriversTest : public QObject {
   // An ARCOS robot configured slower than its class (a vendor simulator caps a P3-AT at 0.6 m/s, 43 deg/s): the
   // driver keeps commands within the robot's own CONFIG maxima.
   void pioneerTakesItsSpeedLimitsFromConfig() {
-    PtyPort port(portPath("p3at-slow"));
+    FakeDevicePort port(portPath("p3at-slow"));
     QVERIFY(port.plug());
     FakePioneerOptions fake;
     fake.config.trans_vel_max = 600;
@@ -225,7 +225,7 @@ class DriversTest : public QObject {
   }
 
   void pioneerDxLimitsAndPositionWrap() {
-    PtyPort port(portPath("p3dx"));
+    FakeDevicePort port(portPath("p3dx"));
     QVERIFY(port.plug());
     FakePioneerOptions fake;
     fake.identity.subclass = "P3DX-SH";
@@ -255,7 +255,7 @@ class DriversTest : public QObject {
   }
 
   void pioneerWatchdogStopsRobotWhenPulsesStop() {
-    PtyPort port(portPath("wd"));
+    FakeDevicePort port(portPath("wd"));
     QVERIFY(port.plug());
     FakePioneerOptions fake;
     fake.watchdog_ms = 600;
@@ -280,7 +280,7 @@ class DriversTest : public QObject {
   }
 
   void reconnectsWhenDevicesComeBack() {
-    PtyPort laser_port(portPath("laser-rp")), base_port(portPath("base-rp"));
+    FakeDevicePort laser_port(portPath("laser-rp")), base_port(portPath("base-rp"));
     QVERIFY(laser_port.plug());
     QVERIFY(base_port.plug());
     FakeUrg urg(laser_port, {});
@@ -319,7 +319,7 @@ class DriversTest : public QObject {
   }
 
   void survivesCorruptBytes() {
-    PtyPort laser_port(portPath("laser-bad")), rfid_port(portPath("rfid-bad")), base_port(portPath("base-bad"));
+    FakeDevicePort laser_port(portPath("laser-bad")), rfid_port(portPath("rfid-bad")), base_port(portPath("base-bad"));
     QVERIFY(laser_port.plug() && rfid_port.plug() && base_port.plug());
     FakeUrg urg(laser_port, {});
     FakeId12 reader(rfid_port);
@@ -380,7 +380,7 @@ class DriversTest : public QObject {
   }
 
   void hubRunsTheDriversOnItsThread() {
-    PtyPort laser_port(portPath("hub-laser")), base_port(portPath("hub-base"));
+    FakeDevicePort laser_port(portPath("hub-laser")), base_port(portPath("hub-base"));
     QVERIFY(laser_port.plug() && base_port.plug());
     FakeUrg urg(laser_port, {});
     FakePioneer robot(base_port, {});

@@ -32,8 +32,6 @@ slamr_add_gtest(io_test
     pgm_test.cpp
     trajectory_io_test.cpp
     tag_csv_test.cpp
-    test_files.cpp
-    write_faults.cpp
-    write_faults_test.cpp
-  LIBS slamr_io)
+    testing/write_faults_test.cpp
+  LIBS slamr_io slamr_core_testing)
 add_subdirectory(session)

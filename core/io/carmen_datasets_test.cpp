@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "core/io/carmen_reader.h"
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 
 namespace slamr {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "core/io/carmen_reader.h"
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 
 namespace slamr {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 #include "core/io/text_parse.h"
 
 namespace slamr {

@@ -6,7 +6,7 @@
 
 #include "core/io/carmen_lines.h"
 #include "core/io/carmen_reader.h"
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 #include "core/io/text_parse.h"
 
 namespace slamr {

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "core/io/file_read.h"
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 
 namespace slamr {
 namespace {

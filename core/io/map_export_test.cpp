@@ -7,7 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/io/pgm.h"
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 
 namespace slamr {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 
 namespace slamr {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "tests/support/synthetic_room.h"
+#include "core/slam/testing/synthetic_room.h"
 
 namespace slamr {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/slam/map_update.h"
-#include "tests/support/synthetic_room.h"
+#include "core/slam/testing/synthetic_room.h"
 
 namespace slamr {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/synthetic_room.h"
+#include "core/slam/testing/synthetic_room.h"
 
 namespace slamr {
 namespace {

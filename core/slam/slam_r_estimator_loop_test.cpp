@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/slam/slam_r_estimator.h"
-#include "tests/support/synthetic_room.h"
+#include "core/slam/testing/synthetic_room.h"
 
 namespace slamr {
 namespace {

@@ -14,4 +14,4 @@ target_link_libraries(slamr_protocol PUBLIC slamr_common PRIVATE slamr_warnings)
 slamr_add_gtest(protocol_test
   SOURCES scip2_common_test.cpp scip2_host_test.cpp scip2_device_test.cpp scip2_hostile_test.cpp
           id12_test.cpp p2os_test.cpp p2os_config_test.cpp p2os_health_test.cpp port_probe_test.cpp
-  LIBS slamr_protocol)
+  LIBS slamr_protocol slamr_core_testing)

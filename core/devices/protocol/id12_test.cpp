@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "core/devices/protocol/protocol_test_support.h"
+#include "core/devices/protocol/testing/protocol_test_support.h"
 
 namespace slamr::id12 {
 namespace {

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "core/devices/protocol/protocol_test_support.h"
+#include "core/devices/protocol/testing/protocol_test_support.h"
 
 namespace slamr::p2os {
 namespace {

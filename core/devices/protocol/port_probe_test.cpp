@@ -5,7 +5,7 @@
 #include <functional>
 #include <random>
 
-#include "core/devices/protocol/protocol_test_support.h"
+#include "core/devices/protocol/testing/protocol_test_support.h"
 #include "core/devices/protocol/scip2_device.h"
 
 namespace slamr::probe {

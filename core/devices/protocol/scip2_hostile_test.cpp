@@ -4,7 +4,7 @@
 #include <map>
 #include <random>
 
-#include "core/devices/protocol/protocol_test_support.h"
+#include "core/devices/protocol/testing/protocol_test_support.h"
 #include "core/devices/protocol/scip2_device.h"
 #include "core/devices/protocol/scip2_host.h"
 

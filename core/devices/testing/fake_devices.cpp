@@ -1,7 +1,7 @@
 #include "core/devices/testing/fake_devices.h"
 
 #include <cmath>
-#include <numbers>
+#include <span>
 
 #include "core/devices/protocol/id12.h"
 #include "core/devices/protocol/p2os_config.h"
@@ -18,9 +18,9 @@ QByteArray bytesOf(const p2os::Bytes& b) {
 }  // namespace
 
 // ---- URG
-FakeUrg::FakeUrg(PtyPort& port, FakeUrgOptions options, QObject* parent)
+FakeUrg::FakeUrg(FakeDevicePort& port, FakeUrgOptions options, QObject* parent)
     : QObject(parent), m_port(port), m_options(std::move(options)), m_parser(m_options.params) {
-  connect(&m_port, &PtyPort::received, this, &FakeUrg::onBytes);
+  connect(&m_port, &FakeDevicePort::received, this, &FakeUrg::onBytes);
   connect(&m_timer, &QTimer::timeout, this, &FakeUrg::sendScan);
   powerUp();
 }
@@ -111,91 +111,72 @@ bool FakeId12::send(const std::string& tag_id) {
 }
 
 // ---- Pioneer
-FakePioneer::FakePioneer(PtyPort& port, FakePioneerOptions options, QObject* parent)
-    : QObject(parent), m_port(port), m_options(std::move(options)) {
-  connect(&m_port, &PtyPort::received, this, &FakePioneer::onBytes);
+namespace {
+
+// An ideal robot: what the driver commands is what it does, at once and without noise.
+sim::DiffDriveOptions idealRobot(int watchdog_ms) {
+  constexpr double kUnbounded = 1e9;
+  sim::DiffDriveOptions options;
+  options.limits = {kUnbounded, kUnbounded, kUnbounded, kUnbounded, kUnbounded, kUnbounded};
+  options.odometry.linear_sigma_per_sqrt_m = 0.0;
+  options.odometry.angular_sigma_per_sqrt_rad = 0.0;
+  options.odometry.angular_sigma_per_sqrt_m = 0.0;
+  options.watchdog_s = watchdog_ms * 1e-3;
+  return options;
+}
+
+sim::PioneerEmulatorOptions emulatorOptions(const FakePioneerOptions& fake) {
+  sim::PioneerEmulatorOptions options;
+  options.identity = fake.identity;
+  options.config = fake.config;
+  options.config.subtype = fake.identity.subclass;
+  options.answers_config = fake.offer_config;
+  return options;
+}
+
+}  // namespace
+
+FakePioneer::FakePioneer(FakeDevicePort& port, FakePioneerOptions options, QObject* parent)
+    : QObject(parent),
+      m_port(port),
+      m_options(std::move(options)),
+      m_robot(idealRobot(m_options.watchdog_ms), Pose2D{}, 1),
+      m_emulator(emulatorOptions(m_options)) {
+  connect(&m_port, &FakeDevicePort::received, this, &FakePioneer::onBytes);
   connect(&m_timer, &QTimer::timeout, this, &FakePioneer::onSipTimer);
   m_timer.start(m_options.sip_period_ms);
-  m_pose = m_options.start;
   powerUp();
 }
 
 void FakePioneer::powerUp() {
-  m_decoder.reset();
-  m_state = State::WaitSync0;
-  m_v_mps = m_w_radps = 0.0;
-  m_motors_enabled = false;
-  m_since_packet.start();
+  m_emulator.powerUp(m_robot);
+  m_since_step.start();
 }
 
-void FakePioneer::send(const p2os::Bytes& packet) { m_port.writeFrame(bytesOf(packet)); }
+void FakePioneer::send(const p2os::Bytes& packet) {
+  if (!packet.empty()) m_port.writeFrame(bytesOf(packet));
+}
 
 void FakePioneer::onBytes(const QByteArray& bytes) {
-  const auto payloads = m_decoder.feed(std::span<const std::uint8_t>(
-      reinterpret_cast<const std::uint8_t*>(bytes.constData()), static_cast<std::size_t>(bytes.size())));
-  for (const auto& payload : payloads) {
-    if (auto command = p2os::decodeClientCommand(payload)) onCommand(*command);
-  }
+  send(m_emulator.onHostBytes(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                                                            static_cast<std::size_t>(bytes.size())),
+                              m_robot));
 }
 
-void FakePioneer::onCommand(const p2os::ClientCommand& c) {
-  namespace cmd = p2os::command;
-  m_since_packet.restart();
-  m_watchdog_tripped = false;
-  switch (m_state) {
-    case State::WaitSync0:
-      if (c.number == cmd::kSync0) send(p2os::encodeSyncEcho(0)), m_state = State::WaitSync1;
-      return;
-    case State::WaitSync1:
-      if (c.number == cmd::kSync1) send(p2os::encodeSyncEcho(1)), m_state = State::WaitSync2;
-      else m_state = State::WaitSync0;
-      return;
-    case State::WaitSync2:
-      if (c.number == cmd::kSync2) send(p2os::encodeSync2Echo(m_options.identity)), m_state = State::Ready;
-      else m_state = State::WaitSync0;
-      return;
-    case State::Ready:
-      if (c.number == cmd::kOpen) m_state = State::Open;
-      return;
-    case State::Open: break;
-  }
-  switch (c.number) {
-    case cmd::kPulse: ++m_pulses; return;
-    case cmd::kClose: ++m_closes; powerUp(); return;
-    case cmd::kEnable: m_motors_enabled = c.int_arg != 0; return;
-    case cmd::kVel: m_v_mps = c.int_arg * 1e-3; return;
-    case cmd::kRVel: m_w_radps = c.int_arg * std::numbers::pi / 180.0; return;
-    case cmd::kEStop: ++m_estops; m_v_mps = m_w_radps = 0.0; return;
-    case cmd::kConfig:
-      if (m_options.offer_config) {
-        p2os::ConfigPacket config = m_options.config;
-        config.subtype = m_options.identity.subclass;
-        send(p2os::encodeConfig(config));
-      }
-      return;
-    default: return;
-  }
-}
-
+// One SIP cycle: the robot moves by the wall time since the last one (its watchdog counts that time too), and
+// the SIP is the emulator's, with the test's battery and stall bits.
 void FakePioneer::onSipTimer() {
-  if (m_state != State::Open || !m_port.plugged()) return;
-  if (m_since_packet.elapsed() > m_options.watchdog_ms) {
-    m_v_mps = m_w_radps = 0.0;
-    m_watchdog_tripped = true;
-  }
-  const double dt = m_options.sip_period_ms * 1e-3;
-  const double v = m_motors_enabled ? m_v_mps : 0.0, w = m_motors_enabled ? m_w_radps : 0.0;
-  m_pose = m_pose * Pose2D{v * dt, 0.0, w * dt};
-  p2os::StandardSip sip;
-  sip.moving = v != 0.0 || w != 0.0;
-  sip.x_raw = static_cast<std::uint16_t>(std::lround(m_pose.x_m * 1000.0) & 0x7FFF);
-  sip.y_raw = static_cast<std::uint16_t>(std::lround(m_pose.y_m * 1000.0) & 0x7FFF);
-  sip.th_raw = p2os::headingFromRad(m_pose.heading_rad);
-  sip.left_vel_mm_s = static_cast<std::int16_t>(std::lround((v - w * 0.2) * 1000.0));
-  sip.right_vel_mm_s = static_cast<std::int16_t>(std::lround((v + w * 0.2) * 1000.0));
-  sip.rot_vel_ddeg_s = static_cast<std::int16_t>(std::lround(w * 1800.0 / std::numbers::pi));
-  sip.flags = m_motors_enabled ? 1 : 0;
-  sip.battery_dv = m_battery_dv;
+  const double dt_s = static_cast<double>(m_since_step.restart()) * 1e-3;
+  if (!m_emulator.open() || !m_port.plugged()) return;
+  m_robot.step(dt_s);
+  sim::SimOdometryOutput odometry;
+  odometry.sip =
+      sim::toSipOdometry(pose(), m_robot.linear_mps(), m_robot.angular_radps(), m_robot.options().wheel_base_m);
+  odometry.linear_mps = m_robot.linear_mps();
+  odometry.angular_radps = m_robot.angular_radps();
+  odometry.moving = m_robot.moving();
+  odometry.motors_enabled = m_robot.motorsEnabled();
+  p2os::StandardSip sip = sim::makeSip(odometry, m_battery_dv, sim::PioneerEmulatorOptions{}.position_bits);
   sip.stall_bumpers = m_stall_bumpers;
   ++m_sips_sent;
   if (m_port.writeFrame(bytesOf(p2os::encodeSip(sip)))) ++m_sips_intact;

@@ -1,7 +1,7 @@
 #pragma once
 // Test fakes of the three devices on pseudo-terminals, answering with the device-side codecs (SCIP 2.0
-// sensor side, ID-12 frames, ARCOS SIPs). Wall-clock driven and deliberately simple: just enough device
-// behaviour to exercise the drivers (handshakes, streaming, watchdog, power-up after a replug).
+// sensor side, ID-12 frames) and, for the base, the simulator's Pioneer emulator. Wall-clock driven: just
+// enough device behaviour to exercise the drivers (handshakes, streaming, watchdog, power-up after a replug).
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
@@ -10,7 +10,9 @@
 #include "core/devices/protocol/p2os.h"
 #include "core/devices/protocol/p2os_config.h"
 #include "core/devices/protocol/scip2_device.h"
-#include "core/devices/testing/pty_port.h"
+#include "core/devices/testing/fake_device_port.h"
+#include "core/sim/diff_drive_robot.h"
+#include "core/sim/emulators/pioneer_emulator.h"
 
 namespace slamr::devices::testing {
 
@@ -24,7 +26,7 @@ struct FakeUrgOptions {
 class FakeUrg final : public QObject {
   Q_OBJECT
  public:
-  FakeUrg(PtyPort& port, FakeUrgOptions options, QObject* parent = nullptr);
+  FakeUrg(FakeDevicePort& port, FakeUrgOptions options, QObject* parent = nullptr);
   void powerUp();  // after a replug
   int scansSent() const { return m_scans_sent; }
   int scansIntact() const { return m_scans_intact; }
@@ -39,7 +41,7 @@ class FakeUrg final : public QObject {
   void sendScan();
   std::uint32_t clockMs() const;
 
-  PtyPort& m_port;
+  FakeDevicePort& m_port;
   FakeUrgOptions m_options;
   scip2::DeviceParser m_parser;
   QTimer m_timer;
@@ -56,13 +58,13 @@ class FakeUrg final : public QObject {
 class FakeId12 final : public QObject {
   Q_OBJECT
  public:
-  explicit FakeId12(PtyPort& port, QObject* parent = nullptr) : QObject(parent), m_port(port) {}
+  explicit FakeId12(FakeDevicePort& port, QObject* parent = nullptr) : QObject(parent), m_port(port) {}
   bool send(const std::string& tag_id);  // true when the frame left intact
   int framesSent() const { return m_sent; }
   int framesIntact() const { return m_intact; }
 
  private:
-  PtyPort& m_port;
+  FakeDevicePort& m_port;
   int m_sent = 0;
   int m_intact = 0;
 };
@@ -73,52 +75,48 @@ struct FakePioneerOptions {
   int watchdog_ms = 2000;
   bool offer_config = true;
   p2os::ConfigPacket config;  // what CONFIG answers (its subtype follows identity)
-  Pose2D start;  // odometry at power-up
+  Pose2D start;  // what the odometry reads when a session opens (ARCOS zeroes it at OPEN; this adds an offset)
 };
 
+// The simulator's Pioneer (sim::PioneerEmulator: the SYNC handshake, the commands, CONFIG and the SIP's fields)
+// on a fake port, stepped by the wall clock. It is not `slamr sim`'s base because the driver tests look at what
+// the driver commanded, not at a physical robot: the robot is ideal (velocities taken at once, no speed clamp,
+// no odometry noise), its odometry may start at any pose (the 15-bit wrap), and the test sets the battery and
+// the stall bits each SIP carries.
 class FakePioneer final : public QObject {
   Q_OBJECT
  public:
-  FakePioneer(PtyPort& port, FakePioneerOptions options, QObject* parent = nullptr);
+  FakePioneer(FakeDevicePort& port, FakePioneerOptions options, QObject* parent = nullptr);
   void powerUp();
-  bool open() const { return m_state == State::Open; }
-  bool watchdogTripped() const { return m_watchdog_tripped; }
-  bool motorsEnabled() const { return m_motors_enabled; }
-  double linear_mps() const { return m_v_mps; }
-  double angular_radps() const { return m_w_radps; }
-  const Pose2D& pose() const { return m_pose; }
+  bool open() const { return m_emulator.open(); }
+  bool watchdogTripped() const { return m_robot.watchdogTripped(); }
+  bool motorsEnabled() const { return m_robot.motorsEnabled(); }
+  double linear_mps() const { return m_robot.commandedLinear_mps(); }
+  double angular_radps() const { return m_robot.commandedAngular_radps(); }
+  Pose2D pose() const { return m_options.start * m_robot.odometryPose(); }
   int sipsSent() const { return m_sips_sent; }
   int sipsIntact() const { return m_sips_intact; }
-  int eStops() const { return m_estops; }
-  int closes() const { return m_closes; }
-  int pulses() const { return m_pulses; }
+  int eStops() const { return openCommands(p2os::command::kEStop); }
+  int closes() const { return openCommands(p2os::command::kClose); }
+  int pulses() const { return openCommands(p2os::command::kPulse); }
   // What the next SIPs say: BATTERY (0.1 V) and the stall/bumper bits.
   void setBattery(std::uint8_t battery_dv) { m_battery_dv = battery_dv; }
   void setStallBumpers(std::uint16_t bits) { m_stall_bumpers = bits; }
 
  private:
-  enum class State { WaitSync0, WaitSync1, WaitSync2, Ready, Open };
   void onBytes(const QByteArray& bytes);
-  void onCommand(const p2os::ClientCommand& command);
   void onSipTimer();
   void send(const p2os::Bytes& packet);
+  int openCommands(std::uint8_t number) const { return static_cast<int>(m_emulator.openCommands(number)); }
 
-  PtyPort& m_port;
+  FakeDevicePort& m_port;
   FakePioneerOptions m_options;
-  p2os::PacketDecoder m_decoder;
+  sim::DiffDriveRobot m_robot;
+  sim::PioneerEmulator m_emulator;
   QTimer m_timer;
-  QElapsedTimer m_since_packet;
-  State m_state = State::WaitSync0;
-  Pose2D m_pose;
-  double m_v_mps = 0.0;
-  double m_w_radps = 0.0;
-  bool m_motors_enabled = false;
-  bool m_watchdog_tripped = false;
+  QElapsedTimer m_since_step;
   int m_sips_sent = 0;
   int m_sips_intact = 0;
-  int m_estops = 0;
-  int m_closes = 0;
-  int m_pulses = 0;
   std::uint8_t m_battery_dv = 130;
   std::uint16_t m_stall_bumpers = 0;
 };

@@ -24,7 +24,4 @@ slamr_add_gtest(session_test
     session_crash_test.cpp
     session_save_as_test.cpp
     session_append_error_test.cpp
-    session_test_util.cpp
-    ../test_files.cpp
-    ../write_faults.cpp
-  LIBS slamr_session)
+  LIBS slamr_session slamr_core_testing)

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/io/session/grid_blob.h"
-#include "core/io/session/session_test_util.h"
+#include "core/io/session/testing/session_test_util.h"
 
 namespace slamr {
 namespace {

@@ -2,9 +2,9 @@
 
 #include "core/io/session/session_reader.h"
 #include "core/io/session/session_schema.h"
-#include "core/io/session/session_test_util.h"
+#include "core/io/session/testing/session_test_util.h"
 #include "core/io/session/session_writer.h"
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 
 namespace slamr {
 namespace {

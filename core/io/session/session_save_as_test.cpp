@@ -13,10 +13,10 @@
 #include <gtest/gtest.h>
 
 #include "core/io/session/session_reader.h"
-#include "core/io/session/session_test_util.h"
+#include "core/io/session/testing/session_test_util.h"
 #include "core/io/session/session_writer.h"
-#include "core/io/test_files.h"
-#include "core/io/write_faults.h"
+#include "core/io/testing/test_files.h"
+#include "core/io/testing/write_faults.h"
 
 namespace fs = std::filesystem;
 

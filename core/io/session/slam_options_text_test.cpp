@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 #include "core/types/slam_option_leaves.h"
 
 namespace slamr {

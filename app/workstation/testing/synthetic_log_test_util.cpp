@@ -1,4 +1,4 @@
-#include "app/workstation/synthetic_log_test_util.h"
+#include "app/workstation/testing/synthetic_log_test_util.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -29,8 +29,7 @@ QByteArray roomFlaserLine(double x_m, double time_s) {
 QByteArray outAndBackLog(int scans) {
   QByteArray log = "# a synthetic out-and-back CARMEN log\n";
   const int half = scans / 2;
-  for (int k = 0; k < scans; ++k)
-    log += roomFlaserLine(0.6 * (k <= half ? k : scans - 1 - k) / half, 100.0 + 0.1 * k);
+  for (int k = 0; k < scans; ++k) log += roomFlaserLine(0.6 * (k <= half ? k : scans - 1 - k) / half, 100.0 + 0.1 * k);
   return log;
 }
 

@@ -1,4 +1,4 @@
-#include "core/io/session/session_test_util.h"
+#include "core/io/session/testing/session_test_util.h"
 
 #include <cmath>
 #include <limits>
@@ -16,7 +16,8 @@ LaserScan sampleScan(int i) {
   s.angle_increment_rad = 0.017453292519943295;
   s.range_min_m = 0.02f;
   s.range_max_m = 30.0f;
-  for (int b = 0; b < 181; ++b) s.ranges_m.push_back(b == 7 ? std::numeric_limits<float>::quiet_NaN() : 1.0f + 0.001234f * b + i);
+  for (int b = 0; b < 181; ++b)
+    s.ranges_m.push_back(b == 7 ? std::numeric_limits<float>::quiet_NaN() : 1.0f + 0.001234f * b + i);
   s.laser_offset = {0.1, -0.02, 0.01};
   s.has_odometry = i % 3 != 0;
   s.odometry_pose = {0.3 * i, -0.1 * i, 0.05 * i};

@@ -9,8 +9,8 @@
 
 #include "core/io/file_sink.h"
 #include "core/io/map_export.h"
-#include "core/io/test_files.h"
-#include "core/io/write_faults.h"
+#include "core/io/testing/test_files.h"
+#include "core/io/testing/write_faults.h"
 
 namespace slamr {
 namespace {
@@ -24,7 +24,8 @@ GridSnapshot someMap() {
   grid.height_cells = 300;
   grid.resolution_m = 0.05;
   grid.cells.resize(static_cast<std::size_t>(grid.width_cells) * static_cast<std::size_t>(grid.height_cells));
-  for (std::size_t i = 0; i < grid.cells.size(); ++i) grid.cells[i] = static_cast<std::uint16_t>((i * 2654435761u) >> 16);  // incompressible-ish
+  for (std::size_t i = 0; i < grid.cells.size(); ++i)
+    grid.cells[i] = static_cast<std::uint16_t>((i * 2654435761u) >> 16);  // incompressible-ish
   return grid;
 }
 

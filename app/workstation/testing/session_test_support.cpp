@@ -1,9 +1,9 @@
-#include "app/workstation/session_test_support.h"
+#include "app/workstation/testing/session_test_support.h"
 
 #include <string>
 
 #include "core/slam/estimator_factory.h"
-#include "tests/support/synthetic_room.h"
+#include "core/slam/testing/synthetic_room.h"
 
 namespace slamr::testing {
 

@@ -10,8 +10,7 @@
 namespace slamr::protocol::testing {
 
 // Splits `bytes` into pieces of 1..max_piece bytes (max_piece 1 gives single bytes).
-inline std::vector<std::string> fragments(std::string_view bytes, std::size_t max_piece,
-                                          std::mt19937& rng) {
+inline std::vector<std::string> fragments(std::string_view bytes, std::size_t max_piece, std::mt19937& rng) {
   std::vector<std::string> pieces;
   std::uniform_int_distribution<std::size_t> size(1, max_piece);
   for (std::size_t pos = 0; pos < bytes.size();) {

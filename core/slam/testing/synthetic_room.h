@@ -35,7 +35,7 @@ inline std::vector<Segment> syntheticRoom() {
 // A 2.5 m wide ring corridor round a 6 × 3 m central block (outer walls 12 × 8 m); callers add boxes so that
 // each stretch is recognisable.
 inline std::vector<Segment> ringCorridor() {
-  return {{-6, -4, 6, -4}, {6, -4, 6, 4}, {6, 4, -6, 4}, {-6, 4, -6, -4},
+  return {{-6, -4, 6, -4},     {6, -4, 6, 4},     {6, 4, -6, 4},     {-6, 4, -6, -4},
           {-3, -1.5, 3, -1.5}, {3, -1.5, 3, 1.5}, {3, 1.5, -3, 1.5}, {-3, 1.5, -3, -1.5}};
 }
 

@@ -13,7 +13,7 @@
 
 #include <cstdio>
 
-#include "app/workstation/session_test_support.h"
+#include "app/workstation/testing/session_test_support.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "core/io/test_files.h"
+#include "core/io/testing/test_files.h"
 
 #include <fstream>
 #include <random>

@@ -246,7 +246,8 @@ class SimEndToEndTest : public QObject {
 
     // The error codes did occur (0.2 % dropouts, ~1.4 a scan), so the assertion below is not vacuous.
     std::size_t no_returns = 0;
-    for (const LaserScan& s : scans) no_returns += static_cast<std::size_t>(std::count(s.ranges_m.begin(), s.ranges_m.end(), 0.0f));
+    for (const LaserScan& s : scans)
+      no_returns += static_cast<std::size_t>(std::count(s.ranges_m.begin(), s.ranges_m.end(), 0.0f));
     QVERIFY2(no_returns > 0, "no URG error code in the whole run");
     QVERIFY2(guard_warnings.empty(), guard_warnings.empty() ? "" : guard_warnings.front().c_str());
     QCOMPARE(estimator.badInputs().non_finite_ranges, std::uint64_t{0});
@@ -316,14 +317,17 @@ class SimEndToEndTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(odometry.size() > mark + 3, 10000);
     const OdometryReading& first_after = odometry[mark];
     QVERIFY(first_after.time_s > last_before.time_s);
-    const double jump_m = std::hypot(first_after.pose.x_m - last_before.pose.x_m, first_after.pose.y_m - last_before.pose.y_m);
+    const double jump_m =
+        std::hypot(first_after.pose.x_m - last_before.pose.x_m, first_after.pose.y_m - last_before.pose.y_m);
     QVERIFY2(jump_m < 0.1, qPrintable(QStringLiteral("odometry jumps %1 m across the reconnect").arg(jump_m)));
     QVERIFY(std::abs(normalizeAngle(first_after.pose.heading_rad - last_before.pose.heading_rad)) < 0.05);
     // And it still follows the motion from there.
     rig.base->setVelocity(0.0, 0.5);
-    QTRY_VERIFY_WITH_TIMEOUT(std::abs(normalizeAngle(odometry.back().pose.heading_rad - first_after.pose.heading_rad)) > 0.3,
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(normalizeAngle(odometry.back().pose.heading_rad - first_after.pose.heading_rad)) >
+                                 0.3,
                              15000);
-    QVERIFY(std::hypot(odometry.back().pose.x_m - last_before.pose.x_m, odometry.back().pose.y_m - last_before.pose.y_m) < 0.1);
+    QVERIFY(std::hypot(odometry.back().pose.x_m - last_before.pose.x_m,
+                       odometry.back().pose.y_m - last_before.pose.y_m) < 0.1);
     rig.base->stop();
   }
 
@@ -344,7 +348,7 @@ class SimEndToEndTest : public QObject {
     QVERIFY(world && drive);
     sim::SimServerOptions options;
     options.drive = *drive;
-    options.seed = 2;  // its damage pattern includes laser scans whose SCIP sums still match (see below)
+    options.seed = 2;                 // its damage pattern includes laser scans whose SCIP sums still match (see below)
     options.rfid_read_range_m = 2.0;  // always some tag in the field ...
     options.rfid_repeat_while_in_field = true;  // ... and reported every 0.5 s
     Rig rig = startRig(*world, options, dir, RigOptions{.laser_cluster = 32, .silence_timeout_s = 5.0});
@@ -396,20 +400,20 @@ class SimEndToEndTest : public QObject {
       const std::uint64_t bad = after.frames_bad - before[i].frames_bad;
       const std::uint64_t skipped = after.skipped_bytes - before[i].skipped_bytes;
       const std::uint64_t bytes = sent.bytes_out - stats0[i].bytes_out;
-      const std::uint64_t damaged = sent.bytes_corrupted - stats0[i].bytes_corrupted +
-                                    sent.garbage_bytes - stats0[i].garbage_bytes;
-      qInfo("%s: %zu frames, %llu intact (%llu after garbage), %llu corrupted (%llu still valid); %llu of %llu bytes damaged; "
-            "driver: %llu decoded, %llu bad, %llu bytes skipped",
-            std::string(sim::deviceName(d)).c_str(), frames.size(), static_cast<unsigned long long>(intact),
-            static_cast<unsigned long long>(after_garbage),
-            static_cast<unsigned long long>(corrupted), static_cast<unsigned long long>(corrupted_still_valid),
-            static_cast<unsigned long long>(damaged), static_cast<unsigned long long>(bytes),
-            static_cast<unsigned long long>(decoded), static_cast<unsigned long long>(bad),
-            static_cast<unsigned long long>(skipped));
+      const std::uint64_t damaged =
+          sent.bytes_corrupted - stats0[i].bytes_corrupted + sent.garbage_bytes - stats0[i].garbage_bytes;
+      qInfo(
+          "%s: %zu frames, %llu intact (%llu after garbage), %llu corrupted (%llu still valid); %llu of %llu bytes damaged; "
+          "driver: %llu decoded, %llu bad, %llu bytes skipped",
+          std::string(sim::deviceName(d)).c_str(), frames.size(), static_cast<unsigned long long>(intact),
+          static_cast<unsigned long long>(after_garbage), static_cast<unsigned long long>(corrupted),
+          static_cast<unsigned long long>(corrupted_still_valid), static_cast<unsigned long long>(damaged),
+          static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(decoded),
+          static_cast<unsigned long long>(bad), static_cast<unsigned long long>(skipped));
       QVERIFY2(intact >= 10, sim::deviceName(d).data());
       QVERIFY2(corrupted >= 1, sim::deviceName(d).data());
       QCOMPARE(decoded, expected);
-      QVERIFY2(bad > 0, sim::deviceName(d).data());  // the damage was seen and counted
+      QVERIFY2(bad > 0, sim::deviceName(d).data());      // the damage was seen and counted
       QCOMPARE(after.reconnects, before[i].reconnects);  // no link was dropped
     }
     rig.server->setPaused(false);
@@ -451,8 +455,8 @@ class SimEndToEndTest : public QObject {
     record.start(QStringLiteral(SLAMR_BINARY),
                  {"record", "--laser", port(sim::SimDevice::Laser), "--rfid", port(sim::SimDevice::Rfid), "--base",
                   port(sim::SimDevice::Base), "-o", log, "--drive", world_name, "--time-scale",
-                  QString::number(kRecordTimeScale), "--laser-offset", "0.16", "--duration", QString::number(duration_s),
-                  "-q"});
+                  QString::number(kRecordTimeScale), "--laser-offset", "0.16", "--duration",
+                  QString::number(duration_s), "-q"});
     QVERIFY(record.waitForStarted(5000));
     QVERIFY(record.waitForFinished(1000 * duration_s));
     QCOMPARE(record.exitCode(), 0);

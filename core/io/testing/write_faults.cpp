@@ -1,4 +1,4 @@
-#include "core/io/write_faults.h"
+#include "core/io/testing/write_faults.h"
 
 #include <sched.h>
 #include <signal.h>

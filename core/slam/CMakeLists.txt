@@ -1,5 +1,6 @@
 add_library(slamr_slam
   branch_and_bound_matcher.cpp
+  cell_samples.cpp
   history_pruning.cpp
   input_guard.cpp
   likelihood_field.cpp
@@ -30,6 +31,7 @@ target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_w
 slamr_add_gtest(slam_test
   SOURCES
     branch_and_bound_matcher_test.cpp
+    cell_samples_test.cpp
     estimator_runner_test.cpp
     measurement_merge_test.cpp
     odometry_track_test.cpp

@@ -31,6 +31,8 @@ class OccupancyGrid {
   bool contains(int col, int row) const { return col >= 0 && row >= 0 && col < m_width && row < m_height; }
   std::uint16_t at(int col, int row) const { return m_cells[index(col, row)]; }
   std::uint16_t& at(int col, int row) { return m_cells[index(col, row)]; }
+  // Row-major cells, width() per row: for the matcher's vectorised sampling (cell_samples.h).
+  const std::uint16_t* cells() const { return m_cells.data(); }
 
   // Grows (never shrinks) so that the world box lies inside, with a margin so growth is rare.
   // Returns true when the grid was reallocated.

@@ -1,5 +1,7 @@
 #include "core/slam/scan_matcher.h"
 
+#include "core/slam/cell_samples.h"
+
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -15,23 +17,21 @@ double scanDistance(const OccupancyGrid& grid, const std::vector<Point2f>& hits_
 double scanDistanceBelow(const OccupancyGrid& grid, const std::vector<Point2f>& hits_robot, const Pose2D& robot_pose,
                          double bound) {
   if (hits_robot.empty()) return OccupancyGrid::kFree;
-  const double c = std::cos(robot_pose.heading_rad), s = std::sin(robot_pose.heading_rad);
-  const double inv_res = 1.0 / grid.resolution_m();
   // Work in cell units: one multiply per point instead of a world → cell conversion.
-  const double ox = grid.cellX(robot_pose.x_m), oy = grid.cellY(robot_pose.y_m);
-  const double cr = c * inv_res, sr = s * inv_res;
+  const CellPlacement placement = cellPlacement(grid, robot_pose);
   const std::size_t count = hits_robot.size();
   const double n = static_cast<double>(count);
   // Every sample is >= 0, so the running sum never falls: once sum / n reaches the bound, the full mean cannot
   // end below it. The check is the very division the mean uses, so the verdict is exact, not approximate.
   constexpr std::size_t kCheckEvery = 32;
+  double samples[kCheckEvery];
   double sum = 0.0;
   for (std::size_t k = 0; k < count;) {
-    const std::size_t end = std::min(count, k + kCheckEvery);
-    for (; k < end; ++k) {
-      const Point2f& p = hits_robot[k];
-      sum += grid.sample(ox + cr * p.x_m - sr * p.y_m, oy + sr * p.x_m + cr * p.y_m);
-    }
+    const std::size_t block = std::min(count - k, kCheckEvery);
+    sampleHits(grid, hits_robot.data() + k, block, placement, samples);
+    // One by one and in order: the sum is the same double as the plain loop's.
+    for (std::size_t b = 0; b < block; ++b) sum += samples[b];
+    k += block;
     if (k < count && sum / n >= bound) break;
   }
   return sum / n;

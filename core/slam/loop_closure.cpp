@@ -96,34 +96,27 @@ std::vector<Point2f> buildQueryPoints(const std::vector<Keyframe>& keyframes, co
 namespace {
 
 // Renders the candidates into the field, searches it, and judges the match.
-LoopClosureResult matchOnField(LikelihoodField& field, const std::vector<Point2f>& query,
-                               const std::vector<int>& candidates, const std::vector<Keyframe>& keyframes,
-                               const PoseGraph& graph, int current, const LoopClosureOptions& options,
+LoopClosureResult matchOnField(LikelihoodField& field, const LoopSearchInput& input, const LoopClosureOptions& options,
                                std::vector<std::vector<float>>& pyramid) {
   LoopClosureResult result;
-  for (int k : candidates) {
-    const Keyframe& old = keyframes[static_cast<std::size_t>(k)];
-    field.addPoints(graph.node(old.node), withinRange(old.hits_robot, options.max_point_range_m),
-                    options.field_sigma_m);
-  }
-  const Keyframe& now = keyframes[static_cast<std::size_t>(current)];
+  for (const LoopSearchInput::View& old : input.candidates) field.addPoints(old.pose, old.hits, options.field_sigma_m);
   const BranchAndBoundMatcher matcher(field, options.search, &pyramid);
-  const BranchAndBoundResult match = matcher.match(query, graph.node(now.node), options.rival_ratio);
+  const BranchAndBoundResult match = matcher.match(input.query, input.guess, options.rival_ratio);
   result.verdict = LoopVerdict::kLowScore;
   if (!match.found) return result;
   result.rival_score = match.rival_score;
-  const Pose2D refined = refineOnField(field, query, match.pose, options.refine_iterations);
+  const Pose2D refined = refineOnField(field, input.query, match.pose, options.refine_iterations);
   result.matched_pose = refined;
-  result.score = field.score(refined, query);
+  result.score = field.score(refined, input.query);
   if (result.score < options.search.min_score) return result;
   if (match.rival_score >= options.rival_ratio * match.score) {
     result.verdict = LoopVerdict::kAmbiguous;
     return result;
   }
-  const Keyframe& anchor = keyframes[static_cast<std::size_t>(candidates.front())];
+  const LoopSearchInput::View& anchor = input.candidates.front();
   result.edge.from = anchor.node;
-  result.edge.to = now.node;
-  result.edge.measurement = relativePose(graph.node(anchor.node), refined);
+  result.edge.to = input.current_node;
+  result.edge.measurement = relativePose(anchor.pose, refined);
   result.edge.kind = EdgeKind::kLoopClosure;
   result.edge.information = Eigen::Vector3d(1.0 / (options.sigma_xy_m * options.sigma_xy_m),
                                             1.0 / (options.sigma_xy_m * options.sigma_xy_m),
@@ -135,21 +128,37 @@ LoopClosureResult matchOnField(LikelihoodField& field, const std::vector<Point2f
 
 }  // namespace
 
-LoopClosureResult findLoopClosure(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
-                                  const LoopClosureOptions& options, LoopSearchScratch* scratch) {
+LoopSearchInput prepareLoopSearch(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
+                                  const LoopClosureOptions& options) {
+  LoopSearchInput input;
   const std::vector<int> candidates = candidateKeyframes(keyframes, graph, current, options);
-  if (candidates.empty()) return {};
-  const Pose2D guess = graph.node(keyframes[static_cast<std::size_t>(current)].node);
-  const std::vector<Point2f> query = buildQueryPoints(keyframes, graph, current, options);
-  if (query.empty()) return {};
-  const Box box = searchedArea(query, guess, options);
+  if (candidates.empty()) return input;
+  input.current_node = keyframes[static_cast<std::size_t>(current)].node;
+  input.guess = graph.node(input.current_node);
+  input.query = buildQueryPoints(keyframes, graph, current, options);
+  if (input.query.empty()) return input;
+  for (const int k : candidates) {
+    const Keyframe& old = keyframes[static_cast<std::size_t>(k)];
+    input.candidates.push_back({old.node, graph.node(old.node), withinRange(old.hits_robot, options.max_point_range_m)});
+  }
+  return input;
+}
+
+LoopClosureResult solveLoopSearch(const LoopSearchInput& input, const LoopClosureOptions& options,
+                                  LoopSearchScratch* scratch) {
+  if (input.candidates.empty() || input.query.empty()) return {};
+  const Box box = searchedArea(input.query, input.guess, options);
   LoopSearchScratch own;
   LoopSearchScratch& buffers = scratch ? *scratch : own;
   LikelihoodField field(options.resolution_m, box.min_x, box.min_y, box.max_x, box.max_y, std::move(buffers.field));
-  LoopClosureResult found = matchOnField(field, query, candidates, keyframes, graph, current, options,
-                                         buffers.pyramid);
+  LoopClosureResult found = matchOnField(field, input, options, buffers.pyramid);
   buffers.field = field.releaseStorage();
   return found;
+}
+
+LoopClosureResult findLoopClosure(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
+                                  const LoopClosureOptions& options, LoopSearchScratch* scratch) {
+  return solveLoopSearch(prepareLoopSearch(keyframes, graph, current, options), options, scratch);
 }
 
 }  // namespace slamr

@@ -41,7 +41,27 @@ struct LoopClosureResult {
 std::vector<Point2f> buildQueryPoints(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
                                       const LoopClosureOptions& options);
 
+// Everything one search reads, copied out of the keyframes and the graph, so that it can run on another thread
+// while they change (pose_graph_back_end.h's background search).
+struct LoopSearchInput {
+  struct View {
+    int node = 0;
+    Pose2D pose;                // the old keyframe's estimated pose when the search was prepared
+    std::vector<Point2f> hits;  // its hits within max_point_range_m
+  };
+  int current_node = -1;
+  Pose2D guess;                  // the current keyframe's estimated pose
+  std::vector<Point2f> query;    // buildQueryPoints
+  std::vector<View> candidates;  // nearest first; empty: no candidates
+};
+
+LoopSearchInput prepareLoopSearch(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
+                                  const LoopClosureOptions& options);
 // scratch (optional) lends buffers from the previous search; the result does not depend on it.
+LoopClosureResult solveLoopSearch(const LoopSearchInput& input, const LoopClosureOptions& options,
+                                  LoopSearchScratch* scratch = nullptr);
+
+// prepareLoopSearch and solveLoopSearch in one.
 LoopClosureResult findLoopClosure(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
                                   const LoopClosureOptions& options, LoopSearchScratch* scratch = nullptr);
 

@@ -99,6 +99,8 @@ const std::vector<IntOption>& intOptions() {
        [](SlamOptions& o) -> int& { return o.front_end.matcher.search_max_failures; }},
       {"--loop-every", "search for a loop closure at every n-th keyframe", 1, 1000,
        [](SlamOptions& o) -> int& { return o.back_end.loop_search.loop_search_every; }},
+      {"--loop-lag", "apply a loop search this many keyframes later, searching beside the front end; 0 = at once",
+       0, 1000, [](SlamOptions& o) -> int& { return o.back_end.loop_search_lag_keyframes; }},
       {"--prune-covering", "keep the scans of this many passes per place and heading; 0 keeps every scan", 0, 1000,
        [](SlamOptions& o) -> int& { return o.back_end.pruning.prune_max_covering; }},
   };

@@ -123,6 +123,8 @@ constexpr std::array kFields{
                     QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
     SlamOptionField{"slam/rebuild_min_shift_m", SLAMR_SLAM_OPTION(back_end.rebuild_min_shift_m), 0, 10,
                     QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
+    SlamOptionField{"slam/loop_search_lag_keyframes", SLAMR_SLAM_OPTION(back_end.loop_search_lag_keyframes), 0, 1000,
+                    QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
     SlamOptionField{"slam/prune_history", SLAMR_SLAM_OPTION(back_end.pruning.prune_history), 0, 1,
                     QT_TRANSLATE_NOOP("slamr::SlamOptionField", "Loop closure")},
     SlamOptionField{"slam/prune_radius_m", SLAMR_SLAM_OPTION(back_end.pruning.prune_radius_m), 0.01, 10,

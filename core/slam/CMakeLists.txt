@@ -6,6 +6,7 @@ add_library(slamr_slam
   likelihood_field.cpp
   loop_closure.cpp
   loop_closure_report.cpp
+  loop_search_worker.cpp
   map_update.cpp
   object_centre.cpp
   occupancy_grid.cpp
@@ -26,7 +27,8 @@ add_library(slamr_slam
   tag_edges.cpp
   tag_consistency.cpp
   global_localizer.cpp)
-target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings)
+find_package(Threads REQUIRED)  # the background loop search (loop_search_worker.h)
+target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings Threads::Threads)
 
 slamr_add_gtest(slam_test
   SOURCES

@@ -87,11 +87,29 @@ std::optional<GraphCorrection> PoseGraphBackEnd::addKeyframe(double time_s, cons
   }
   m_keyframes.push_back({time_s, node, travel_m, points.hits_robot});
   ++m_stats.keyframes;
-  if (m_options.loop_search.loop_search_every > 0 &&
-      static_cast<int>(m_keyframes.size()) % m_options.loop_search.loop_search_every == 0) {
-    return searchLoopClosure(layout);
+  const int current = static_cast<int>(m_keyframes.size()) - 1;
+  std::optional<GraphCorrection> correction;
+  const bool searching = m_search_worker && m_search_worker->busy();
+  if (searching && current >= m_search_keyframe + m_options.loop_search_lag_keyframes) {
+    correction = collectLoopSearch(layout);
   }
-  return std::nullopt;
+  if (!loopSearchDue()) return correction;
+  if (m_options.loop_search_lag_keyframes <= 0) {
+    return applyLoopSearch(findLoopClosure(m_keyframes, m_graph, current, loopOptionsFor(current), &m_loop_scratch),
+                           current, layout);
+  }
+  // A lag longer than the search period: the previous search is applied here, before the next one starts.
+  if (m_search_worker && m_search_worker->busy()) correction = collectLoopSearch(layout);
+  if (!m_search_worker) m_search_worker = std::make_unique<LoopSearchWorker>();
+  const LoopClosureOptions options = loopOptionsFor(current);
+  m_search_worker->start(prepareLoopSearch(m_keyframes, m_graph, current, options), options);
+  m_search_keyframe = current;
+  return correction;
+}
+
+bool PoseGraphBackEnd::loopSearchDue() const {
+  return m_options.loop_search.loop_search_every > 0 &&
+         static_cast<int>(m_keyframes.size()) % m_options.loop_search.loop_search_every == 0;
 }
 
 void PoseGraphBackEnd::pruneHistory() {
@@ -116,14 +134,22 @@ void PoseGraphBackEnd::addIntegratedScan(const ScanAnchor& anchor, const ScanPoi
   if (enabled()) m_history.addIntegrated(anchor.keyframe_node, anchor.relative, points);
 }
 
-std::optional<GraphCorrection> PoseGraphBackEnd::searchLoopClosure(const MapLayout& layout) {
-  const int current = static_cast<int>(m_keyframes.size()) - 1;
+// Right after a closure the estimate is good: a smaller window is enough.
+LoopClosureOptions PoseGraphBackEnd::loopOptionsFor(int current) const {
   LoopClosureOptions options = m_loop_options;
   if (current - m_last_closure_keyframe <= m_options.loop_search.loop_recent_keyframes) {
     options.search.window_xy_m = m_options.loop_search.loop_recent_window_xy_m;
     options.search.window_heading_rad = m_options.loop_search.loop_recent_window_heading_rad;
   }
-  const LoopClosureResult found = findLoopClosure(m_keyframes, m_graph, current, options, &m_loop_scratch);
+  return options;
+}
+
+std::optional<GraphCorrection> PoseGraphBackEnd::collectLoopSearch(const MapLayout& layout) {
+  return applyLoopSearch(m_search_worker->collect(), m_search_keyframe, layout);
+}
+
+std::optional<GraphCorrection> PoseGraphBackEnd::applyLoopSearch(const LoopClosureResult& found, int current,
+                                                                 const MapLayout& layout) {
   if (found.verdict == LoopVerdict::kNoCandidates) return std::nullopt;
   ++m_stats.loop_searches;
   if (found.verdict == LoopVerdict::kAmbiguous) ++m_stats.loops_ambiguous;

@@ -2,6 +2,7 @@
 // The back end (as Cartographer's PoseGraph2D): keyframes as graph nodes joined by the front end's motion, loop
 // closures searched among old keyframes, RFID returns as constraints, the sparse optimisation, and the history of
 // every scan anchored to a keyframe, from which the trajectory and corrected maps are drawn.
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "core/slam/keyframe.h"
 #include "core/slam/loop_closure.h"
 #include "core/slam/loop_search_scratch.h"
+#include "core/slam/loop_search_worker.h"
 #include "core/slam/map_layout.h"
 #include "core/slam/pose_graph.h"
 #include "core/slam/scan_history.h"
@@ -65,7 +67,10 @@ class PoseGraphBackEnd {
   const BackEndStats& stats() const { return m_stats; }
 
  private:
-  std::optional<GraphCorrection> searchLoopClosure(const MapLayout& layout);
+  bool loopSearchDue() const;
+  LoopClosureOptions loopOptionsFor(int current) const;
+  std::optional<GraphCorrection> collectLoopSearch(const MapLayout& layout);
+  std::optional<GraphCorrection> applyLoopSearch(const LoopClosureResult& found, int current, const MapLayout& layout);
   bool closureNeedsOptimisation(const LoopClosureResult& found) const;
   std::optional<GraphCorrection> optimize(const MapLayout& layout, double rebuild_min_shift_m);
   double staleShift_m() const;
@@ -74,6 +79,8 @@ class PoseGraphBackEnd {
   BackEndOptions m_options;
   LoopClosureOptions m_loop_options;
   LoopSearchScratch m_loop_scratch;  // buffers reused by every loop search (saves page faults, not results)
+  std::unique_ptr<LoopSearchWorker> m_search_worker;  // the second thread (loop_search_lag_keyframes > 0)
+  int m_search_keyframe = -1;                          // keyframe index of the search it runs
   PoseGraphOptions m_graph_options;
   TagEdgeBuilder m_tag_edges;  // a return to a known tag → a pose-graph edge (tag_edges.h)
   TagConstraintGate m_tag_gate;

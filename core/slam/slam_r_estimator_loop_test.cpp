@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 #include "core/slam/slam_r_estimator.h"
@@ -127,6 +129,47 @@ TEST(SlamREstimatorLoop, DeterministicForAFixedSeed) {
   for (std::size_t k = 0; k < a.trajectory.size(); ++k) EXPECT_EQ(a.trajectory[k].second, b.trajectory[k].second);
   EXPECT_EQ(a.cells, b.cells);
   EXPECT_EQ(a.stats.loops_accepted, b.stats.loops_accepted);
+}
+
+// The loop search on its own thread, applied a fixed number of keyframes later: the result must not depend on
+// how fast that thread runs. The second run shares the cores with two busy threads, so its searches finish at
+// other moments relative to the front end; every pose, every cell and every count must still be the same.
+TEST(SlamREstimatorLoop, SearchBesideTheFrontEndIsDeterministicUnderLoad) {
+  SlamOptions options;
+  options.back_end.loop_search_lag_keyframes = 5;
+  const LoopRun quiet = drive(options);
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  for (int k = 0; k < 2; ++k) {
+    load.emplace_back([&stop] {
+      volatile double x = 1.0;
+      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+    });
+  }
+  const LoopRun loaded = drive(options);
+  stop = true;
+  for (std::thread& t : load) t.join();
+  ASSERT_GT(quiet.stats.loops_accepted, 0);  // the lagged path was taken, not only searches that found nothing
+  ASSERT_EQ(quiet.trajectory.size(), loaded.trajectory.size());
+  for (std::size_t k = 0; k < quiet.trajectory.size(); ++k) {
+    EXPECT_EQ(quiet.trajectory[k].second, loaded.trajectory[k].second) << "scan " << k;
+  }
+  EXPECT_EQ(quiet.cells, loaded.cells);
+  EXPECT_EQ(quiet.stats.loop_searches, loaded.stats.loop_searches);
+  EXPECT_EQ(quiet.stats.loops_accepted, loaded.stats.loops_accepted);
+  EXPECT_EQ(quiet.stats.optimizations, loaded.stats.optimizations);
+}
+
+// Applied later, a closure still closes the loop as well as one applied at once.
+TEST(SlamREstimatorLoop, SearchBesideTheFrontEndStillClosesTheLoop) {
+  SlamOptions at_once;
+  at_once.back_end.loop_search_lag_keyframes = 0;
+  SlamOptions lagged;
+  lagged.back_end.loop_search_lag_keyframes = 5;
+  const LoopRun a = drive(at_once), b = drive(lagged);
+  EXPECT_GT(b.stats.loops_accepted, 0);
+  EXPECT_LT(revisitError(b.trajectory), 0.03);
+  EXPECT_LT(revisitError(b.trajectory), revisitError(a.trajectory) + 0.005);
 }
 
 TEST(SlamREstimatorLoop, WithoutTheBackEndThereIsNoGraphButStillATrajectory) {

@@ -22,6 +22,12 @@ struct BackEndOptions {
   double optimize_min_correction_rad = 0.01;
   int optimize_max_pending = 10;      // ...else once this many agreeing closures have piled up
   double rebuild_min_shift_m = 0.20;  // rebuild the map once a keyframe moved this much since it was drawn
+  // 0: a loop search runs at its keyframe, on the estimator's thread. n > 0: it runs on a second thread beside the
+  // front end and its result is applied when the n-th keyframe after it is made (the front end waits there if the
+  // search is not done), so results never depend on thread timing. At most loop_search_every is useful. Off by
+  // default: applying closures later moves the relation errors (5: intel 0.01957 m, fr079 0.03409 m against
+  // 0.01910 m and 0.03345 m at 0; BENCHMARKS.md §1), so it is a speed option (`slamr map --loop-lag 5`).
+  int loop_search_lag_keyframes = 0;
   // The per-scan trajectory: positions smoothed with the odometry between scans (odometry_smoothing.h).
   // Long-range lasers only (the paper's rooms keep their matched poses: docs/algorithm.md).
   double odometry_smoothing_weight = 1.0;    // (match noise / odometry noise per scan step)^2; 0 = off

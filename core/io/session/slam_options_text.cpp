@@ -81,6 +81,7 @@ constexpr auto kFields = std::to_array<Field>({
     SLAMR_FIELD(back_end, optimize_min_correction_rad),
     SLAMR_FIELD(back_end, optimize_max_pending),
     SLAMR_FIELD(back_end, rebuild_min_shift_m),
+    SLAMR_FIELD(back_end, loop_search_lag_keyframes),
     SLAMR_FIELD(back_end, odometry_smoothing_weight),
     SLAMR_FIELD(back_end, odometry_smoothing_width_m),
     SLAMR_FIELD(back_end.pruning, prune_history),

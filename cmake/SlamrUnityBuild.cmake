@@ -9,7 +9,7 @@
 set(SLAMR_UNITY_ALONE
   core/devices/protocol/p2os_config.cpp
   core/io/tag_csv.cpp
-  core/io/write_faults_test.cpp
+  core/io/testing/write_faults_test.cpp
   core/nav/distance_field.cpp
   core/nav/frontiers_test.cpp
   core/nav/navigator_test.cpp
@@ -22,7 +22,7 @@ set(SLAMR_UNITY_ALONE
   core/sim/urg_model_test.cpp
   core/slam/slam_r_estimator_pruning_test.cpp
   core/render/path_plot_test.cpp
-  core/devices/sim_end_to_end_test.cpp
+  tests/sim_end_to_end_test.cpp
   core/runtime/slam_worker_test.cpp
 )
 # Targets whose files nearly all share local names (each `slamr` command has its own `fail`): file by file.

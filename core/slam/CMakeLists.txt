@@ -1,10 +1,12 @@
 add_library(slamr_slam
   branch_and_bound_matcher.cpp
+  cell_samples.cpp
   history_pruning.cpp
   input_guard.cpp
   likelihood_field.cpp
   loop_closure.cpp
   loop_closure_report.cpp
+  loop_search_worker.cpp
   map_update.cpp
   object_centre.cpp
   occupancy_grid.cpp
@@ -25,11 +27,13 @@ add_library(slamr_slam
   tag_edges.cpp
   tag_consistency.cpp
   global_localizer.cpp)
-target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings)
+find_package(Threads REQUIRED)  # the background loop search (loop_search_worker.h)
+target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings Threads::Threads)
 
 slamr_add_gtest(slam_test
   SOURCES
     branch_and_bound_matcher_test.cpp
+    cell_samples_test.cpp
     estimator_runner_test.cpp
     measurement_merge_test.cpp
     measurement_pairing_test.cpp

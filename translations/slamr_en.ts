@@ -775,6 +775,14 @@ Recover the session from %2?</source>
         <source>mean likelihood a loop closure needs</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Loop search lag</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>apply a loop search this many keyframes later, searching beside the front end; 0 = at once</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>main</name>

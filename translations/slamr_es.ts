@@ -776,6 +776,14 @@ Recover the session from %2?</source>
         <source>mean likelihood a loop closure needs</source>
         <translation>verosimilitud media que necesita un cierre de bucle</translation>
     </message>
+    <message>
+        <source>Loop search lag</source>
+        <translation>Retardo de la búsqueda de bucles</translation>
+    </message>
+    <message>
+        <source>apply a loop search this many keyframes later, searching beside the front end; 0 = at once</source>
+        <translation>aplica una búsqueda de bucles tantos fotogramas clave después, buscando junto al front end; 0 = en el acto</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -33,8 +33,12 @@ void LogReplay::setOptions(const ReplayOptions& options) {
 }
 
 bool LogReplay::start(MeasurementSource source) {
-  if (isRunning()) return false;
+  // A run that has sent `finished` is only returning: wait for it rather than refuse. Play pressed as a replay ended
+  // did nothing when the signal reached the GUI before the thread had returned (seen under load in
+  // main_window_test's statusBarTimeAgreesWithTheSlider).
+  if (isRunning() && !m_ended) return false;
   wait();
+  m_ended = false;
   m_cancel = false;
   m_anchor_log_s.reset();
   m_last_log_s.reset();
@@ -88,6 +92,7 @@ void LogReplay::run(MeasurementSource source) {
   // Once what is still queued is processed, every snapshot is published, so the view ends complete.
   QMetaObject::invokeMethod(&m_worker, &SlamWorker::finishWhenIdle, Qt::QueuedConnection);
   report(source, elapsed_s);
+  m_ended = true;
   emit finished(count, m_cancel.load());
 }
 

@@ -74,6 +74,7 @@ class LogReplay : public QObject {
   ReplayOptions m_options;
   std::unique_ptr<QThread> m_thread;
   std::atomic<bool> m_cancel{false};
+  std::atomic<bool> m_ended{false};  // the run sent `finished` and is returning
   std::atomic<bool> m_paused{false};
   std::atomic<double> m_speed{0.0};
   std::atomic<bool> m_reanchor{false};  // the speed changed: pace from the next measurement

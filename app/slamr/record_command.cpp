@@ -325,6 +325,9 @@ class Recorder {
                    static_cast<unsigned long long>(s.frames_good), static_cast<unsigned long long>(s.frames_bad),
                    static_cast<unsigned long long>(s.skipped_bytes), static_cast<unsigned long long>(s.reconnects));
     }
+    // Measurements that came out of time order (a device thread lagging on a loaded machine) are counted here.
+    if (const std::string late = describeLateData(m_pairing.stats()); !late.empty())
+      std::fprintf(stderr, "  time order: %s\n", late.c_str());
   }
 
   RecordOptions m_options;

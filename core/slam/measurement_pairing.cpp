@@ -43,7 +43,8 @@ void MeasurementPairing::addOdometry(const OdometryReading& reading) {
 
 // `next` is the scan or tag read that goes on now (nothing earlier can still arrive), or null.
 void MeasurementPairing::releaseOdometry(bool end_of_data, const KeyedMeasurement* next) {
-  const double latency_s = std::max(m_options.merge.scan_latency_s, m_options.merge.tag_latency_s);
+  const double hold_s =
+      std::max({m_options.odometry_hold_s, m_options.merge.scan_latency_s, m_options.merge.tag_latency_s});
   const KeyedMeasurement* queued = m_merge.peekAny();
   while (!m_pending_odometry.empty()) {
     const double key = m_pending_odometry.front().first;
@@ -51,7 +52,7 @@ void MeasurementPairing::releaseOdometry(bool end_of_data, const KeyedMeasuremen
       if (key > next->key) return;  // the scan or tag read goes first
     } else if (!end_of_data) {
       // Nothing goes on now: a reading may, once no scan or tag read before it can still come.
-      if ((queued && queued->key <= key) || m_merge.horizon() < key + latency_s) return;
+      if ((queued && queued->key <= key) || m_merge.horizon() < key + hold_s) return;
     }
     const OdometryReading reading = m_pending_odometry.front().second;
     m_pending_odometry.pop_front();
@@ -92,6 +93,9 @@ void MeasurementPairing::release(bool end_of_data) {
 
 void MeasurementPairing::handOn(Measurement measurement, double key) {
   if (auto* scan = std::get_if<LaserScan>(&measurement)) {
+    // A log may hold such a scan (the public CARMEN logs do), and so may a laser lagging on a loaded machine
+    // beyond every bound: it goes on as it always has (the estimator's guard reports time going back), counted.
+    if (key < m_last_key) ++m_stats.scans_late;
     if (!scan->has_odometry) {
       if (const auto pose = m_odometry.poseAt(key)) {
         scan->has_odometry = true;
@@ -108,6 +112,20 @@ void MeasurementPairing::handOn(Measurement measurement, double key) {
   }
   m_last_key = std::max(m_last_key, key);
   m_sink(measurement);
+}
+
+std::string describeLateData(const MeasurementPairingStats& stats) {
+  std::string text;
+  const auto add = [&text](std::uint64_t count, const char* what) {
+    if (count == 0) return;
+    if (!text.empty()) text += ", ";
+    text += std::to_string(count) + " " + what;
+  };
+  add(stats.scans_late, "scans were older than what had gone on already");
+  add(stats.odometry_late, "odometry readings came too late to be written");
+  add(stats.late, "measurements came after later ones of another device");
+  add(stats.odometry_out_of_order, "odometry readings were older than the one before");
+  return text;
 }
 
 MeasurementPairingStats MeasurementPairing::stats() const {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <string>
 #include <utility>
 
 #include "core/slam/measurement_merge.h"
@@ -16,6 +17,11 @@ namespace slamr {
 
 struct MeasurementPairingOptions {
   double odometry_wait_s = 0.5;  // a scan waits this long (in data time) for the odometry reading after it
+  // Odometry with no scan or tag read after it yet goes on once the data has moved this far past it (a laser
+  // unplugged, a reader with nothing to read). Far longer than the merge's latency bounds: the base streams
+  // steadily, so its own readings move the data on, and a laser thread that lags behind it on a loaded machine
+  // must still find its scans' place free rather than come late.
+  double odometry_hold_s = 2.0;
   MeasurementMergeOptions merge;
   OdometryTrackOptions odometry;
   bool reversed = false;  // the data runs backwards in time (the cycle-closure test's return pass)
@@ -29,7 +35,12 @@ struct MeasurementPairingStats {
   std::uint64_t late = 0;                    // arrived after later data of another stream had gone out
   std::uint64_t odometry_out_of_order = 0;   // readings older than the previous one, left out of the pairing
   std::uint64_t odometry_late = 0;           // paired, but older than what had gone on already: not handed on
+  std::uint64_t scans_late = 0;  // older than what had gone on already (in a log, or a laser lagging beyond every
+                                 // bound): handed on all the same
 };
+
+// "2 scans were older than what had gone on already, …" for what came out of time order; empty when nothing did.
+std::string describeLateData(const MeasurementPairingStats& stats);
 
 class MeasurementPairing {
  public:

@@ -46,5 +46,42 @@ TEST(MeasurementPairing, OdometryOlderThanWhatWentOnIsNotHandedOnOutOfOrder) {
   EXPECT_FALSE(paired.front());
 }
 
+// A loaded machine: the laser's thread hands its scans over 0.4 s after the base's readings of the same time.
+// Odometry handed on by the merge's 0.25 s bound made every scan late, and the recording stepped back in time
+// (devices_sim_test, once in a CI rehearsal). The base's readings now wait for the lagging scans.
+TEST(MeasurementPairing, ALaserLaggingBehindTheBaseIsNotLate) {
+  std::vector<double> times;
+  std::size_t scans = 0;
+  MeasurementPairing pairing([&](const Measurement& m) {
+    times.push_back(measurementTime_s(m));
+    if (std::holds_alternative<LaserScan>(m)) ++scans;
+  });
+  for (int k = 0; k <= 100; ++k) {
+    pairing.push(readingAt(0.02 * k));                                         // the base at 50 Hz
+    if (k % 5 == 0 && k >= 20) pairing.push(unpairedScanAt(0.02 * (k - 20)));  // 10 Hz scans, 0.4 s behind
+  }
+  pairing.finish();
+  for (std::size_t i = 1; i < times.size(); ++i) EXPECT_GE(times[i], times[i - 1]) << "item " << i;
+  EXPECT_EQ(scans, 17u);
+  EXPECT_EQ(pairing.stats().scans_late, 0u);
+  EXPECT_EQ(pairing.stats().odometry_late, 0u);
+}
+
+// Beyond every bound (a laser thread stalled for seconds), a scan older than what went on still goes on, as the
+// scans of a public log whose lines are not in time order do, and is counted and described.
+TEST(MeasurementPairing, AScanOlderThanWhatWentOnIsCountedAndStillHandedOn) {
+  std::vector<double> times;
+  MeasurementPairing pairing([&](const Measurement& m) { times.push_back(measurementTime_s(m)); });
+  for (int k = 0; k <= 200; ++k) pairing.push(readingAt(0.02 * k));  // four seconds of the base alone
+  pairing.push(unpairedScanAt(0.5));                                 // a scan from 3.5 s ago
+  pairing.push(unpairedScanAt(4.0));
+  pairing.finish();
+  EXPECT_EQ(pairing.stats().scans_late, 1u);
+  EXPECT_EQ(pairing.stats().scans, 2u);
+  EXPECT_NE(describeLateData(pairing.stats()).find("1 scans were older than what had gone on already"),
+            std::string::npos);
+  EXPECT_EQ(describeLateData(MeasurementPairingStats{}), "");
+}
+
 }  // namespace
 }  // namespace slamr

@@ -103,6 +103,11 @@ if(TARGET slamr_devices AND TARGET slamr_sim_emulators AND TARGET slamr_eval AND
   slamr_split_qtest(devices_sim_test CASES streamsFromTheSimulator readsTagsOnlyNearTheirObjects reconnectsAfterUnplug
                     decodesEveryIntactFrameUnderOnePercentFaults ${record_cases}
                     ENVIRONMENT QTEST_FUNCTION_TIMEOUT=900000)
+  # The longest case (a 400 s lap at 5x) starts first, so the rest runs beside it instead of after it (ctest
+  # orders a fresh tree by COST until it has measured times of its own).
+  if(TARGET slamr)
+    set_tests_properties(devices_sim_test.recordThenMapMatchesGroundTruth.office_loop PROPERTIES COST 500)
+  endif()
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)

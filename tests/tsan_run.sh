@@ -29,7 +29,7 @@ declare -A binary_dir=(
   [tsan_qt_shim_test]=tests [session_test]=core/io/session [slam_worker_test]=core/runtime
   [log_replay_test]=core/runtime [main_window_test]=app/workstation [session_controller_test]=app/workstation
   [device_controller_test]=app/workstation [devices_test]=core/devices [sim_emulators_test]=core/sim/emulators
-  [devices_sim_test]=.
+  [devices_sim_test]=tests
 )
 
 mode=${1:-}

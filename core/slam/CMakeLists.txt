@@ -14,6 +14,7 @@ add_library(slamr_slam
   pose_graph.cpp
   read_time_motion.cpp
   rfid_landmarks.cpp
+  wall_object_footprint.cpp
   scan_history.cpp
   scan_matcher.cpp
   scan_points.cpp

@@ -129,6 +129,19 @@ Fit behindSingleFace(Fit f, double side_x_m, double side_y_m, const ObjectCentre
   return f;
 }
 
+// The blob reaches past any object's size: an object merged with the wall it stands against, or a wall alone.
+std::optional<ObjectCentre> againstWall(const OccupancyGrid& grid, Cell seed, double tag_x_m, double tag_y_m,
+                                        double threshold, const ObjectCentreOptions& options,
+                                        const std::optional<Pose2D>& reader) {
+  const double res = grid.resolution_m();
+  const double seed_x = grid.originX_m() + (seed.col + 0.5) * res, seed_y = grid.originY_m() + (seed.row + 0.5) * res;
+  // The reader faces the face it reads; without it, the face lies from the tag towards the nearest obstacle.
+  const double facing_rad = reader ? reader->heading_rad : std::atan2(seed_y - tag_y_m, seed_x - tag_x_m);
+  const auto f = findWallFootprint(grid, seed.col, seed.row, facing_rad, threshold, options.wall);
+  if (!f) return std::nullopt;
+  return ObjectCentre{f->x_m, f->y_m, false, f->cells};
+}
+
 }  // namespace
 
 std::optional<ObjectCentre> findObjectCentre(const OccupancyGrid& grid, double tag_x_m, double tag_y_m,
@@ -140,6 +153,7 @@ std::optional<ObjectCentre> findObjectCentre(const OccupancyGrid& grid, double t
   if (!seed) return std::nullopt;
   const auto blob = boundedBlob(grid, *seed, static_cast<int>(std::ceil(2.0 * options.max_object_radius_m / res)),
                                 threshold);
+  if (blob.empty()) return againstWall(grid, *seed, tag_x_m, tag_y_m, threshold, options, reader);
   if (blob.size() < 3) return std::nullopt;
   std::vector<Eigen::Vector2d> pts;
   pts.reserve(blob.size());

@@ -5,6 +5,7 @@
 
 #include "core/common/pose2d.h"
 #include "core/slam/occupancy_grid.h"
+#include "core/slam/wall_object_footprint.h"
 
 namespace slamr {
 
@@ -14,6 +15,7 @@ struct ObjectCentreOptions {
   double occupied_fraction = 0.25;   // cells below this fraction of "free" count as obstacle
   double single_face_thickness_m = 0.10;  // a box thinner than this was seen from one side only (a face
                                           // blurred by 1-2 cm of range noise and pose error is 7-8 cm thick)
+  WallFootprintOptions wall;              // an obstacle that reaches further: an object against a wall or a wall
 };
 
 struct ObjectCentre {

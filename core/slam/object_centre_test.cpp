@@ -28,7 +28,63 @@ class ObjectCentreTest : public ::testing::Test {
       mark(cx + w / 2, y);
     }
   }
+  void segment(double x0, double y0, double x1, double y1) {
+    const double n = std::ceil(std::hypot(x1 - x0, y1 - y0) / 0.005);
+    for (double i = 0; i <= n; ++i) mark(x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n);
+  }
+  // A box standing against the wall y = wall_y (its back on the wall), seen from the room (y below): its front
+  // face and both sides, and the wall on either side of it but not behind it.
+  void cabinet(double x0, double x1, double front_y, double wall_y) {
+    segment(x0, front_y, x1, front_y);
+    segment(x0, front_y, x0, wall_y);
+    segment(x1, front_y, x1, wall_y);
+  }
+  void wallWithGap(double y, double gap_x0, double gap_x1) {
+    segment(-2.8, y, gap_x0, y);
+    segment(gap_x1, y, 2.8, y);
+  }
+  static constexpr double kFacingUp = std::numbers::pi / 2.0;
 };
+
+// The cabinet merges with the wall in one blob; the label still goes to the middle of its footprint, between its
+// front face and the wall, and half way along it (not at the tag, which is near one end).
+TEST_F(ObjectCentreTest, BoxAgainstAWallIsCentredBetweenItsFrontFaceAndTheWall) {
+  wallWithGap(1.0, -0.3, 0.5);
+  cabinet(-0.3, 0.5, 0.6, 1.0);
+  const auto c = findObjectCentre(grid, 0.3, 0.57, ObjectCentreOptions{}, Pose2D{0.3, 0.5, kFacingUp});
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->x_m, 0.1, 0.02);
+  EXPECT_NEAR(c->y_m, 0.8, 0.02);
+}
+
+// Longer than any bounded object: the extent along the wall comes from the protrusion, not a radius.
+TEST_F(ObjectCentreTest, LongCabinetAgainstAWallIsCentredOnItsWholeLength) {
+  wallWithGap(1.0, -1.6, 0.4);
+  cabinet(-1.6, 0.4, 0.6, 1.0);
+  const auto c = findObjectCentre(grid, 0.2, 0.57, ObjectCentreOptions{}, Pose2D{0.2, 0.5, kFacingUp});
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->x_m, -0.6, 0.02);
+  EXPECT_NEAR(c->y_m, 0.8, 0.02);
+}
+
+// A corner cabinet: its back on one wall, one side on the other; only its front face and free side stand out.
+TEST_F(ObjectCentreTest, CornerCabinetIsCentredBetweenBothWalls) {
+  segment(-1.5, 1.0, 2.8, 1.0);    // the back wall, hidden behind the cabinet from x = -1.5 to 0.3
+  segment(-1.5, -2.0, -1.5, 1.0);  // the side wall
+  cabinet(-1.5, 0.3, 0.6, 1.0);
+  const auto c = findObjectCentre(grid, 0.0, 0.57, ObjectCentreOptions{}, Pose2D{0.0, 0.5, kFacingUp});
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->x_m, -0.6, 0.02);
+  EXPECT_NEAR(c->y_m, 0.8, 0.02);
+}
+
+// Nothing stands out of the wall where the tag is (the tag was read off the wall itself): no object, even with
+// the reader's side known.
+TEST_F(ObjectCentreTest, WallSeenFromTheReaderIsNotAnObject) {
+  for (double x = -2.5; x <= 2.5; x += 0.01) mark(x, 1.0);
+  cabinet(1.2, 1.8, 0.6, 1.0);  // another object further along the same wall
+  EXPECT_FALSE(findObjectCentre(grid, 0.0, 0.93, ObjectCentreOptions{}, Pose2D{0.0, 0.85, kFacingUp}));
+}
 
 TEST_F(ObjectCentreTest, PlantPotSeenFromOneSideIsFittedAsACircle) {
   arc(1.0, 1.2, 0.2, -std::numbers::pi, 0.0);  // the lower half, towards the robot

@@ -65,7 +65,9 @@ TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot
 // A track whose tag is where a read at robot_pose puts it, with an empty outline grid (a hit counter) around it.
 LandmarkTracker::Track LandmarkTracker::newTrack(Landmark lm, const Pose2D& robot_pose, double path_length_m) const {
   const Pose2D seen = tagPositionFor(robot_pose);
-  const double side_m = 4.0 * m_options.object.max_object_radius_m + 2.0 * m_options.object.seed_search_m;
+  // Wide enough for a bounded object around the tag, and for the walls and a long cabinet beside it.
+  const double side_m = std::max(4.0 * m_options.object.max_object_radius_m + 2.0 * m_options.object.seed_search_m,
+                                 2.0 * m_options.object.wall.window_m);
   lm.x_m = seen.x_m;
   lm.y_m = seen.y_m;
   lm.variance_m2 = m_options.read_sigma_m * m_options.read_sigma_m;

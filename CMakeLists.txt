@@ -29,6 +29,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Svg Widgets SerialPort Test LinguistTools)
 find_package(GTest REQUIRED)
 find_package(yaml-cpp REQUIRED)  # Debian libyaml-cpp-dev
+find_package(CLI11 2.1 REQUIRED CONFIG)  # Debian libcli11-dev (header only): parses `slamr`'s command line
 
 # Include paths are written from the repository root so layering shows in every include.
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 # The headless command line: its commands live in a library so tests and benchmarks can reuse the jobs.
 add_library(slamr_cli STATIC
-  arg_list.cpp
+  cli_numbers.cpp
+  cli_options.cpp
+  command_line.cpp
   progress_line.cpp
   slam_option_args.cpp
   estimator_feed.cpp
@@ -25,7 +27,8 @@ add_library(slamr_cli STATIC
   navigate_pty.cpp
   navigate_command.cpp
   cli_main.cpp)
-target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_option_table slamr_io slamr_render slamr_eval slamr_sim_world slamr_sim_emulators slamr_nav PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
+# CLI11 (Debian libcli11-dev, header only) parses the words; the commands' headers name its CLI::App.
+target_link_libraries(slamr_cli PUBLIC CLI11::CLI11 slamr_slam slamr_option_table slamr_io slamr_render slamr_eval slamr_sim_world slamr_sim_emulators slamr_nav PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
 target_link_libraries(slamr_cli PRIVATE slamr_version)  # app/slamr_version.h, from project(VERSION)
 
 add_executable(slamr main.cpp)
@@ -34,7 +37,7 @@ if(SLAMR_TSAN_QT_SHIM)  # the device tests run `slamr record` / `slamr sim` as c
   target_link_libraries(slamr PRIVATE slamr_tsan_qt_shim)
 endif()
 
-slamr_add_gtest(cli_test SOURCES arg_list_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)
+slamr_add_gtest(cli_test SOURCES cli_numbers_test.cpp command_line_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)
 slamr_add_gtest(moved_tags_test SOURCES moved_tags_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_cli)
 

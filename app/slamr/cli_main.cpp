@@ -1,6 +1,8 @@
 #include <cstdio>
 #include <iostream>
+#include <map>
 
+#include "app/slamr/command_line.h"
 #include "app/slamr/commands.h"
 #include "app/slamr_version.h"
 
@@ -8,48 +10,68 @@ namespace slamr::cli {
 
 namespace {
 
-const char* kUsage =
-    "usage: slamr COMMAND [options]\n"
-    "SLAM-R Workstation's command line.\n"
-    "commands:\n"
-    "  map LOG -o DIR              map a CARMEN log, write map.pgm/.yaml/.png and trajectory.txt/.tum\n"
-    "  eval --relations FILE TRAJ  Kuemmerle et al. relation metric of a trajectory\n"
-    "  sim --world FILE|NAME       simulated laser, RFID reader and base on pseudo-terminals\n"
-    "  record --laser P --rfid P --base P -o FILE   record a live run as a CARMEN log\n"
-    "  closure LOG -o DIR          cycle-closure test: forward and reversed replay\n"
-    "  live --world W --drive D -o DIR   the workstation's live path headless: simulator, drivers, worker\n"
-    "  world generate --seed N -o DIR   a generated world and its closed drive, checked\n"
-    "  navigate --world W --to NAME|X,Y|explore -o DIR   the navigator in the simulator, scored on the true world\n"
-    "options: --help, --version; `slamr COMMAND --help` for a command's options\n";
+struct SlamrApp {
+  CLI::App app{"SLAM-R Workstation's command line.", "slamr"};
+  std::map<const CLI::App*, CommandRun> runs;
+};
+
+std::vector<const CLI::App*> allCommands(const CLI::App& app) {
+  return app.get_subcommands([](const CLI::App*) { return true; });
+}
+
+void addCommands(SlamrApp& slamr) {
+  for (const auto add : {addMapCommand, addEvalCommand, addSimCommand, addRecordCommand, addClosureCommand,
+                         addLiveCommand, addWorldCommand, addNavigateCommand}) {
+    CommandRun run = add(slamr.app);
+    slamr.runs.emplace(allCommands(slamr.app).back(), std::move(run));
+  }
+}
+
+void configure(CLI::App& app) {
+  useSlamrHelpFormat(app);
+  app.set_version_flag("--version", "slamr " + std::string(kVersion));
+  app.footer("`slamr COMMAND --help` for a command's options");
+  app.require_subcommand(0, 1);
+  app.allow_extras();  // unknown words are reported by parseWords, in our terms
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last
+}
+
+bool isCommand(const CLI::App& app, const std::string& word) {
+  for (const CLI::App* command : allCommands(app))
+    if (command->check_name(word)) return true;
+  return false;
+}
 
 }  // namespace
 
 int runCli(int argc, char** argv) {
-  const Args words(argv + 1, argv + argc);
+  std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty()) {
     std::fprintf(stderr, "slamr: no command given (see slamr --help)\n");
     return 2;
   }
-  const std::string& command = words[0];
-  const Args rest(words.begin() + 1, words.end());
-  if (command == "--help" || command == "-h" || command == "help") {
-    std::cout << kUsage;
-    return 0;
+  if (words[0] == "help") words[0] = "--help";
+  SlamrApp slamr;
+  configure(slamr.app);  // before the commands: they inherit the format and the defaults
+  addCommands(slamr);
+  if (words[0].empty() || (words[0][0] != '-' && !isCommand(slamr.app, words[0]))) {
+    std::fprintf(stderr, "slamr: unknown command '%s' (see slamr --help)\n", words[0].c_str());
+    return 2;
   }
-  if (command == "--version") {
-    std::cout << "slamr " << kVersion << "\n";
-    return 0;
+  const auto parsed = parseWords(slamr.app, words);
+  const CLI::App* command = chosenCommand(slamr.app);
+  if (!parsed) {
+    const std::string where = command ? " " + command->get_name() : "";
+    std::fprintf(stderr, "slamr%s: %s (see slamr%s --help)\n", where.c_str(), parsed.error().message.c_str(),
+                 where.c_str());
+    return command ? 1 : 2;
   }
-  if (command == "map") return runMapCommand(rest);
-  if (command == "eval") return runEvalCommand(rest);
-  if (command == "sim") return runSimCommand(rest);
-  if (command == "record") return runRecordCommand(rest);
-  if (command == "closure") return runClosureCommand(rest);
-  if (command == "live") return runLiveCommand(rest);
-  if (command == "world") return runWorldCommand(rest);
-  if (command == "navigate") return runNavigateCommand(rest);
-  std::fprintf(stderr, "slamr: unknown command '%s' (see slamr --help)\n", command.c_str());
-  return 2;
+  if (*parsed != ParseOutcome::Run) return 0;
+  if (!command) {
+    std::fprintf(stderr, "slamr: no command given (see slamr --help)\n");
+    return 2;
+  }
+  return slamr.runs.at(command)();
 }
 
 }  // namespace slamr::cli

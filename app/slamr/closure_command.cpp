@@ -1,8 +1,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
-#include "app/slamr/arg_list.h"
+#include "app/slamr/cli_options.h"
 #include "app/slamr/closure_input.h"
 #include "app/slamr/closure_job.h"
 #include "app/slamr/commands.h"
@@ -16,7 +18,7 @@ namespace slamr::cli {
 
 namespace {
 
-const char* kClosureUsage =
+const char* kClosureDescription =
     "usage: slamr closure LOG -o DIR [options]\n"
     "       slamr closure --world NAME|FILE --drive NAME|FILE -o DIR [options]\n"
     "The paper's cycle-closure test: the readings forward, then reversed, through the same algorithm; prints the\n"
@@ -24,13 +26,14 @@ const char* kClosureUsage =
     "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml, map.png/.svg (labelled) and\n"
     "tags.csv.\n"
     "With --world the run is simulated in-process and scored against ground truth (ATE of the forward and backward\n"
-    "runs and of the raw odometry, tag position error).\n"
-    "  --sim-seed N\tnoise seed of the simulated run (default 1)\n"
-    "  --ground-truth FILE\twith a LOG: the true trajectory on the log's clock (`timestamp x y theta`, as `slamr live`\n"
-    "\twrites it): the runs are scored against it as a simulated one is (ATE, heading error, final pose)\n"
-    "  --tags FILE\ttag table (CSV: id,name,...) naming the tags in DIR/tags.csv and the map (over a world's names)\n"
-    "  --noise P\tthe simulator's noise profile: ideal (default, the simulator as it always was) or realistic\n"
-    "\t\t(mixed pixels, dark/shiny dropouts, skid-steer turn slip, missed tag passes; docs/simulator.md)\n";
+    "runs and of the raw odometry, tag position error).";
+
+struct ClosureArgs {
+  std::vector<std::string> logs;
+  std::optional<std::string> out_dir, world, drive, ground_truth, tags, noise;
+  std::uint64_t sim_seed = 1;
+  std::unique_ptr<SlamOptionArgs> slam;
+};
 
 // closure.png is for printing: larger than the workstation's on-screen plot.
 constexpr int kPrintedPlotPx = 1400;
@@ -64,51 +67,37 @@ Result<void> writeOutputs(const std::string& dir, const ClosureResult& r, const 
   return writeTagOutputs(dir, r.map, r.forward, tagTable(r.landmarks, names), title + ": map of the forward run");
 }
 
-}  // namespace
-
-int runClosureCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--world", "--drive", "--sim-seed", "--ground-truth", "--tags", "--noise"}, {"-h", "--help"}};
-  addSlamOptionArgs(spec);
-  auto args = parseArgs(words, spec);
-  if (!args) return fail(args.error().message + " (see slamr closure --help)");
-  if (args->has("-h") || args->has("--help")) {
-    std::cout << kClosureUsage << slamOptionsHelp();
-    return 0;
-  }
-  const auto out_dir = args->value("-o");
-  if (!out_dir) return fail("needs -o DIR");
-  auto options = slamOptionsFromArgs(*args);
+int runClosureWith(const ClosureArgs& args) {
+  if (!args.out_dir) return fail("needs -o DIR");
+  auto options = args.slam->options();
   if (!options) return fail(options.error().message);
-  auto seed = args->seed("--sim-seed", 1);
-  if (!seed) return fail(seed.error().message);
-  const std::string noise_name = args->value("--noise").value_or("ideal");
+  const std::string noise_name = args.noise.value_or("ideal");
   const auto noise = sim::noiseProfileFromName(noise_name);
   if (!noise) return fail("--noise must be ideal or realistic, got '" + noise_name + "'");
 
   TagNames names;
-  const auto world = args->value("--world");
+  const auto& world = args.world;
   Result<ClosureInput> input = makeError("expects a LOG, or --world and --drive");
   std::string title;
   if (world) {
-    const auto drive = args->value("--drive");
-    if (!drive) return fail("--world needs --drive NAME|FILE");
-    input = simulatedClosureInput(*world, *drive, static_cast<std::uint64_t>(*seed), &names, *noise);
+    if (!args.drive) return fail("--world needs --drive NAME|FILE");
+    input = simulatedClosureInput(*world, *args.drive, args.sim_seed, &names, *noise);
     title = std::filesystem::path(*world).stem().string();  // a world given as a file: its name, not its folder
-  } else if (args->positional.size() == 1) {
-    input = loggedClosureInput(args->positional[0], [](LogLevel level, const std::string& m) {
+  } else if (args.logs.size() == 1) {
+    input = loggedClosureInput(args.logs.front(), [](LogLevel level, const std::string& m) {
       if (level >= LogLevel::Warning) std::fprintf(stderr, "%s\n", m.c_str());
     });
-    title = std::filesystem::path(args->positional[0]).filename().string();
+    title = std::filesystem::path(args.logs.front()).filename().string();
   }
   if (!input) return fail(input.error().message);
-  if (const auto truth_path = args->value("--ground-truth")) {
+  if (args.ground_truth) {
     if (world) return fail("--ground-truth goes with a LOG (a simulated run has its own)");
-    auto truth = readTrajectoryFile(*truth_path, {});
+    auto truth = readTrajectoryFile(*args.ground_truth, {});
     if (!truth) return fail(truth.error().message);
     if (auto attached = attachGroundTruth(*input, *truth, false); !attached) return fail(attached.error().message);
   }
-  if (const auto tags_path = args->value("--tags")) {
-    auto table = readTagCsvFile(*tags_path, [](LogLevel level, const std::string& m) {
+  if (args.tags) {
+    auto table = readTagCsvFile(*args.tags, [](LogLevel level, const std::string& m) {
       if (level >= LogLevel::Warning) std::fprintf(stderr, "%s\n", m.c_str());
     });
     if (!table) return fail(table.error().message);
@@ -118,9 +107,33 @@ int runClosureCommand(const Args& words) {
   }
   auto result = runClosure(*input, *options);
   if (!result) return fail(result.error().message);
-  if (auto w = writeOutputs(*out_dir, *result, *input, names, title); !w) return fail(w.error().message);
+  if (auto w = writeOutputs(*args.out_dir, *result, *input, names, title); !w) return fail(w.error().message);
   std::cout << describeClosure(*result);
   return 0;
+}
+
+}  // namespace
+
+CommandRun addClosureCommand(CLI::App& slamr) {
+  CLI::App* closure = slamr.add_subcommand(
+      "closure", "cycle-closure test: forward and reversed replay (LOG -o DIR, or --world W --drive D -o DIR)");
+  closure->footer(kClosureDescription);
+  auto args = std::make_shared<ClosureArgs>();
+  closure->add_option("LOG", args->logs, "the CARMEN log to replay forward and reversed");
+  addText(*closure, "-o", args->out_dir, "DIR", "output folder (created)");
+  addText(*closure, "--world", args->world, "NAME|FILE", "simulate the run in this world, scored against ground truth");
+  addText(*closure, "--drive", args->drive, "NAME|FILE", "with --world: the drive script of the simulated run");
+  addSeed(*closure, "--sim-seed", args->sim_seed, "noise seed of the simulated run (default 1)");
+  addText(*closure, "--ground-truth", args->ground_truth, "FILE",
+          "with a LOG: the true trajectory on the log's clock (`timestamp x y theta`, as `slamr live` writes it): "
+          "the runs are scored against it as a simulated one is (ATE, heading error, final pose)");
+  addText(*closure, "--tags", args->tags, "FILE",
+          "tag table (CSV: id,name,...) naming the tags in DIR/tags.csv and the map (over a world's names)");
+  addText(*closure, "--noise", args->noise, "P",
+          "the simulator's noise profile: ideal (default, the simulator as it always was) or realistic (mixed "
+          "pixels, dark/shiny dropouts, skid-steer turn slip, missed tag passes; docs/simulator.md)");
+  args->slam = std::make_unique<SlamOptionArgs>(*closure);
+  return [args] { return runClosureWith(*args); };
 }
 
 }  // namespace slamr::cli

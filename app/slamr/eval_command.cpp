@@ -1,9 +1,11 @@
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "app/slamr/arg_list.h"
+#include "app/slamr/cli_options.h"
 #include "app/slamr/commands.h"
 #include "core/eval/relations.h"
 #include "core/eval/relations_metrics.h"
@@ -13,34 +15,27 @@ namespace slamr::cli {
 
 namespace {
 
-const char* kEvalUsage =
-    "usage: slamr eval --relations FILE TRAJECTORY\n"
-    "Prints the Kuemmerle et al. (2009) relation metric of a trajectory (timestamp x y theta per line).\n";
+struct EvalArgs {
+  std::optional<std::string> relations;
+  std::vector<std::string> trajectories;
+};
 
 int fail(const std::string& reason) {
   std::fprintf(stderr, "slamr eval: %s\n", reason.c_str());
   return 1;
 }
 
-}  // namespace
-
-int runEvalCommand(const Args& words) {
-  auto args = parseArgs(words, ArgSpec{{"--relations"}, {"-h", "--help"}});
-  if (!args) return fail(args.error().message + " (see slamr eval --help)");
-  if (args->has("-h") || args->has("--help")) {
-    std::cout << kEvalUsage;
-    return 0;
-  }
-  const auto relations_path = args->value("--relations");
-  if (!relations_path) return fail("needs --relations FILE");
-  if (args->positional.size() != 1) return fail("expects exactly one TRAJECTORY file");
+int runEval(const EvalArgs& args) {
+  if (!args.relations) return fail("needs --relations FILE");
+  if (args.trajectories.size() != 1) return fail("expects exactly one TRAJECTORY file");
+  const std::string& trajectory_path = args.trajectories.front();
   // Line warnings are shown only for files that are read in the end: for a file that is not a relations file or a
   // trajectory at all, the one-line reason says it all.
   std::vector<std::string> warnings;
   const LogSink log = [&warnings](LogLevel, const std::string& message) { warnings.push_back(message); };
-  auto relations = readRelationsFile(*relations_path, log);
+  auto relations = readRelationsFile(*args.relations, log);
   if (!relations) return fail(relations.error().message);
-  auto trajectory = readTrajectoryFile(args->positional[0], log);
+  auto trajectory = readTrajectoryFile(trajectory_path, log);
   if (!trajectory) return fail(trajectory.error().message);
   constexpr std::size_t kMaxWarnings = 10;
   for (std::size_t i = 0; i < warnings.size() && i < kMaxWarnings; ++i) std::fprintf(stderr, "%s\n", warnings[i].c_str());
@@ -49,6 +44,18 @@ int runEvalCommand(const Args& words) {
   if (metrics.relations_used == 0) return fail("no relation's timestamps are in the trajectory");
   std::cout << formatRelationsMetrics(metrics);
   return 0;
+}
+
+}  // namespace
+
+CommandRun addEvalCommand(CLI::App& slamr) {
+  CLI::App* eval =
+      slamr.add_subcommand("eval", "the Kuemmerle et al. relation metric of a trajectory (--relations FILE TRAJ)");
+  eval->footer("Prints the Kuemmerle et al. (2009) relation metric of a trajectory (timestamp x y theta per line).");
+  auto args = std::make_shared<EvalArgs>();
+  eval->add_option("TRAJECTORY", args->trajectories, "the trajectory to score (timestamp x y theta per line)");
+  addText(*eval, "--relations", args->relations, "FILE", "the relations file (Kuemmerle et al.)");
+  return [args] { return runEval(*args); };
 }
 
 }  // namespace slamr::cli

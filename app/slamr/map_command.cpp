@@ -1,7 +1,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
+#include "app/slamr/cli_options.h"
 #include "app/slamr/commands.h"
 #include "app/slamr/map_job.h"
 #include "app/slamr/progress_line.h"
@@ -11,15 +14,18 @@ namespace slamr::cli {
 
 namespace {
 
-const char* kMapUsage =
-    "usage: slamr map LOG -o DIR [options]\n"
+const char* kMapDescription =
     "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png, DIR/map.svg, DIR/trajectory.txt and\n"
-    "DIR/trajectory.tum (the same poses as t x y z qx qy qz qw, for evo and other TUM-format tools).\n"
-    "  -o DIR\toutput folder (created)\n"
-    "  -q\tno progress on stderr\n"
-    "  --range-max X\ttreat readings at or above X m as no-return (default: from the log, at most 80)\n"
-    "  --odometry-only\twrite the raw odometry as the trajectory (the accuracy floor)\n"
-    "  --tags FILE\ttag table (CSV: id,name,...) naming the tags in DIR/tags.csv and map.png\n";
+    "DIR/trajectory.tum (the same poses as t x y z qx qy qz qw, for evo and other TUM-format tools).";
+
+struct MapArgs {
+  std::vector<std::string> logs;
+  std::optional<std::string> out_dir, tags;
+  double range_max_m = 0.0;
+  bool quiet = false;
+  bool odometry_only = false;
+  std::unique_ptr<SlamOptionArgs> slam;
+};
 
 // "intel.clf: SLAM-R map" for the pictures' title band.
 std::string mapTitle(const std::string& log_path) {
@@ -31,47 +37,35 @@ int fail(const std::string& reason) {
   return 1;
 }
 
-}  // namespace
-
-int runMapCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--output", "--range-max", "--tags"}, {"-q", "--quiet", "-h", "--help", "--odometry-only"}};
-  addSlamOptionArgs(spec);
-  auto args = parseArgs(words, spec);
-  if (!args) return fail(args.error().message + " (see slamr map --help)");
-  if (args->has("-h") || args->has("--help")) {
-    std::cout << kMapUsage << slamOptionsHelp();
-    return 0;
-  }
-  if (args->positional.size() != 1) return fail("expects exactly one LOG file (see slamr map --help)");
-  const auto out_dir = args->value("-o") ? args->value("-o") : args->value("--output");
-  if (!out_dir) return fail("needs -o DIR");
-  auto slam_options = slamOptionsFromArgs(*args);
+int runMap(const MapArgs& args) {
+  if (args.logs.size() != 1) return fail("expects exactly one LOG file (see slamr map --help)");
+  if (!args.out_dir) return fail("needs -o DIR");
+  auto slam_options = args.slam->options();
   if (!slam_options) return fail(slam_options.error().message);
-  MapJobOptions options{*slam_options, {}, args->has("--odometry-only")};
-  auto range_max = args->number("--range-max", 0.0, 0.0, 200.0, "m (0 = from the log)");
-  if (!range_max) return fail(range_max.error().message);
-  options.read.range_max_override_m = *range_max;
+  MapJobOptions options{*slam_options, {}, args.odometry_only};
+  options.read.range_max_override_m = args.range_max_m;
+  const std::string& log_path = args.logs.front();
+  const std::string& out_dir = *args.out_dir;
 
-  const bool quiet = args->has("-q") || args->has("--quiet");
+  const bool quiet = args.quiet;
   const LogSink log = [quiet](LogLevel level, const std::string& message) {
     if (!quiet || level >= LogLevel::Warning) std::fprintf(stderr, "%s\n", message.c_str());
   };
   // A bad name table fails before the long job, not after it.
   TagNames names;
-  if (const auto tags_path = args->value("--tags")) {
-    auto table = readTagCsvFile(*tags_path, log);
+  if (args.tags) {
+    auto table = readTagCsvFile(*args.tags, log);
     if (!table) return fail(table.error().message);
     for (const TagRecord& t : *table) names[t.tag_id] = t.name;
   }
   ProgressLine progress("scans", quiet);
-  auto result = runMapJob(args->positional[0], options, log,
-                          [&progress](double fraction, std::size_t scans) {
-                            progress.update(fraction, scans);
-                            return true;
-                          });
+  auto result = runMapJob(log_path, options, log, [&progress](double fraction, std::size_t scans) {
+    progress.update(fraction, scans);
+    return true;
+  });
   progress.finish();
   if (!result) return fail(result.error().message);
-  if (auto written = writeMapOutputs(*out_dir, *result, names, mapTitle(args->positional[0])); !written)
+  if (auto written = writeMapOutputs(out_dir, *result, names, mapTitle(log_path)); !written)
     return fail(written.error().message);
   if (!quiet) {
     const double rtf = result->wall_s > 0.0 ? result->data_duration_s / result->wall_s : 0.0;
@@ -86,6 +80,26 @@ int runMapCommand(const Args& words) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+CommandRun addMapCommand(CLI::App& slamr) {
+  CLI::App* map =
+      slamr.add_subcommand("map", "map a CARMEN log (LOG -o DIR): map.pgm/.yaml/.png/.svg, trajectory.txt/.tum");
+  map->footer(kMapDescription);
+  auto args = std::make_shared<MapArgs>();
+  map->add_option("LOG", args->logs, "the CARMEN log to map");
+  addText(*map, "-o,--output", args->out_dir, "DIR", "output folder (created)");
+  addSwitch(*map, "-q,--quiet", args->quiet, "no progress on stderr");
+  addReal(*map, "--range-max", args->range_max_m, {0.0, 200.0, "m (0 = from the log)"},
+          "treat readings at or above X m as no-return (default: from the log, at most 80)");
+  addSwitch(*map, "--odometry-only", args->odometry_only,
+            "write the raw odometry as the trajectory (the accuracy floor)");
+  addText(*map, "--tags", args->tags, "FILE",
+          "tag table (CSV: id,name,...) naming the tags in DIR/tags.csv and map.png");
+  args->slam = std::make_unique<SlamOptionArgs>(*map);
+  return [args] { return runMap(*args); };
 }
 
 }  // namespace slamr::cli

@@ -18,7 +18,7 @@
 #include <QCoreApplication>
 #include <QTimer>
 
-#include "app/slamr/arg_list.h"
+#include "app/slamr/cli_options.h"
 #include "app/slamr/commands.h"
 #include "core/devices/device_hub.h"
 #include "core/io/carmen_writer.h"
@@ -34,21 +34,18 @@ namespace {
 
 constexpr double kP3atUrgMount_m = 0.16;  // as core/sim/urg_model.h mounts the simulated URG
 
-const char* kRecordUsage =
-    "usage: slamr record [--laser PORT] [--rfid PORT] [--base PORT] -o FILE [options]\n"
+const char* kRecordDescription =
     "Records the live devices into a CARMEN log (ODOM, ROBOTLASER1/FLASER, RFID), written as data arrives.\n"
-    "Stops at the end of the drive script, after --duration, or on Ctrl-C; the robot is stopped first.\n"
-    "  --laser PORT\tHokuyo URG (SCIP 2.0) serial port\n"
-    "  --rfid PORT\tID-12 RFID reader serial port\n"
-    "  --base PORT\tPioneer 3 (ARCOS/P2OS) serial port\n"
-    "  -o FILE\tthe CARMEN log to write (replaced)\n"
-    "  --drive SCRIPT\tdrive the base along a drive script (file, or a shipped name such as office_loop)\n"
-    "  --start X,Y,THETA\twhere the robot starts in the script's frame (default: the start of the script's world)\n"
-    "  --duration S\tstop after S seconds of recording\n"
-    "  --laser-offset X\tlaser mount ahead of the robot centre, metres (default 0.16: a URG on a P3-AT's top\n"
-    "\tplate, where the simulator mounts it)\n"
-    "  --time-scale K\tthe devices run K times faster than real time (a simulator's time_scale; default 1)\n"
-    "  -q\tno status lines on stderr\n";
+    "Stops at the end of the drive script, after --duration, or on Ctrl-C; the robot is stopped first.";
+
+// The words as given; parseRecordOptions checks what goes together.
+struct RecordArgs {
+  std::optional<std::string> laser, rfid, base, output, drive, start;
+  double duration_s = 0.0;
+  double laser_offset_m = kP3atUrgMount_m;
+  double time_scale = 1.0;
+  bool quiet = false;
+};
 
 int fail(const std::string& reason) {
   std::fprintf(stderr, "slamr record: %s\n", reason.c_str());
@@ -121,33 +118,29 @@ Result<sim::DriveScript> loadDrive(const std::string& what) {
   return makeError("--drive: no file and no shipped drive script named '" + what + "'");
 }
 
-Result<RecordOptions> parseRecordOptions(const ArgList& args) {
+Result<RecordOptions> parseRecordOptions(const RecordArgs& args) {
   RecordOptions o;
-  o.laser = args.value("--laser");
-  o.rfid = args.value("--rfid");
-  o.base = args.value("--base");
-  const auto out = args.value("-o") ? args.value("-o") : args.value("--output");
-  if (!out) return makeError("needs -o FILE");
-  o.output = *out;
+  o.laser = args.laser;
+  o.rfid = args.rfid;
+  o.base = args.base;
+  if (!args.output) return makeError("needs -o FILE");
+  o.output = *args.output;
   if (!o.laser && !o.rfid && !o.base) return makeError("needs at least one of --laser, --rfid, --base");
-  if (auto d = args.number("--duration", 0.0, 0.0, 1e7, "s (0 = until stopped)")) o.duration_s = *d;
-  else return std::unexpected(d.error());
-  if (auto x = args.number("--laser-offset", kP3atUrgMount_m, -5.0, 5.0, "m")) o.laser_offset_m = *x;
-  else return std::unexpected(x.error());
-  if (auto k = args.number("--time-scale", 1.0, 0.01, 1000.0)) o.time_scale = *k;
-  else return std::unexpected(k.error());
-  if (const auto start = args.value("--start")) {
-    auto pose = parsePose(*start);
+  o.duration_s = args.duration_s;
+  o.laser_offset_m = args.laser_offset_m;
+  o.time_scale = args.time_scale;
+  if (args.start) {
+    auto pose = parsePose(*args.start);
     if (!pose) return std::unexpected(pose.error());
     o.start = *pose;
   }
-  if (const auto drive = args.value("--drive")) {
+  if (args.drive) {
     if (!o.base) return makeError("--drive needs --base");
-    auto script = loadDrive(*drive);
+    auto script = loadDrive(*args.drive);
     if (!script) return std::unexpected(script.error());
     o.drive = std::move(*script);
   }
-  o.quiet = args.has("-q") || args.has("--quiet");
+  o.quiet = args.quiet;
   return o;
 }
 
@@ -346,20 +339,8 @@ class Recorder {
   int m_exit_code = 0;
 };
 
-}  // namespace
-
-int runRecordCommand(const Args& words) {
-  const ArgSpec spec{{"--laser", "--rfid", "--base", "-o", "--output", "--drive", "--duration", "--start",
-                      "--laser-offset", "--time-scale"},
-                     {"-q", "--quiet", "-h", "--help"}};
-  auto args = parseArgs(words, spec);
-  if (!args) return fail(args.error().message + " (see slamr record --help)");
-  if (args->has("-h") || args->has("--help")) {
-    std::cout << kRecordUsage;
-    return 0;
-  }
-  if (!args->positional.empty()) return fail("unexpected argument '" + args->positional[0] + "'");
-  auto options = parseRecordOptions(*args);
+int runRecord(const RecordArgs& args) {
+  auto options = parseRecordOptions(args);
   if (!options) return fail(options.error().message);
   auto sink = AppendFileSink::open(options->output);
   if (!sink) return fail(sink.error().message);
@@ -383,6 +364,32 @@ int runRecordCommand(const Args& words) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   return code;
+}
+
+}  // namespace
+
+CommandRun addRecordCommand(CLI::App& slamr) {
+  CLI::App* record =
+      slamr.add_subcommand("record", "record a live run as a CARMEN log (--laser P --rfid P --base P -o FILE)");
+  record->footer(kRecordDescription);
+  auto args = std::make_shared<RecordArgs>();
+  addText(*record, "--laser", args->laser, "PORT", "Hokuyo URG (SCIP 2.0) serial port");
+  addText(*record, "--rfid", args->rfid, "PORT", "ID-12 RFID reader serial port");
+  addText(*record, "--base", args->base, "PORT", "Pioneer 3 (ARCOS/P2OS) serial port");
+  addText(*record, "-o,--output", args->output, "FILE", "the CARMEN log to write (replaced)");
+  addText(*record, "--drive", args->drive, "SCRIPT",
+          "drive the base along a drive script (file, or a shipped name such as office_loop)");
+  addText(*record, "--start", args->start, "X,Y,THETA",
+          "where the robot starts in the script's frame (default: the start of the script's world)");
+  addReal(*record, "--duration", args->duration_s, {0.0, 1e7, "s (0 = until stopped)"},
+          "stop after S seconds of recording");
+  addReal(*record, "--laser-offset", args->laser_offset_m, {-5.0, 5.0, "m"},
+          "laser mount ahead of the robot centre (default 0.16: a URG on a P3-AT's top plate, where the simulator "
+          "mounts it)");
+  addReal(*record, "--time-scale", args->time_scale, {0.01, 1000.0},
+          "the devices run K times faster than real time (a simulator's time_scale; default 1)");
+  addSwitch(*record, "-q,--quiet", args->quiet, "no status lines on stderr");
+  return [args] { return runRecord(*args); };
 }
 
 }  // namespace slamr::cli

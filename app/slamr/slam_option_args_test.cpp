@@ -2,18 +2,29 @@
 
 #include <gtest/gtest.h>
 
+#include "app/slamr/command_line.h"
 #include "core/types/slam_option_table.h"
 
 namespace slamr::cli {
 namespace {
 
-Result<SlamOptions> optionsFrom(const std::vector<std::string>& words) {
-  ArgSpec spec;
-  addSlamOptionArgs(spec);
-  auto args = parseArgs(words, spec);
-  if (!args) return std::unexpected(args.error());
-  return slamOptionsFromArgs(*args);
-}
+// A command with the SLAM options and a positional list, as `slamr map` has.
+struct Command {
+  CLI::App app{"command", "command"};
+  std::vector<std::string> positional;
+  SlamOptionArgs slam{app};
+
+  Command() {
+    app.allow_extras();
+    app.add_option("LOG", positional);
+  }
+  Result<SlamOptions> parse(const std::vector<std::string>& words) {
+    if (auto parsed = parseWords(app, words); !parsed) return std::unexpected(parsed.error());
+    return slam.options();
+  }
+};
+
+Result<SlamOptions> optionsFrom(const std::vector<std::string>& words) { return Command().parse(words); }
 
 TEST(SlamOptionArgs, PoseGraphWeightsReachTheOptions) {
   const auto o = optionsFrom({"--sequential-sigma-xy", "0.03", "--sequential-sigma-heading", "0.01",
@@ -70,9 +81,9 @@ TEST(SlamOptionArgs, ValuesOutsideTheirRangeAreRefusedWithTheRange) {
 
 // Every valued option has an upper bound and a lower one, and the defaults are inside every range.
 TEST(SlamOptionArgs, EveryOptionIsRangeChecked) {
-  ArgSpec spec;
-  addSlamOptionArgs(spec);
-  for (const std::string& name : spec.valued) {
+  for (const SlamOptionRow& row : slamOptionTable()) {
+    if (slamOptionKind(row) == SlamOptionKind::Bool) continue;
+    const std::string name(row.cli_flag);
     const std::string too_big = name == "--seed" ? "18446744073709551616" : "2000000000";
     const auto o = optionsFrom({name, too_big});
     EXPECT_FALSE(o) << name << " accepted " << too_big;
@@ -89,17 +100,21 @@ TEST(SlamOptionArgs, EveryOptionIsRangeChecked) {
   EXPECT_TRUE(optionsFrom({}));
 }
 
-// Every row of the option table is on the command line: a value, or for a bool a flag that flips its default.
+// Every row of the option table is on the command line: a value, or for a bool a flag that flips its default;
+// --help lists each with its help text.
 TEST(SlamOptionArgs, EveryOptionHasItsFlag) {
-  ArgSpec spec;
-  addSlamOptionArgs(spec);
-  const std::string help = slamOptionsHelp();
+  Command command;
+  const std::string help = command.app.help();
   for (const SlamOptionRow& row : slamOptionTable()) {
     const std::string flag(row.cli_flag);
     const bool is_flag = slamOptionKind(row) == SlamOptionKind::Bool;
-    EXPECT_EQ(spec.flags.contains(flag), is_flag) << flag;
-    EXPECT_EQ(spec.valued.contains(flag), !is_flag) << flag;
-    EXPECT_NE(help.find("  " + flag + (is_flag ? "\t" : " ")), std::string::npos) << flag;
+    const CLI::Option* option = command.app.get_option_no_throw(flag);
+    ASSERT_NE(option, nullptr) << flag;
+    EXPECT_EQ(option->get_expected_min(), is_flag ? 0 : 1) << flag;
+    const std::size_t at =
+        help.find("  " + flag + (is_flag ? " " : (slamOptionKind(row) == SlamOptionKind::Double ? " X " : " N ")));
+    EXPECT_NE(at, std::string::npos) << flag;
+    EXPECT_NE(help.find(slamOptionHelp(row), at), std::string::npos) << flag;
   }
   const auto o = optionsFrom({"--no-tags", "--refine-first", "--odometry-start-only"});
   ASSERT_TRUE(o);
@@ -118,13 +133,10 @@ TEST(SlamOptionArgs, InconsistentPairsAreRefused) {
 
 // `--` ends the options: a log whose name starts with '-' is positional, not an unknown option.
 TEST(SlamOptionArgs, DoubleDashEndsTheOptions) {
-  ArgSpec spec;
-  addSlamOptionArgs(spec);
-  const auto args = parseArgs({"--quality", "60", "--", "--hole-width", "-x.clf"}, spec);
-  ASSERT_TRUE(args);
-  EXPECT_EQ(args->positional, (std::vector<std::string>{"--hole-width", "-x.clf"}));
-  const auto o = slamOptionsFromArgs(*args);
-  ASSERT_TRUE(o);
+  Command command;
+  const auto o = command.parse({"--quality", "60", "--", "--hole-width", "-x.clf"});
+  ASSERT_TRUE(o) << o.error().message;
+  EXPECT_EQ(command.positional, (std::vector<std::string>{"--hole-width", "-x.clf"}));
   EXPECT_EQ(o->front_end.map.hit_quality, 60);
   EXPECT_EQ(o->front_end.map.hole_width_m, SlamOptions{}.front_end.map.hole_width_m);
 }
@@ -136,10 +148,15 @@ TEST(SlamOptionArgs, SeedIsReadExactly) {
 }
 
 TEST(SlamOptionArgs, HelpShowsTheRanges) {
-  const std::string help = slamOptionsHelp();
-  EXPECT_NE(help.find("--quality N\tmap blend weight of a hit, out of 256 (1..256, default 50)"), std::string::npos)
+  const std::string help = Command().app.help();
+  const auto line = [&help](const std::string& start) {
+    const std::size_t at = help.find(start);
+    return at == std::string::npos ? std::string() : help.substr(at, help.find('\n', at) - at);
+  };
+  EXPECT_NE(line("  --quality N ").find("map blend weight of a hit, out of 256 (1..256, default 50)"),
+            std::string::npos)
       << help;
-  EXPECT_NE(help.find("--max-range X\tignore hits beyond, m (0.5..200, default"), std::string::npos) << help;
+  EXPECT_NE(line("  --max-range X ").find("ignore hits beyond, m (0.5..200, default"), std::string::npos) << help;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "app/slamr/command_line.h"
 #include "app/slamr/slam_option_args.h"
 #include "core/io/session/slam_options_text.h"
 #include "core/runtime/settings_adapter.h"
@@ -31,6 +32,14 @@ Changed changedEverywhere() {
   return out;
 }
 
+// The SLAM options as a command that runs SLAM reads them from `words`.
+Result<SlamOptions> fromCommandLine(const std::vector<std::string>& words) {
+  CLI::App command{"command", "command"};
+  cli::SlamOptionArgs slam(command);
+  if (auto parsed = cli::parseWords(command, words); !parsed) return std::unexpected(parsed.error());
+  return slam.options();
+}
+
 }  // namespace
 
 class SlamOptionSurfacesTest : public QObject {
@@ -39,11 +48,7 @@ class SlamOptionSurfacesTest : public QObject {
  private slots:
   void everyRowSurvivesCliSessionTextAndSettings() {
     const Changed changed = changedEverywhere();
-    cli::ArgSpec spec;
-    cli::addSlamOptionArgs(spec);
-    const auto args = cli::parseArgs(changed.words, spec);
-    QVERIFY2(args, args ? "" : args.error().message.c_str());
-    const auto from_cli = cli::slamOptionsFromArgs(*args);
+    const auto from_cli = fromCommandLine(changed.words);
     QVERIFY2(from_cli, from_cli ? "" : from_cli.error().message.c_str());
 
     std::vector<std::string> warnings;
@@ -75,9 +80,7 @@ class SlamOptionSurfacesTest : public QObject {
 
   // The same out-of-range value is refused by all three, each naming the option in its own terms.
   void outOfRangeIsRefusedByEverySurface() {
-    cli::ArgSpec spec;
-    cli::addSlamOptionArgs(spec);
-    const auto cli = cli::slamOptionsFromArgs(*cli::parseArgs({"--hole-width", "9"}, spec));
+    const auto cli = fromCommandLine({"--hole-width", "9"});
     QVERIFY(!cli);
     QCOMPARE(cli.error().message, std::string("--hole-width must be between 0.01 and 5 m, got 9"));
 

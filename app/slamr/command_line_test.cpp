@@ -18,10 +18,10 @@ struct Probe {
   std::uint64_t seed = 1;
   bool quiet = false;
 
-  Probe() {
+  explicit Probe(bool takes_positional = true) {
     app.allow_extras();
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-    app.add_option("LOG", positional);
+    if (takes_positional) app.add_option("LOG", positional);
     addText(app, "-o,--output", out, "DIR", "output");
     addReal(app, "--resolution", resolution_m, {0.005, 1.0, "m"}, "cell size");
     addWhole(app, "--n", n, 1, 256, "a count");
@@ -52,8 +52,7 @@ TEST(CommandLine, RejectsUnknownOptionsAndMissingValues) {
   EXPECT_EQ(r.error().message, "unknown option --resolutoin");
   Probe missing;
   EXPECT_FALSE(parseWords(missing.app, {"-o"}));
-  Probe no_positional;
-  no_positional.app.remove_option(no_positional.app.get_option("LOG"));
+  Probe no_positional(false);
   const auto extra = parseWords(no_positional.app, {"stray"});
   ASSERT_FALSE(extra);
   EXPECT_EQ(extra.error().message, "unexpected argument 'stray'");

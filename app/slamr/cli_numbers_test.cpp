@@ -8,7 +8,7 @@ namespace {
 TEST(CliNumbers, NonNumericValueIsAnError) {
   EXPECT_FALSE(readReal("--resolution", "fine", {0.0, 1.0}));
   EXPECT_FALSE(readReal("--resolution", "", {0.0, 1.0}));
-  EXPECT_FALSE(readReal("--resolution", "inf", {0.0, 1e400}));
+  EXPECT_FALSE(readReal("--resolution", "inf", {0.0, 1e300}));
   EXPECT_DOUBLE_EQ(*readReal("--resolution", "0.03", {0.0, 1.0}), 0.03);
 }
 

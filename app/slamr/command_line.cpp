@@ -12,7 +12,8 @@ namespace {
 
 // An unknown word left over after the parse: an option name, or a positional no command takes.
 std::optional<std::string> unknownWord(const CLI::App& app) {
-  const std::vector<std::string> rest = app.remaining(true);
+  std::vector<std::string> rest = app.remaining(true);
+  std::erase(rest, "--");  // CLI11 2.1.2 keeps the end-of-options mark among the extras; it is no unknown word
   if (rest.empty()) return std::nullopt;
   const std::string& word = rest.front();
   if (word.size() > 1 && word[0] == '-') return "unknown option " + word;
@@ -49,7 +50,7 @@ const CLI::App* chosenCommand(const CLI::App& app) {
 void useSlamrHelpFormat(CLI::App& app) {
   auto format = std::make_shared<CLI::Formatter>();
   format->label("Usage", "usage");
-  format->column_width(34);
+  format->column_width(38);  // the longest SLAM flag and its value name, on one line
   app.formatter(format);
 }
 

@@ -3,6 +3,7 @@
 // refused word (an unknown option, a value out of its range, a missing value) is one line on stderr naming the
 // command, "slamr map: --quality must be between 1 and 256, got 1000000000 (see slamr map --help)".
 #include <CLI/App.hpp>
+#include <CLI/Config.hpp>  // ConfigBase is defined here, not in App.hpp: a program that makes an App links it
 #include <string>
 #include <vector>
 

@@ -15,6 +15,7 @@ struct Command {
   SlamOptionArgs slam{app};
 
   Command() {
+    useSlamrHelpFormat(app);  // as `slamr` shows its commands' help
     app.allow_extras();
     app.add_option("LOG", positional);
   }

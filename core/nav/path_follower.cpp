@@ -24,6 +24,7 @@ void PathFollower::setPath(const NavPath& path, std::optional<double> final_head
   for (std::size_t i = 1; i < m_path.points.size(); ++i)
     m_along_m[i] = m_along_m[i - 1] + std::hypot(m_path.points[i].x_m - m_path.points[i - 1].x_m,
                                                  m_path.points[i].y_m - m_path.points[i - 1].y_m);
+  computeCurvature();
   m_progress = 0;
   m_aligning = false;
   m_done = false;
@@ -90,6 +91,41 @@ double PathFollower::remaining_m(const Pose2D& pose) const {
   return m_along_m.back() - m_along_m[m_progress] + distance(pose, m_path.points[m_progress]);
 }
 
+// The turn of the path over ±bend_span_m round each point; 0 within a span of either end (the goal is the
+// stopping ramp's business, the start the turn on the spot's).
+void PathFollower::computeCurvature() {
+  const std::size_t n = m_path.points.size();
+  m_curvature.assign(n, 0.0);
+  const double span_m = m_options.bend_span_m;
+  std::size_t back = 0, ahead = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (back + 1 < i && m_along_m[i] - m_along_m[back + 1] >= span_m) ++back;
+    while (ahead < n && m_along_m[ahead] - m_along_m[i] < span_m) ++ahead;
+    if (ahead >= n || m_along_m[i] - m_along_m[back] < span_m) continue;
+    const PathPoint &a = m_path.points[back], &p = m_path.points[i], &b = m_path.points[ahead];
+    const double turn_rad =
+        normalizeAngle(std::atan2(b.y_m - p.y_m, b.x_m - p.x_m) - std::atan2(p.y_m - a.y_m, p.x_m - a.x_m));
+    m_curvature[i] = std::abs(turn_rad) / span_m;
+  }
+}
+
+// The fastest speed from which the base, braking, reaches each bend within the braking distance ahead slowly
+// enough to turn it at ω_max (v ≤ ω_max / κ there): the carrot alone sees a bend only a lookahead ahead, too late
+// to brake from full speed, and the robot ran wide.
+double PathFollower::bendSpeedLimit() const {
+  const BaseLimits& limits = m_options.limits;
+  const double horizon_m =
+      limits.max_linear_mps * limits.max_linear_mps / (2.0 * limits.linear_decel_mps2) + m_options.bend_span_m;
+  double limit = limits.max_linear_mps;
+  for (std::size_t i = m_progress; i < m_path.points.size() && m_along_m[i] - m_along_m[m_progress] <= horizon_m; ++i) {
+    if (m_curvature[i] <= 1e-9) continue;
+    const double bend_mps = std::max(limits.max_angular_radps / m_curvature[i], m_options.min_bend_speed_mps);
+    const double s_m = std::max(0.0, m_along_m[i] - m_along_m[m_progress] - m_options.bend_span_m);
+    limit = std::min(limit, std::sqrt(bend_mps * bend_mps + 2.0 * limits.linear_decel_mps2 * s_m));
+  }
+  return limit;
+}
+
 // The first point at least lookahead_m from the robot past the closest one; the goal when none is that far.
 PathPoint PathFollower::carrot(const Pose2D& pose, double lookahead_m) const {
   for (std::size_t i = m_progress; i < m_path.points.size(); ++i)
@@ -111,6 +147,7 @@ VelocityCommand PathFollower::pursue(const Pose2D& pose, double remaining_m) con
   double v = limits.max_linear_mps;
   v = std::min(v, stoppingSpeed(remaining_m - 0.5 * m_options.arrive_distance_m, limits.linear_decel_mps2));
   if (std::abs(curvature) > 1e-9) v = std::min(v, limits.max_angular_radps / std::abs(curvature));
+  v = std::min(v, bendSpeedLimit());
   v *= std::max(0.0, std::cos(bearing_rad));  // slower while the heading is still swinging round
   return {v, clampAbs(v * curvature, limits.max_angular_radps)};
 }

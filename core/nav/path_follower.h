@@ -25,6 +25,11 @@ struct PathFollowerOptions {
   double heading_gain = 2.0;                // rad/s per rad of heading error when turning
   double progress_window_m = 1.5;           // how far along the path the closest point is searched each step
   double first_step_s = 0.1;                // the step assumed for the first command (no previous time)
+  // Bends ahead: the path's curvature at a point is its turn between the chords bend_span_m before and after,
+  // over bend_span_m (about the full-speed lookahead: pure pursuit cuts a corner by that much). The speed now
+  // lets the base slow to ω_max / κ by each bend within the braking distance; never below min_bend_speed_mps.
+  double bend_span_m = 0.45;
+  double min_bend_speed_mps = 0.15;
 };
 
 enum class FollowStatus { Following, Aligning, Done, NoPath };
@@ -59,10 +64,13 @@ class PathFollower {
   VelocityCommand align(const Pose2D& pose) const;
   VelocityCommand ramp(const VelocityCommand& target, double dt_s) const;
   double remaining_m(const Pose2D& pose) const;
+  void computeCurvature();
+  double bendSpeedLimit() const;
 
   PathFollowerOptions m_options;
   NavPath m_path;
   std::vector<double> m_along_m;  // path length from the start to each point
+  std::vector<double> m_curvature;  // |κ| at each point, 1/m (see bend_span_m)
   std::optional<double> m_final_heading_rad;
   std::size_t m_progress = 0;
   bool m_aligning = false;

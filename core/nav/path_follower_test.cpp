@@ -113,6 +113,33 @@ TEST(PathFollower, StaysCloseToThePath) {
   EXPECT_LT(worst_m, 0.15);  // the corner is cut by less than the inflation margin
 }
 
+// How far the robot runs on past the corner at x = 5 m of a path along +x that turns there.
+double overshoot_m(PathFollower& follower, Pose2D pose) {
+  double furthest_x_m = pose.x_m;
+  for (double t = 0.0; t < 60.0; t += kDt_s) {
+    const FollowStep step = follower.step(t, pose);
+    pose = testing::integrate(pose, step.command, kDt_s);
+    furthest_x_m = std::max(furthest_x_m, pose.x_m);
+    if (step.status == FollowStatus::Done) break;
+  }
+  return furthest_x_m - 5.0;
+}
+
+// A long straight at full speed into a sharp right turn (gen_mixed_6, 4CC398AF8D: at 0.6 m/s the robot cannot
+// turn tighter than 0.8 m, and its turn rate ramps up at 1 rad/s², so it ran wide into an object): the follower
+// looks along the path and has slowed enough by the corner not to run on past it.
+TEST(PathFollower, SlowsBeforeATurnItCannotMakeAtFullSpeed) {
+  for (const double turn_rad : {-0.5 * std::numbers::pi, -0.75 * std::numbers::pi}) {
+    NavPath path = straightPath(0.0, 0.0, 5.0, 0.0);
+    const NavPath out = straightPath(5.0, 0.0, 5.0 + 2.0 * std::cos(turn_rad), 2.0 * std::sin(turn_rad));
+    path.points.insert(path.points.end(), out.points.begin() + 1, out.points.end());
+    PathFollower follower;
+    follower.setPath(path, std::nullopt);
+    // Without the look along the path: 0.12 m past a right angle, 0.08 m past 135°.
+    EXPECT_LT(overshoot_m(follower, {0.0, 0.0, 0.0}), 0.06) << "turn " << turn_rad;
+  }
+}
+
 TEST(PathFollower, NoPathMeansStop) {
   PathFollower follower;
   const FollowStep step = follower.step(0.0, {});

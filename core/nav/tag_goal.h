@@ -18,9 +18,15 @@ struct TagGoalOptions {
   double corner_penalty = 2.0;        // metres of view given up per metre of surface distance (corners)
   double robot_distance_weight = 0.1; // metres of view given up per metre between the robot and the point
   double clearance_buffer_m = 0.04;   // the standoff point keeps this much more than the inflation clear
+  // No side from the landmark itself (it lies off its object): the object is looked for among the obstacles
+  // this close to it, from at most nearby_candidates assumed centres this far apart.
+  double object_search_radius_m = 1.0;
+  int nearby_candidates = 48;
+  double candidate_spacing_m = 0.1;
 };
 
-// Fails, naming the tag position, when it lies outside the map or no side of the object can be stood on.
+// Fails, naming the tag position, when it lies outside the map or no side of the object can be stood on, from
+// the landmark or from the obstacles around it (options.object_search_radius_m).
 // robot (may be null) breaks ties towards the side the robot is on.
 Result<Pose2D> tagApproachPose(const CostMap& map, double tag_x_m, double tag_y_m, const Pose2D* robot = nullptr,
                                const TagGoalOptions& options = {});

@@ -65,6 +65,37 @@ TEST(TagGoal, FailsWhenNoSideCanBeStoodOn) {
   EXPECT_NE(pose.error().message.find("(2.00, 2.00)"), std::string::npos);
 }
 
+// As gen_mixed_1's printer and gen_mixed_2's toolbox: a long cabinet against the room's south wall, its landmark
+// placed 0.25 m behind that wall, in the unknown outside. No ray from the landmark finds a side to stand on; the
+// cabinet nearest it still has one, its front.
+TEST(TagGoal, FindsTheObjectsFreeSideWhenTheLandmarkLiesBehindTheWall) {
+  GridSnapshot grid = makeGrid(100, 100, 0.05);
+  testing::paintBox(grid, 0.0, 0.0, 5.0, 0.99, GridSnapshot::kUnknown);
+  paintOccupied(grid, 0.5, 1.0, 4.5, 1.05);   // the wall
+  paintOccupied(grid, 1.9, 1.05, 3.1, 1.32);  // the cabinet against it
+  const CostMap map = build(grid);
+  const auto pose = tagApproachPose(map, 2.5, 0.8);
+  ASSERT_TRUE(pose) << pose.error().message;
+  EXPECT_TRUE(map.traversableAt(pose->x_m, pose->y_m));
+  EXPECT_NEAR(pose->y_m - 1.32, 0.4, 0.15);  // in front of the cabinet...
+  EXPECT_GT(pose->x_m, 1.9);
+  EXPECT_LT(pose->x_m, 3.1);
+  EXPECT_LT(std::abs(normalizeAngle(pose->heading_rad + 90.0 * kDeg)), 10.0 * kDeg);  // ...facing it
+}
+
+// As gen_mixed_1's bin: the landmark 0.3 m beyond a cabinet's back, in unknown space; its front is open.
+TEST(TagGoal, FindsTheObjectsFreeSideWhenTheLandmarkLiesBeyondItsFace) {
+  GridSnapshot grid = makeGrid(100, 100, 0.05);
+  testing::paintBox(grid, 0.0, 2.45, 5.0, 5.0, GridSnapshot::kUnknown);
+  paintOccupied(grid, 1.9, 2.0, 3.1, 2.27);
+  const CostMap map = build(grid);
+  const auto pose = tagApproachPose(map, 2.4, 2.6);
+  ASSERT_TRUE(pose) << pose.error().message;
+  EXPECT_TRUE(map.traversableAt(pose->x_m, pose->y_m));
+  EXPECT_LT(pose->y_m, 2.0);  // on the open side, south of the cabinet
+  EXPECT_LT(std::hypot(pose->x_m - 2.5, pose->y_m - 2.1), 1.0);
+}
+
 TEST(TagGoal, FailsOutsideTheMap) {
   const CostMap map = build(makeGrid(20, 20, 0.05));
   const auto pose = tagApproachPose(map, 5.0, 5.0);

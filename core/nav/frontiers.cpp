@@ -52,8 +52,23 @@ std::vector<Cluster> clusterFrontierCells(const CostMap& map) {
   return clusters;
 }
 
+// Whether a robot standing at (c0, r0) could see (c1, r1): no occupied cell on the straight line between them
+// (sampled every half cell, so a wall's diagonal gaps do not let it through).
+bool inSight(const CostMap& map, int c0, int r0, int c1, int r1) {
+  const int steps = 2 * std::max(std::abs(c1 - c0), std::abs(r1 - r0));
+  for (int k = 1; k < steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    const int c = static_cast<int>(std::lround(c0 + t * (c1 - c0))),
+              r = static_cast<int>(std::lround(r0 + t * (r1 - r0)));
+    if ((c != c1 || r != r1) && map.cellClass(c, r) == CellClass::Occupied) return false;
+  }
+  return true;
+}
+
 // The reached cell nearest the centroid among the cluster's cells and the cells within the search radius of
-// them (frontier cells beside a wall lie in its inflation).
+// them (frontier cells beside a wall lie in its inflation), from which the frontier cell is in sight: the free
+// band the laser leaves behind a wall has cells within the radius on the room's side, yet standing there shows
+// nothing beyond the wall, and explore toured those bands until its timeout.
 bool chooseGoal(const CostMap& map, const DistanceField& field, const Cluster& cluster, double radius_m, Frontier& f) {
   const int reach = static_cast<int>(std::ceil(radius_m / map.resolution_m()));
   double best = 1e300;
@@ -66,7 +81,7 @@ bool chooseGoal(const CostMap& map, const DistanceField& field, const Cluster& c
         double x = 0.0, y = 0.0;
         map.cellCentre(c, r, x, y);
         const double d = std::hypot(x - f.centroid_x_m, y - f.centroid_y_m);
-        if (d < best) {
+        if (d < best && inSight(map, c, r, c0, r0)) {
           best = d;
           f.goal_x_m = x;
           f.goal_y_m = y;

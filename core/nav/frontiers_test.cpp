@@ -86,6 +86,22 @@ TEST(Frontiers, AnObjectsClosedInInsideIsNotWorthVisiting) {
   EXPECT_LT(all.front().gain_m2, 0.3);
 }
 
+// A mapped room whose east wall has a thin free band behind it, then unknown (what the laser leaves behind a
+// wall): the band's edge is a long frontier onto a large unknown area, and room cells lie within the goal
+// search radius of it, yet no cell of the room sees past the wall. Not a frontier to visit (gen_mixed_1 and 6
+// toured such bands until explore's timeout).
+TEST(Frontiers, NoneBehindAWallThatNoStandingPlaceSeesPast) {
+  GridSnapshot grid = makeGrid(160, 120, 0.025, GridSnapshot::kUnknown);
+  paintBox(grid, 0.0, 0.0, 3.05, 3.0, GridSnapshot::kFree);  // the room, and a band to x = 3.05 behind the wall
+  paintOccupied(grid, 0.0, 0.0, 0.025, 3.0);
+  paintOccupied(grid, 0.0, 0.0, 3.0, 0.025);
+  paintOccupied(grid, 0.0, 2.975, 3.0, 3.0);
+  paintOccupied(grid, 2.95, 0.0, 3.0, 3.0);  // the east wall, the band beyond it
+  const CostMap map = build(grid);
+  const auto frontiers = findFrontiers(map, {1.5, 1.5, 0.0});
+  for (const Frontier& f : frontiers) ADD_FAILURE() << "frontier at " << f.centroid_x_m << ", " << f.centroid_y_m;
+}
+
 TEST(Frontiers, NoneOnAFullyMappedRoom) {
   GridSnapshot grid = makeGrid(60, 60, 0.1);
   testing::paintBorderWalls(grid);

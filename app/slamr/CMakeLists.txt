@@ -24,6 +24,9 @@ add_library(slamr_cli STATIC
   navigate_job.cpp
   navigate_pty.cpp
   navigate_command.cpp
+  relocalisation_trial.cpp
+  continue_job.cpp
+  continue_command.cpp
   cli_main.cpp)
 target_link_libraries(slamr_cli PUBLIC slamr_slam slamr_option_table slamr_io slamr_render slamr_eval slamr_sim_world slamr_sim_emulators slamr_nav PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
 target_link_libraries(slamr_cli PRIVATE slamr_version)  # app/slamr_version.h, from project(VERSION)
@@ -37,6 +40,8 @@ endif()
 slamr_add_gtest(cli_test SOURCES arg_list_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)
 slamr_add_gtest(moved_tags_test SOURCES moved_tags_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_cli)
+slamr_add_gtest(relocaliser_test SOURCES relocaliser_test.cpp LIBS slamr_cli)
+slamr_add_gtest(map_continue_test SOURCES map_continue_test.cpp LIBS slamr_cli slamr_session)
 
 # The live path (ptys, drivers, worker) against the session rebuild and `slamr map` of its recording.
 slamr_add_qtest(live_agreement_test SOURCES live_agreement_test.cpp LIBS slamr_cli slamr_runtime slamr_session)

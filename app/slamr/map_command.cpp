@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/slamr/commands.h"
+#include "app/slamr/continue_command.h"
 #include "app/slamr/map_job.h"
 #include "app/slamr/progress_line.h"
 #include "app/slamr/slam_option_args.h"
@@ -13,13 +14,16 @@ namespace {
 
 const char* kMapUsage =
     "usage: slamr map LOG -o DIR [options]\n"
+    "       slamr map --continue SESSION LOG -o DIR [options]\n"
     "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png, DIR/map.svg, DIR/trajectory.txt and\n"
     "DIR/trajectory.tum (the same poses as t x y z qx qy qz qw, for evo and other TUM-format tools).\n"
     "  -o DIR\toutput folder (created)\n"
     "  -q\tno progress on stderr\n"
     "  --range-max X\ttreat readings at or above X m as no-return (default: from the log, at most 80)\n"
     "  --odometry-only\twrite the raw odometry as the trajectory (the accuracy floor)\n"
-    "  --tags FILE\ttag table (CSV: id,name,...) naming the tags in DIR/tags.csv and map.png\n";
+    "  --tags FILE\ttag table (CSV: id,name,...) naming the tags in DIR/tags.csv and map.png\n"
+    "  --continue SESSION\tcontinue a saved session's map: relocalise the log's first seconds in it (the\n"
+    "\tsession's own SLAM options), then map the log into it; exits 2 without writing if not localised\n";
 
 // "intel.clf: SLAM-R map" for the pictures' title band.
 std::string mapTitle(const std::string& log_path) {
@@ -34,7 +38,8 @@ int fail(const std::string& reason) {
 }  // namespace
 
 int runMapCommand(const Args& words) {
-  ArgSpec spec{{"-o", "--output", "--range-max", "--tags"}, {"-q", "--quiet", "-h", "--help", "--odometry-only"}};
+  ArgSpec spec{{"-o", "--output", "--range-max", "--tags", "--continue"},
+               {"-q", "--quiet", "-h", "--help", "--odometry-only"}};
   addSlamOptionArgs(spec);
   auto args = parseArgs(words, spec);
   if (!args) return fail(args.error().message + " (see slamr map --help)");
@@ -63,6 +68,8 @@ int runMapCommand(const Args& words) {
     if (!table) return fail(table.error().message);
     for (const TagRecord& t : *table) names[t.tag_id] = t.name;
   }
+  if (const auto session = args->value("--continue"))
+    return runMapContinue(*session, args->positional[0], *out_dir, options.read, names, log);
   ProgressLine progress("scans", quiet);
   auto result = runMapJob(args->positional[0], options, log,
                           [&progress](double fraction, std::size_t scans) {

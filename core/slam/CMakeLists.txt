@@ -26,7 +26,9 @@ add_library(slamr_slam
   slam_r_estimator.cpp
   tag_edges.cpp
   tag_consistency.cpp
-  global_localizer.cpp)
+  global_localizer.cpp
+  scan_submap.cpp
+  relocaliser.cpp)
 find_package(Threads REQUIRED)  # the background loop search (loop_search_worker.h)
 target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings Threads::Threads)
 

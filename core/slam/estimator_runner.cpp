@@ -3,7 +3,16 @@
 namespace slamr {
 
 EstimatorRunner::EstimatorRunner(std::unique_ptr<SlamEstimator> estimator, const EstimatorRunnerOptions& options)
-    : m_estimator(std::move(estimator)), m_pairing([this](const Measurement& m) { process(m); }, options) {}
+    : m_estimator(std::move(estimator)),
+      m_options(options),
+      m_pairing([this](const Measurement& m) { process(m); }, options) {}
+
+bool EstimatorRunner::continueAt(const Pose2D& map_pose) {
+  m_pairing.finish();
+  if (!m_estimator->continueAt(map_pose)) return false;
+  m_pairing = MeasurementPairing([this](const Measurement& m) { process(m); }, m_options);
+  return true;
+}
 
 void EstimatorRunner::process(const Measurement& measurement) {
   if (const auto* odometry = std::get_if<OdometryReading>(&measurement)) return m_estimator->addOdometry(*odometry);

@@ -25,6 +25,9 @@ class EstimatorRunner {
   void setScanObserver(ScanObserver observer) { m_observer = std::move(observer); }
   void push(const Measurement& measurement) { m_pairing.push(measurement); }  // arrival order
   void finish() { m_pairing.finish(); }  // end of the data: whatever still waits is processed, in order
+  // A new run (its own clock and odometry frame) continues the map from map_pose: what waits is processed, the
+  // estimator re-anchors there, and the pairing starts afresh so the two runs' odometry is never interpolated.
+  bool continueAt(const Pose2D& map_pose);
 
   SlamEstimator& estimator() { return *m_estimator; }
   const SlamEstimator& estimator() const { return *m_estimator; }
@@ -41,6 +44,7 @@ class EstimatorRunner {
   std::unique_ptr<SlamEstimator> m_estimator;
   ScanObserver m_observer;
   std::vector<std::pair<double, Pose2D>> m_online;
+  EstimatorRunnerOptions m_options;
   MeasurementPairing m_pairing;  // last: its sink calls process()
 };
 

@@ -132,6 +132,13 @@ void LocalTrajectoryBuilder::matchInto(LocalScan& placed, const ScanPoints& matc
 }
 
 // The travelled path and the last step, from the pose the scan was placed at.
+void LocalTrajectoryBuilder::restartAt(const Pose2D& pose) {
+  m_pose = pose;
+  m_last_scan_odometry.reset();
+  m_previous_pose.reset();
+  m_last_step.reset();
+}
+
 void LocalTrajectoryBuilder::advance(const ScanPoints& points) {
   // A scan with no valid beam says nothing about the motion: the second search start keeps the last real step.
   if (m_previous_pose && !points.rays.empty()) m_last_step = relativePose(*m_previous_pose, m_pose);

@@ -38,6 +38,9 @@ class LocalTrajectoryBuilder {
   // The back end moved the newest keyframe (and maybe redrew the maps): the pose follows it.
   void applyCorrection(GraphCorrection correction);
   void setPose(const Pose2D& pose) { m_pose = pose; }
+  // A new run in the same map (relocalised at pose): odometry re-anchors at its next reading, and the last run's
+  // motion is neither predicted from nor counted as travel.
+  void restartAt(const Pose2D& pose);
 
   const Pose2D& pose() const { return m_pose; }
   double travel_m() const { return m_travel_m; }

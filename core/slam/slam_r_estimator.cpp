@@ -51,6 +51,16 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
   return update;
 }
 
+// The grid, graph and tags stay; the new run's odometry and read-time motion start afresh. The next keyframe's
+// sequential edge joins the two runs through the relocalised pose.
+bool SlamREstimator::continueAt(const Pose2D& map_pose) {
+  m_front.restartAt(map_pose);
+  m_latest_odometry.reset();
+  m_read_motion = ReadTimeMotion{};
+  m_last_scan_matched = false;
+  return true;
+}
+
 void SlamREstimator::keyframeIfNeeded(double time_s, const ScanPoints& points) {
   if (!m_back.enabled() || !m_back.needsKeyframe(m_front.pose()) || points.hits_robot.empty()) return;
   follow(m_back.addKeyframe(time_s, m_front.pose(), m_front.travel_m(), points, m_front.layout()));

@@ -28,6 +28,7 @@ class SlamREstimator final : public SlamEstimator {
   void addOdometry(const OdometryReading& odometry) override;
   ScanUpdate addScan(const LaserScan& scan) override;
   void addTagRead(const TagRead& read) override;
+  bool continueAt(const Pose2D& map_pose) override;
 
   Pose2D pose() const override { return m_front.pose(); }
   GridSnapshot mapSnapshot() const override { return m_front.grid().snapshot(); }

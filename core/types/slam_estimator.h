@@ -31,6 +31,10 @@ class SlamEstimator {
   virtual void addOdometry(const OdometryReading& odometry) = 0;
   virtual ScanUpdate addScan(const LaserScan& scan) = 0;
   virtual void addTagRead(const TagRead& read) = 0;
+  // A new run continues this map from map_pose (where relocalisation found its first scan, relocaliser.h): the
+  // next odometry reading starts a new odometry frame instead of being a jump from the old run's last one.
+  // False when the estimator cannot continue a map (it then keeps its pose).
+  virtual bool continueAt(const Pose2D& /*map_pose*/) { return false; }
 
   virtual Pose2D pose() const = 0;
   virtual GridSnapshot mapSnapshot() const = 0;

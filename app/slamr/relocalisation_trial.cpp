@@ -1,0 +1,98 @@
+#include "app/slamr/relocalisation_trial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "core/sim/sim_recording.h"
+#include "core/sim/world_geometry.h"
+#include "core/slam/estimator_factory.h"
+#include "core/slam/estimator_runner.h"
+
+namespace slamr::cli {
+
+namespace {
+
+constexpr double kTrialTurnRate_radps = 0.5;
+constexpr double kTrialDrive_s = 13.0;  // a full turn and a little: longer than the Relocaliser's 10 s
+
+bool seenFree(const GridSnapshot& map, const Pose2D& pose_map) {
+  const int col = static_cast<int>(std::floor((pose_map.x_m - map.origin_x_m) / map.resolution_m));
+  const int row = static_cast<int>(std::floor((pose_map.y_m - map.origin_y_m) / map.resolution_m));
+  if (col < 0 || row < 0 || col >= map.width_cells || row >= map.height_cells) return false;
+  return map.at(col, row) > GridSnapshot::kUnknown + (GridSnapshot::kFree - GridSnapshot::kUnknown) / 2;
+}
+
+bool enclosed(const sim::WorldGeometry& geometry, const Pose2D& p) {
+  for (int k = 0; k < 8; ++k) {
+    if (!geometry.castRay({p.x_m, p.y_m}, k * 0.7853981633974483, 50.0).hit) return false;
+  }
+  return true;
+}
+
+sim::DriveScript turnOnTheSpot() {
+  sim::DriveScript script;
+  script.name = "relocalisation turn";
+  sim::DriveStep turn;
+  turn.kind = sim::DriveStepKind::Velocity;
+  turn.b = kTrialTurnRate_radps;
+  turn.c = kTrialDrive_s;
+  script.steps.push_back(turn);
+  return script;
+}
+
+}  // namespace
+
+Result<SavedRoom> mapRoomOnce(const sim::World& world, const sim::DriveScript& drive, const SlamOptions& options) {
+  const sim::SimRecording rec = sim::recordDrive(world, drive, sim::SimRunnerOptions{});
+  if (!rec.finished) return makeError(world.name + ": the mapping drive did not finish");
+  EstimatorRunner runner(createSlamEstimator(options));
+  for (const Measurement& m : rec.measurements) runner.push(m);
+  runner.finish();
+  return SavedRoom{world, runner.estimator().mapSnapshot(), runner.estimator().landmarks(), options};
+}
+
+std::vector<Pose2D> randomMappedStarts(const SavedRoom& room, int count, std::uint64_t seed) {
+  const sim::WorldGeometry geometry(room.world);
+  double lo_x = 1e9, lo_y = 1e9, hi_x = -1e9, hi_y = -1e9;
+  for (const sim::Wall& w : room.world.walls) {
+    for (const sim::Vec2& v : {w.a, w.b}) {
+      lo_x = std::min(lo_x, v.x_m), hi_x = std::max(hi_x, v.x_m);
+      lo_y = std::min(lo_y, v.y_m), hi_y = std::max(hi_y, v.y_m);
+    }
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(lo_x, hi_x), y(lo_y, hi_y), heading(-3.14159, 3.14159);
+  std::vector<Pose2D> out;
+  for (int tries = 0; static_cast<int>(out.size()) < count && tries < 100000; ++tries) {
+    const Pose2D p{x(rng), y(rng), heading(rng)};
+    if (geometry.clearance_m({p.x_m, p.y_m}) < 0.45 || !enclosed(geometry, p)) continue;
+    if (!seenFree(room.map, room.world.start.inverse() * p)) continue;
+    out.push_back(p);
+  }
+  return out;
+}
+
+TrialOutcome relocaliseFrom(const SavedRoom& room, const Pose2D& start_world, std::uint64_t seed,
+                            const RelocaliserOptions& options) {
+  sim::World placed = room.world;
+  placed.start = start_world;
+  sim::SimRunnerOptions sim_options;
+  sim_options.seed = seed;
+  const sim::SimRecording rec = sim::recordDrive(placed, turnOnTheSpot(), sim_options, kTrialDrive_s + 1.0);
+  Relocaliser relocaliser(room.map, room.tags, room.options, options);
+  for (const Measurement& m : rec.measurements) {
+    relocaliser.push(m);
+    if (relocaliser.decided()) break;
+  }
+  relocaliser.finish();
+  TrialOutcome out;
+  out.result = relocaliser.result();
+  out.truth_map = room.world.start.inverse() * start_world;
+  const Pose2D& found = out.result.start_map;
+  out.error_m = std::hypot(found.x_m - out.truth_map.x_m, found.y_m - out.truth_map.y_m);
+  out.error_rad = std::abs(normalizeAngle(found.heading_rad - out.truth_map.heading_rad));
+  return out;
+}
+
+}  // namespace slamr::cli

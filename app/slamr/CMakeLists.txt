@@ -42,6 +42,8 @@ slamr_add_gtest(moved_tags_test SOURCES moved_tags_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocaliser_test SOURCES relocaliser_test.cpp LIBS slamr_cli)
 slamr_add_gtest(map_continue_test SOURCES map_continue_test.cpp LIBS slamr_cli slamr_session)
+# The workstation's worker relocalising an opened session's map before it maps on (issue 18).
+slamr_add_qtest(worker_relocalisation_test SOURCES worker_relocalisation_test.cpp LIBS slamr_cli slamr_runtime)
 
 # The live path (ptys, drivers, worker) against the session rebuild and `slamr map` of its recording.
 slamr_add_qtest(live_agreement_test SOURCES live_agreement_test.cpp LIBS slamr_cli slamr_runtime slamr_session)

@@ -1,5 +1,7 @@
 #include "core/runtime/slam_worker.h"
 
+#include "core/slam/relocaliser.h"
+
 #include <QThread>
 #include <QTimer>
 
@@ -70,6 +72,9 @@ void SlamWorker::stop() {
 
 void SlamWorker::reset(const SlamOptions& options) {
   m_queue.clear();
+  m_relocaliser.reset();
+  m_held.clear();
+  m_not_localised = false;
   adoptEstimator(m_factory(options));
   m_corrected.clear();
   m_corrected_scans = 0;
@@ -89,6 +94,39 @@ void SlamWorker::resetAndWait(const SlamOptions& options) {
       this, [this, options] { reset(options); }, Qt::BlockingQueuedConnection);
 }
 
+void SlamWorker::beginRelocalisationAndWait() {
+  if (QThread::currentThread() == thread()) return beginRelocalisation();
+  QMetaObject::invokeMethod(
+      this, [this] { beginRelocalisation(); }, Qt::BlockingQueuedConnection);
+}
+
+void SlamWorker::beginRelocalisation() {
+  if (!m_runner) return;
+  const SlamEstimator& saved = m_runner->estimator();
+  m_relocaliser = std::make_unique<Relocaliser>(saved.mapSnapshot(), saved.landmarks(), saved.options());
+  m_held.clear();
+  m_not_localised = false;
+}
+
+void SlamWorker::relocalise(const Measurement& measurement) {
+  m_held.push_back(measurement);
+  m_relocaliser->push(measurement);
+  if (m_relocaliser->decided()) settleRelocalisation();
+}
+
+// Localised: the map goes on from where the run started, with everything the relocaliser held.
+void SlamWorker::settleRelocalisation() {
+  const Relocalisation result = m_relocaliser->result();
+  m_relocaliser.reset();
+  const bool localised = result.state == RelocaliserState::kLocalised && m_runner->continueAt(result.start_map);
+  m_not_localised = !localised;
+  if (localised) {
+    for (const Measurement& m : m_held) m_runner->push(m);
+  }
+  m_held.clear();
+  emit relocalisationFinished(localised, QString::fromStdString(result.describe()), result.last.score);
+}
+
 void SlamWorker::flush() {
   while (auto item = m_queue.pop()) process(*item);
   publishAll();
@@ -97,6 +135,10 @@ void SlamWorker::flush() {
 void SlamWorker::finishInput() {
   m_finish_when_idle = false;
   while (auto item = m_queue.pop()) process(*item);
+  if (m_relocaliser) {
+    m_relocaliser->finish();
+    settleRelocalisation();
+  }
   if (m_runner) m_runner->finish();
   publishAll();
 }
@@ -138,6 +180,8 @@ void SlamWorker::process(const Measurement& measurement) {
   if (std::holds_alternative<LaserScan>(measurement)) ++m_scans;
   if (std::holds_alternative<OdometryReading>(measurement)) ++m_odometry;
   if (std::holds_alternative<TagRead>(measurement)) ++m_tag_reads;
+  if (m_relocaliser) return relocalise(measurement);
+  if (m_not_localised) return;
   m_runner->push(measurement);  // the scans it releases come back through onScanProcessed
   m_bad_inputs = m_runner->estimator().badInputs().total();
 }

@@ -19,6 +19,8 @@ class QTimer;
 
 namespace slamr {
 
+class Relocaliser;
+
 struct SlamWorkerConfig {
   std::size_t queue_capacity = 4096;
   int map_interval_ms = 200;    // map snapshots at most 5 Hz
@@ -46,6 +48,8 @@ class SlamWorker : public QObject {
   // queued behind it would throw it away). It blocks the caller for one estimator construction, so the worker's
   // thread must be running and must never be waiting on the caller; on the worker's own thread it resets at once.
   void resetAndWait(const SlamOptions& options);
+  // The same blocking hand-over for beginRelocalisation(): what is submitted afterwards relocalises.
+  void beginRelocalisationAndWait();
 
  public slots:
   // Thread-safe; call directly or through a Qt::DirectConnection so the bound applies.
@@ -62,6 +66,10 @@ class SlamWorker : public QObject {
   // pairing goes to the estimator too, then everything is published. Live data keeps coming otherwise.
   void finishInput();
   void finishWhenIdle();                        // finishInput() once the queue runs dry (a replay's end)
+  // A run starting anywhere in the current map (an opened session's): the next measurements relocalise it
+  // (core/slam/relocaliser.h) and are held; localised, they map on from the pose found; not localised, they and
+  // what follows are dropped until this is called again (Retry) or reset() (Start new map). Never a second copy.
+  void beginRelocalisation();
 
  signals:
   void poseUpdated(double time_s, slamr::Pose2D pose);
@@ -76,6 +84,8 @@ class SlamWorker : public QObject {
   void statsUpdated(slamr::WorkerStats stats);
   // Bad input the estimator refused or repaired (NaN, odometry jumps, ...), already rate-limited by it.
   void warning(const QString& message);
+  // beginRelocalisation() decided: text is Relocalisation::describe() ("localised (score 0.81, …)" or why not).
+  void relocalisationFinished(bool localised, const QString& text, double score);
 
  private:
   void drain();
@@ -87,6 +97,8 @@ class SlamWorker : public QObject {
   void publishStats();
   void publishAll();
   void adoptEstimator(std::unique_ptr<SlamEstimator> estimator);
+  void relocalise(const Measurement& measurement);
+  void settleRelocalisation();
 
   EstimatorFactory m_factory;
   std::unique_ptr<EstimatorRunner> m_runner;  // the estimator, fed on the data's own time (estimator_runner.h)
@@ -109,6 +121,9 @@ class SlamWorker : public QObject {
   bool m_landmarks_dirty = false;
   std::uint64_t m_tags_published = 0;  // tag reads the estimator had when landmarks were last published
   bool m_finish_when_idle = false;
+  std::unique_ptr<Relocaliser> m_relocaliser;  // while localising
+  std::vector<Measurement> m_held;             // what the relocaliser saw, mapped once it has localised
+  bool m_not_localised = false;                // refused: nothing maps until Retry or Start new map
 
   // Counters read from other threads.
   std::atomic<std::uint64_t> m_scans{0};

@@ -33,3 +33,7 @@ endif()
 # bench/generalisation.sh's PNG of the distributions (OpenCV, which the project links already).
 add_executable(distribution_plot distribution_plot.cpp)
 target_link_libraries(distribution_plot PRIVATE ${OpenCV_LIBS} slamr_warnings)
+
+# Issue 18: relocalisation from random starts of a saved map, checked on the simulator's truth (relocalisation.sh).
+add_executable(relocalisation_trials relocalisation_trials.cpp)
+target_link_libraries(relocalisation_trials PRIVATE slamr_cli slamr_warnings)

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Relocalisation from random starts (issue 18, part 4). For each world (the shipped ones, and generated ones
+# `slamr world generate --seed N --kind K` for N in 1..SEEDS; never 1001-1020, the reporting split): the world is
+# mapped once along its drive (the saved session), then STARTS random poses inside the saved map's free area
+# (clear of everything by 0.45 m, enclosed by walls, on a cell the map saw as free); from each the robot turns on
+# the spot and the Relocaliser (core/slam/relocaliser.h) is fed what it sees and reads. It succeeds when it accepts
+# within 10 s of data. The rule for a wrong localisation: the start pose it reports is further than 0.3 m or
+# 10 degrees from the simulator's true start (in the saved map's frame). bench/out/relocalisation/table.md holds
+# the table for BENCHMARKS.md section 12.
+#
+#   bash bench/relocalisation.sh [BUILD_DIR] [OUT_DIR] [JOBS] [SEEDS] [STARTS] [KINDS]
+#     JOBS    worlds at once (default 2; the machine's cores are shared, keep it at 2 or less)
+#     SEEDS   generated worlds per kind, seeds 1..SEEDS (default 10; 0 = shipped only)
+#     STARTS  random starts per world (default 20)
+#     KINDS   generated kinds (default "mixed": a kind per seed, with symmetric rooms; e.g. "room lshape")
+# Worlds already in OUT_DIR are kept, so an interrupted run resumes; delete OUT_DIR to start afresh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+out=${2:-bench/out/relocalisation}
+jobs=${3:-2}
+seeds=${4:-10}
+starts=${5:-20}
+kinds=${6:-mixed}
+slamr="$build/app/slamr/slamr"
+trials="$build/bench/relocalisation_trials"
+for b in "$slamr" "$trials"; do
+  [ -x "$b" ] || { echo "no $b: build first (ninja -C $build slamr relocalisation_trials)" >&2; exit 1; }
+done
+[ "$jobs" -le 2 ] || { echo "JOBS must be 1 or 2 (shared cores)" >&2; exit 1; }
+[ "$seeds" -le 1000 ] || { echo "SEEDS above 1000 would reach the reporting split (1001-1020)" >&2; exit 1; }
+mkdir -p "$out/worlds" "$out/runs"
+
+# 1. The worlds, one line each: NAME WORLD DRIVE.
+worlds="$out/worlds.list"
+: > "$worlds"
+for f in resources/worlds/*.world; do
+  n=$(basename "$f" .world)
+  echo "$n $n $n" >> "$worlds"
+done
+for kind in $kinds; do
+  for s in $(seq 1 "$seeds"); do
+    "$slamr" world generate --seed "$s" --kind "$kind" -o "$out/worlds" > "$out/worlds/${kind}_$s.check"
+    w=$(sed -n 's/^world //p' "$out/worlds/${kind}_$s.check")
+    d=$(sed -n 's/^drive //p' "$out/worlds/${kind}_$s.check")
+    echo "$(basename "$w" .world) $w $d" >> "$worlds"
+  done
+done
+
+# 2. The trials, a world per process.
+run_one() {  # NAME WORLD DRIVE
+  local file="$out/runs/$1.txt"
+  [ -s "$file" ] && grep -q '^summary' "$file" && return 0
+  "$trials" --world "$2" --drive "$3" --starts "$starts" --seed 1 > "$file.tmp" 2> "$out/runs/$1.err" &&
+    mv "$file.tmp" "$file" || echo "error: $1: $(cat "$out/runs/$1.err")"
+}
+export -f run_one
+export out trials starts
+echo "$(wc -l < "$worlds") worlds x $starts starts, $jobs at once" >&2
+xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ < "$worlds"
+
+# 3. The table: one row per world, then the total.
+{
+  echo "| world | starts | localised within 10 s | wrong | mean time to localise | worst right error | wall per start |"
+  echo "| --- | --- | --- | --- | --- | --- | --- |"
+  cat "$out"/runs/*.txt | awk '$1 == "summary" {
+      printf "| %s | %d | %d (%.0f %%) | %d | %.1f s | %.3f m, %.1f deg | %.1f s |\n", $2, $4, $6, 100 * $6 / $4, $8, $10, $12, $14, $16
+      n += $4; ok += $6; bad += $8 }
+    END { printf "| **all** | %d | %d (%.1f %%) | %d | | | |\n", n, ok, n ? 100 * ok / n : 0, bad }'
+} > "$out/table.md"
+cat "$out/table.md"

@@ -63,9 +63,11 @@ xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ < "$worlds"
 {
   echo "| world | starts | localised within 10 s | wrong | mean time to localise | worst right error | wall per start |"
   echo "| --- | --- | --- | --- | --- | --- | --- |"
-  cat "$out"/runs/*.txt | awk '$1 == "summary" {
-      printf "| %s | %d | %d (%.0f %%) | %d | %.1f s | %.3f m, %.1f deg | %.1f s |\n", $2, $4, $6, 100 * $6 / $4, $8, $10, $12, $14, $16
-      n += $4; ok += $6; bad += $8 }
-    END { printf "| **all** | %d | %d (%.1f %%) | %d | | | |\n", n, ok, n ? 100 * ok / n : 0, bad }'
+  # Fields counted from the end: the world's display name may hold spaces; the row is named by its file.
+  awk '$1 == "summary" { n = FILENAME; sub(/.*\//, "", n); sub(/\.txt$/, "", n)
+      printf "| %s | %d | %d (%.0f %%) | %d | %.1f s | %.3f m, %.1f deg | %.1f s |\n", n, $(NF-12), $(NF-10),
+        100 * $(NF-10) / $(NF-12), $(NF-8), $(NF-6), $(NF-4), $(NF-2), $NF
+      t += $(NF-12); ok += $(NF-10); bad += $(NF-8) }
+    END { printf "| **all** | %d | %d (%.1f %%) | %d | | | |\n", t, ok, t ? 100 * ok / t : 0, bad }' "$out"/runs/*.txt
 } > "$out/table.md"
 cat "$out/table.md"

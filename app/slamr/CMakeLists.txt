@@ -26,6 +26,9 @@ add_library(slamr_cli STATIC
   navigate_job.cpp
   navigate_pty.cpp
   navigate_command.cpp
+  relocalisation_trial.cpp
+  continue_job.cpp
+  continue_command.cpp
   cli_main.cpp)
 # CLI11 (Debian libcli11-dev, header only) parses the words; the commands' headers name its CLI::App.
 target_link_libraries(slamr_cli PUBLIC CLI11::CLI11 slamr_slam slamr_option_table slamr_io slamr_render slamr_eval slamr_sim_world slamr_sim_emulators slamr_nav PRIVATE slamr_devices slamr_runtime slamr_session Qt6::Core Qt6::SerialPort slamr_warnings)
@@ -40,6 +43,10 @@ endif()
 slamr_add_gtest(cli_test SOURCES cli_numbers_test.cpp command_line_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)
 slamr_add_gtest(moved_tags_test SOURCES moved_tags_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_cli)
+slamr_add_gtest(relocaliser_test SOURCES relocaliser_test.cpp LIBS slamr_cli)
+slamr_add_gtest(map_continue_test SOURCES map_continue_test.cpp LIBS slamr_cli slamr_session)
+# The workstation's worker relocalising an opened session's map before it maps on (issue 18).
+slamr_add_qtest(worker_relocalisation_test SOURCES worker_relocalisation_test.cpp LIBS slamr_cli slamr_runtime)
 
 # The live path (ptys, drivers, worker) against the session rebuild and `slamr map` of its recording.
 slamr_add_qtest(live_agreement_test SOURCES live_agreement_test.cpp LIBS slamr_cli slamr_runtime slamr_session)

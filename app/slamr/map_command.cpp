@@ -6,6 +6,7 @@
 
 #include "app/slamr/cli_options.h"
 #include "app/slamr/commands.h"
+#include "app/slamr/continue_command.h"
 #include "app/slamr/map_job.h"
 #include "app/slamr/progress_line.h"
 #include "app/slamr/slam_option_args.h"
@@ -16,11 +17,13 @@ namespace {
 
 const char* kMapDescription =
     "Maps a CARMEN log; writes DIR/map.pgm, DIR/map.yaml, DIR/map.png, DIR/map.svg, DIR/trajectory.txt and\n"
-    "DIR/trajectory.tum (the same poses as t x y z qx qy qz qw, for evo and other TUM-format tools).";
+    "DIR/trajectory.tum (the same poses as t x y z qx qy qz qw, for evo and other TUM-format tools).\n"
+    "slamr map --continue SESSION LOG -o DIR relocalises the log's first seconds in a saved session's map (with the\n"
+    "session's own SLAM options), then maps the log into it; it exits 2 without writing if not localised.";
 
 struct MapArgs {
   std::vector<std::string> logs;
-  std::optional<std::string> out_dir, tags;
+  std::optional<std::string> out_dir, tags, continue_session;
   double range_max_m = 0.0;
   bool quiet = false;
   bool odometry_only = false;
@@ -58,6 +61,7 @@ int runMap(const MapArgs& args) {
     if (!table) return fail(table.error().message);
     for (const TagRecord& t : *table) names[t.tag_id] = t.name;
   }
+  if (args.continue_session) return runMapContinue(*args.continue_session, log_path, out_dir, options.read, names, log);
   ProgressLine progress("scans", quiet);
   auto result = runMapJob(log_path, options, log, [&progress](double fraction, std::size_t scans) {
     progress.update(fraction, scans);
@@ -98,6 +102,8 @@ CommandRun addMapCommand(CLI::App& slamr) {
             "write the raw odometry as the trajectory (the accuracy floor)");
   addText(*map, "--tags", args->tags, "FILE",
           "tag table (CSV: id,name,...) naming the tags in DIR/tags.csv and map.png");
+  addText(*map, "--continue", args->continue_session, "SESSION",
+          "continue a saved session's map: relocalise the log's first seconds in it, then map the log into it");
   args->slam = std::make_unique<SlamOptionArgs>(*map);
   return [args] { return runMap(*args); };
 }

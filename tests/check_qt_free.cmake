@@ -40,7 +40,7 @@ set(layering_rules
   "app/workstation               | app core/common core/types core/slam core/nav core/io core/io/session core/devices core/eval core/render core/sim core/runtime widgets app/slamr QtCore QtGui QtWidgets | app/workstation/testing core/nav/testing core/slam/testing core/io/session/testing tests/support QtTest core/sim/emulators"
   "app/workstation/testing       | app/workstation app core/common core/types core/slam core/nav core/io core/io/session core/devices core/runtime widgets core/nav/testing core/slam/testing core/io/session/testing QtCore QtGui QtWidgets QtTest |"
   "fuzz                          | core/common core/types core/slam core/io core/io/session core/eval core/devices/protocol core/sim |"
-  "bench                         | core/common core/types core/slam core/nav core/io core/io/session core/runtime widgets app/workstation QtCore QtGui QtWidgets |"
+  "bench                         | core/common core/types core/slam core/nav core/io core/io/session core/runtime widgets app/workstation app/slamr QtCore QtGui QtWidgets |"
   "tests                         | core/common core/types core/slam core/io core/eval core/sim core/sim/emulators core/devices core/devices/protocol QtCore | tests/support QtTest"  # cross-layer tests
   "tests/support                 | core/common core/types QtCore                                        | QtTest"
 )

@@ -2,7 +2,6 @@
 # ThreadSanitizer run of the worker/GUI and device tests (issue 7), in one command:
 #   tests/tsan_run.sh            build the tsan preset (build-tsan/) for these tests and run each
 #   tests/tsan_run.sh --no-build run what is already built
-#   tests/tsan_run.sh --build-only [CMAKE_ARGS...]  build them only (CI builds them while other tests run)
 # Every process writes its reports (children such as `slamr sim` too) to
 # build-tsan/tsan-logs/<test>.tsan.<pid>; the table counts them. Exit status 0 only if every test
 # passed and no process reported anything. docs/hardening.md explains the shim and the suppressions.
@@ -32,15 +31,12 @@ declare -A binary_dir=(
   [devices_sim_test]=tests
 )
 
-mode=${1:-}
-if [[ $mode != --no-build ]]; then
-  configure_args=()
-  [[ $mode == --build-only ]] && configure_args=("${@:2}")
-  command -v ccache >/dev/null && configure_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  (cd "$root" && cmake --preset tsan "${configure_args[@]}") >/dev/null || exit 1
+if [[ ${1:-} != --no-build ]]; then
+  launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  (cd "$root" && cmake --preset tsan "${launcher[@]}") >/dev/null || exit 1
   nice -n 10 ninja -C "$build" tsan_qt_shim_test tsan_qt_shim_control_test slamr session_record_helper \
     "${!binary_dir[@]}" || exit 1
-  [[ $mode == --build-only ]] && exit 0
 fi
 
 mkdir -p "$logs"

@@ -131,6 +131,9 @@ class LogReplayTest : public QObject {
     // by the worker; its runner holds the newest quarter second for ordering, so the estimator has a few fewer.)
     const auto delivered = [&] { return static_cast<int>(host.worker()->stats().scans); };
     QTRY_VERIFY_WITH_TIMEOUT(host.worker()->stats().queued == 0 && produced.load() == delivered() + 1, 30000);
+    // The worker counts a measurement when it takes it off the queue, before the runner sees it: wait for the
+    // worker thread to finish what it took (one no-op queued behind it) before reading the estimator's count.
+    QVERIFY(QMetaObject::invokeMethod(host.worker(), [] {}, Qt::BlockingQueuedConnection));
     QVERIFY(!done);
     const int held_at = delivered();
     const int estimated_at = scans.load();

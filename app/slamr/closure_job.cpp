@@ -46,8 +46,12 @@ std::optional<Run> runThrough(It begin, It end, const SlamOptions& options, cons
   const SlamEstimator& estimator = runner.estimator();
   run.landmarks = estimator.landmarks();
   run.map = estimator.mapSnapshot();
-  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(&estimator))
+  if (const auto* slam_r = dynamic_cast<const SlamREstimator*>(&estimator)) {
     run.closures = reportLoopClosures(slam_r->poseGraph(), slam_r->keyframes(), {}, truth);
+    run.closures->searches = slam_r->backEndStats().loop_searches;
+    run.closures->low_score = slam_r->backEndStats().loops_low_score;
+    run.closures->ambiguous = slam_r->backEndStats().loops_ambiguous;
+  }
   return run;
 }
 
@@ -201,6 +205,9 @@ std::string describeClosure(const ClosureResult& r) {
                     c->truth_checked);
       out += buf;
     }
+    std::snprintf(buf, sizeof buf, "; %d searches, refused: %d low score, %d ambiguous", c->searches, c->low_score,
+                  c->ambiguous);
+    out += buf;
     out += "\n";
   }
   for (const TagError& t : r.tag_errors) {

@@ -7,6 +7,7 @@
 
 #include "core/sim/sim_recording.h"
 #include "core/sim/world_catalog.h"
+#include "core/sim/world_generator.h"
 
 namespace slamr::cli {
 namespace {
@@ -83,6 +84,27 @@ TEST(Closure, ReversedReplayComesBackToTheStart) {
   EXPECT_EQ(r->forward_closures->truth_checked, r->forward_closures->accepted);
   EXPECT_LE(r->forward_closures->truth_correct, r->forward_closures->accepted);
   EXPECT_NE(describeClosure(*r).find("loop closures (forward run)"), std::string::npos);
+}
+
+// A generated room whose lap starts standing beside a tag and reads it again driving in (gen_room_6, tuning
+// split). The reversed replay ends on that read, so a return read placed as if it were a standing one pulls its
+// last pose, the closure figure itself, by the field's lead: 96 mm before rfid_landmarks.h's readLead, 22 mm
+// after (with tags off: 24 mm).
+TEST(Closure, AStartBesideATagDoesNotPullTheReversedReplaysEnd) {
+  auto generated = sim::generateWorld(6, sim::WorldKind::Room);
+  ASSERT_TRUE(generated);
+  sim::SimRunnerOptions sim_options;
+  sim_options.seed = 2;
+  const sim::SimRecording rec = sim::recordDrive(generated->world, generated->drive, sim_options);
+  ASSERT_TRUE(rec.finished);
+  ClosureInput input;
+  input.measurements = rec.measurements;
+  for (const auto& p : rec.true_path) input.true_path.push_back(p.pose);
+  auto r = runClosure(input, SlamOptions{});
+  ASSERT_TRUE(r);
+  EXPECT_LT(r->closure_error_m, 0.05);
+  ASSERT_TRUE(r->backward_ate && r->forward_ate);
+  EXPECT_LT(r->backward_ate->mean_m, 1.5 * r->forward_ate->mean_m + 0.005);
 }
 
 TEST(Closure, ReportsProgressOverBothRunsAndDrawsThePlot) {

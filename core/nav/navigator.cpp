@@ -185,6 +185,11 @@ std::optional<Navigator::Target> Navigator::resolveTarget(const NavInput& input)
       // Chosen once and kept while the robot can still stand there: a map that fills in moves the best
       // approach about, and chasing it would never arrive.
       if (m_target && m_cost_map->traversableAt(m_target->x_m, m_target->y_m)) return Target{*m_target, true};
+      // The object's outline filled in and its inflation now covers the approach: the same side a little further
+      // out. Choosing afresh can pick the far side once the near one narrows, and the robot, already there,
+      // turns back round the object into the inflation it just drove beside (square_8_objects' tag 4).
+      if (m_target)
+        if (const auto back = steppedBack(*m_target)) return Target{*back, true};
       auto pose = tagApproachPose(*m_cost_map, goal.x_m, goal.y_m, &input.pose, m_options.tag_goal);
       if (!pose) {
         fail(pose.error().message);
@@ -193,6 +198,17 @@ std::optional<Navigator::Target> Navigator::resolveTarget(const NavInput& input)
       return Target{*pose, true};
     }
     case NavGoal::Kind::Explore: return nextFrontier(input);
+  }
+  return std::nullopt;
+}
+
+// The approach moved out along its own line of sight (it faces the object), to the first traversable cell.
+std::optional<Pose2D> Navigator::steppedBack(const Pose2D& approach) const {
+  const double step_m = m_cost_map->resolution_m();
+  const double c = std::cos(approach.heading_rad), s = std::sin(approach.heading_rad);
+  for (double d = step_m; d <= m_options.approach_step_back_m + 1e-9; d += step_m) {
+    const Pose2D back{approach.x_m - d * c, approach.y_m - d * s, approach.heading_rad};
+    if (m_cost_map->traversableAt(back.x_m, back.y_m)) return back;
   }
   return std::nullopt;
 }

@@ -62,6 +62,7 @@ struct NavigatorOptions {
   double progress_m = 0.3;              // driving this far clears the blocked clock
   double explore_done_radius_m = 0.5;   // a frontier goal with no unknown cell this close is explored
   double return_search_m = 0.6;         // a start inside an inflation is returned to at the nearest cell this close
+  double approach_step_back_m = 0.3;    // a kept tag approach the inflation grows over moves this far out, at most
 };
 
 struct NavInput {
@@ -109,6 +110,7 @@ class Navigator {
   NavOutput stepFollowing(const NavInput& input, bool map_changed);
   NavOutput stepRecovering(const NavInput& input);
   std::optional<Target> resolveTarget(const NavInput& input);
+  std::optional<Pose2D> steppedBack(const Pose2D& approach) const;
   std::optional<Target> nextFrontier(const NavInput& input);
   Pose2D returnPoint(const Pose2D& start) const;
   bool planTo(const NavInput& input, const Target& target);

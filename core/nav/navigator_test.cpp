@@ -23,7 +23,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // towards its command within the Pioneer's accelerations, and the navigator stepped at 20 Hz.
 class Harness {
  public:
-  explicit Harness(Pose2D start, double side_m = 8.0) : m_pose(start) {
+  explicit Harness(Pose2D start, double side_m = 8.0, const NavigatorOptions& options = {})
+      : m_navigator(options), m_pose(start) {
     auto grid = testing::makeGrid(static_cast<int>(side_m / 0.05), static_cast<int>(side_m / 0.05), 0.05);
     testing::paintBorderWalls(grid);
     m_grid = std::make_shared<GridSnapshot>(std::move(grid));
@@ -192,6 +193,34 @@ TEST(Navigator, AnObstacleOnlyTheLaserSeesStopsTheRobotThenItFailsBlocked) {
   EXPECT_EQ(out.reason, "blocked for 10 s");
   EXPECT_LT(h.pose().x_m, 4.0 - 0.26);
   EXPECT_GT(h.minGapToBoxes_m(), 0.0);  // never touched it
+}
+
+// Driving in, the robot sees more of the tagged object and of what stands beside it: the object's inflation grows
+// over the approach it chose, and the sides next to it narrow. The approach steps back on its own side; chosen
+// afresh it would go to the object's far side (and the robot would drive round the object).
+TEST(Navigator, AKeptTagApproachTheInflationGrowsOverStepsBackOnItsSide) {
+  const auto approachAfterTheMapFillsIn = [](double step_back_m, Pose2D& first) {
+    NavigatorOptions options;
+    options.approach_step_back_m = step_back_m;
+    Harness h({1.0, 6.0, 0.0}, 10.0, options);
+    h.addBox(5.8, 5.8, 6.2, 6.2, true, true);
+    h.navigator().setGoal(NavGoal::tag("planta", std::pair{6.0, 6.0}));
+    h.runFor(2.0);
+    first = *h.navigator().target();
+    h.addBox(5.55, 5.55, 6.45, 6.45, true, true);  // the whole outline: 0.25 m larger all round
+    h.addBox(4.9, 6.6, 5.5, 7.2, true, true);      // and two cabinets beside the approach
+    h.addBox(4.9, 4.8, 5.5, 5.4, true, true);
+    h.runFor(2.0);
+    return *h.navigator().target();
+  };
+  Pose2D first;
+  const Pose2D kept = approachAfterTheMapFillsIn(NavigatorOptions{}.approach_step_back_m, first);
+  EXPECT_LT(first.x_m, 6.0);  // the near (west) side
+  EXPECT_NEAR(kept.heading_rad, first.heading_rad, 1e-9);
+  EXPECT_LT(kept.x_m, first.x_m);  // further out on the same line
+  EXPECT_NEAR(kept.y_m, first.y_m + (kept.x_m - first.x_m) * std::tan(first.heading_rad), 1e-6);
+  const Pose2D afresh = approachAfterTheMapFillsIn(0.0, first);
+  EXPECT_GT(afresh.x_m, 6.0);  // without it: the far side
 }
 
 TEST(Navigator, ReplansWhenTheMapShowsANewWall) {

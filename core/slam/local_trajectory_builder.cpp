@@ -83,10 +83,24 @@ double LocalTrajectoryBuilder::weakRatio() const {
   return m_short_range_sensor ? m_options.match_weak_ratio : m_options.long_range_match_weak_ratio;
 }
 
+// Moved as far as the matched pose says, or as the odometry says. Against a map of one or two scans the match
+// is biased back towards where they were taken (a few centimetres a scan, the hole's slope); by the matched pose
+// alone the robot then never gets far enough from them to add a scan, and the bias holds it there while it
+// drives on (0.36 m in 1.5 s where a reversed replay leaves a standing stop: gen_lshape_19, docs/algorithm.md).
+constexpr double kStuckTravelFactor = 1.5;  // of min_travel_m: chosen on the generated tuning split (BENCHMARKS §10)
+
 bool LocalTrajectoryBuilder::movedEnoughToIntegrate(const Pose2D& pose) const {
   if (!m_last_integrated_pose) return true;
-  const Pose2D d = relativePose(*m_last_integrated_pose, pose);
-  return d.translationNorm_m() >= m_options.min_travel_m || std::abs(d.heading_rad) >= m_options.min_rotation_rad;
+  const auto enough = [&](const Pose2D& d) {
+    return d.translationNorm_m() >= m_options.min_travel_m || std::abs(d.heading_rad) >= m_options.min_rotation_rad;
+  };
+  if (enough(relativePose(*m_last_integrated_pose, pose))) return true;
+  // Short-range sensors only, as the weak ratio: on the SICK logs a long stall is the corridor, and a scan added
+  // there moves Intel and fr079 (0.0191 → 0.0194 m, 0.0335 → 0.0339 m).
+  if (!m_short_range_sensor || !m_scan_odometry || !m_last_integrated_odometry) return false;
+  const Pose2D by_odometry = relativePose(*m_last_integrated_odometry, *m_scan_odometry);
+  const double odometry_m = by_odometry.translationNorm_m();
+  return odometry_m >= kStuckTravelFactor * m_options.min_travel_m && odometry_m <= m_options.max_odometry_jump_m;
 }
 
 LocalScan LocalTrajectoryBuilder::placeScan(const LaserScan& scan, const std::optional<Pose2D>& odometry,
@@ -94,6 +108,7 @@ LocalScan LocalTrajectoryBuilder::placeScan(const LaserScan& scan, const std::op
   if (!m_last_scan_odometry && m_scans_integrated == 0) startMaps(scan, odometry);
   const Pose2D predicted = odometry ? predict(*odometry, scan.time_s, guard) : m_pose;
   if (odometry) m_last_scan_odometry = odometry;
+  m_scan_odometry = odometry;
 
   LocalScan placed;
   placed.points = makeScanPoints(scan, m_point_options);
@@ -171,6 +186,7 @@ bool LocalTrajectoryBuilder::integrate(const ScanPoints& points) {
   integrateScan(m_grid, m_pose, points, m_map_update);
   if (m_coarse_grid) integrateScan(*m_coarse_grid, m_pose, points, m_map_update);
   m_last_integrated_pose = m_pose;
+  m_last_integrated_odometry = m_scan_odometry;
   ++m_scans_integrated;
   return true;
 }

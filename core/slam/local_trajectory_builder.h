@@ -76,6 +76,8 @@ class LocalTrajectoryBuilder {
   Pose2D m_pose;
   std::optional<Pose2D> m_last_scan_odometry;  // odometry at the previous scan
   std::optional<Pose2D> m_last_integrated_pose;
+  std::optional<Pose2D> m_scan_odometry;             // odometry of the scan being placed
+  std::optional<Pose2D> m_last_integrated_odometry;  // and of the last integrated one (movedEnoughToIntegrate)
   std::optional<Pose2D> m_previous_pose;  // pose at the previous scan, for the travelled path
   std::optional<Pose2D> m_last_step;      // motion between the last two scans (the second search start)
   double m_travel_m = 0.0;

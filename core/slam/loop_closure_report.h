@@ -23,6 +23,10 @@ struct LoopClosureReport {
   int consistent = 0;    // of those, residual within tolerance at the optimised node poses
   int truth_checked = 0; // of those, both keyframes had a ground-truth pose
   int truth_correct = 0; // of those, the edge matches the true relative pose within tolerance
+  // The searches behind them (the back end's tally): how many ran and why the others were refused.
+  int searches = 0;
+  int low_score = 0;  // no pose fit the old map well enough
+  int ambiguous = 0;  // a different pose fitted almost as well
 };
 
 // Ground-truth robot pose at a time, when known.

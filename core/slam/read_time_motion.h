@@ -26,6 +26,11 @@ class ReadTimeMotion {
   Pose2D sinceLastScan(double time_s) const;
   // The step between the last two scans (robot frame), identity when unknown: which way the robot is moving.
   Pose2D lastStep() const;
+  // The robot's speed along its heading at time_s, in physical time (a reversed replay's steps run backwards in
+  // time too, so a robot that drove forwards is positive in both): the last step's speed, carried on by the
+  // change from the step before (a reversed replay reaches the run's standing start while still "braking").
+  // 0 when unknown, and when the carried-on speed has stopped or turned.
+  double forwardSpeedAt_mps(double time_s) const;
 
  private:
   struct Sample {
@@ -33,6 +38,7 @@ class ReadTimeMotion {
     Pose2D odometry;
   };
   ReadTimeMotionOptions m_options;
+  std::optional<Sample> m_before_previous;
   std::optional<Sample> m_previous;
   std::optional<Sample> m_last;
 };

@@ -9,6 +9,7 @@ RfidOptions rfidOptionsFrom(const TagOptions& o) {
   RfidOptions r;
   r.reader_mount = {o.rfid_mount_x_m, o.rfid_mount_y_m, o.rfid_mount_heading_rad};
   r.mean_read_range_m = o.rfid_mean_read_range_m;
+  r.read_range_m = o.rfid_read_range_m;
   r.read_sigma_m = o.rfid_read_sigma_m;
   r.object.max_object_radius_m = o.rfid_max_object_radius_m;
   r.correct_pose = o.use_tags;
@@ -17,6 +18,13 @@ RfidOptions rfidOptionsFrom(const TagOptions& o) {
 
 Pose2D LandmarkTracker::tagPositionFor(const Pose2D& robot_pose) const {
   return robot_pose * (m_options.reader_mount * Pose2D{m_options.mean_read_range_m, 0.0, 0.0});
+}
+
+Pose2D LandmarkTracker::readLead(double forward_speed_mps) const {
+  if (std::abs(forward_speed_mps) < m_options.still_below_mps) return {};
+  const double r = m_options.read_range_m, d = std::min(m_options.mean_read_range_m, r);
+  const double lead_m = std::sqrt(r * r - d * d);
+  return {forward_speed_mps > 0.0 ? lead_m : -lead_m, 0.0, 0.0};
 }
 
 TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot_pose, double path_length_m) {

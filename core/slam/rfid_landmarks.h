@@ -21,6 +21,8 @@ namespace slamr {
 struct RfidOptions {
   Pose2D reader_mount{0.0, -0.25, -1.5707963267948966};  // antenna in the robot frame, facing out
   double mean_read_range_m = 0.10;                         // tag distance from the antenna at a read
+  double read_range_m = 0.12;                              // the field's edge, where a tag enters it
+  double still_below_mps = 0.02;  // slower than this the robot is standing: a tag read is anywhere in the field
   double read_sigma_m = 0.03;
   double drift_per_metre = 0.01;   // how fast the robot's position error grows with path length (1 σ)
   double max_correction_m = 2.0;   // a larger disagreement is reported, not applied
@@ -60,6 +62,12 @@ class LandmarkTracker {
 
   // Where a read places the tag, in the world, for the robot at robot_pose.
   Pose2D tagPositionFor(const Pose2D& robot_pose) const;
+  // A driving robot reads a tag as it enters the field, so the tag is at the field's leading edge: ahead of the
+  // antenna along the motion by sqrt(read range² - mean read range²), 5-7 cm. Without it, a return read while
+  // driving and a first read while standing beside the tag (a run that starts at one), or two passes in opposite
+  // directions, disagree by that much and the tag edge bends the path by it. The shift, in the robot frame, for
+  // the robot's forward speed at the read (physical time: positive is forwards also in a reversed replay).
+  Pose2D readLead(double forward_speed_mps) const;
 
   // Ties a tag to a keyframe of the pose graph (node at node_pose now): when an optimisation moves that keyframe,
   // followGraph moves the tag and its hit grid with it, so labels stay on their objects after a correction.

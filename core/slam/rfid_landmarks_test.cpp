@@ -24,6 +24,24 @@ TEST(LandmarkTracker, FirstReadPlacesTheTagBesideTheReader) {
   EXPECT_EQ(lms[0].reads, 1);
 }
 
+TEST(LandmarkTracker, ADrivingRobotReadsATagAtTheFieldsLeadingEdge) {
+  const LandmarkTracker tracker{RfidOptions{}};
+  // 0.12 m field, the tag typically 0.10 m out from the antenna: ahead along the motion by sqrt(0.12² - 0.10²).
+  const double lead_m = std::sqrt(0.12 * 0.12 - 0.10 * 0.10);
+  EXPECT_NEAR(tracker.readLead(0.4).x_m, lead_m, 1e-12);
+  EXPECT_NEAR(tracker.readLead(-0.4).x_m, -lead_m, 1e-12);  // backing past it: behind
+  EXPECT_EQ(tracker.readLead(0.0), Pose2D{});               // standing: anywhere in the field, the mean is beside
+  EXPECT_EQ(tracker.readLead(0.01), Pose2D{});
+  // A tag read standing beside it and read again driving in are one place: the second read's antenna is lead_m
+  // short of the first one's.
+  const Pose2D standing{2.0, 1.0, 0.0};
+  const Pose2D driving_in{2.0 - lead_m, 1.0, 0.0};
+  const Pose2D a = tracker.tagPositionFor(standing * tracker.readLead(0.0));
+  const Pose2D b = tracker.tagPositionFor(driving_in * tracker.readLead(0.4));
+  EXPECT_NEAR(a.x_m, b.x_m, 1e-12);
+  EXPECT_NEAR(a.y_m, b.y_m, 1e-12);
+}
+
 TEST(LandmarkTracker, DriftedPoseIsPulledBackByAKnownTag) {
   LandmarkTracker tracker{RfidOptions{}};
   const Pose2D truth{2.0, 1.0, 0.0};

@@ -16,8 +16,8 @@ RfidOptions rfidOptionsFrom(const TagOptions& o) {
   return r;
 }
 
-Pose2D LandmarkTracker::tagPositionFor(const Pose2D& robot_pose) const {
-  return robot_pose * (m_options.reader_mount * Pose2D{m_options.mean_read_range_m, 0.0, 0.0});
+Pose2D LandmarkTracker::tagPositionFor(const Pose2D& robot_pose, const Pose2D& lead) const {
+  return robot_pose * lead * (m_options.reader_mount * Pose2D{m_options.mean_read_range_m, 0.0, 0.0});
 }
 
 Pose2D LandmarkTracker::readLead(double forward_speed_mps) const {
@@ -27,10 +27,11 @@ Pose2D LandmarkTracker::readLead(double forward_speed_mps) const {
   return {forward_speed_mps > 0.0 ? lead_m : -lead_m, 0.0, 0.0};
 }
 
-TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot_pose, double path_length_m) {
+TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot_pose, double path_length_m,
+                                        const Pose2D& lead) {
   TagObservation out;
   out.pose = robot_pose;
-  const Pose2D seen = tagPositionFor(robot_pose);
+  const Pose2D seen = tagPositionFor(robot_pose, lead);
   const auto it = m_index.find(read.tag_id);
   if (it == m_index.end()) {
     Landmark lm;
@@ -38,7 +39,7 @@ TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot
     lm.reads = 1;
     lm.first_seen_s = read.time_s;
     m_index.emplace(read.tag_id, m_tracks.size());
-    m_tracks.push_back(newTrack(std::move(lm), robot_pose, path_length_m));
+    m_tracks.push_back(newTrack(std::move(lm), robot_pose, path_length_m, lead));
     m_tracks.back().landmark.last_seen_s = read.time_s;
     out.first_read = true;
     return out;
@@ -71,8 +72,9 @@ TagObservation LandmarkTracker::observe(const TagRead& read, const Pose2D& robot
 }
 
 // A track whose tag is where a read at robot_pose puts it, with an empty outline grid (a hit counter) around it.
-LandmarkTracker::Track LandmarkTracker::newTrack(Landmark lm, const Pose2D& robot_pose, double path_length_m) const {
-  const Pose2D seen = tagPositionFor(robot_pose);
+LandmarkTracker::Track LandmarkTracker::newTrack(Landmark lm, const Pose2D& robot_pose, double path_length_m,
+                                                 const Pose2D& lead) const {
+  const Pose2D seen = tagPositionFor(robot_pose, lead);
   // Wide enough for a bounded object around the tag, and for the walls and a long cabinet beside it.
   const double side_m = std::max(4.0 * m_options.object.max_object_radius_m + 2.0 * m_options.object.seed_search_m,
                                  2.0 * m_options.object.wall.window_m);
@@ -104,7 +106,7 @@ std::optional<double> LandmarkTracker::lastSeen_s(const std::string& tag_id) con
 }
 
 void LandmarkTracker::relocate(const TagRead& read, const Pose2D& robot_pose, double path_length_m,
-                               const OccupancyGrid* grid) {
+                               const OccupancyGrid* grid, const Pose2D& lead) {
   const auto it = m_index.find(read.tag_id);
   if (it == m_index.end()) return;
   Track& old = m_tracks[it->second];
@@ -112,7 +114,7 @@ void LandmarkTracker::relocate(const TagRead& read, const Pose2D& robot_pose, do
   Landmark lm = old.landmark;
   ++lm.reads;
   lm.last_seen_s = read.time_s;
-  Track fresh = newTrack(std::move(lm), robot_pose, path_length_m);
+  Track fresh = newTrack(std::move(lm), robot_pose, path_length_m, lead);
   // "to" is where this read puts the tag; landmarks() reports the new object's centre once its outline is seen.
   fresh.landmark.moves.push_back({read.time_s, from.x_m, from.y_m, fresh.landmark.x_m, fresh.landmark.y_m});
   old = std::move(fresh);

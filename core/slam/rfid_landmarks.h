@@ -46,7 +46,8 @@ class LandmarkTracker {
   explicit LandmarkTracker(const RfidOptions& options) : m_options(options) {}
 
   // path_length_m: distance the robot has travelled since the start (it sets how much to trust the pose).
-  TagObservation observe(const TagRead& read, const Pose2D& robot_pose, double path_length_m);
+  // lead: readLead() at the read, the tag's shift from the antenna's usual spot (the antenna itself stays put).
+  TagObservation observe(const TagRead& read, const Pose2D& robot_pose, double path_length_m, const Pose2D& lead = {});
 
   // Laser hits near known tags are kept in a fine local grid per tag, so the object's outline is seen from every
   // viewpoint the robot passes, without the map's hole-width blur.
@@ -61,12 +62,13 @@ class LandmarkTracker {
   bool empty() const { return m_tracks.empty(); }
 
   // Where a read places the tag, in the world, for the robot at robot_pose.
-  Pose2D tagPositionFor(const Pose2D& robot_pose) const;
+  Pose2D tagPositionFor(const Pose2D& robot_pose, const Pose2D& lead = {}) const;
   // A driving robot reads a tag as it enters the field, so the tag is at the field's leading edge: ahead of the
   // antenna along the motion by sqrt(read range² - mean read range²), 5-7 cm. Without it, a return read while
   // driving and a first read while standing beside the tag (a run that starts at one), or two passes in opposite
   // directions, disagree by that much and the tag edge bends the path by it. The shift, in the robot frame, for
-  // the robot's forward speed at the read (physical time: positive is forwards also in a reversed replay).
+  // the robot's forward speed at the read (physical time: positive is forwards also in a reversed replay). It
+  // moves the tag only: the antenna (the side of the object that was seen, for its centre) stays where it was.
   Pose2D readLead(double forward_speed_mps) const;
 
   // Ties a tag to a keyframe of the pose graph (node at node_pose now): when an optimisation moves that keyframe,
@@ -80,7 +82,8 @@ class LandmarkTracker {
   // The tag's object was carried elsewhere (tag_consistency.h): the tag starts again where this read places it,
   // with a fresh outline grid (so the centre is found as at a first read), and the move joins its history. The
   // caller re-anchors it (anchorTo) and feeds it the recent scans (addEarlierScan).
-  void relocate(const TagRead& read, const Pose2D& robot_pose, double path_length_m, const OccupancyGrid* grid);
+  void relocate(const TagRead& read, const Pose2D& robot_pose, double path_length_m, const OccupancyGrid* grid,
+                const Pose2D& lead = {});
 
  private:
   struct Track {
@@ -96,7 +99,7 @@ class LandmarkTracker {
   };
   std::optional<ObjectCentre> centreFromHits(const Track& track) const;
   Pose2D placedCentre(const Track& track, const OccupancyGrid* grid) const;
-  Track newTrack(Landmark landmark, const Pose2D& robot_pose, double path_length_m) const;
+  Track newTrack(Landmark landmark, const Pose2D& robot_pose, double path_length_m, const Pose2D& lead) const;
   static void addHits(Track& track, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
 
   RfidOptions m_options;

@@ -36,8 +36,8 @@ TEST(LandmarkTracker, ADrivingRobotReadsATagAtTheFieldsLeadingEdge) {
   // short of the first one's.
   const Pose2D standing{2.0, 1.0, 0.0};
   const Pose2D driving_in{2.0 - lead_m, 1.0, 0.0};
-  const Pose2D a = tracker.tagPositionFor(standing * tracker.readLead(0.0));
-  const Pose2D b = tracker.tagPositionFor(driving_in * tracker.readLead(0.4));
+  const Pose2D a = tracker.tagPositionFor(standing, tracker.readLead(0.0));
+  const Pose2D b = tracker.tagPositionFor(driving_in, tracker.readLead(0.4));
   EXPECT_NEAR(a.x_m, b.x_m, 1e-12);
   EXPECT_NEAR(a.y_m, b.y_m, 1e-12);
 }

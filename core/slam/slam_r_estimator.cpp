@@ -76,19 +76,19 @@ void SlamREstimator::follow(std::optional<GraphCorrection> correction) {
 
 void SlamREstimator::addTagRead(const TagRead& read) {
   // A tag is placed even with use_tags off (so it can be labelled); only the pose correction depends on it.
-  // The read is placed from the pose at its own time, not the last scan's (read_time_motion.h).
-  // The tag is placed from where the antenna's leading edge was then (rfid_landmarks.h, readLead).
-  const Pose2D since_scan =
-      m_read_motion.sinceLastScan(read.time_s) * m_tags.readLead(m_read_motion.forwardSpeedAt_mps(read.time_s));
+  // The read is placed from the pose at its own time, not the last scan's (read_time_motion.h), and at the
+  // field's leading edge when the robot drives (rfid_landmarks.h, readLead).
+  const Pose2D since_scan = m_read_motion.sinceLastScan(read.time_s);
+  const Pose2D lead = m_tags.readLead(m_read_motion.forwardSpeedAt_mps(read.time_s));
   if (m_moved_tags.relocateIfMoved(read, m_front.pose() * since_scan,
                                    {m_tags, m_back.tagEdges(), m_back.graph(), m_back.keyframes(), m_front.grid(),
-                                    m_front.travel_m(), m_last_scan_matched}))
+                                    m_front.travel_m(), m_last_scan_matched, lead}))
     return;
-  const TagObservation seen = m_tags.observe(read, m_front.pose() * since_scan, m_front.travel_m());
+  const TagObservation seen = m_tags.observe(read, m_front.pose() * since_scan, m_front.travel_m(), lead);
   if (seen.corrected) m_front.setPose(seen.pose * since_scan.inverse());
   if (m_back.keyframes().empty()) return;
   if (seen.first_read) anchorNewTag(read.tag_id);
-  const Pose2D tag_world = m_tags.tagPositionFor(m_front.pose() * since_scan);
+  const Pose2D tag_world = m_tags.tagPositionFor(m_front.pose() * since_scan, lead);
   follow(m_back.addTagRead(read, tag_world, m_front.travel_m(), m_front.layout()));
 }
 

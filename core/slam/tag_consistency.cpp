@@ -14,11 +14,11 @@ bool MovedTagGate::relocateIfMoved(const TagRead& read, const Pose2D& robot_pose
   if (read.reread || !c.laser_supported) return false;
   const auto stored = c.tags.storedTag(read.tag_id);
   if (!stored) return false;
-  const Pose2D seen = c.tags.tagPositionFor(robot_pose);
+  const Pose2D seen = c.tags.tagPositionFor(robot_pose, c.lead);
   if (classifyReread(*stored, seen, m_options) == RereadVerdict::kLoopClosure) return false;
   ++m_moves_found;
   const double previous_read_s = c.tags.lastSeen_s(read.tag_id).value_or(read.time_s);
-  c.tags.relocate(read, robot_pose, c.path_m, &c.grid);
+  c.tags.relocate(read, robot_pose, c.path_m, &c.grid, c.lead);
   if (c.keyframes.empty()) {
     c.edges.restartAt(read, c.graph, -1, seen, c.path_m);
     return true;

@@ -41,6 +41,7 @@ struct TagRereadContext {
   // The pose at the read comes from a scan match. On odometry alone a large disagreement is drift, which the tag
   // is there to correct: then the read is always a loop closure.
   bool laser_supported = true;
+  Pose2D lead;  // LandmarkTracker::readLead at this read
 };
 
 class MovedTagGate {

@@ -26,7 +26,7 @@ struct Rig {
     keyframes.push_back({0.0, graph.addNode({0, 0, 0}), 0.0, {}});
     keyframes.push_back({10.0, graph.addNode({3, 0, 0}), 3.0, {}});
   }
-  TagRereadContext context(double path_m) { return {tags, edges, graph, keyframes, grid, path_m}; }
+  TagRereadContext context(double path_m) { return {tags, edges, graph, keyframes, grid, path_m, true, {}}; }
   // The first read from (0, 0), remembered by both the tracker and the edge builder as the estimator does.
   void firstRead() {
     const TagRead read{1.0, "0C000621A5", false};

@@ -89,6 +89,12 @@ void MapCanvas::setTagMarkers(const std::vector<TagMarker>& markers) {
   update();
 }
 
+void MapCanvas::setBanner(const QString& text) {
+  if (text == m_banner) return;
+  m_banner = text;
+  update();
+}
+
 void MapCanvas::setTagLabel(const QString& tag_id, const QString& label) {
   const auto it = m_tag_index.constFind(tag_id);
   if (it == m_tag_index.constEnd()) return;
@@ -136,6 +142,7 @@ void MapCanvas::zoomOut() {
 }
 
 void MapCanvas::clear() {
+  m_banner.clear();
   m_tiles.clear();
   m_auto_fit = true;
   m_has_pose = false;

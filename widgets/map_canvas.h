@@ -53,6 +53,7 @@ class MapCanvas : public QWidget {
   std::optional<QRectF> contentBounds() const;
   QSize sizeHint() const override { return {800, 600}; }
   const NavigationOverlay& navigationOverlay() const { return m_navigation; }
+  QString banner() const { return m_banner; }
   // The right-click menu at a point: "Go to NAME" over a tag marker, then "Go here" (the point on the map).
   std::unique_ptr<QMenu> contextMenuAt(QPointF screen_px);
 
@@ -64,6 +65,8 @@ class MapCanvas : public QWidget {
   void setTagMarkers(const std::vector<slamr::TagMarker>& markers);
   void setNavigationOverlay(const slamr::NavigationOverlay& overlay);
   void setTagLabel(const QString& tag_id, const QString& label);
+  // One line over the top of the map ("localising…"); empty: none.
+  void setBanner(const QString& text);
   void selectTag(const QString& tag_id);
   void setFollowRobot(bool follow);
   void fitToContent();
@@ -95,6 +98,7 @@ class MapCanvas : public QWidget {
   void paintTags(QPainter& painter) const;
   void paintNavigation(QPainter& painter) const;
   void paintHiddenTagsHint(QPainter& painter) const;
+  void paintBanner(QPainter& painter) const;
   void paintScaleBar(QPainter& painter) const;
   QString tagAt(QPointF screen_px) const;
   void centerOnRobot();
@@ -115,6 +119,7 @@ class MapCanvas : public QWidget {
   mutable int m_hidden_tag_labels = 0;  // counted by paintTags()
   bool m_follow_robot = false;
   NavigationOverlay m_navigation;
+  QString m_banner;
 
   bool m_dragging = false;
   bool m_drag_moved = false;

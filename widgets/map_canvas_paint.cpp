@@ -59,6 +59,7 @@ void MapCanvas::paintEvent(QPaintEvent* /*event*/) {
   paintTags(painter);
   paintHiddenTagsHint(painter);
   paintScaleBar(painter);
+  paintBanner(painter);
 }
 
 void MapCanvas::paintMap(QPainter& painter) const {
@@ -174,6 +175,22 @@ void MapCanvas::paintTags(QPainter& painter) const {
 }
 
 // Zoomed out, names that would overlap are left out: say how many, so the operator knows to zoom in.
+// Centred at the top, bold: what the map means right now (the robot not yet placed in it).
+void MapCanvas::paintBanner(QPainter& painter) const {
+  if (m_banner.isEmpty()) return;
+  QFont font = painter.font();
+  font.setBold(true);
+  painter.setFont(font);
+  const QRectF text = QFontMetricsF(font).boundingRect(m_banner);
+  const QRectF box = text.translated(QPointF(0.5 * (width() - text.width()) - text.left(), 32.0 - text.top()))
+                         .adjusted(-10, -5, 10, 5);
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(255, 244, 204, 230));
+  painter.drawRoundedRect(box, 5, 5);
+  painter.setPen(Qt::black);
+  painter.drawText(box, Qt::AlignCenter, m_banner);
+}
+
 void MapCanvas::paintHiddenTagsHint(QPainter& painter) const {
   if (m_hidden_tag_labels == 0) return;
   const QString text = tr("%n tag name(s) hidden at this zoom: zoom in to read them", nullptr, m_hidden_tag_labels);

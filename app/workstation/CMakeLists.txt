@@ -76,6 +76,7 @@ slamr_add_qtest(preferences_test SOURCES preferences_test.cpp LIBS slamr_worksta
 slamr_add_qtest(preferences_dialog_test SOURCES preferences_dialog_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(replay_controller_test SOURCES replay_controller_test.cpp LIBS slamr_workstation_testing)
 slamr_add_qtest(workstation_app_test SOURCES workstation_app_test.cpp LIBS slamr_workstation_testing)
+slamr_add_qtest(relocalisation_flow_test SOURCES relocalisation_flow_test.cpp LIBS slamr_workstation_testing)
 
 # End to end against `slamr sim` (found beside this folder as ../slamr/slamr, like the application does).
 slamr_add_qtest(device_controller_test SOURCES device_controller_test.cpp LIBS slamr_workstation_ui)

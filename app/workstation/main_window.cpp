@@ -300,6 +300,18 @@ void MainWindow::connectDevices() {
     m_status->resetRun();
     m_reported_drops = 0;
   });
+  connect(m_app, &Workstation::relocalisationStarted, this, [this] {
+    m_status->setSessionState(tr("localising…"));
+    m_canvas->setBanner(tr("localising…"));
+    log(int(LogLevel::Info),
+        tr("Localising the robot in session %1 before mapping goes on").arg(m_session->displayName()));
+  });
+  connect(m_app, &Workstation::relocalisationFinished, this, [this](bool localised, const QString& text, double score) {
+    const QString state = localised ? tr("localised (score %1)").arg(score, 0, 'f', 2) : tr("not localised");
+    m_status->setSessionState(state);
+    m_canvas->setBanner(localised ? QString() : state);
+    log(int(localised ? LogLevel::Info : LogLevel::Warning), text);
+  });
   // A simulated room is a few metres wide in a 20 m grid: Fit frames the known cells, so once the first map
   // with any is drawn the view fits the room and keeps fitting as it grows (the first map is often empty).
   connect(

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 
 namespace slamr {
@@ -58,6 +59,19 @@ SessionPrompts dialogSessionPrompts(QWidget& parent, QSettings& settings) {
   };
   prompts.error = [window](const QString& message) {
     QMessageBox::critical(window, QCoreApplication::translate("SessionPrompts", "Session"), message);
+  };
+  prompts.notLocalised = [window](const QString& why) {
+    QMessageBox box(QMessageBox::Warning, QCoreApplication::translate("SessionPrompts", "Not localised"),
+                    QCoreApplication::translate("SessionPrompts",
+                                                "The robot could not be found in the session's map, so nothing of "
+                                                "this run is mapped yet.\n%1")
+                        .arg(why),
+                    QMessageBox::NoButton, window);
+    QPushButton* retry = box.addButton(QCoreApplication::translate("SessionPrompts", "Retry"), QMessageBox::AcceptRole);
+    box.addButton(QCoreApplication::translate("SessionPrompts", "Start new map"), QMessageBox::DestructiveRole);
+    box.setDefaultButton(retry);
+    box.exec();
+    return box.clickedButton() == retry ? RelocalisationChoice::Retry : RelocalisationChoice::StartNewMap;
   };
   return prompts;
 }

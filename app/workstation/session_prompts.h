@@ -12,6 +12,8 @@ class QWidget;
 namespace slamr {
 
 enum class UnsavedChoice { Save, Discard, Cancel };
+// A run started in an opened session's map could not be localised in it: look again, or map afresh.
+enum class RelocalisationChoice { Retry, StartNewMap };
 
 struct SessionPrompts {
   // "Recover the session from <time>?" for a recording left unclosed; false discards it.
@@ -23,6 +25,8 @@ struct SessionPrompts {
   std::function<QString(const QString& suggested_name)> savePath;
   // A refused file or a failed save, shown to the user (it is also logged).
   std::function<void(const QString& message)> error;
+  // Relocalisation refused (why: its reason). None: the run stays unmapped until the operator acts.
+  std::function<RelocalisationChoice(const QString& why)> notLocalised;
 };
 
 // Message boxes and file dialogs parented to `parent`; the last folder used is kept in `settings`.

@@ -16,7 +16,7 @@
 namespace slamr {
 
 Workstation::Workstation(QSettings& settings, SessionPrompts prompts, WorkstationOptions options, QObject* parent)
-    : QObject(parent), m_options(options.slam) {
+    : QObject(parent), m_options(options.slam), m_not_localised(prompts.notLocalised) {
   registerRuntimeMetaTypes();
   m_host = std::make_unique<SlamWorkerHost>(&createSlamEstimator, m_options, options.worker);
   m_tags = new TagTableModel(this);
@@ -89,6 +89,7 @@ void Workstation::connectControllers() {
       },
       Qt::QueuedConnection);
   m_export->connectWorker(worker());
+  connect(&worker(), &SlamWorker::relocalisationFinished, this, &Workstation::onRelocalised, Qt::QueuedConnection);
   // Evaluate ▸ Cycle-closure test re-runs what was last fed to the worker: a replayed log, an opened session.
   connect(m_replay, &ReplayController::started, m_evaluate,
           [this](const QString& path) { m_evaluate->setSource(ClosureSource::carmenLog(path.toStdString())); });
@@ -126,7 +127,21 @@ void Workstation::onDeviceSessionStarting(const QString& description) {
   const bool continues = m_session->continueMapping();
   // Reset before the first live measurement is queued, or the reset would throw it away.
   if (!continues) worker().resetAndWait(m_options);
+  // Where the robot stands in the session's map is found before anything maps: never a second copy.
+  if (continues) worker().beginRelocalisationAndWait();
   emit liveSessionStarting(description, continues);
+  if (continues) emit relocalisationStarted();
+}
+
+void Workstation::onRelocalised(bool localised, const QString& text, double score) {
+  emit relocalisationFinished(localised, text, score);
+  if (localised || !m_not_localised) return;
+  if (m_not_localised(text) == RelocalisationChoice::Retry) {
+    QMetaObject::invokeMethod(&worker(), &SlamWorker::beginRelocalisation, Qt::QueuedConnection);
+    emit relocalisationStarted();
+    return;
+  }
+  m_session->newSession();  // stops the devices; the operator starts the robot again on an empty map
 }
 
 void Workstation::startSimulation(const SimulationRequest& request) {

@@ -73,13 +73,19 @@ class Workstation : public QObject {
   // The devices start a live session: the replay has ended and, unless `continues` (the open session's map
   // goes on), the worker is reset. Emitted before the first live measurement is queued.
   void liveSessionStarting(const QString& description, bool continues);
+  // A continuing live session first finds the robot in the session's map (SlamWorker::beginRelocalisation);
+  // nothing of the run is mapped until it is localised. Refused, the prompt offers Retry or Start new map.
+  void relocalisationStarted();
+  void relocalisationFinished(bool localised, const QString& text, double score);
 
  private:
   void connectControllers();
   void connectNavigation();
   void onDeviceSessionStarting(const QString& description);
+  void onRelocalised(bool localised, const QString& text, double score);
 
   SlamOptions m_options;
+  std::function<RelocalisationChoice(const QString&)> m_not_localised;  // the session prompts' question
   std::unique_ptr<SlamWorkerHost> m_host;
   // Children of this object, deleted in ~Workstation in the order that keeps the worker fed by none of them.
   TagTableModel* m_tags = nullptr;

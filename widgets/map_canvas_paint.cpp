@@ -174,7 +174,6 @@ void MapCanvas::paintTags(QPainter& painter) const {
   }
 }
 
-// Zoomed out, names that would overlap are left out: say how many, so the operator knows to zoom in.
 // Centred at the top, bold: what the map means right now (the robot not yet placed in it).
 void MapCanvas::paintBanner(QPainter& painter) const {
   if (m_banner.isEmpty()) return;
@@ -191,6 +190,7 @@ void MapCanvas::paintBanner(QPainter& painter) const {
   painter.drawText(box, Qt::AlignCenter, m_banner);
 }
 
+// Zoomed out, names that would overlap are left out: say how many, so the operator knows to zoom in.
 void MapCanvas::paintHiddenTagsHint(QPainter& painter) const {
   if (m_hidden_tag_labels == 0) return;
   const QString text = tr("%n tag name(s) hidden at this zoom: zoom in to read them", nullptr, m_hidden_tag_labels);

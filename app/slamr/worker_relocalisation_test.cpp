@@ -63,6 +63,23 @@ class WorkerRelocalisationTest : public QObject {
     host.stop();
   }
 
+  // An opened session's rebuild may still be queued when the robot starts: the search waits for all of it.
+  void whatWasQueuedBeforeIsMappedBeforeTheSearch() {
+    SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
+    host.start();
+    for (const Measurement& m : recordIn("semi_rectangular", std::nullopt, nullptr).measurements) {
+      host.worker()->submit(m);  // the queue holds the whole lap: never more than its bound
+    }
+    QMetaObject::invokeMethod(host.worker(), &SlamWorker::finishWhenIdle, Qt::QueuedConnection);
+    QSignalSpy decided(host.worker(), &SlamWorker::relocalisationFinished);
+    host.worker()->beginRelocalisationAndWait();
+    feed(*host.worker(), recordIn("semi_rectangular", Pose2D{2.9, 1.6, 2.0}, kTurn).measurements);
+    QCoreApplication::processEvents();
+    QCOMPARE(decided.count(), 1);
+    QVERIFY2(decided[0][0].toBool(), qPrintable(decided[0][1].toString()));
+    host.stop();
+  }
+
   void aRunInAnotherRoomIsRefusedAndNotMapped() {
     SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
     host.start();

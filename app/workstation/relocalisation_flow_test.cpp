@@ -23,14 +23,16 @@ std::vector<Measurement> simulated(const char* world_name, const std::optional<P
   auto script =
       turn ? sim::parseDriveScript("slamr-drive 1\nvel 0 0.5 14\n", "turn") : sim::loadDriveByName(world_name);
   sim::SimRunnerOptions options;
-  options.seed = 4;
+  options.seed = 3;
   return sim::recordDrive(*world, *script, options, 600.0).measurements;
 }
 
 bool writeLapSession(const QString& path) {
   auto writer = SessionWriter::create(path.toStdString());
   if (!writer) return false;
-  for (const Measurement& m : simulated("semi_rectangular", std::nullopt, false)) (*writer)->append(m);
+  for (const Measurement& m : simulated("semi_rectangular", std::nullopt, false)) {
+    if (!(*writer)->append(m)) return false;
+  }
   (*writer)->setOptions(SlamOptions{});
   return (*writer)->close().has_value();
 }

@@ -102,6 +102,12 @@ void SlamWorker::beginRelocalisationAndWait() {
 
 void SlamWorker::beginRelocalisation() {
   if (!m_runner) return;
+  // What was queued before belongs to the map searched (an opened session's rebuild may still be queued when the
+  // robot starts): map it all and end that input first. Otherwise the search sees part of the map, the rest goes
+  // into the relocaliser, and the rebuild's pending finishWhenIdle() would end the relocalisation early.
+  while (auto item = m_queue.pop()) process(*item);
+  m_finish_when_idle = false;
+  if (!m_not_localised) m_runner->finish();
   const SlamEstimator& saved = m_runner->estimator();
   m_relocaliser = std::make_unique<Relocaliser>(saved.mapSnapshot(), saved.landmarks(), saved.options());
   m_held.clear();

@@ -73,6 +73,25 @@ Result<void> readTagMoves(const SqliteDb& db, SessionData& out) {
   }
 }
 
+// Version 3's continued runs; a file migrated from v2 has the table, empty.
+Result<void> readRelocalisations(const SqliteDb& db, SessionData& out) {
+  auto stmt = Statement::prepare(
+      db, "SELECT first_measurement, start_time_s, x_m, y_m, heading_rad, score FROM relocalisations ORDER BY seq");
+  if (!stmt) return std::unexpected(stmt.error());
+  for (;;) {
+    auto row = stmt->step();
+    if (!row) return std::unexpected(row.error());
+    if (!*row) return {};
+    const std::int64_t first = stmt->columnInt(0);
+    if (first < 0)
+      return makeError(db.path() + ": relocalisations: first_measurement " + std::to_string(first) + " < 0");
+    out.relocalisations.push_back(
+        RelocalisationRecord{static_cast<std::uint64_t>(first), stmt->columnDouble(1),
+                             Pose2D{stmt->columnDouble(2), stmt->columnDouble(3), stmt->columnDouble(4)},
+                             stmt->columnDouble(5)});
+  }
+}
+
 Result<void> readTrajectory(const SqliteDb& db, SessionData& out) {
   auto stmt = Statement::prepare(db, "SELECT time_s, x_m, y_m, heading_rad FROM trajectory ORDER BY seq");
   if (!stmt) return std::unexpected(stmt.error());
@@ -140,8 +159,9 @@ Result<SessionData> SessionReader::open(const std::string& path, const LogSink& 
   auto clean = readMeta(*db, "clean_shutdown");
   if (!clean) return std::unexpected(clean.error());
   out.clean_shutdown = *clean == "1";
-  for (auto ok : {readMeasurements(*db, out, log), readTags(*db, out), readTagMoves(*db, out), readTrajectory(*db, out),
-                  readMap(*db, out), readParams(*db, out, log)}) {
+  for (auto ok :
+       {readMeasurements(*db, out, log), readTags(*db, out), readTagMoves(*db, out), readRelocalisations(*db, out),
+        readTrajectory(*db, out), readMap(*db, out), readParams(*db, out, log)}) {
     if (!ok) return std::unexpected(ok.error());
   }
   (void)db->exec("COMMIT");

@@ -7,6 +7,7 @@
 
 #include "core/common/log_sink.h"
 #include "core/common/result.h"
+#include "core/io/session/relocalisation_record.h"
 #include "core/io/session/slam_options_text.h"
 #include "core/io/tag_csv.h"
 #include "core/io/trajectory_io.h"
@@ -22,6 +23,7 @@ struct SessionData {
   std::vector<Measurement> measurements;  // in recording order
   std::vector<TagRecord> tags;           // ordered by tag ID
   std::vector<TimedPose> trajectory;
+  std::vector<RelocalisationRecord> relocalisations;  // (v3) continued runs, in decision order; none before v3
   std::optional<GridSnapshot> map;
   SlamOptions options;                   // from params "slam.*"; defaults for keys not there
   KeyValues params;                      // every other parameter, ordered by key

@@ -31,6 +31,9 @@ TEST(SessionRoundTrip, EveryPartComesBack) {
     ASSERT_TRUE((*writer)->setMap(grid));
     ASSERT_TRUE((*writer)->setOptions(options));
     ASSERT_TRUE((*writer)->setParam("source", "carmen:fr079.log"));
+    // Two continued runs (format version 3): a refused first look is not recorded, only decisions that mapped.
+    ASSERT_TRUE((*writer)->addRelocalisation({20, 7.5, Pose2D{2.9, 1.6, 2.0}, 0.8125}));
+    ASSERT_TRUE((*writer)->addRelocalisation({40, 0.1 / 3.0, Pose2D{-1.0, 0.5, -3.0}, 0.5}));
     auto closed = (*writer)->close();
     ASSERT_TRUE(closed) << closed.error().message;
   }
@@ -54,6 +57,14 @@ TEST(SessionRoundTrip, EveryPartComesBack) {
   EXPECT_EQ(data->map->cells, grid.cells);
   EXPECT_EQ(data->options.front_end.map.hit_quality, 42);
   EXPECT_EQ(data->options.front_end.map.resolution_m, 0.1 / 3.0);
+  ASSERT_EQ(data->relocalisations.size(), 2u);
+  EXPECT_EQ(data->relocalisations[0].first_measurement, 20u);
+  EXPECT_EQ(data->relocalisations[0].start_time_s, 7.5);
+  EXPECT_EQ(data->relocalisations[0].start_map.heading_rad, 2.0);
+  EXPECT_EQ(data->relocalisations[0].score, 0.8125);
+  EXPECT_EQ(data->relocalisations[1].first_measurement, 40u);
+  EXPECT_EQ(data->relocalisations[1].start_time_s, 0.1 / 3.0);
+  EXPECT_EQ(data->relocalisations[1].start_map.x_m, -1.0);
   ASSERT_EQ(data->params.size(), 1u);
   EXPECT_EQ(data->params[0].second, "carmen:fr079.log");
   auto recovery = needsRecovery(path);

@@ -28,19 +28,27 @@ CREATE TABLE tag_moves (tag_id TEXT NOT NULL, seq INTEGER NOT NULL, time_s REAL 
                         PRIMARY KEY (tag_id, seq));
 )sql";
 
+// Version 3: where each continued run was relocalised in the map (relocalisation_record.h), in decision order.
+constexpr const char* kRelocalisationsV3 = R"sql(
+CREATE TABLE relocalisations (seq INTEGER PRIMARY KEY, first_measurement INTEGER NOT NULL, start_time_s REAL NOT NULL,
+                              x_m REAL NOT NULL, y_m REAL NOT NULL, heading_rad REAL NOT NULL, score REAL NOT NULL);
+)sql";
+
 // migrations[v - 1] turns a version-v file into version v + 1. 1 → 2: a v1 file has no moved tags, so the new
-// table starts empty.
+// table starts empty. 2 → 3: a v2 file never continued a run in its map, so it has no relocalisations.
 using Migration = std::function<Result<void>(SqliteDb&)>;
 const std::array<Migration, kSessionFormatVersion - 1>& migrations() {
-  static const std::array<Migration, kSessionFormatVersion - 1> steps{
-      [](SqliteDb& db) { return db.exec(kTagMovesV2); }};
+  static const std::array<Migration, kSessionFormatVersion - 1> steps{[](SqliteDb& db) { return db.exec(kTagMovesV2); },
+                                                                      [](SqliteDb& db) {
+                                                                        return db.exec(kRelocalisationsV3);
+                                                                      }};
   return steps;
 }
 
 }  // namespace
 
 Result<void> createSessionSchema(SqliteDb& db) {
-  if (auto ok = db.exec(std::string("BEGIN;") + kSchemaV1 + kTagMovesV2); !ok) {
+  if (auto ok = db.exec(std::string("BEGIN;") + kSchemaV1 + kTagMovesV2 + kRelocalisationsV3); !ok) {
     (void)db.exec("ROLLBACK");
     return ok;
   }

@@ -8,7 +8,8 @@
 
 namespace slamr {
 
-inline constexpr int kSessionFormatVersion = 2;  // 2 added tag_moves (docs/session_format.md)
+// 2 added tag_moves, 3 relocalisations (docs/session_format.md)
+inline constexpr int kSessionFormatVersion = 3;
 inline constexpr const char* kSessionApplication = "slamr-workstation";
 
 // On a fresh, empty database: every table plus meta (clean_shutdown = 1 until a writer opens it).

@@ -83,7 +83,7 @@ TEST(SessionVersion, Version1IsMigratedToTagMoves) {
   {
     auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
     ASSERT_TRUE(db);
-    ASSERT_TRUE(db->exec("DROP TABLE tag_moves"));
+    ASSERT_TRUE(db->exec("DROP TABLE tag_moves; DROP TABLE relocalisations"));
     ASSERT_TRUE(writeMeta(*db, "format_version", "1"));
   }
   EXPECT_FALSE(SessionReader::open(path));  // a reader never migrates
@@ -95,10 +95,43 @@ TEST(SessionVersion, Version1IsMigratedToTagMoves) {
   }
   auto data = SessionReader::open(path);
   ASSERT_TRUE(data) << data.error().message;
-  EXPECT_EQ(data->format_version, 2);
+  EXPECT_EQ(data->format_version, kSessionFormatVersion);
+  EXPECT_TRUE(data->relocalisations.empty());
   ASSERT_EQ(data->tags.size(), 1u);
   ASSERT_EQ(data->tags[0].moves.size(), 1u);
   EXPECT_DOUBLE_EQ(data->tags[0].moves[0].distance_m(), 1.0);
+}
+
+// A version 2 file (no relocalisations table) never continued a run in its map: migrated, it has none, and a
+// relocalisation written afterwards comes back.
+TEST(SessionVersion, Version2IsMigratedToRelocalisations) {
+  testing::TempDir dir;
+  const std::string path = closedSession(dir);
+  {
+    auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
+    ASSERT_TRUE(db);
+    ASSERT_TRUE(db->exec("DROP TABLE relocalisations"));
+    ASSERT_TRUE(writeMeta(*db, "format_version", "2"));
+  }
+  const auto refused = SessionReader::open(path);  // a reader never migrates
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("format version 2 needs migration"), std::string::npos);
+  {
+    auto writer = SessionWriter::openExisting(path);
+    ASSERT_TRUE(writer) << writer.error().message;
+    auto migrated = SessionReader::open(path);
+    ASSERT_TRUE(migrated) << migrated.error().message;
+    EXPECT_TRUE(migrated->relocalisations.empty());
+    EXPECT_EQ(migrated->measurements.size(), 1u);
+    ASSERT_TRUE((*writer)->addRelocalisation({1, 0.25, Pose2D{1.5, -2.0, 0.5}, 0.8}));
+    ASSERT_TRUE((*writer)->close());
+  }
+  auto data = SessionReader::open(path);
+  ASSERT_TRUE(data) << data.error().message;
+  EXPECT_EQ(data->format_version, 3);
+  ASSERT_EQ(data->relocalisations.size(), 1u);
+  EXPECT_EQ(data->relocalisations[0].first_measurement, 1u);
+  EXPECT_DOUBLE_EQ(data->relocalisations[0].start_map.y_m, -2.0);
 }
 
 TEST(SessionVersion, GarbageFileIsNotASession) {

@@ -138,6 +138,25 @@ Result<void> SessionWriter::writeTagMoves(const std::vector<TagRecord>& tags) {
   return {};
 }
 
+Result<void> SessionWriter::addRelocalisation(const RelocalisationRecord& record) {
+  std::lock_guard lock(m_mutex);
+  if (auto ok = guard(); !ok) return ok;
+  if (auto ok = beginIfNeeded(); !ok) return ok;
+  auto ok = execStatement(
+      "INSERT INTO relocalisations (first_measurement, start_time_s, x_m, y_m, heading_rad, score) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
+      [&record](Statement& s) {
+        s.bind(1, static_cast<std::int64_t>(record.first_measurement));
+        s.bind(2, record.start_time_s);
+        s.bind(3, record.start_map.x_m);
+        s.bind(4, record.start_map.y_m);
+        s.bind(5, record.start_map.heading_rad);
+        s.bind(6, record.score);
+      });
+  if (!ok) return ok;
+  return commitIfDue();
+}
+
 Result<void> SessionWriter::setTags(const std::vector<TagRecord>& tags) {
   std::lock_guard lock(m_mutex);
   if (auto ok = guard(); !ok) return ok;

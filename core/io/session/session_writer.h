@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/common/result.h"
+#include "core/io/session/relocalisation_record.h"
 #include "core/io/session/sqlite_db.h"
 #include "core/io/tag_csv.h"
 #include "core/io/trajectory_io.h"
@@ -44,6 +45,7 @@ class SessionWriter {
   Result<void> setMap(const GridSnapshot& map);
   Result<void> setOptions(const SlamOptions& options);            // params keys "slam.<member>"
   Result<void> setParam(const std::string& key, const std::string& value);  // any other parameter
+  Result<void> addRelocalisation(const RelocalisationRecord& record);       // a row more, after the others
 
   Result<void> flush();  // commits the open batch now
   // A consistent copy at `dest_path` (temp file + atomic rename); this writer keeps recording to its own file.

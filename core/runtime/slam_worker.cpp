@@ -5,6 +5,8 @@
 #include <QThread>
 #include <QTimer>
 
+#include <algorithm>
+
 namespace slamr {
 
 SlamWorker::SlamWorker(EstimatorFactory factory, const SlamOptions& options,
@@ -126,11 +128,15 @@ void SlamWorker::settleRelocalisation() {
   m_relocaliser.reset();
   const bool localised = result.state == RelocaliserState::kLocalised && m_runner->continueAt(result.start_map);
   m_not_localised = !localised;
+  const auto first_scan =
+      std::ranges::find_if(m_held, [](const Measurement& m) { return std::holds_alternative<LaserScan>(m); });
+  const double start_time_s = first_scan == m_held.end() ? 0.0 : measurementTime_s(*first_scan);
   if (localised) {
     for (const Measurement& m : m_held) m_runner->push(m);
   }
   m_held.clear();
-  emit relocalisationFinished(localised, QString::fromStdString(result.describe()), result.last.score);
+  emit relocalisationFinished(localised, QString::fromStdString(result.describe()), result.last.score, result.start_map,
+                              start_time_s);
 }
 
 void SlamWorker::flush() {

@@ -85,7 +85,9 @@ class SlamWorker : public QObject {
   // Bad input the estimator refused or repaired (NaN, odometry jumps, ...), already rate-limited by it.
   void warning(const QString& message);
   // beginRelocalisation() decided: text is Relocalisation::describe() ("localised (score 0.81, …)" or why not).
-  void relocalisationFinished(bool localised, const QString& text, double score);
+  // Localised: the run's first scan (data time start_time_s) was taken at start_map, in the map's frame.
+  void relocalisationFinished(bool localised, const QString& text, double score, slamr::Pose2D start_map,
+                              double start_time_s);
 
  private:
   void drain();

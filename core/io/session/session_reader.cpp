@@ -15,10 +15,7 @@ Result<SqliteDb> openChecked(const std::string& path, int* version) {
   if (!db) return db;
   auto v = checkSession(*db);
   if (!v) return std::unexpected(v.error());
-  if (*v != kSessionFormatVersion) {
-    return makeError(path + ": format version " + std::to_string(*v) + " needs migration; open it for writing first");
-  }
-  *version = *v;
+  *version = *v;  // older versions are read as they are (the tables they lack are read as empty), never migrated
   return db;
 }
 
@@ -57,6 +54,7 @@ Result<void> readTags(const SqliteDb& db, SessionData& out) {
 
 // Version 2's relocations, onto the tags read above (a move of a tag the table lacks is dropped).
 Result<void> readTagMoves(const SqliteDb& db, SessionData& out) {
+  if (out.format_version < 2) return {};  // a v1 file knows of no moved tag
   auto stmt = Statement::prepare(
       db, "SELECT tag_id, time_s, from_x_m, from_y_m, to_x_m, to_y_m FROM tag_moves ORDER BY tag_id, seq");
   if (!stmt) return std::unexpected(stmt.error());
@@ -75,6 +73,7 @@ Result<void> readTagMoves(const SqliteDb& db, SessionData& out) {
 
 // Version 3's continued runs; a file migrated from v2 has the table, empty.
 Result<void> readRelocalisations(const SqliteDb& db, SessionData& out) {
+  if (out.format_version < 3) return {};  // a v2 file never continued a run in its map
   auto stmt = Statement::prepare(
       db, "SELECT first_measurement, start_time_s, x_m, y_m, heading_rad, score FROM relocalisations ORDER BY seq");
   if (!stmt) return std::unexpected(stmt.error());

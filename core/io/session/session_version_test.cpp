@@ -86,7 +86,12 @@ TEST(SessionVersion, Version1IsMigratedToTagMoves) {
     ASSERT_TRUE(db->exec("DROP TABLE tag_moves; DROP TABLE relocalisations"));
     ASSERT_TRUE(writeMeta(*db, "format_version", "1"));
   }
-  EXPECT_FALSE(SessionReader::open(path));  // a reader never migrates
+  {
+    auto as_it_is = SessionReader::open(path);  // a reader reads a v1 file as it is, never migrating it
+    ASSERT_TRUE(as_it_is) << as_it_is.error().message;
+    EXPECT_EQ(as_it_is->format_version, 1);
+    EXPECT_EQ(as_it_is->measurements.size(), 1u);
+  }
   {
     auto writer = SessionWriter::openExisting(path);
     ASSERT_TRUE(writer) << writer.error().message;
@@ -113,9 +118,15 @@ TEST(SessionVersion, Version2IsMigratedToRelocalisations) {
     ASSERT_TRUE(db->exec("DROP TABLE relocalisations"));
     ASSERT_TRUE(writeMeta(*db, "format_version", "2"));
   }
-  const auto refused = SessionReader::open(path);  // a reader never migrates
-  ASSERT_FALSE(refused);
-  EXPECT_NE(refused.error().message.find("format version 2 needs migration"), std::string::npos);
+  {
+    auto as_it_is = SessionReader::open(path);  // read as it is: no relocalisations, the file still v2
+    ASSERT_TRUE(as_it_is) << as_it_is.error().message;
+    EXPECT_EQ(as_it_is->format_version, 2);
+    EXPECT_TRUE(as_it_is->relocalisations.empty());
+    auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
+    ASSERT_TRUE(db);
+    EXPECT_EQ(*readMeta(*db, "format_version"), "2");
+  }
   {
     auto writer = SessionWriter::openExisting(path);
     ASSERT_TRUE(writer) << writer.error().message;

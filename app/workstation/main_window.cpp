@@ -18,6 +18,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "app/workstation/app_icon.h"
@@ -286,6 +287,41 @@ void MainWindow::connectWorker() {
   });
 }
 
+// A continued run is first placed in the session's map (Workstation::relocalisationStarted): the status bar and a
+// banner over the map say so until it is, and what was decided.
+void MainWindow::connectRelocalisation() {
+  connect(m_app, &Workstation::relocalisationStarted, this, [this] {
+    showRelocalisationState(tr("localising…"),
+                            tr("localising… (the robot is being placed in %1's map)").arg(m_session->displayName()));
+    log(int(LogLevel::Info),
+        tr("Localising the robot in session %1 before mapping goes on").arg(m_session->displayName()));
+  });
+  connect(m_app, &Workstation::relocalisationFinished, this, [this](bool localised, const QString& text, double score) {
+    log(int(localised ? LogLevel::Info : LogLevel::Warning), text);
+    if (!localised)
+      return showRelocalisationState(tr("not localised"), tr("not localised: nothing of this run is mapped"));
+    const QString state = tr("localised (score %1)").arg(score, 0, 'f', 2);
+    m_relocalisation_state.clear();
+    m_status->setSessionState(state);
+    m_canvas->setBanner(state);
+    // Said for a moment over the map, then the map is the live one again.
+    QTimer::singleShot(5000, m_canvas, [canvas = m_canvas, state] {
+      if (canvas->banner() == state) canvas->setBanner(QString());
+    });
+  });
+  connect(m_app, &Workstation::relocalisationAbandoned, this, [this] {
+    showRelocalisationState(tr("not localised"),
+                            tr("not localised: nothing is mapped (start the robot again, or File ▸ New session)"));
+  });
+  connect(m_session, &SessionController::cleared, this, [this] { showRelocalisationState(QString(), QString()); });
+}
+
+void MainWindow::showRelocalisationState(const QString& state, const QString& banner) {
+  m_relocalisation_state = state;
+  if (!state.isEmpty()) m_status->setSessionState(state);
+  m_canvas->setBanner(banner);
+}
+
 void MainWindow::connectDevices() {
   // The replay has ended and the worker is reset (or goes on with the open session) by now.
   connect(m_app, &Workstation::liveSessionStarting, this, [this](const QString& description, bool continues) {
@@ -300,18 +336,7 @@ void MainWindow::connectDevices() {
     m_status->resetRun();
     m_reported_drops = 0;
   });
-  connect(m_app, &Workstation::relocalisationStarted, this, [this] {
-    m_status->setSessionState(tr("localising…"));
-    m_canvas->setBanner(tr("localising…"));
-    log(int(LogLevel::Info),
-        tr("Localising the robot in session %1 before mapping goes on").arg(m_session->displayName()));
-  });
-  connect(m_app, &Workstation::relocalisationFinished, this, [this](bool localised, const QString& text, double score) {
-    const QString state = localised ? tr("localised (score %1)").arg(score, 0, 'f', 2) : tr("not localised");
-    m_status->setSessionState(state);
-    m_canvas->setBanner(localised ? QString() : state);
-    log(int(localised ? LogLevel::Info : LogLevel::Warning), text);
-  });
+  connectRelocalisation();
   // A simulated room is a few metres wide in a 20 m grid: Fit frames the known cells, so once the first map
   // with any is drawn the view fits the room and keeps fitting as it grows (the first map is often empty).
   connect(
@@ -324,7 +349,9 @@ void MainWindow::connectDevices() {
       Qt::QueuedConnection);
   connect(m_devices, &DeviceController::simulationStarted, this, [this](const QString& world) {
     m_zoom_on_next_map = true;
-    m_status->setSessionState(tr("simulating %1").arg(world));
+    const QString simulating = tr("simulating %1").arg(world);
+    m_status->setSessionState(
+        m_relocalisation_state.isEmpty() ? simulating : simulating + QStringLiteral(" — ") + m_relocalisation_state);
     log(int(LogLevel::Info), tr("Simulator running: world %1").arg(world));
   });
 }

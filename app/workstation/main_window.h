@@ -73,6 +73,8 @@ class MainWindow : public QMainWindow {
   std::vector<DeviceChoice> deviceChoices() const;
   void connectWorker();
   void connectDevices();
+  void connectRelocalisation();
+  void showRelocalisationState(const QString& state, const QString& banner);
   void connectSession();
   void restoreLayout();
   void log(int level, const QString& message);
@@ -101,6 +103,9 @@ class MainWindow : public QMainWindow {
   double m_replay_speed = 0.0;
   quint64 m_reported_drops = 0;
   bool m_zoom_on_next_map = false;  // the first map of a simulation: zoom in on the room
+  // "localising…" / "not localised" while a continued run is not placed in the session's map: kept in the status
+  // bar when another state (the simulator starting) is shown, so the operator never reads the map as live.
+  QString m_relocalisation_state;
 };
 
 }  // namespace slamr

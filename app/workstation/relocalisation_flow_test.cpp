@@ -10,6 +10,7 @@
 
 #include "app/workstation/device_controller.h"
 #include "app/workstation/testing/session_test_support.h"
+#include "core/io/session/session_reader.h"
 #include "core/io/session/session_writer.h"
 #include "core/sim/sim_recording.h"
 #include "core/sim/world_catalog.h"
@@ -27,14 +28,31 @@ std::vector<Measurement> simulated(const char* world_name, const std::optional<P
   return sim::recordDrive(*world, *script, options, 600.0).measurements;
 }
 
-bool writeLapSession(const QString& path) {
+// The robot's start in the saved session's frame (the lap's estimator starts at the world's start pose).
+Pose2D inLapFrame(const Pose2D& world_pose) {
+  return sim::loadWorldByName("semi_rectangular")->start.inverse() * world_pose;
+}
+
+double distance_m(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+
+// Save As, then read the copy back (what a later File ▸ Open sees).
+std::optional<SessionData> savedCopy(testing::SessionRig& rig, const QString& path) {
+  QSignalSpy saved(rig.sessions, &SessionController::saveFinished);
+  if (!rig.sessions->saveAs(path) || !saved.wait(30000) || !saved[0][1].toBool()) return std::nullopt;
+  auto data = SessionReader::open(path.toStdString());
+  if (!data) return std::nullopt;
+  return std::move(*data);
+}
+
+std::size_t writeLapSession(const QString& path) {
   auto writer = SessionWriter::create(path.toStdString());
-  if (!writer) return false;
-  for (const Measurement& m : simulated("semi_rectangular", std::nullopt, false)) {
-    if (!(*writer)->append(m)) return false;
+  if (!writer) return 0;
+  const std::vector<Measurement> lap = simulated("semi_rectangular", std::nullopt, false);
+  for (const Measurement& m : lap) {
+    if (!(*writer)->append(m)) return 0;
   }
   (*writer)->setOptions(SlamOptions{});
-  return (*writer)->close().has_value();
+  return (*writer)->close() ? lap.size() : 0;
 }
 
 // The operator's answers, scripted; every question is recorded.
@@ -82,20 +100,37 @@ class RelocalisationFlowTest : public QObject {
   void aRobotStartedElsewhereIsLocalisedBeforeMappingGoesOn() {
     QTemporaryDir dir;
     const QString path = dir.filePath("lap.slamr");
-    QVERIFY(writeLapSession(path));
+    const std::size_t lap = writeLapSession(path);
+    QVERIFY(lap > 0);
     Operator op;
     testing::SessionRig rig(dir.filePath("live"), op.prompts());
     QVERIFY(rig.sessions->start());
     QSignalSpy started(rig.app.get(), &Workstation::relocalisationStarted);
     QSignalSpy finished(rig.app.get(), &Workstation::relocalisationFinished);
+    QSignalSpy poses(rig.host->worker(), &SlamWorker::poseUpdated);
     QVERIFY(openThenStartTheRobot(rig, path));
     QCOMPARE(started.count(), 1);
-    feedAll(rig, simulated("semi_rectangular", Pose2D{2.9, 1.6, 2.0}, true));
+    const qsizetype rebuilt_poses = poses.count();  // the lap's, all mapped before the search began
+    const Pose2D start{2.9, 1.6, 2.0};
+    feedAll(rig, simulated("semi_rectangular", start, true));
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 120000);
     QVERIFY2(finished[0][0].toBool(), qPrintable(finished[0][1].toString()));
     QVERIFY(finished[0][1].toString().startsWith("localised (score"));
     QVERIFY(op.asked.isEmpty());
-    QVERIFY(rig.sessions->hasMeasurements());  // the same session goes on
+    // Not a second copy: the run is mapped on in the lap's frame, where the robot really stood, not from the origin.
+    QVERIFY(poses.count() > rebuilt_poses + 50);
+    const Pose2D last = poses.last()[1].value<Pose2D>();
+    QVERIFY2(distance_m(last, inLapFrame(start)) < 0.15, qPrintable(QString("%1 %2").arg(last.x_m).arg(last.y_m)));
+    // The session records where the run joined the map (format v3), after the lap's rows.
+    const auto saved = savedCopy(rig, dir.filePath("continued.slamr"));
+    QVERIFY(saved);
+    QCOMPARE(saved->relocalisations.size(), std::size_t{1});
+    const RelocalisationRecord& record = saved->relocalisations[0];
+    QCOMPARE(record.first_measurement, std::uint64_t{lap});
+    QVERIFY(saved->measurements.size() > lap);
+    QVERIFY2(distance_m(record.start_map, inLapFrame(start)) < 0.15,
+             qPrintable(QString("%1 %2").arg(record.start_map.x_m).arg(record.start_map.y_m)));
+    QCOMPARE(record.score, finished[0][2].toDouble());
   }
 
   void aRobotInAnotherRoomIsRefusedThenRetriedThenANewMapIsStarted() {
@@ -109,7 +144,9 @@ class RelocalisationFlowTest : public QObject {
     QSignalSpy started(rig.app.get(), &Workstation::relocalisationStarted);
     QSignalSpy finished(rig.app.get(), &Workstation::relocalisationFinished);
     QSignalSpy cleared(rig.sessions, &SessionController::cleared);
+    QSignalSpy poses(rig.host->worker(), &SlamWorker::poseUpdated);
     QVERIFY(openThenStartTheRobot(rig, path));
+    const qsizetype rebuilt_poses = poses.count();
     const std::vector<Measurement> elsewhere = simulated("square_8_objects", std::nullopt, true);
     feedAll(rig, elsewhere);
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 120000);
@@ -120,6 +157,7 @@ class RelocalisationFlowTest : public QObject {
     feedAll(rig, elsewhere);       // the same again, later: still not this map
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 120000);
     QCOMPARE(op.asked.size(), 2);
+    QCOMPARE(poses.count(), rebuilt_poses);  // nothing of the other room was mapped into this one, silently or not
     QTRY_COMPARE_WITH_TIMEOUT(cleared.count(), 1, 30000);  // Start new map: a new, empty session
     QVERIFY(!rig.sessions->hasMeasurements());
   }

@@ -437,6 +437,18 @@ bool SessionController::continueMapping() {
 
 bool SessionController::hasMeasurements() const { return m_stored_measurements > 0 || m_recorder->recorded() > 0; }
 
+std::uint64_t SessionController::measurementCount() const { return m_stored_measurements + m_recorder->recorded(); }
+
+void SessionController::recordRelocalisation(const RelocalisationRecord& record) {
+  if (!m_live) return;
+  m_recorder->post([writer = m_live->writer, record, log = m_log] {
+    if (auto written = writer->addRelocalisation(record); !written) {
+      logTo(log, LogLevel::Error, "session: " + written.error().message);
+    }
+  });
+  setModified(true);
+}
+
 void SessionController::yieldWorker() {
   cancelRebuild();
   m_holding_view = false;

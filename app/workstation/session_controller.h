@@ -15,6 +15,7 @@
 
 #include "app/workstation/session_prompts.h"
 #include "core/common/log_sink.h"
+#include "core/io/session/relocalisation_record.h"
 #include "core/io/session/session_writer.h"
 #include "core/runtime/runtime_types.h"
 #include "core/types/slam_options.h"
@@ -84,6 +85,13 @@ class SessionController : public QObject {
   // (mapping continues); stops a rebuild still running and releases the stored view.
   bool continueMapping();
   bool hasMeasurements() const;  // stored in the opened file or recorded since
+  // Measurements the session holds: the opened file's and those recorded since (the next one's row index).
+  std::uint64_t measurementCount() const;
+  // The session came from a file with measurements (opened or recovered): a robot started now may stand anywhere
+  // in its map, so it is relocalised there, the simulated one too.
+  bool continuesStoredRun() const { return m_stored_measurements > 0; }
+  // A continued run was localised in the map: written to the live file in order with the measurements.
+  void recordRelocalisation(const RelocalisationRecord& record);
   // Another feed (a CARMEN replay) takes over the worker: stop the rebuild and release the stored view.
   void yieldWorker();
   void cancelRebuild();

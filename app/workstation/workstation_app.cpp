@@ -89,6 +89,7 @@ void Workstation::connectControllers() {
       },
       Qt::QueuedConnection);
   m_export->connectWorker(worker());
+  // The worker's decision comes back queued: the prompt and the session are the GUI thread's.
   connect(&worker(), &SlamWorker::relocalisationFinished, this, &Workstation::onRelocalised, Qt::QueuedConnection);
   // Evaluate ▸ Cycle-closure test re-runs what was last fed to the worker: a replayed log, an opened session.
   connect(m_replay, &ReplayController::started, m_evaluate,
@@ -128,25 +129,39 @@ void Workstation::onDeviceSessionStarting(const QString& description) {
   // Reset before the first live measurement is queued, or the reset would throw it away.
   if (!continues) worker().resetAndWait(m_options);
   // Where the robot stands in the session's map is found before anything maps: never a second copy.
-  if (continues) worker().beginRelocalisationAndWait();
+  if (continues) {
+    m_run_first_measurement = m_session->measurementCount();
+    worker().beginRelocalisationAndWait();
+  }
   emit liveSessionStarting(description, continues);
   if (continues) emit relocalisationStarted();
 }
 
-void Workstation::onRelocalised(bool localised, const QString& text, double score) {
+// Retry: the worker looks again from the measurements that come next (it never blocks the GUI thread for it).
+void Workstation::beginRelocalisation() {
+  m_run_first_measurement = m_session->measurementCount();
+  QMetaObject::invokeMethod(&worker(), &SlamWorker::beginRelocalisation, Qt::QueuedConnection);
+  emit relocalisationStarted();
+}
+
+void Workstation::onRelocalised(bool localised, const QString& text, double score, const Pose2D& start_map,
+                                double start_time_s) {
   emit relocalisationFinished(localised, text, score);
-  if (localised || !m_not_localised) return;
-  if (m_not_localised(text) == RelocalisationChoice::Retry) {
-    QMetaObject::invokeMethod(&worker(), &SlamWorker::beginRelocalisation, Qt::QueuedConnection);
-    emit relocalisationStarted();
+  if (localised) {
+    // The session keeps where the run joined its map, so the continued run can be placed again (session format v3).
+    m_session->recordRelocalisation(RelocalisationRecord{m_run_first_measurement, start_time_s, start_map, score});
     return;
   }
-  m_session->newSession();  // stops the devices; the operator starts the robot again on an empty map
+  if (!m_not_localised) return;
+  if (m_not_localised(text) == RelocalisationChoice::Retry) return beginRelocalisation();
+  // A new session stops the devices (aboutToReplace): the operator starts the robot again on an empty map.
+  if (!m_session->newSession()) emit relocalisationAbandoned();
 }
 
 void Workstation::startSimulation(const SimulationRequest& request) {
-  // A simulated robot starts over at the world's start pose: that is a new session, not a continuation.
-  if (m_session->hasMeasurements() && !m_session->newSession()) return;
+  // In a session this window recorded, a simulated robot starts over at the world's start pose: a new session. In
+  // one opened from a file it is placed like a real robot, by relocalisation in the session's map.
+  if (m_session->hasMeasurements() && !m_session->continuesStoredRun() && !m_session->newSession()) return;
   QString error;
   const int named = preloadWorldTagNames(*m_tags, request.world, &error);
   if (named < 0) {

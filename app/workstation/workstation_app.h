@@ -77,15 +77,20 @@ class Workstation : public QObject {
   // nothing of the run is mapped until it is localised. Refused, the prompt offers Retry or Start new map.
   void relocalisationStarted();
   void relocalisationFinished(bool localised, const QString& text, double score);
+  // Not localised, the operator chose Start new map but kept the old session (cancelled the unsaved prompt):
+  // nothing of the run maps until the devices are started again.
+  void relocalisationAbandoned();
 
  private:
   void connectControllers();
   void connectNavigation();
   void onDeviceSessionStarting(const QString& description);
-  void onRelocalised(bool localised, const QString& text, double score);
+  void onRelocalised(bool localised, const QString& text, double score, const Pose2D& start_map, double start_time_s);
+  void beginRelocalisation();
 
   SlamOptions m_options;
   std::function<RelocalisationChoice(const QString&)> m_not_localised;  // the session prompts' question
+  std::uint64_t m_run_first_measurement = 0;  // the session's row where the run being localised begins (or after)
   std::unique_ptr<SlamWorkerHost> m_host;
   // Children of this object, deleted in ~Workstation in the order that keeps the worker fed by none of them.
   TagTableModel* m_tags = nullptr;

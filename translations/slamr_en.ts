@@ -212,6 +212,23 @@ Recover the session from %2?</source>
         <source>Session</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Not localised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot could not be found in the session&apos;s map, so nothing of this run is mapped yet.
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start a new map</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>SlamOption</name>
@@ -1561,6 +1578,34 @@ Recover the session from %2?</source>
     </message>
     <message>
         <source>session %1: saved map shown (rebuild differs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>localising…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>localising… (the robot is being placed in %1&apos;s map)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Localising the robot in session %1 before mapping goes on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not localised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not localised: nothing of this run is mapped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>localised (score %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not localised: nothing is mapped (start the robot again, or File ▸ New session)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

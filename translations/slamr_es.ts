@@ -213,6 +213,24 @@ Recover the session from %2?</source>
         <source>Session</source>
         <translation>Sesión</translation>
     </message>
+    <message>
+        <source>Not localised</source>
+        <translation>Sin localizar</translation>
+    </message>
+    <message>
+        <source>The robot could not be found in the session&apos;s map, so nothing of this run is mapped yet.
+%1</source>
+        <translation>No se ha encontrado el robot en el mapa de la sesión, así que aún no se ha mapeado nada de este recorrido.
+%1</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>Reintentar</translation>
+    </message>
+    <message>
+        <source>Start a new map</source>
+        <translation>Empezar un mapa nuevo</translation>
+    </message>
 </context>
 <context>
     <name>SlamOption</name>
@@ -1565,6 +1583,34 @@ Recover the session from %2?</source>
     <message>
         <source>session %1: saved map shown (rebuild differs)</source>
         <translation>sesión %1: se muestra el mapa guardado (la reconstrucción difiere)</translation>
+    </message>
+    <message>
+        <source>localising…</source>
+        <translation>localizando…</translation>
+    </message>
+    <message>
+        <source>localising… (the robot is being placed in %1&apos;s map)</source>
+        <translation>localizando… (se está situando el robot en el mapa de %1)</translation>
+    </message>
+    <message>
+        <source>Localising the robot in session %1 before mapping goes on</source>
+        <translation>Localizando el robot en la sesión %1 antes de seguir mapeando</translation>
+    </message>
+    <message>
+        <source>not localised</source>
+        <translation>sin localizar</translation>
+    </message>
+    <message>
+        <source>not localised: nothing of this run is mapped</source>
+        <translation>sin localizar: no se mapea nada de este recorrido</translation>
+    </message>
+    <message>
+        <source>localised (score %1)</source>
+        <translation>localizado (puntuación %1)</translation>
+    </message>
+    <message>
+        <source>not localised: nothing is mapped (start the robot again, or File ▸ New session)</source>
+        <translation>sin localizar: no se mapea nada (arranque el robot de nuevo, o Archivo ▸ Nueva sesión)</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 // slamr-workstation: builds the application, picks the language, shows the main window.
 // Usage: slamr-workstation [--tags table.csv] [--simulate [WORLD] [--drive NAME] [--sim-speed X]]
 //                          [CARMEN log to replay at start | session.slamr to open]
+// A session and --simulate: the simulated robot starts once the session is rebuilt, and is relocalised in its map.
 #include <QApplication>
 #include <QLocale>
 #include <QSettings>
@@ -42,6 +43,20 @@ std::optional<int> answerBeforeTheWindow(int argc, char** argv) {
   return slamr::answerWithoutDisplay(command_line, QCoreApplication::arguments());
 }
 
+// The simulator joins an opened session once it is rebuilt: started earlier, it would cut the rebuild short.
+void startSimulationAfterOpen(slamr::MainWindow& window, const slamr::SimulationRequest& request) {
+  slamr::SessionController* sessions = window.sessions();
+  QObject::connect(
+      sessions, &slamr::SessionController::openFinished, &window,
+      [&window, sessions, request](const QString&, bool ok) {
+        if (!ok || !sessions->hasMeasurements()) return window.startSimulation(request);
+        QObject::connect(
+            sessions, &slamr::SessionController::rebuildFinished, &window,
+            [&window, request] { window.startSimulation(request); }, Qt::SingleShotConnection);
+      },
+      Qt::SingleShotConnection);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -61,20 +76,20 @@ int main(int argc, char** argv) {
   slamr::MainWindow window(settings);
   window.show();
   window.offerSessionRecovery();  // before anything starts recording into the new session
+  const QString path = parser.positionalArguments().isEmpty() ? QString() : parser.positionalArguments().front();
+  const bool opens_session = path.endsWith(QStringLiteral(".slamr"));
   if (parser.isSet(command_line.simulate)) {
     slamr::SimulationRequest request;
     request.world = parser.value(command_line.simulate);
     request.drive = parser.value(command_line.drive);
     request.speed = parser.value(command_line.sim_speed).toDouble();
     if (!(request.speed > 0.0)) request.speed = 1.0;
-    window.startSimulation(request);
+    if (opens_session) startSimulationAfterOpen(window, request);
+    else window.startSimulation(request);
   }
   // After the world's suggested names, so the user's table wins.
   if (parser.isSet(command_line.tags)) window.importTags(parser.value(command_line.tags));
-  if (!parser.positionalArguments().isEmpty()) {
-    const QString path = parser.positionalArguments().front();
-    if (path.endsWith(QStringLiteral(".slamr"))) window.sessions()->open(path);
-    else window.openLog(path);
-  }
+  if (opens_session) window.sessions()->open(path);
+  else if (!path.isEmpty()) window.openLog(path);
   return app.exec();
 }

@@ -350,8 +350,8 @@ void MainWindow::connectDevices() {
   connect(m_devices, &DeviceController::simulationStarted, this, [this](const QString& world) {
     m_zoom_on_next_map = true;
     const QString simulating = tr("simulating %1").arg(world);
-    m_status->setSessionState(
-        m_relocalisation_state.isEmpty() ? simulating : simulating + QStringLiteral(" — ") + m_relocalisation_state);
+    m_status->setSessionState(m_relocalisation_state.isEmpty() ? simulating
+                                                               : m_relocalisation_state);  // being placed: that first
     log(int(LogLevel::Info), tr("Simulator running: world %1").arg(world));
   });
 }

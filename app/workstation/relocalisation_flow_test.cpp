@@ -1,6 +1,6 @@
 // File ▸ Open session, then the robot starts (issue 18): the Workstation the window uses relocalises the run in
 // the session's map before anything maps. Localised, it says "localised" and maps on in the session's frame; not
-// localised, the operator is asked, Retry looks again, Start new map starts a new session. Never a second copy.
+// localised, the operator is asked, Retry looks again, Start a new map starts a new session. Never a second copy.
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -158,7 +158,7 @@ class RelocalisationFlowTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 120000);
     QCOMPARE(op.asked.size(), 2);
     QCOMPARE(poses.count(), rebuilt_poses);  // nothing of the other room was mapped into this one, silently or not
-    QTRY_COMPARE_WITH_TIMEOUT(cleared.count(), 1, 30000);  // Start new map: a new, empty session
+    QTRY_COMPARE_WITH_TIMEOUT(cleared.count(), 1, 30000);  // Start a new map: a new, empty session
     QVERIFY(!rig.sessions->hasMeasurements());
   }
 };

@@ -68,7 +68,7 @@ SessionPrompts dialogSessionPrompts(QWidget& parent, QSettings& settings) {
                         .arg(why),
                     QMessageBox::NoButton, window);
     QPushButton* retry = box.addButton(QCoreApplication::translate("SessionPrompts", "Retry"), QMessageBox::AcceptRole);
-    box.addButton(QCoreApplication::translate("SessionPrompts", "Start new map"), QMessageBox::DestructiveRole);
+    box.addButton(QCoreApplication::translate("SessionPrompts", "Start a new map"), QMessageBox::DestructiveRole);
     box.setDefaultButton(retry);
     box.exec();
     return box.clickedButton() == retry ? RelocalisationChoice::Retry : RelocalisationChoice::StartNewMap;

@@ -74,10 +74,10 @@ class Workstation : public QObject {
   // goes on), the worker is reset. Emitted before the first live measurement is queued.
   void liveSessionStarting(const QString& description, bool continues);
   // A continuing live session first finds the robot in the session's map (SlamWorker::beginRelocalisation);
-  // nothing of the run is mapped until it is localised. Refused, the prompt offers Retry or Start new map.
+  // nothing of the run is mapped until it is localised. Refused, the prompt offers Retry or Start a new map.
   void relocalisationStarted();
   void relocalisationFinished(bool localised, const QString& text, double score);
-  // Not localised, the operator chose Start new map but kept the old session (cancelled the unsaved prompt):
+  // Not localised, the operator chose Start a new map but kept the old session (cancelled the unsaved prompt):
   // nothing of the run maps until the devices are started again.
   void relocalisationAbandoned();
 

@@ -321,6 +321,22 @@ class MapCanvasTest : public QObject {
     QVERIFY(qGray(canvas.grab().toImage().pixel(20, 20)) < 150);
   }
 
+  // "localising…" over the map: a light plate centred at the top, gone with an empty text or a cleared canvas.
+  void aBannerIsDrawnOverTheTopUntilCleared() {
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    QVERIFY(qGray(canvas.grab().toImage().pixel(200, 29)) < 150);  // the dark background of an empty map
+    canvas.setBanner(QStringLiteral("localising…"));
+    QCOMPARE(canvas.banner(), QStringLiteral("localising…"));
+    QVERIFY(qGray(canvas.grab().toImage().pixel(200, 29)) > 200);  // above the text, inside the plate
+    canvas.setBanner(QString());
+    QVERIFY(qGray(canvas.grab().toImage().pixel(200, 29)) < 150);
+    canvas.setBanner(QStringLiteral("not localised"));
+    canvas.clear();  // a new session's canvas says nothing of the old run
+    QVERIFY(canvas.banner().isEmpty());
+    QVERIFY(qGray(canvas.grab().toImage().pixel(200, 29)) < 150);
+  }
+
   // The pose the worker publishes is the base centre: the robot is drawn there, the scan from the laser mount,
   // so turning in place does not swing the robot sideways.
   void robotAtTheBaseScanFromTheMount() {

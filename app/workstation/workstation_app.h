@@ -73,13 +73,24 @@ class Workstation : public QObject {
   // The devices start a live session: the replay has ended and, unless `continues` (the open session's map
   // goes on), the worker is reset. Emitted before the first live measurement is queued.
   void liveSessionStarting(const QString& description, bool continues);
+  // A continuing live session first finds the robot in the session's map (SlamWorker::beginRelocalisation);
+  // nothing of the run is mapped until it is localised. Refused, the prompt offers Retry or Start a new map.
+  void relocalisationStarted();
+  void relocalisationFinished(bool localised, const QString& text, double score);
+  // Not localised, the operator chose Start a new map but kept the old session (cancelled the unsaved prompt):
+  // nothing of the run maps until the devices are started again.
+  void relocalisationAbandoned();
 
  private:
   void connectControllers();
   void connectNavigation();
   void onDeviceSessionStarting(const QString& description);
+  void onRelocalised(bool localised, const QString& text, double score, const Pose2D& start_map, double start_time_s);
+  void beginRelocalisation();
 
   SlamOptions m_options;
+  std::function<RelocalisationChoice(const QString&)> m_not_localised;  // the session prompts' question
+  std::uint64_t m_run_first_measurement = 0;  // the session's row where the run being localised begins (or after)
   std::unique_ptr<SlamWorkerHost> m_host;
   // Children of this object, deleted in ~Workstation in the order that keeps the worker fed by none of them.
   TagTableModel* m_tags = nullptr;

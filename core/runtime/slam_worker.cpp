@@ -5,6 +5,8 @@
 #include <QThread>
 #include <QTimer>
 
+#include <algorithm>
+
 namespace slamr {
 
 SlamWorker::SlamWorker(EstimatorFactory factory, const SlamOptions& options,
@@ -102,6 +104,12 @@ void SlamWorker::beginRelocalisationAndWait() {
 
 void SlamWorker::beginRelocalisation() {
   if (!m_runner) return;
+  // What was queued before belongs to the map searched (an opened session's rebuild may still be queued when the
+  // robot starts): map it all and end that input first. Otherwise the search sees part of the map, the rest goes
+  // into the relocaliser, and the rebuild's pending finishWhenIdle() would end the relocalisation early.
+  while (auto item = m_queue.pop()) process(*item);
+  m_finish_when_idle = false;
+  if (!m_not_localised) m_runner->finish();
   const SlamEstimator& saved = m_runner->estimator();
   m_relocaliser = std::make_unique<Relocaliser>(saved.mapSnapshot(), saved.landmarks(), saved.options());
   m_held.clear();
@@ -120,11 +128,15 @@ void SlamWorker::settleRelocalisation() {
   m_relocaliser.reset();
   const bool localised = result.state == RelocaliserState::kLocalised && m_runner->continueAt(result.start_map);
   m_not_localised = !localised;
+  const auto first_scan =
+      std::ranges::find_if(m_held, [](const Measurement& m) { return std::holds_alternative<LaserScan>(m); });
+  const double start_time_s = first_scan == m_held.end() ? 0.0 : measurementTime_s(*first_scan);
   if (localised) {
     for (const Measurement& m : m_held) m_runner->push(m);
   }
   m_held.clear();
-  emit relocalisationFinished(localised, QString::fromStdString(result.describe()), result.last.score);
+  emit relocalisationFinished(localised, QString::fromStdString(result.describe()), result.last.score, result.start_map,
+                              start_time_s);
 }
 
 void SlamWorker::flush() {

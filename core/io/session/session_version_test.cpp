@@ -83,10 +83,15 @@ TEST(SessionVersion, Version1IsMigratedToTagMoves) {
   {
     auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
     ASSERT_TRUE(db);
-    ASSERT_TRUE(db->exec("DROP TABLE tag_moves"));
+    ASSERT_TRUE(db->exec("DROP TABLE tag_moves; DROP TABLE relocalisations"));
     ASSERT_TRUE(writeMeta(*db, "format_version", "1"));
   }
-  EXPECT_FALSE(SessionReader::open(path));  // a reader never migrates
+  {
+    auto as_it_is = SessionReader::open(path);  // a reader reads a v1 file as it is, never migrating it
+    ASSERT_TRUE(as_it_is) << as_it_is.error().message;
+    EXPECT_EQ(as_it_is->format_version, 1);
+    EXPECT_EQ(as_it_is->measurements.size(), 1u);
+  }
   {
     auto writer = SessionWriter::openExisting(path);
     ASSERT_TRUE(writer) << writer.error().message;
@@ -95,10 +100,49 @@ TEST(SessionVersion, Version1IsMigratedToTagMoves) {
   }
   auto data = SessionReader::open(path);
   ASSERT_TRUE(data) << data.error().message;
-  EXPECT_EQ(data->format_version, 2);
+  EXPECT_EQ(data->format_version, kSessionFormatVersion);
+  EXPECT_TRUE(data->relocalisations.empty());
   ASSERT_EQ(data->tags.size(), 1u);
   ASSERT_EQ(data->tags[0].moves.size(), 1u);
   EXPECT_DOUBLE_EQ(data->tags[0].moves[0].distance_m(), 1.0);
+}
+
+// A version 2 file (no relocalisations table) never continued a run in its map: migrated, it has none, and a
+// relocalisation written afterwards comes back.
+TEST(SessionVersion, Version2IsMigratedToRelocalisations) {
+  testing::TempDir dir;
+  const std::string path = closedSession(dir);
+  {
+    auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
+    ASSERT_TRUE(db);
+    ASSERT_TRUE(db->exec("DROP TABLE relocalisations"));
+    ASSERT_TRUE(writeMeta(*db, "format_version", "2"));
+  }
+  {
+    auto as_it_is = SessionReader::open(path);  // read as it is: no relocalisations, the file still v2
+    ASSERT_TRUE(as_it_is) << as_it_is.error().message;
+    EXPECT_EQ(as_it_is->format_version, 2);
+    EXPECT_TRUE(as_it_is->relocalisations.empty());
+    auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
+    ASSERT_TRUE(db);
+    EXPECT_EQ(*readMeta(*db, "format_version"), "2");
+  }
+  {
+    auto writer = SessionWriter::openExisting(path);
+    ASSERT_TRUE(writer) << writer.error().message;
+    auto migrated = SessionReader::open(path);
+    ASSERT_TRUE(migrated) << migrated.error().message;
+    EXPECT_TRUE(migrated->relocalisations.empty());
+    EXPECT_EQ(migrated->measurements.size(), 1u);
+    ASSERT_TRUE((*writer)->addRelocalisation({1, 0.25, Pose2D{1.5, -2.0, 0.5}, 0.8}));
+    ASSERT_TRUE((*writer)->close());
+  }
+  auto data = SessionReader::open(path);
+  ASSERT_TRUE(data) << data.error().message;
+  EXPECT_EQ(data->format_version, 3);
+  ASSERT_EQ(data->relocalisations.size(), 1u);
+  EXPECT_EQ(data->relocalisations[0].first_measurement, 1u);
+  EXPECT_DOUBLE_EQ(data->relocalisations[0].start_map.y_m, -2.0);
 }
 
 TEST(SessionVersion, GarbageFileIsNotASession) {

@@ -41,8 +41,9 @@ done
 for kind in $kinds; do
   for s in $(seq 1 "$seeds"); do
     "$slamr" world generate --seed "$s" --kind "$kind" -o "$out/worlds" > "$out/worlds/${kind}_$s.check"
-    w=$(sed -n 's/^world //p' "$out/worlds/${kind}_$s.check")
-    d=$(sed -n 's/^drive //p' "$out/worlds/${kind}_$s.check")
+    # Only the two-word "world FILE" / "drive FILE" lines: the check also prints "drive finishes: yes".
+    w=$(awk '$1 == "world" && NF == 2 { print $2 }' "$out/worlds/${kind}_$s.check")
+    d=$(awk '$1 == "drive" && NF == 2 { print $2 }' "$out/worlds/${kind}_$s.check")
     echo "$(basename "$w" .world) $w $d" >> "$worlds"
   done
 done

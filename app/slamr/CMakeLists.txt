@@ -27,6 +27,7 @@ add_library(slamr_cli STATIC
   navigate_pty.cpp
   navigate_command.cpp
   relocalisation_trial.cpp
+  relocalisation_drive.cpp
   continue_job.cpp
   continue_command.cpp
   cli_main.cpp)
@@ -44,6 +45,7 @@ slamr_add_gtest(cli_test SOURCES cli_numbers_test.cpp command_line_test.cpp clos
 slamr_add_gtest(moved_tags_test SOURCES moved_tags_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocaliser_test SOURCES relocaliser_test.cpp LIBS slamr_cli)
+slamr_add_gtest(relocalisation_drive_test SOURCES relocalisation_drive_test.cpp LIBS slamr_cli)
 slamr_add_gtest(map_continue_test SOURCES map_continue_test.cpp LIBS slamr_cli slamr_session)
 # The workstation's worker relocalising an opened session's map before it maps on (issue 18).
 slamr_add_qtest(worker_relocalisation_test SOURCES worker_relocalisation_test.cpp LIBS slamr_cli slamr_runtime)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "app/slamr/relocalisation_drive.h"
 #include "core/sim/sim_recording.h"
 #include "core/sim/world_geometry.h"
 #include "core/slam/estimator_factory.h"
@@ -12,9 +13,6 @@
 namespace slamr::cli {
 
 namespace {
-
-constexpr double kTrialTurnRate_radps = 0.5;
-constexpr double kTrialDrive_s = 13.0;  // a full turn and a little: longer than the Relocaliser's 10 s
 
 bool seenFree(const GridSnapshot& map, const Pose2D& pose_map) {
   const int col = static_cast<int>(std::floor((pose_map.x_m - map.origin_x_m) / map.resolution_m));
@@ -28,17 +26,6 @@ bool enclosed(const sim::WorldGeometry& geometry, const Pose2D& p) {
     if (!geometry.castRay({p.x_m, p.y_m}, k * 0.7853981633974483, 50.0).hit) return false;
   }
   return true;
-}
-
-sim::DriveScript turnOnTheSpot() {
-  sim::DriveScript script;
-  script.name = "relocalisation turn";
-  sim::DriveStep turn;
-  turn.kind = sim::DriveStepKind::Velocity;
-  turn.b = kTrialTurnRate_radps;
-  turn.c = kTrialDrive_s;
-  script.steps.push_back(turn);
-  return script;
 }
 
 }  // namespace
@@ -79,7 +66,9 @@ TrialOutcome relocaliseFrom(const SavedRoom& room, const Pose2D& start_world, st
   placed.start = start_world;
   sim::SimRunnerOptions sim_options;
   sim_options.seed = seed;
-  const sim::SimRecording rec = sim::recordDrive(placed, turnOnTheSpot(), sim_options, kTrialDrive_s + 1.0);
+  const ExploringDriveOptions drive;
+  const sim::DriveScript script = exploringDrive(sim::WorldGeometry(room.world), start_world, drive);
+  const sim::SimRecording rec = sim::recordDrive(placed, script, sim_options, drive.duration_s + 1.0);
   Relocaliser relocaliser(room.map, room.tags, room.options, options);
   for (const Measurement& m : rec.measurements) {
     relocaliser.push(m);

@@ -1,8 +1,8 @@
 #pragma once
 // One relocalisation trial in the simulator, scored on the truth, shared by the tests and bench/relocalisation.sh:
 // a world mapped once (the saved session), a start drawn inside the saved map's free area, a short drive from it
-// (a full turn on the spot: it needs no free path), the Relocaliser fed the drive's measurements, and the result
-// compared with where the robot really was. Qt-free.
+// (relocalisation_drive.h: turn to the longest free way, drive, stop short, turn again), the Relocaliser fed the
+// drive's measurements, and the result compared with where the robot really was. Qt-free.
 #include <cstdint>
 #include <vector>
 

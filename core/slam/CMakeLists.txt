@@ -63,4 +63,5 @@ slamr_add_gtest(slam_test
     slam_r_estimator_test.cpp
     tag_edges_test.cpp
     tag_consistency_test.cpp
+    relocaliser_test.cpp
   LIBS slamr_slam slamr_core_testing)

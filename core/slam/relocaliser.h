@@ -18,12 +18,23 @@
 
 namespace slamr {
 
+// The whole-map search of a submap accepts a lower mean likelihood than one scan's (global_localizer.h's 0.55):
+// the submap reaches farther and holds surfaces the saved run saw from elsewhere or never saw. Measured at the
+// true pose in generated worlds (seeds 3, 4, 6), drives' submaps scored 0.50-0.54 after a second of driving, and
+// the search refused them as "no place fits" though the best fit was the right one. The rival margin, not the
+// score, is what refuses a wrong place.
+inline GlobalLocalizerOptions submapSearchOptions() {
+  GlobalLocalizerOptions options;
+  options.min_score = 0.45;
+  return options;
+}
+
 struct RelocaliserOptions {
   double give_up_after_s = 10.0;  // data time from the first scan: "within 10 s of driving" (issue 18)
   double retry_travel_m = 0.5;    // a new search once the robot has moved this far since the last one...
   double retry_turn_rad = 0.6;    // ...or turned this much
   double submap_cell_m = 0.08;    // the submap keeps one hit per cell of this size
-  GlobalLocalizerOptions search;
+  GlobalLocalizerOptions search = submapSearchOptions();
 };
 
 enum class RelocaliserState { kLocalising, kLocalised, kFailed };

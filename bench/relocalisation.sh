@@ -2,8 +2,9 @@
 # Relocalisation from random starts (issue 18, part 4). For each world (the shipped ones, and generated ones
 # `slamr world generate --seed N --kind K` for N in 1..SEEDS; never 1001-1020, the reporting split): the world is
 # mapped once along its drive (the saved session), then STARTS random poses inside the saved map's free area
-# (clear of everything by 0.45 m, enclosed by walls, on a cell the map saw as free); from each the robot turns on
-# the spot and the Relocaliser (core/slam/relocaliser.h) is fed what it sees and reads. It succeeds when it accepts
+# (clear of everything by 0.45 m, enclosed by walls, on a cell the map saw as free); from each the robot drives
+# (app/slamr/relocalisation_drive.h: turns to the longest free way its laser sees, goes straight at 0.3 m/s, stops
+# 0.45 m short, turns again) and the Relocaliser (core/slam/relocaliser.h) is fed what it sees and reads. It succeeds when it accepts
 # within 10 s of data. The rule for a wrong localisation: the start pose it reports is further than 0.3 m or
 # 10 degrees from the simulator's true start (in the saved map's frame). bench/out/relocalisation/table.md holds
 # the table for BENCHMARKS.md section 12.

@@ -1,5 +1,5 @@
 // Issue 18's relocalisation benchmark, one world: the world mapped once along its drive (the saved session),
-// random starts inside the saved map's free area, a turn on the spot from each, the Relocaliser fed the turn
+// random starts inside the saved map's free area, a drive from each, the Relocaliser fed the drive
 // (app/slamr/relocalisation_trial.h), and every accepted localisation checked against the simulator's truth:
 // wrong beyond 0.3 m or 10 degrees. One line per start, then one summary line for bench/relocalisation.sh.
 //

@@ -1,7 +1,8 @@
 // The localisation phase that drives (core/slam/relocaliser.h), end to end in the simulator: a room mapped once,
-// the robot put at random starts of its mapped free area and turned on the spot; every accepted localisation is
-// checked against the truth (wrong beyond 0.3 m or 10 degrees). In the square room, symmetric under quarter turns
-// but for its objects, a whole turn still fits a rotated pose almost as well: those are refused, never guessed.
+// the robot put at random starts of its mapped free area and driven from there (relocalisation_drive.h); every
+// accepted localisation is checked against the truth (wrong beyond 0.3 m or 10 degrees). In the square room,
+// symmetric under quarter turns but for its objects, the drive's submap still fits a rotated pose almost as well:
+// those are refused, never guessed.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -49,15 +50,15 @@ DriveTally driveFromRandomStarts(const SavedRoom& room, int count, std::uint64_t
   return t;
 }
 
-TEST(Relocaliser, TurningOnTheSpotLocalisesStartsOfTheAsymmetricRoom) {
+TEST(Relocaliser, DrivingLocalisesStartsOfTheAsymmetricRoom) {
   const DriveTally t = driveFromRandomStarts(savedRoom("semi_rectangular"), 4, 11);
   EXPECT_EQ(t.tried, 4);
   EXPECT_EQ(t.wrong, 0);
   EXPECT_GE(t.accepted, 3);
 }
 
-// Measured: 0 of 6 accepted, every one refused as ambiguous (rival within 2 % of the best).
-TEST(Relocaliser, InTheSymmetricSquareRoomATurnIsRefusedRatherThanGuessed) {
+// Measured: 0 of 6 accepted turning on the spot, 0 of 5 driving; every one refused as ambiguous (rival within 3 %).
+TEST(Relocaliser, InTheSymmetricSquareRoomADriveIsRefusedRatherThanGuessed) {
   const DriveTally t = driveFromRandomStarts(savedRoom("square_8_objects"), 2, 11);
   EXPECT_EQ(t.tried, 2);
   EXPECT_EQ(t.wrong, 0);

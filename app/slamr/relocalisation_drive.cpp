@@ -75,4 +75,26 @@ sim::DriveScript exploringDrive(const sim::WorldGeometry& geometry, const Pose2D
   return script;
 }
 
+std::optional<TagPass> tagPassDrive(const sim::World& world, const sim::WorldTag& tag,
+                                    const ExploringDriveOptions& options) {
+  constexpr double kOut_m = 0.35, kBefore_m = 0.6, kPass_m = 1.2;
+  const sim::WorldObject* object = sim::findObject(world, tag.object);
+  const std::optional<sim::Vec2> at = sim::tagPosition(world, tag);
+  if (!object || !at) return std::nullopt;
+  const sim::Vec2 offset = sim::tagOffset(*object, tag);
+  const double norm = std::hypot(offset.x_m, offset.y_m);
+  if (norm <= 0.0) return std::nullopt;
+  const double nx = offset.x_m / norm, ny = offset.y_m / norm;          // out of the face
+  const double heading = std::atan2(ny, nx) - 0.5 * 3.141592653589793;  // the right side faces the tag
+  TagPass pass;
+  pass.start_world = {at->x_m + kOut_m * nx - kBefore_m * std::cos(heading),
+                      at->y_m + kOut_m * ny - kBefore_m * std::sin(heading), heading};
+  pass.drive.name = "relocalisation drive past a tag";
+  const double pass_s = std::min(options.duration_s, kPass_m / options.speed_mps);
+  pass.drive.steps.push_back(velocityStep(options.speed_mps, 0.0, pass_s));
+  if (options.duration_s > pass_s)
+    pass.drive.steps.push_back(velocityStep(0.0, options.turn_rate_radps, options.duration_s - pass_s));
+  return pass;
+}
+
 }  // namespace slamr::cli

@@ -62,13 +62,18 @@ std::vector<Pose2D> randomMappedStarts(const SavedRoom& room, int count, std::ui
 
 TrialOutcome relocaliseFrom(const SavedRoom& room, const Pose2D& start_world, std::uint64_t seed,
                             const RelocaliserOptions& options) {
+  const ExploringDriveOptions drive;
+  return relocaliseAlong(room, start_world, exploringDrive(sim::WorldGeometry(room.world), start_world, drive),
+                         drive.duration_s, seed, options);
+}
+
+TrialOutcome relocaliseAlong(const SavedRoom& room, const Pose2D& start_world, const sim::DriveScript& drive,
+                             double drive_s, std::uint64_t seed, const RelocaliserOptions& options) {
   sim::World placed = room.world;
   placed.start = start_world;
   sim::SimRunnerOptions sim_options;
   sim_options.seed = seed;
-  const ExploringDriveOptions drive;
-  const sim::DriveScript script = exploringDrive(sim::WorldGeometry(room.world), start_world, drive);
-  const sim::SimRecording rec = sim::recordDrive(placed, script, sim_options, drive.duration_s + 1.0);
+  const sim::SimRecording rec = sim::recordDrive(placed, drive, sim_options, drive_s + 1.0);
   Relocaliser relocaliser(room.map, room.tags, room.options, options);
   for (const Measurement& m : rec.measurements) {
     relocaliser.push(m);

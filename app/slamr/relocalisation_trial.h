@@ -39,7 +39,11 @@ struct TrialOutcome {
   bool wrong() const { return accepted() && (error_m > kWrongBeyond_m || error_rad > kWrongBeyond_rad); }
 };
 
+// From start_world along the exploring drive (relocalisation_drive.h).
 TrialOutcome relocaliseFrom(const SavedRoom& room, const Pose2D& start_world, std::uint64_t seed,
                             const RelocaliserOptions& options = {});
+// From start_world along a given drive (e.g. tagPassDrive's).
+TrialOutcome relocaliseAlong(const SavedRoom& room, const Pose2D& start_world, const sim::DriveScript& drive,
+                             double drive_s, std::uint64_t seed, const RelocaliserOptions& options = {});
 
 }  // namespace slamr::cli

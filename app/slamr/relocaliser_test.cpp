@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "app/slamr/relocalisation_drive.h"
 #include "app/slamr/relocalisation_trial.h"
 #include "core/sim/world_catalog.h"
 #include "core/slam/estimator_factory.h"
@@ -62,6 +63,27 @@ TEST(Relocaliser, InTheSymmetricSquareRoomADriveIsRefusedRatherThanGuessed) {
   const DriveTally t = driveFromRandomStarts(savedRoom("square_8_objects"), 2, 11);
   EXPECT_EQ(t.tried, 2);
   EXPECT_EQ(t.wrong, 0);
+}
+
+// What breaks the square room's symmetry is a tag read: driving past a tagged object (its reader reaches 0.12 m)
+// makes the next search a tag-prior one, around where the saved session keeps that tag.
+TEST(Relocaliser, InTheSymmetricSquareRoomADrivePastATagLocalises) {
+  const SavedRoom room = savedRoom("square_8_objects");
+  int accepted = 0, tried = 0;
+  for (const char* label : {"1", "3", "5"}) {
+    const sim::WorldTag* tag = nullptr;
+    for (const sim::WorldTag& t : room.world.tags)
+      if (t.label == label) tag = &t;
+    ASSERT_NE(tag, nullptr) << label;
+    const auto pass = tagPassDrive(room.world, *tag);
+    ASSERT_TRUE(pass) << label;
+    const TrialOutcome out = relocaliseAlong(room, pass->start_world, pass->drive, 13.0, 300 + tried);
+    ++tried;
+    EXPECT_FALSE(out.wrong()) << "tag " << label << ": " << out.result.describe() << ", off by " << out.error_m;
+    accepted += out.accepted() ? 1 : 0;
+    if (std::getenv("SLAMR_RELOC_DEBUG")) std::printf("tag %s: %s\n", label, out.result.describe().c_str());
+  }
+  EXPECT_EQ(accepted, tried);
 }
 
 TEST(Relocaliser, InAnotherRoomItGivesUpWithAReasonRatherThanGuess) {

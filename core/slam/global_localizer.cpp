@@ -68,6 +68,76 @@ bool GlobalLocalizer::standsOnFree(const Pose2D& pose) const {
   return free >= m_options.min_free_fraction * total;
 }
 
+// Verdict on a search's best pose and its best distinct rival.
+GlobalLocalization GlobalLocalizer::judge(const std::vector<Point2f>& hits_robot, const Pose2D& best, double score,
+                                          double rival_score) const {
+  GlobalLocalization out;
+  out.score = score;
+  out.rival_score = rival_score;
+  out.pose = best;
+  if (score < m_options.min_score) {
+    out.verdict = LocalizationVerdict::kLowScore;
+    return out;
+  }
+  out.pose = refineOnField(*m_field, hits_robot, best, 10);
+  if (rival_score >= m_options.max_rival_ratio * score) {
+    out.verdict = LocalizationVerdict::kAmbiguous;
+  } else if (!standsOnFree(out.pose)) {
+    out.verdict = LocalizationVerdict::kNotFree;
+  } else {
+    out.verdict = LocalizationVerdict::kAccepted;
+  }
+  return out;
+}
+
+// One branch-and-bound search of ±window_xy_m × ±window_heading_rad around centre; the pose is not refined.
+GlobalLocalization GlobalLocalizer::searchWindow(const std::vector<Point2f>& hits_robot, const Pose2D& centre,
+                                                 double window_xy_m, double window_heading_rad) const {
+  BranchAndBoundOptions search;
+  search.window_xy_m = window_xy_m;
+  search.window_heading_rad = window_heading_rad;
+  search.min_score = m_options.min_score;
+  search.exclusion_xy_m = m_options.exclusion_xy_m;
+  search.exclusion_heading_rad = m_options.exclusion_heading_rad;
+  const BranchAndBoundMatcher matcher(*m_field, search);
+  // Rivals down to a fraction of the winner are searched for, so the margin is measured, not assumed.
+  const BranchAndBoundResult match = matcher.match(hits_robot, centre, 0.5 * m_options.max_rival_ratio);
+  GlobalLocalization out;
+  out.verdict = match.found ? LocalizationVerdict::kAccepted : LocalizationVerdict::kLowScore;
+  out.pose = match.pose;
+  out.score = match.found ? match.score : 0.0;
+  out.rival_score = match.found ? match.rival_score : 0.0;
+  return out;
+}
+
+// The tag prior with the reader's side known, as sectors round the saved tag: a robot standing in the sector at
+// direction phi from the tag sees it at bearing phi + pi - heading, so each sector's headings are the ones that
+// put the tag on the reader's side. The best sector wins; the rival is its own sector's, or another sector's best
+// when that lies apart from the winner (a neighbouring sector's best is often the winner itself).
+GlobalLocalization GlobalLocalizer::searchReaderSide(const std::vector<Point2f>& hits_robot,
+                                                     const TagPrior& tag) const {
+  constexpr int kSectors = 8;
+  const double half_sector = kPi / kSectors;
+  const double reach_m = m_options.tag_window_m;
+  std::vector<GlobalLocalization> sectors;
+  for (int k = 0; k < kSectors; ++k) {
+    const double phi = 2.0 * kPi * k / kSectors;
+    const Pose2D centre{tag.x_m + 0.5 * reach_m * std::cos(phi), tag.y_m + 0.5 * reach_m * std::sin(phi),
+                        normalizeAngle(phi + kPi - *tag.bearing_rad)};
+    sectors.push_back(searchWindow(hits_robot, centre, 0.5 * reach_m, tag.bearing_tolerance_rad + half_sector));
+  }
+  const auto best =
+      std::max_element(sectors.begin(), sectors.end(), [](const auto& a, const auto& b) { return a.score < b.score; });
+  double rival = best->rival_score;
+  for (const GlobalLocalization& other : sectors) {
+    const Pose2D apart = relativePose(best->pose, other.pose);
+    if (apart.translationNorm_m() > m_options.exclusion_xy_m ||
+        std::abs(apart.heading_rad) > m_options.exclusion_heading_rad)
+      rival = std::max(rival, other.score);
+  }
+  return judge(hits_robot, best->pose, best->score, rival);
+}
+
 GlobalLocalization GlobalLocalizer::localize(const std::vector<Point2f>& hits_robot,
                                              const std::optional<TagPrior>& tag) const {
   GlobalLocalization out;
@@ -76,40 +146,17 @@ GlobalLocalization GlobalLocalizer::localize(const std::vector<Point2f>& hits_ro
     out.verdict = LocalizationVerdict::kNoPoints;
     return out;
   }
-  BranchAndBoundOptions search;
-  search.window_heading_rad = kPi;
-  search.min_score = m_options.min_score;
-  search.exclusion_xy_m = m_options.exclusion_xy_m;
-  search.exclusion_heading_rad = m_options.exclusion_heading_rad;
-  Pose2D centre;
+  if (tag && tag->bearing_rad) return searchReaderSide(hits_robot, *tag);
+  GlobalLocalization found;
   if (tag) {
-    centre = {tag->x_m, tag->y_m, 0.0};
-    search.window_xy_m = m_options.tag_window_m;
+    found = searchWindow(hits_robot, {tag->x_m, tag->y_m, 0.0}, m_options.tag_window_m, kPi);
   } else {
     const double half_w = 0.5 * m_field->width() * m_field->resolution_m();
     const double half_h = 0.5 * m_field->height() * m_field->resolution_m();
-    centre = {m_field->originX_m() + half_w, m_field->originY_m() + half_h, 0.0};
-    search.window_xy_m = std::max(half_w, half_h);
+    const Pose2D centre{m_field->originX_m() + half_w, m_field->originY_m() + half_h, 0.0};
+    found = searchWindow(hits_robot, centre, std::max(half_w, half_h), kPi);
   }
-  const BranchAndBoundMatcher matcher(*m_field, search);
-  // Rivals down to a fraction of the winner are searched for, so the margin is measured, not assumed.
-  const BranchAndBoundResult match = matcher.match(hits_robot, centre, 0.5 * m_options.max_rival_ratio);
-  out.score = match.score;
-  out.rival_score = match.rival_score;
-  if (!match.found || match.score < m_options.min_score) {
-    out.verdict = LocalizationVerdict::kLowScore;
-    out.pose = match.pose;
-    return out;
-  }
-  out.pose = refineOnField(*m_field, hits_robot, match.pose, 10);
-  if (match.rival_score >= m_options.max_rival_ratio * match.score) {
-    out.verdict = LocalizationVerdict::kAmbiguous;
-  } else if (!standsOnFree(out.pose)) {
-    out.verdict = LocalizationVerdict::kNotFree;
-  } else {
-    out.verdict = LocalizationVerdict::kAccepted;
-  }
-  return out;
+  return judge(hits_robot, found.pose, found.score, found.rival_score);
 }
 
 }  // namespace slamr

@@ -27,8 +27,15 @@ struct GlobalLocalizerOptions {
 };
 
 struct TagPrior {
+  TagPrior() = default;
+  TagPrior(double tag_x_m, double tag_y_m) : x_m(tag_x_m), y_m(tag_y_m) {}
   double x_m = 0.0;  // where the saved session keeps the read tag (map frame)
   double y_m = 0.0;
+  // The side the reader is on: the tag's bearing in the robot frame at the read (the antenna's, -90 degrees for
+  // one on the right). With it only poses that put the saved tag on that side, within bearing_tolerance_rad, are
+  // searched: a pose with the tagged object on the robot's other side is neither the answer nor a rival.
+  std::optional<double> bearing_rad;
+  double bearing_tolerance_rad = 1.2;  // the object's centre, not the tag, is saved; passes are oblique
 };
 
 enum class LocalizationVerdict { kAccepted, kLowScore, kAmbiguous, kNotFree, kNoMap, kNoPoints };
@@ -52,6 +59,11 @@ class GlobalLocalizer {
 
  private:
   bool standsOnFree(const Pose2D& pose) const;
+  GlobalLocalization judge(const std::vector<Point2f>& hits_robot, const Pose2D& best, double score,
+                           double rival_score) const;
+  GlobalLocalization searchWindow(const std::vector<Point2f>& hits_robot, const Pose2D& centre, double window_xy_m,
+                                  double window_heading_rad) const;
+  GlobalLocalization searchReaderSide(const std::vector<Point2f>& hits_robot, const TagPrior& tag) const;
 
   GridSnapshot m_map;
   GlobalLocalizerOptions m_options;

@@ -17,6 +17,13 @@ SlamOptions localMappingOptions(SlamOptions options) {
   return options;
 }
 
+// The tag's bearing from the robot at a read: the antenna's read point, mount ⊕ (mean read range, 0).
+double readBearing_rad(const TagOptions& tags) {
+  const double x = tags.rfid_mount_x_m + std::cos(tags.rfid_mount_heading_rad) * tags.rfid_mean_read_range_m;
+  const double y = tags.rfid_mount_y_m + std::sin(tags.rfid_mount_heading_rad) * tags.rfid_mean_read_range_m;
+  return std::atan2(y, x);
+}
+
 // "ambiguous, another place fits almost as well (score 0.70, rival 0.66)": the search's reason without its prefix.
 std::string searchReason(const GlobalLocalization& search) {
   const std::string text = search.describe();
@@ -45,7 +52,8 @@ Relocaliser::Relocaliser(const GridSnapshot& saved_map, std::vector<Landmark> sa
       m_saved_tags(std::move(saved_tags)),
       m_options(options),
       m_local(createSlamEstimator(localMappingOptions(local_slam))),
-      m_submap(options.submap_cell_m) {
+      m_submap(options.submap_cell_m),
+      m_read_bearing_rad(readBearing_rad(local_slam.tags)) {
   m_local.setScanObserver([this](const LaserScan& scan, const ScanUpdate& update) { onScan(scan, update); });
 }
 
@@ -66,7 +74,9 @@ void Relocaliser::noteTagRead(const TagRead& read) {
   for (const Landmark& tag : m_saved_tags) {
     if (tag.tag_id != read.tag_id) continue;
     if (m_prior && m_prior->tag.x_m == tag.x_m && m_prior->tag.y_m == tag.y_m) return;  // the same one again
-    m_prior = Prior{TagPrior{tag.x_m, tag.y_m}, std::nullopt, read.time_s};
+    TagPrior prior(tag.x_m, tag.y_m);
+    prior.bearing_rad = m_read_bearing_rad;
+    m_prior = Prior{prior, std::nullopt, read.time_s};
     m_prior_searched = false;
     return;
   }

@@ -79,6 +79,7 @@ class Relocaliser {
   RelocaliserOptions m_options;
   EstimatorRunner m_local;
   ScanSubmap m_submap;
+  double m_read_bearing_rad;  // where a read tag lies from the robot: the reader's side
   std::optional<Prior> m_prior;
   bool m_prior_searched = false;
   std::optional<Pose2D> m_first_local;  // the local pose of the run's first scan

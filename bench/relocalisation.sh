@@ -9,11 +9,13 @@
 # 10 degrees from the simulator's true start (in the saved map's frame). bench/out/relocalisation/table.md holds
 # the table for BENCHMARKS.md section 12.
 #
-#   bash bench/relocalisation.sh [BUILD_DIR] [OUT_DIR] [JOBS] [SEEDS] [STARTS] [KINDS]
+#   bash bench/relocalisation.sh [BUILD_DIR] [OUT_DIR] [JOBS] [SEEDS] [STARTS] [KINDS] [PASSES]
 #     JOBS    worlds at once (default 2; the machine's cores are shared, keep it at 2 or less)
 #     SEEDS   generated worlds per kind, seeds 1..SEEDS (default 10; 0 = shipped only)
 #     STARTS  random starts per world (default 20)
 #     KINDS   generated kinds (default "mixed": a kind per seed, with symmetric rooms; e.g. "room lshape")
+#     PASSES  "random" (default: STARTS random starts, the exploring drive) or "tags" (instead one drive past each
+#             tag the saved session knows: the read is the prior; STARTS is then unused)
 # Worlds already in OUT_DIR are kept, so an interrupted run resumes; delete OUT_DIR to start afresh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,6 +25,8 @@ jobs=${3:-2}
 seeds=${4:-10}
 starts=${5:-20}
 kinds=${6:-mixed}
+passes=${7:-random}
+case "$passes" in random) tag_flag=0 ;; tags) tag_flag=1 ;; *) echo "PASSES must be random or tags" >&2; exit 1 ;; esac
 slamr="$build/app/slamr/slamr"
 trials="$build/bench/relocalisation_trials"
 for b in "$slamr" "$trials"; do
@@ -53,11 +57,11 @@ done
 run_one() {  # NAME WORLD DRIVE
   local file="$out/runs/$1.txt"
   [ -s "$file" ] && grep -q '^summary' "$file" && return 0
-  "$trials" --world "$2" --drive "$3" --starts "$starts" --seed 1 > "$file.tmp" 2> "$out/runs/$1.err" &&
+  "$trials" --world "$2" --drive "$3" --starts "$starts" --seed 1 --tag-passes "$tag_flag" > "$file.tmp" 2> "$out/runs/$1.err" &&
     mv "$file.tmp" "$file" || echo "error: $1: $(cat "$out/runs/$1.err")"
 }
 export -f run_one
-export out trials starts
+export out trials starts tag_flag
 echo "$(wc -l < "$worlds") worlds x $starts starts, $jobs at once" >&2
 xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ < "$worlds"
 

@@ -58,8 +58,8 @@ std::vector<Trial> randomStarts(const slamr::cli::SavedRoom& room, int count, st
 std::vector<Trial> tagPasses(const slamr::cli::SavedRoom& room) {
   std::vector<Trial> out;
   for (const slamr::sim::WorldTag& tag : room.world.tags) {
-    const bool saved = std::any_of(room.tags.begin(), room.tags.end(),
-                                   [&](const slamr::Landmark& l) { return l.tag_id == tag.id; });
+    const bool saved =
+        std::any_of(room.tags.begin(), room.tags.end(), [&](const slamr::Landmark& l) { return l.tag_id == tag.id; });
     const auto pass = saved ? slamr::cli::tagPassDrive(room.world, tag) : std::nullopt;
     if (pass) out.push_back({pass->start_world, pass->drive});
   }
@@ -72,7 +72,9 @@ int main(int argc, char** argv) {
   using namespace slamr;
   TrialArgs args;
   if (!parseTrialArgs(argc, argv, args)) {
-    std::fprintf(stderr, "usage: relocalisation_trials --world NAME|FILE --drive NAME|FILE [--starts N] [--seed S] [--tag-passes 1]\n");
+    std::fprintf(
+        stderr,
+        "usage: relocalisation_trials --world NAME|FILE --drive NAME|FILE [--starts N] [--seed S] [--tag-passes 1]\n");
     return 1;
   }
   auto world = cli::loadWorld(args.world);
@@ -94,8 +96,8 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < starts.size(); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const cli::TrialOutcome out =
-        trials[k].drive ? cli::relocaliseAlong(*room, starts[k], *trials[k].drive, cli::ExploringDriveOptions{}.duration_s,
-                                              1000 * args.seed + k)
+        trials[k].drive ? cli::relocaliseAlong(*room, starts[k], *trials[k].drive,
+                                               cli::ExploringDriveOptions{}.duration_s, 1000 * args.seed + k)
                         : cli::relocaliseFrom(*room, starts[k], 1000 * args.seed + k);
     wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("start %zu (%.2f %.2f %.2f): %s; error %.3f m %.2f deg%s\n", k, starts[k].x_m, starts[k].y_m,

@@ -72,7 +72,7 @@ xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ < "$worlds"
   # Fields counted from the end: the world's display name may hold spaces; the row is named by its file.
   awk '$1 == "summary" { n = FILENAME; sub(/.*\//, "", n); sub(/\.txt$/, "", n)
       printf "| %s | %d | %d (%.0f %%) | %d | %.1f s | %.3f m, %.1f deg | %.1f s |\n", n, $(NF-12), $(NF-10),
-        100 * $(NF-10) / $(NF-12), $(NF-8), $(NF-6), $(NF-4), $(NF-2), $NF
+        $(NF-12) ? 100 * $(NF-10) / $(NF-12) : 0, $(NF-8), $(NF-6), $(NF-4), $(NF-2), $NF
       t += $(NF-12); ok += $(NF-10); bad += $(NF-8) }
     END { printf "| **all** | %d | %d (%.1f %%) | %d | | | |\n", t, ok, t ? 100 * ok / t : 0, bad }' "$out"/runs/*.txt
 } > "$out/table.md"

@@ -1,8 +1,8 @@
 #pragma once
 // One relocalisation trial in the simulator, scored on the truth, shared by the tests and bench/relocalisation.sh:
 // a world mapped once (the saved session), a start drawn inside the saved map's free area, a short drive from it
-// (a full turn on the spot: it needs no free path), the Relocaliser fed the drive's measurements, and the result
-// compared with where the robot really was. Qt-free.
+// (relocalisation_drive.h: turn to the longest free way, drive, stop short, turn again), the Relocaliser fed the
+// drive's measurements, and the result compared with where the robot really was. Qt-free.
 #include <cstdint>
 #include <vector>
 
@@ -39,7 +39,11 @@ struct TrialOutcome {
   bool wrong() const { return accepted() && (error_m > kWrongBeyond_m || error_rad > kWrongBeyond_rad); }
 };
 
+// From start_world along the exploring drive (relocalisation_drive.h).
 TrialOutcome relocaliseFrom(const SavedRoom& room, const Pose2D& start_world, std::uint64_t seed,
                             const RelocaliserOptions& options = {});
+// From start_world along a given drive (e.g. tagPassDrive's).
+TrialOutcome relocaliseAlong(const SavedRoom& room, const Pose2D& start_world, const sim::DriveScript& drive,
+                             double drive_s, std::uint64_t seed, const RelocaliserOptions& options = {});
 
 }  // namespace slamr::cli

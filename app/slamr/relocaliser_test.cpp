@@ -1,12 +1,14 @@
 // The localisation phase that drives (core/slam/relocaliser.h), end to end in the simulator: a room mapped once,
-// the robot put at random starts of its mapped free area and turned on the spot; every accepted localisation is
-// checked against the truth (wrong beyond 0.3 m or 10 degrees). In the square room, symmetric under quarter turns
-// but for its objects, a whole turn still fits a rotated pose almost as well: those are refused, never guessed.
+// the robot put at random starts of its mapped free area and driven from there (relocalisation_drive.h); every
+// accepted localisation is checked against the truth (wrong beyond 0.3 m or 10 degrees). In the square room,
+// symmetric under quarter turns but for its objects, the drive's submap still fits a rotated pose almost as well:
+// those are refused, never guessed.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
 
+#include "app/slamr/relocalisation_drive.h"
 #include "app/slamr/relocalisation_trial.h"
 #include "core/sim/world_catalog.h"
 #include "core/slam/estimator_factory.h"
@@ -49,18 +51,39 @@ DriveTally driveFromRandomStarts(const SavedRoom& room, int count, std::uint64_t
   return t;
 }
 
-TEST(Relocaliser, TurningOnTheSpotLocalisesStartsOfTheAsymmetricRoom) {
+TEST(Relocaliser, DrivingLocalisesStartsOfTheAsymmetricRoom) {
   const DriveTally t = driveFromRandomStarts(savedRoom("semi_rectangular"), 4, 11);
   EXPECT_EQ(t.tried, 4);
   EXPECT_EQ(t.wrong, 0);
   EXPECT_GE(t.accepted, 3);
 }
 
-// Measured: 0 of 6 accepted, every one refused as ambiguous (rival within 2 % of the best).
-TEST(Relocaliser, InTheSymmetricSquareRoomATurnIsRefusedRatherThanGuessed) {
+// Measured: 0 of 6 accepted turning on the spot, 0 of 5 driving; every one refused as ambiguous (rival within 3 %).
+TEST(Relocaliser, InTheSymmetricSquareRoomADriveIsRefusedRatherThanGuessed) {
   const DriveTally t = driveFromRandomStarts(savedRoom("square_8_objects"), 2, 11);
   EXPECT_EQ(t.tried, 2);
   EXPECT_EQ(t.wrong, 0);
+}
+
+// What breaks the square room's symmetry is a tag read: driving past a tagged object (its reader reaches 0.12 m)
+// makes the next search a tag-prior one, around where the saved session keeps that tag.
+TEST(Relocaliser, InTheSymmetricSquareRoomADrivePastATagLocalises) {
+  const SavedRoom room = savedRoom("square_8_objects");
+  int accepted = 0, tried = 0;
+  for (const char* label : {"1", "3", "5"}) {
+    const sim::WorldTag* tag = nullptr;
+    for (const sim::WorldTag& t : room.world.tags)
+      if (t.label == label) tag = &t;
+    ASSERT_NE(tag, nullptr) << label;
+    const auto pass = tagPassDrive(room.world, *tag);
+    ASSERT_TRUE(pass) << label;
+    const TrialOutcome out = relocaliseAlong(room, pass->start_world, pass->drive, 13.0, 300 + tried);
+    ++tried;
+    EXPECT_FALSE(out.wrong()) << "tag " << label << ": " << out.result.describe() << ", off by " << out.error_m;
+    accepted += out.accepted() ? 1 : 0;
+    if (std::getenv("SLAMR_RELOC_DEBUG")) std::printf("tag %s: %s\n", label, out.result.describe().c_str());
+  }
+  EXPECT_EQ(accepted, tried);
 }
 
 TEST(Relocaliser, InAnotherRoomItGivesUpWithAReasonRatherThanGuess) {

@@ -7,7 +7,6 @@ add_library(slamr_nav
   safety_layer.cpp
   distance_field.cpp
   frontiers.cpp
-  frontier_memory.cpp
   tag_goal.cpp
   recovery.cpp
   navigator.cpp
@@ -21,7 +20,6 @@ slamr_add_gtest(nav_test
     path_follower_test.cpp
     safety_layer_test.cpp
     frontiers_test.cpp
-    frontier_memory_test.cpp
     tag_goal_test.cpp
     navigator_test.cpp
     truth_measures_test.cpp

@@ -3,6 +3,12 @@
 #include <cmath>
 
 namespace slamr {
+namespace {
+
+// Two scans this far apart give a rate: not the same instant twice (no division by zero), and not a gap.
+bool usableScanGap(double gap_s, double max_gap_s) { return std::abs(gap_s) > 1e-6 && std::abs(gap_s) <= max_gap_s; }
+
+}  // namespace
 
 void ReadTimeMotion::addScan(double time_s, const Pose2D& odometry) {
   m_before_previous = m_previous;
@@ -14,8 +20,7 @@ Pose2D ReadTimeMotion::sinceLastScan(double time_s) const {
   if (!m_previous || !m_last) return {};
   const double scan_gap_s = m_last->time_s - m_previous->time_s;
   const double since_s = time_s - m_last->time_s;
-  if (!(std::abs(scan_gap_s) > 1e-6) || std::abs(scan_gap_s) > m_options.max_scan_gap_s ||
-      !(std::abs(since_s) <= m_options.max_extrapolation_s)) {
+  if (!usableScanGap(scan_gap_s, m_options.max_scan_gap_s) || !(std::abs(since_s) <= m_options.max_extrapolation_s)) {
     return {};
   }
   // Constant twist over a tenth of a second: scaling the last step is exact enough at a few centimetres.
@@ -33,7 +38,7 @@ struct StepSpeed {
 
 std::optional<StepSpeed> stepSpeed(double from_s, const Pose2D& from, double to_s, const Pose2D& to, double max_gap_s) {
   const double gap_s = to_s - from_s;
-  if (!(std::abs(gap_s) > 1e-6) || std::abs(gap_s) > max_gap_s) return std::nullopt;
+  if (!usableScanGap(gap_s, max_gap_s)) return std::nullopt;
   return StepSpeed{0.5 * (from_s + to_s), relativePose(from, to).x_m / gap_s};
 }
 

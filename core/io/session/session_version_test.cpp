@@ -24,6 +24,14 @@ void setMeta(const std::string& path, const std::string& key, const std::string&
   ASSERT_TRUE(writeMeta(*db, key, value));
 }
 
+// The file as an older version wrote it: without the tables that version lacked.
+void makeOlderVersion(const std::string& path, const char* drop_tables_sql, const std::string& version) {
+  auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
+  ASSERT_TRUE(db);
+  ASSERT_TRUE(db->exec(drop_tables_sql));
+  ASSERT_TRUE(writeMeta(*db, "format_version", version));
+}
+
 TEST(SessionVersion, NewerFormatIsRefusedByReaderWriterAndRecoveryCheck) {
   testing::TempDir dir;
   const std::string path = closedSession(dir);
@@ -80,12 +88,7 @@ TEST(SessionVersion, CurrentVersionNeedsNoMigration) {
 TEST(SessionVersion, Version1IsMigratedToTagMoves) {
   testing::TempDir dir;
   const std::string path = closedSession(dir);
-  {
-    auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
-    ASSERT_TRUE(db);
-    ASSERT_TRUE(db->exec("DROP TABLE tag_moves; DROP TABLE relocalisations"));
-    ASSERT_TRUE(writeMeta(*db, "format_version", "1"));
-  }
+  makeOlderVersion(path, "DROP TABLE tag_moves; DROP TABLE relocalisations", "1");
   {
     auto as_it_is = SessionReader::open(path);  // a reader reads a v1 file as it is, never migrating it
     ASSERT_TRUE(as_it_is) << as_it_is.error().message;
@@ -112,12 +115,7 @@ TEST(SessionVersion, Version1IsMigratedToTagMoves) {
 TEST(SessionVersion, Version2IsMigratedToRelocalisations) {
   testing::TempDir dir;
   const std::string path = closedSession(dir);
-  {
-    auto db = SqliteDb::open(path, SqliteOpen::ReadWrite);
-    ASSERT_TRUE(db);
-    ASSERT_TRUE(db->exec("DROP TABLE relocalisations"));
-    ASSERT_TRUE(writeMeta(*db, "format_version", "2"));
-  }
+  makeOlderVersion(path, "DROP TABLE relocalisations", "2");
   {
     auto as_it_is = SessionReader::open(path);  // read as it is: no relocalisations, the file still v2
     ASSERT_TRUE(as_it_is) << as_it_is.error().message;

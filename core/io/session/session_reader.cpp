@@ -20,87 +20,77 @@ Result<SqliteDb> openChecked(const std::string& path, int* version) {
 }
 
 Result<void> readMeasurements(const SqliteDb& db, SessionData& out, const LogSink& log) {
-  auto stmt = Statement::prepare(db, "SELECT seq, type, time_s, data FROM measurements ORDER BY seq");
-  if (!stmt) return std::unexpected(stmt.error());
-  for (;;) {
-    auto row = stmt->step();
-    if (!row) return std::unexpected(row.error());
-    if (!*row) return {};
-    auto m = decodeMeasurement(static_cast<int>(stmt->columnInt(1)), stmt->columnDouble(2), stmt->columnBlob(3));
-    if (m) {
-      out.measurements.push_back(std::move(*m));
-    } else {
-      ++out.skipped_rows;
-      logTo(log, LogLevel::Warning,
-            db.path() + ": measurement row " + std::to_string(stmt->columnInt(0)) + ": " + m.error().message + ", skipped");
-    }
-  }
+  return forEachRow(db, "SELECT seq, type, time_s, data FROM measurements ORDER BY seq",
+                    [&](const Statement& row) -> Result<void> {
+                      auto m =
+                          decodeMeasurement(static_cast<int>(row.columnInt(1)), row.columnDouble(2), row.columnBlob(3));
+                      if (m) {
+                        out.measurements.push_back(std::move(*m));
+                        return {};
+                      }
+                      ++out.skipped_rows;
+                      logTo(log, LogLevel::Warning,
+                            db.path() + ": measurement row " + std::to_string(row.columnInt(0)) + ": " +
+                                m.error().message + ", skipped");
+                      return {};
+                    });
 }
 
 Result<void> readTags(const SqliteDb& db, SessionData& out) {
-  auto stmt = Statement::prepare(db, "SELECT tag_id, name, has_position, x_m, y_m, reads, last_seen_s FROM tags ORDER BY tag_id");
-  if (!stmt) return std::unexpected(stmt.error());
-  for (;;) {
-    auto row = stmt->step();
-    if (!row) return std::unexpected(row.error());
-    if (!*row) return {};
-    TagRecord t{stmt->columnText(0),     stmt->columnText(1),
-                stmt->columnInt(2) != 0, stmt->columnDouble(3),
-                stmt->columnDouble(4),   static_cast<int>(stmt->columnInt(5)),
-                stmt->columnDouble(6),   {}};
-    out.tags.push_back(std::move(t));
-  }
+  return forEachRow(db, "SELECT tag_id, name, has_position, x_m, y_m, reads, last_seen_s FROM tags ORDER BY tag_id",
+                    [&](const Statement& row) -> Result<void> {
+                      out.tags.push_back(TagRecord{row.columnText(0),
+                                                   row.columnText(1),
+                                                   row.columnInt(2) != 0,
+                                                   row.columnDouble(3),
+                                                   row.columnDouble(4),
+                                                   static_cast<int>(row.columnInt(5)),
+                                                   row.columnDouble(6),
+                                                   {}});
+                      return {};
+                    });
 }
 
 // Version 2's relocations, onto the tags read above (a move of a tag the table lacks is dropped).
 Result<void> readTagMoves(const SqliteDb& db, SessionData& out) {
   if (out.format_version < 2) return {};  // a v1 file knows of no moved tag
-  auto stmt = Statement::prepare(
-      db, "SELECT tag_id, time_s, from_x_m, from_y_m, to_x_m, to_y_m FROM tag_moves ORDER BY tag_id, seq");
-  if (!stmt) return std::unexpected(stmt.error());
-  for (;;) {
-    auto row = stmt->step();
-    if (!row) return std::unexpected(row.error());
-    if (!*row) return {};
-    const std::string id = stmt->columnText(0);
-    for (TagRecord& t : out.tags) {
-      if (t.tag_id != id) continue;
-      t.moves.push_back({stmt->columnDouble(1), stmt->columnDouble(2), stmt->columnDouble(3), stmt->columnDouble(4),
-                         stmt->columnDouble(5)});
-    }
-  }
+  return forEachRow(db, "SELECT tag_id, time_s, from_x_m, from_y_m, to_x_m, to_y_m FROM tag_moves ORDER BY tag_id, seq",
+                    [&](const Statement& row) -> Result<void> {
+                      const std::string id = row.columnText(0);
+                      for (TagRecord& t : out.tags) {
+                        if (t.tag_id != id) continue;
+                        t.moves.push_back({row.columnDouble(1), row.columnDouble(2), row.columnDouble(3),
+                                           row.columnDouble(4), row.columnDouble(5)});
+                      }
+                      return {};
+                    });
 }
 
 // Version 3's continued runs; a file migrated from v2 has the table, empty.
 Result<void> readRelocalisations(const SqliteDb& db, SessionData& out) {
   if (out.format_version < 3) return {};  // a v2 file never continued a run in its map
-  auto stmt = Statement::prepare(
-      db, "SELECT first_measurement, start_time_s, x_m, y_m, heading_rad, score FROM relocalisations ORDER BY seq");
-  if (!stmt) return std::unexpected(stmt.error());
-  for (;;) {
-    auto row = stmt->step();
-    if (!row) return std::unexpected(row.error());
-    if (!*row) return {};
-    const std::int64_t first = stmt->columnInt(0);
-    if (first < 0)
-      return makeError(db.path() + ": relocalisations: first_measurement " + std::to_string(first) + " < 0");
-    out.relocalisations.push_back(
-        RelocalisationRecord{static_cast<std::uint64_t>(first), stmt->columnDouble(1),
-                             Pose2D{stmt->columnDouble(2), stmt->columnDouble(3), stmt->columnDouble(4)},
-                             stmt->columnDouble(5)});
-  }
+  return forEachRow(
+      db, "SELECT first_measurement, start_time_s, x_m, y_m, heading_rad, score FROM relocalisations ORDER BY seq",
+      [&](const Statement& row) -> Result<void> {
+        const std::int64_t first = row.columnInt(0);
+        if (first < 0)
+          return makeError(db.path() + ": relocalisations: first_measurement " + std::to_string(first) + " < 0");
+        out.relocalisations.push_back(
+            RelocalisationRecord{static_cast<std::uint64_t>(first), row.columnDouble(1),
+                                 Pose2D{row.columnDouble(2), row.columnDouble(3), row.columnDouble(4)},
+                                 row.columnDouble(5)});
+        return {};
+      });
 }
 
 Result<void> readTrajectory(const SqliteDb& db, SessionData& out) {
-  auto stmt = Statement::prepare(db, "SELECT time_s, x_m, y_m, heading_rad FROM trajectory ORDER BY seq");
-  if (!stmt) return std::unexpected(stmt.error());
-  for (;;) {
-    auto row = stmt->step();
-    if (!row) return std::unexpected(row.error());
-    if (!*row) return {};
-    out.trajectory.push_back(
-        TimedPose{stmt->columnDouble(0), Pose2D{stmt->columnDouble(1), stmt->columnDouble(2), stmt->columnDouble(3)}});
-  }
+  return forEachRow(db, "SELECT time_s, x_m, y_m, heading_rad FROM trajectory ORDER BY seq",
+                    [&](const Statement& row) -> Result<void> {
+                      out.trajectory.push_back(
+                          TimedPose{row.columnDouble(0),
+                                    Pose2D{row.columnDouble(1), row.columnDouble(2), row.columnDouble(3)}});
+                      return {};
+                    });
 }
 
 Result<void> readMap(const SqliteDb& db, SessionData& out) {
@@ -127,20 +117,17 @@ Result<void> readMap(const SqliteDb& db, SessionData& out) {
 }
 
 Result<void> readParams(const SqliteDb& db, SessionData& out, const LogSink& log) {
-  auto stmt = Statement::prepare(db, "SELECT key, value FROM params ORDER BY key");
-  if (!stmt) return std::unexpected(stmt.error());
   KeyValues slam;
-  for (;;) {
-    auto row = stmt->step();
-    if (!row) return std::unexpected(row.error());
-    if (!*row) break;
-    std::string key = stmt->columnText(0);
+  auto ok = forEachRow(db, "SELECT key, value FROM params ORDER BY key", [&](const Statement& row) -> Result<void> {
+    std::string key = row.columnText(0);
     if (key.starts_with("slam.")) {
-      slam.emplace_back(key.substr(5), stmt->columnText(1));
+      slam.emplace_back(key.substr(5), row.columnText(1));
     } else {
-      out.params.emplace_back(std::move(key), stmt->columnText(1));
+      out.params.emplace_back(std::move(key), row.columnText(1));
     }
-  }
+    return {};
+  });
+  if (!ok) return ok;
   std::size_t skipped = 0;
   out.options = slamOptionsFromKeyValues(slam, db.path() + " params", log, &skipped);
   out.skipped_rows += skipped;

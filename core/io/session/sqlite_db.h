@@ -72,4 +72,18 @@ class Statement {
   sqlite3_stmt* m_stmt = nullptr;
 };
 
+// Runs a query and hands each row to on_row (a callable taking the Statement and returning Result<void>), stopping
+// at the first error, the statement's or on_row's: every reader of a table is this loop around its own columns.
+template <typename OnRow>
+Result<void> forEachRow(const SqliteDb& db, const std::string& sql, OnRow&& on_row) {
+  auto stmt = Statement::prepare(db, sql);
+  if (!stmt) return std::unexpected(stmt.error());
+  for (;;) {
+    auto row = stmt->step();
+    if (!row) return std::unexpected(row.error());
+    if (!*row) return {};
+    if (auto ok = on_row(std::as_const(*stmt)); !ok) return ok;
+  }
+}
+
 }  // namespace slamr

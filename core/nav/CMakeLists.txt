@@ -5,6 +5,8 @@ add_library(slamr_nav
   global_planner.cpp
   path_follower.cpp
   safety_layer.cpp
+  coast_path.cpp
+  base_motion.cpp
   distance_field.cpp
   frontiers.cpp
   tag_goal.cpp
@@ -19,6 +21,8 @@ slamr_add_gtest(nav_test
     global_planner_test.cpp
     path_follower_test.cpp
     safety_layer_test.cpp
+    coast_path_test.cpp
+    base_motion_test.cpp
     frontiers_test.cpp
     tag_goal_test.cpp
     navigator_test.cpp

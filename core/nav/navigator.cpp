@@ -69,7 +69,8 @@ Navigator::Navigator(const NavigatorOptions& options)
       m_planner(options.planner),
       m_follower(options.follower),
       m_safety(options.safety),
-      m_recovery(options.recovery) {}
+      m_recovery(options.recovery),
+      m_base(options.follower.limits) {}
 
 void Navigator::setGoal(const NavGoal& goal) {
   m_goal = goal;
@@ -102,6 +103,12 @@ void Navigator::emergencyStop() {
 }
 
 NavOutput Navigator::step(const NavInput& input) {
+  const NavOutput out = decide(input);
+  m_base.sent(out.command, input.time_s);
+  return out;
+}
+
+NavOutput Navigator::decide(const NavInput& input) {
   if (m_state == NavState::Idle || m_state == NavState::Reached || m_state == NavState::Failed) return hold();
   const bool map_changed = updateMap(input);
   if (!m_cost_map) {
@@ -348,7 +355,8 @@ bool Navigator::frontierExplored(const Pose2D& target) const {
 }
 
 NavOutput Navigator::output(const NavInput& input, const VelocityCommand& wanted) {
-  const SafetyVerdict verdict = m_safety.apply(wanted, input.scan, input.time_s);
+  // The base may still coast faster than the follower believes (a stop by the laser is not one by the base).
+  const SafetyVerdict verdict = m_safety.apply(wanted, input.scan, input.time_s, m_base.velocityAt(input.time_s));
   m_follower.setCurrentVelocity(verdict.command);  // the ramp goes on from what the base was really told
   return {verdict.command, m_state, m_reason, verdict.limited, verdict.free_distance_m};
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/common/pose2d.h"
+#include "core/nav/base_motion.h"
 #include "core/nav/cost_map.h"
 #include "core/nav/frontiers.h"
 #include "core/nav/global_planner.h"
@@ -105,6 +106,7 @@ class Navigator {
     Pose2D pose;
     bool has_heading = false;
   };
+  NavOutput decide(const NavInput& input);
   bool updateMap(const NavInput& input);
   NavOutput stepPlanning(const NavInput& input);
   NavOutput stepFollowing(const NavInput& input, bool map_changed);
@@ -132,6 +134,7 @@ class Navigator {
   PathFollower m_follower;
   SafetyLayer m_safety;
   Recovery m_recovery;
+  BaseMotion m_base;  // what the base executes, from the commands step() returned
 
   NavState m_state = NavState::Idle;
   std::string m_reason;

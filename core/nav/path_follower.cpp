@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/nav/velocity_ramp.h"
+
 namespace slamr::nav {
 namespace {
 
@@ -166,15 +168,10 @@ VelocityCommand PathFollower::align(const Pose2D& pose) const {
 // Accelerations within the limits, from the last command.
 VelocityCommand PathFollower::ramp(const VelocityCommand& target, double dt_s) const {
   const BaseLimits& limits = m_options.limits;
-  const auto towards = [dt_s](double from, double to, double accel, double decel) {
-    const bool speeding_up = std::abs(to) > std::abs(from) && from * to >= 0.0;
-    const double step = (speeding_up ? accel : decel) * dt_s;
-    return std::clamp(to, from - step, from + step);
-  };
-  return {towards(m_last.linear_mps, clampAbs(target.linear_mps, limits.max_linear_mps), limits.linear_accel_mps2,
-                  limits.linear_decel_mps2),
-          towards(m_last.angular_radps, clampAbs(target.angular_radps, limits.max_angular_radps),
-                  limits.angular_accel_radps2, limits.angular_decel_radps2)};
+  return {rampTowards(m_last.linear_mps, clampAbs(target.linear_mps, limits.max_linear_mps), limits.linear_accel_mps2,
+                      limits.linear_decel_mps2, dt_s),
+          rampTowards(m_last.angular_radps, clampAbs(target.angular_radps, limits.max_angular_radps),
+                      limits.angular_accel_radps2, limits.angular_decel_radps2, dt_s)};
 }
 
 }  // namespace slamr::nav

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
+
+#include "core/nav/coast_path.h"
 
 namespace slamr::nav {
 namespace {
@@ -15,19 +18,35 @@ constexpr double kStraightRadius_m = 100.0;  // arcs wider than this are driven 
 
 SafetyLayer::SafetyLayer(const SafetyOptions& options) : m_options(options) {}
 
-SafetyVerdict SafetyLayer::apply(const VelocityCommand& command, const LaserScan* scan, double time_s) const {
-  SafetyVerdict verdict{command, false, false, kFar_m};
+SafetyVerdict SafetyLayer::apply(const VelocityCommand& command, const LaserScan* scan, double time_s,
+                                 const VelocityCommand& base_velocity) const {
+  SafetyVerdict verdict = judgeCommand(command, scan, time_s);
+  // A base no faster than the command follows the commanded arc, which is judged already.
+  const bool coasting = base_velocity.linear_mps >= m_options.min_speed_mps &&
+                        verdict.command.linear_mps < base_velocity.linear_mps;
+  if (coasting && isFresh(scan, time_s)) holdTurnWhileCoasting(verdict, *scan, time_s, base_velocity);
+  return verdict;
+}
+
+bool SafetyLayer::isFresh(const LaserScan* scan, double time_s) const {
+  return scan && std::abs(time_s - scan->time_s) <= m_options.max_scan_age_s && !scan->ranges_m.empty();
+}
+
+double SafetyLayer::latency_s(const LaserScan& scan, double time_s) const {
+  return m_options.control_latency_s + std::max(0.0, time_s - scan.time_s);
+}
+
+SafetyVerdict SafetyLayer::judgeCommand(const VelocityCommand& command, const LaserScan* scan, double time_s) const {
+  SafetyVerdict verdict{command, false, false, false, kFar_m};
   if (command.linear_mps == 0.0) return verdict;
-  const bool fresh = scan && std::abs(time_s - scan->time_s) <= m_options.max_scan_age_s && !scan->ranges_m.empty();
-  if (!fresh) {
+  if (!isFresh(scan, time_s)) {
     verdict.command.linear_mps = 0.0;
     verdict.stopped = verdict.limited = true;
     verdict.free_distance_m = 0.0;
     return verdict;
   }
   verdict.free_distance_m = freeDistance_m(*scan, command.linear_mps, command.angular_radps);
-  const double latency_s = m_options.control_latency_s + std::max(0.0, time_s - scan->time_s);
-  double allowed = allowedSpeed_mps(verdict.free_distance_m, latency_s);
+  double allowed = allowedSpeed_mps(verdict.free_distance_m, latency_s(*scan, time_s));
   if (command.linear_mps < 0.0 && !seesBehind(*scan)) allowed = std::min(allowed, m_options.blind_reverse_mps);
   if (std::abs(command.linear_mps) <= allowed) return verdict;
   verdict.limited = true;
@@ -40,6 +59,51 @@ SafetyVerdict SafetyLayer::apply(const VelocityCommand& command, const LaserScan
   const double scale = allowed / std::abs(command.linear_mps);
   verdict.command = {command.linear_mps * scale, command.angular_radps * scale};
   return verdict;
+}
+
+// The base brakes along the coast path whatever is commanded; only the turn rate is free. When the commanded turn
+// brings the body nearer a hit than it is now and closer than coast_clearance_m, another turn rate is taken: the
+// first of the present one, straight, full left, full right that keeps coast_clearance_m, else the clearest, if it
+// is clearer by hold_gain_m. Braking straight into a wall stays as it is: no turn rate does better. (office_loop
+// explore: a new path began with a turn on the spot at 0.39 m/s while the base was already turning right 0.5 rad/s
+// towards a wall 0.2 m off; it coasted 0.13 m on along a tightening right-hand arc and touched the wall.)
+void SafetyLayer::holdTurnWhileCoasting(SafetyVerdict& verdict, const LaserScan& scan, double time_s,
+                                        const VelocityCommand& base_velocity) const {
+  const double latency = latency_s(scan, time_s);
+  const double now_m = coastClearance_m(scan, {}, {}, latency);  // the body where it stands
+  const double wanted_m = coastClearance_m(scan, base_velocity, verdict.command, latency);
+  if (wanted_m >= std::min(m_options.coast_clearance_m, now_m - m_options.hold_gain_m)) return;
+  const double full_radps = m_options.max_hold_turn_radps;
+  double best_m = wanted_m, best_radps = verdict.command.angular_radps;
+  for (const double turn_radps : {base_velocity.angular_radps, 0.0, full_radps, -full_radps}) {
+    const double clear_m = coastClearance_m(scan, base_velocity, {verdict.command.linear_mps, turn_radps}, latency);
+    if (clear_m > best_m) best_m = clear_m, best_radps = turn_radps;
+    if (clear_m >= m_options.coast_clearance_m) break;
+  }
+  if (best_m <= wanted_m + m_options.hold_gain_m) return;
+  const bool stopped = verdict.stopped;
+  verdict = judgeCommand({verdict.command.linear_mps, best_radps}, &scan, time_s);
+  verdict.turn_held = verdict.limited = true;
+  verdict.stopped = verdict.stopped || stopped;
+}
+
+double SafetyLayer::coastClearance_m(const LaserScan& scan, const VelocityCommand& base_velocity,
+                                     const VelocityCommand& command, double latency_s) const {
+  const CoastModel model{latency_s, m_options.decel_mps2, m_options.angular_accel_radps2};
+  const std::vector<Pose2D> path = coastPath(base_velocity, command, model);
+  double reach_m = 0.0;  // no pose of the path is farther from the start than the path is long
+  for (std::size_t i = 1; i < path.size(); ++i) reach_m += std::hypot(path[i].x_m - path[i - 1].x_m, path[i].y_m - path[i - 1].y_m);
+  const double near_m = reach_m + m_options.robot_radius_m + m_options.coast_clearance_m;
+  double least_m = kFar_m;
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    if (!scan.isHit(i)) continue;
+    double x = 0.0, y = 0.0;
+    const double r = scan.ranges_m[i], b = scan.bearing_rad(i);
+    scan.laser_offset.transformPoint(r * std::cos(b), r * std::sin(b), x, y);
+    if (std::hypot(x, y) > near_m) continue;
+    for (const Pose2D& pose : path) least_m = std::min(least_m, std::hypot(x - pose.x_m, y - pose.y_m) - m_options.robot_radius_m);
+  }
+  return least_m;
 }
 
 // The fastest speed from which the base still stops with the margin left, having gone on for the latency first:

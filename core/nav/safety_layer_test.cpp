@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/nav/testing/fake_scan.h"
 #include "core/nav/testing/unicycle.h"
+#include "core/nav/velocity_ramp.h"
 
 namespace slamr::nav {
 namespace {
@@ -115,6 +117,83 @@ TEST(SafetyLayer, WithoutARecentScanOnlyTurning) {
   EXPECT_TRUE(safety.apply({0.4, 0.1}, &old, 2.0).stopped);
   EXPECT_TRUE(safety.apply({0.4, 0.1}, nullptr, 2.0).stopped);
   EXPECT_FALSE(safety.apply({0.0, 0.5}, nullptr, 2.0).stopped);
+}
+
+// The base is still coasting forwards when the command changes: it brakes at decel_mps2 along the coast path, not
+// along the commanded arc. office_loop explore (the centroid frontier rule, 134c07d), from the run's true
+// trajectory: a new path began with a turn on the spot (v = 0, w = -0.75 rad/s) while the base coasted at
+// 0.39 m/s, already turning right at 0.5 rad/s, the wall 0.20 m from the body and 50° right of the heading (free
+// 0.28 m along the present arc, 0.23 m by the time the turn took hold); the base traced a forward right-hand arc
+// for 0.13 m into the wall.
+constexpr double kWallBearing_rad = -50.0 * std::numbers::pi / 180.0, kWallFromCentre_m = 0.46;
+
+// That wall, as a world segment seen from the robot's start at the origin.
+Segment obliqueWall() {
+  const double nx = std::cos(kWallBearing_rad), ny = std::sin(kWallBearing_rad);
+  const double cx = kWallFromCentre_m * nx, cy = kWallFromCentre_m * ny;
+  return {cx + 3.0 * ny, cy - 3.0 * nx, cx - 3.0 * ny, cy + 3.0 * nx};
+}
+
+double bodyGapToWall_m(const Pose2D& robot) {
+  const double along_normal = robot.x_m * std::cos(kWallBearing_rad) + robot.y_m * std::sin(kWallBearing_rad);
+  return kWallFromCentre_m - along_normal - SafetyOptions{}.robot_radius_m;
+}
+
+TEST(SafetyLayer, ATurnOnTheSpotWhileCoastingTowardsAWallIsHeldUntilTheBaseHasSlowed) {
+  const SafetyLayer safety;
+  const VelocityCommand coasting{0.39, -0.5}, turn{0.0, -0.75};
+  const LaserScan scan = fakeScan({}, {obliqueWall()}, 0.0);
+  const double latency_s = SafetyOptions{}.control_latency_s;
+  const SafetyVerdict v = safety.apply(turn, &scan, 0.0, coasting);
+  EXPECT_TRUE(v.turn_held);
+  EXPECT_DOUBLE_EQ(v.command.linear_mps, 0.0);
+  EXPECT_GT(v.command.angular_radps, -0.5);  // not on into the wall
+  EXPECT_GT(safety.coastClearance_m(scan, coasting, v.command, latency_s),
+            safety.coastClearance_m(scan, coasting, turn, latency_s) + 0.02);
+
+  // Closed loop: the navigator insists on the turn; the base ramps to each verdict at the simulated Pioneer's
+  // limits (TransDecel 0.3 m/s², RotAccel 100°/s²). The body stays clear, and the turn is made once it stands.
+  const double decel = SafetyOptions{}.decel_mps2, rot_accel = 100.0 * std::numbers::pi / 180.0, dt = 0.1;
+  Pose2D pose;
+  VelocityCommand actual = coasting;
+  double least_m = 1.0;
+  for (double t = 0.0; t < 4.0; t += dt) {
+    const LaserScan seen = fakeScan(pose, {obliqueWall()}, t);
+    const SafetyVerdict now = safety.apply(turn, &seen, t, actual);
+    actual.linear_mps = rampTowards(actual.linear_mps, now.command.linear_mps, decel, decel, dt);
+    actual.angular_radps = rampTowards(actual.angular_radps, now.command.angular_radps, rot_accel, rot_accel, dt);
+    pose = testing::integrate(pose, actual, dt);
+    least_m = std::min(least_m, bodyGapToWall_m(pose));
+  }
+  EXPECT_GT(least_m, 0.03);  // the commanded turn, passed as it was, left 7 mm
+  EXPECT_EQ(actual.linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(actual.angular_radps, -0.75);  // turning on the spot once standing
+}
+
+TEST(SafetyLayer, AStandingRobotMayStillTurnOnTheSpotBesideTheWall) {
+  const SafetyLayer safety;
+  const LaserScan scan = fakeScan({}, {obliqueWall()}, 0.0);
+  for (const VelocityCommand& base : {VelocityCommand{}, VelocityCommand{0.02, 0.0}}) {
+    const SafetyVerdict v = safety.apply({0.0, -0.75}, &scan, 0.0, base);
+    EXPECT_FALSE(v.turn_held);
+    EXPECT_FALSE(v.limited);
+    EXPECT_DOUBLE_EQ(v.command.angular_radps, -0.75);
+  }
+}
+
+// Braking straight at a wall: no turn rate brakes better, so the verdict is the one a standing base would get.
+TEST(SafetyLayer, BrakingStraightWhileCoastingIsUnchanged) {
+  const SafetyLayer safety;
+  const LaserScan scan = wallAhead(0.49);  // the whole way across, 0.23 m ahead of the body
+  const VelocityCommand coasting{0.39, 0.0};
+  for (const VelocityCommand& c : {VelocityCommand{}, VelocityCommand{0.2, 0.0}, VelocityCommand{0.36, 0.0}}) {
+    const SafetyVerdict standing = safety.apply(c, &scan, 0.0);
+    const SafetyVerdict v = safety.apply(c, &scan, 0.0, coasting);
+    EXPECT_FALSE(v.turn_held) << c.linear_mps;
+    EXPECT_EQ(v.limited, standing.limited);
+    EXPECT_DOUBLE_EQ(v.command.linear_mps, standing.command.linear_mps);
+    EXPECT_DOUBLE_EQ(v.command.angular_radps, 0.0);
+  }
 }
 
 // The test the issue asks for: the map is empty, the planner and follower would drive on at full speed, and a

@@ -9,6 +9,7 @@ add_library(slamr_nav
   base_motion.cpp
   distance_field.cpp
   frontiers.cpp
+  frontier_memory.cpp
   tag_goal.cpp
   recovery.cpp
   navigator.cpp
@@ -24,6 +25,7 @@ slamr_add_gtest(nav_test
     coast_path_test.cpp
     base_motion_test.cpp
     frontiers_test.cpp
+    frontier_memory_test.cpp
     tag_goal_test.cpp
     navigator_test.cpp
     truth_measures_test.cpp

@@ -85,6 +85,7 @@ void Navigator::setGoal(const NavGoal& goal) {
   m_returning = false;
   m_frontiers.clear();
   m_failed_frontiers.clear();
+  m_target_centroid.reset();
   m_planned_s = -1e300;
 }
 
@@ -154,8 +155,7 @@ NavOutput Navigator::stepPlanning(const NavInput& input) {
     return hold();
   }
   if (m_goal->kind == NavGoal::Kind::Explore && !m_returning) {
-    m_failed_frontiers.push_back({target->pose.x_m, target->pose.y_m});  // try the next one at the next step
-    m_target.reset();
+    giveUpFrontier();  // try the next one at the next step
     return hold();
   }
   if (plan.error() == PlanFailure::GoalInUnknownSpace || plan.error() == PlanFailure::GoalInObstacle)
@@ -228,12 +228,19 @@ std::optional<Navigator::Target> Navigator::nextFrontier(const NavInput& input) 
   if (m_target && !frontierExplored(*m_target)) return Target{*m_target, false};
   m_frontiers = findFrontiers(*m_cost_map, input.pose, m_options.frontiers);
   for (const Frontier& f : m_frontiers) {
-    bool given_up = false;
-    for (const auto& [x, y] : m_failed_frontiers) given_up = given_up || std::hypot(f.goal_x_m - x, f.goal_y_m - y) < 0.5;
-    if (!given_up) return Target{{f.goal_x_m, f.goal_y_m, 0.0}, false};
+    if (m_failed_frontiers.givenUp(f)) continue;
+    m_target_centroid = {f.centroid_x_m, f.centroid_y_m};
+    return Target{{f.goal_x_m, f.goal_y_m, 0.0}, false};
   }
   m_returning = true;
   return Target{returnPoint(*m_explore_start), false};
+}
+
+// The frontier being driven to is not worth another visit (frontier_memory.h): its goal and the frontier itself.
+void Navigator::giveUpFrontier() {
+  if (m_target) m_failed_frontiers.giveUp(m_target->x_m, m_target->y_m, m_target_centroid);
+  m_target.reset();
+  m_target_centroid.reset();
 }
 
 // Where to go back to: the start itself, or, when the map now puts it inside an object's inflation (the robot
@@ -260,7 +267,7 @@ NavOutput Navigator::stepFollowing(const NavInput& input, bool map_changed) {
   const bool explore = m_goal->kind == NavGoal::Kind::Explore;
   if (map_changed) {
     const bool explored = explore && !m_returning && m_target && frontierExplored(*m_target);
-    if (explored) m_target.reset();
+    if (explored) m_target.reset(), m_target_centroid.reset();
     // The map grew: replan now when the path ahead is blocked, or the frontier explored, else now and then.
     if (explored || pathBlocked() || input.time_s - m_planned_s >= m_options.replan_period_s) {
       m_state = NavState::Planning;
@@ -274,8 +281,7 @@ NavOutput Navigator::stepFollowing(const NavInput& input, bool map_changed) {
       // Done with this frontier, whether or not it is explored: if standing at its goal has not revealed it, what
       // lies beyond cannot be seen from the floor (the free band the laser leaves behind a wall), and choosing it
       // again would send the robot back to the same spot for ever.
-      if (m_target) m_failed_frontiers.push_back({m_target->x_m, m_target->y_m});
-      m_target.reset();
+      giveUpFrontier();
       m_state = NavState::Planning;
       return hold();
     }
@@ -376,8 +382,7 @@ bool Navigator::blockedTooLong(const NavInput& input) {
 
 NavOutput Navigator::giveUp(const NavInput& input, std::string reason) {
   if (m_goal->kind == NavGoal::Kind::Explore && !m_returning && m_target) {
-    m_failed_frontiers.push_back({m_target->x_m, m_target->y_m});
-    m_target.reset();
+    giveUpFrontier();
     m_blocked_since_s.reset();
     m_last_plan_failure.reset();
     m_state = NavState::Planning;

@@ -17,6 +17,7 @@
 #include "core/common/pose2d.h"
 #include "core/nav/base_motion.h"
 #include "core/nav/cost_map.h"
+#include "core/nav/frontier_memory.h"
 #include "core/nav/frontiers.h"
 #include "core/nav/global_planner.h"
 #include "core/nav/path_follower.h"
@@ -156,7 +157,9 @@ class Navigator {
   std::optional<Pose2D> m_explore_start;
   bool m_returning = false;
   std::vector<Frontier> m_frontiers;
-  std::vector<std::pair<double, double>> m_failed_frontiers;
+  FrontierMemory m_failed_frontiers;
+  std::optional<std::pair<double, double>> m_target_centroid;  // the frontier driven to now
+  void giveUpFrontier();
 };
 
 }  // namespace slamr::nav

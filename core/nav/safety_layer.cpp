@@ -22,8 +22,8 @@ SafetyVerdict SafetyLayer::apply(const VelocityCommand& command, const LaserScan
                                  const VelocityCommand& base_velocity) const {
   SafetyVerdict verdict = judgeCommand(command, scan, time_s);
   // A base no faster than the command follows the commanded arc, which is judged already.
-  const bool coasting = base_velocity.linear_mps >= m_options.min_speed_mps &&
-                        verdict.command.linear_mps < base_velocity.linear_mps;
+  const bool coasting =
+      base_velocity.linear_mps >= m_options.min_speed_mps && verdict.command.linear_mps < base_velocity.linear_mps;
   if (coasting && isFresh(scan, time_s)) holdTurnWhileCoasting(verdict, *scan, time_s, base_velocity);
   return verdict;
 }
@@ -92,7 +92,8 @@ double SafetyLayer::coastClearance_m(const LaserScan& scan, const VelocityComman
   const CoastModel model{latency_s, m_options.decel_mps2, m_options.angular_accel_radps2};
   const std::vector<Pose2D> path = coastPath(base_velocity, command, model);
   double reach_m = 0.0;  // no pose of the path is farther from the start than the path is long
-  for (std::size_t i = 1; i < path.size(); ++i) reach_m += std::hypot(path[i].x_m - path[i - 1].x_m, path[i].y_m - path[i - 1].y_m);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    reach_m += std::hypot(path[i].x_m - path[i - 1].x_m, path[i].y_m - path[i - 1].y_m);
   const double near_m = reach_m + m_options.robot_radius_m + m_options.coast_clearance_m;
   double least_m = kFar_m;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
@@ -101,7 +102,8 @@ double SafetyLayer::coastClearance_m(const LaserScan& scan, const VelocityComman
     const double r = scan.ranges_m[i], b = scan.bearing_rad(i);
     scan.laser_offset.transformPoint(r * std::cos(b), r * std::sin(b), x, y);
     if (std::hypot(x, y) > near_m) continue;
-    for (const Pose2D& pose : path) least_m = std::min(least_m, std::hypot(x - pose.x_m, y - pose.y_m) - m_options.robot_radius_m);
+    for (const Pose2D& pose : path)
+      least_m = std::min(least_m, std::hypot(x - pose.x_m, y - pose.y_m) - m_options.robot_radius_m);
   }
   return least_m;
 }

@@ -35,7 +35,7 @@ struct SafetyVerdict {
   VelocityCommand command;
   bool limited = false;  // the speed was reduced
   bool stopped = false;  // translation was refused outright (obstacle, or no recent scan)
-  bool turn_held = false;  // the commanded turn was refused while the base still coasts (coast_path.h)
+  bool turn_held = false;        // the commanded turn was refused while the base still coasts (coast_path.h)
   double free_distance_m = 0.0;  // along the arc, before the body touches the nearest hit (large when clear)
 };
 

@@ -5,8 +5,11 @@ add_library(slamr_nav
   global_planner.cpp
   path_follower.cpp
   safety_layer.cpp
+  coast_path.cpp
+  base_motion.cpp
   distance_field.cpp
   frontiers.cpp
+  frontier_memory.cpp
   tag_goal.cpp
   recovery.cpp
   navigator.cpp
@@ -19,7 +22,10 @@ slamr_add_gtest(nav_test
     global_planner_test.cpp
     path_follower_test.cpp
     safety_layer_test.cpp
+    coast_path_test.cpp
+    base_motion_test.cpp
     frontiers_test.cpp
+    frontier_memory_test.cpp
     tag_goal_test.cpp
     navigator_test.cpp
     truth_measures_test.cpp

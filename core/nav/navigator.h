@@ -15,7 +15,9 @@
 #include <vector>
 
 #include "core/common/pose2d.h"
+#include "core/nav/base_motion.h"
 #include "core/nav/cost_map.h"
+#include "core/nav/frontier_memory.h"
 #include "core/nav/frontiers.h"
 #include "core/nav/global_planner.h"
 #include "core/nav/path_follower.h"
@@ -105,6 +107,7 @@ class Navigator {
     Pose2D pose;
     bool has_heading = false;
   };
+  NavOutput decide(const NavInput& input);
   bool updateMap(const NavInput& input);
   NavOutput stepPlanning(const NavInput& input);
   NavOutput stepFollowing(const NavInput& input, bool map_changed);
@@ -132,6 +135,7 @@ class Navigator {
   PathFollower m_follower;
   SafetyLayer m_safety;
   Recovery m_recovery;
+  BaseMotion m_base;  // what the base executes, from the commands step() returned
 
   NavState m_state = NavState::Idle;
   std::string m_reason;
@@ -153,7 +157,9 @@ class Navigator {
   std::optional<Pose2D> m_explore_start;
   bool m_returning = false;
   std::vector<Frontier> m_frontiers;
-  std::vector<std::pair<double, double>> m_failed_frontiers;
+  FrontierMemory m_failed_frontiers;
+  std::optional<std::pair<double, double>> m_target_centroid;  // the frontier driven to now
+  void giveUpFrontier();
 };
 
 }  // namespace slamr::nav

@@ -56,11 +56,13 @@ const Landmark* landmarkOf(const std::vector<Landmark>& all, const std::string& 
   return nullptr;
 }
 
-// The estimate starts in the odometry frame, which is the world frame at the start pose: the true centre moves
-// into it by the start pose's inverse.
-sim::Vec2 inMapFrame(const sim::World& world, sim::Vec2 p) {
-  const Pose2D in_map = world.start.inverse() * Pose2D{p.x_m, p.y_m, 0.0};
-  return {in_map.x_m, in_map.y_m};
+// How far the map puts a tag's object from a centre in the world. The map's frame is the run's own: it starts at
+// the start pose and carries the run's small heading drift (0.9 degrees in this room, 0.1 m at 8 m from the start,
+// the same for every wall and tag), so the map is taken to the world by the trajectory's own ATE alignment, as the
+// ATE itself is scored. Compared in the start pose's frame, that rotation was read as a relocation error.
+double errorInWorld_m(const Mapped& run, const Landmark& l, sim::Vec2 world_centre) {
+  const Pose2D in_world = run.ate.alignment * Pose2D{l.x_m, l.y_m, 0.0};
+  return std::hypot(in_world.x_m - world_centre.x_m, in_world.y_m - world_centre.y_m);
 }
 
 TEST(MovedTags, StaticTagsCloseLoopsMovedTagsAreRelocatedAndThePathIsNotBent) {
@@ -75,7 +77,7 @@ TEST(MovedTags, StaticTagsCloseLoopsMovedTagsAreRelocatedAndThePathIsNotBent) {
   const sim::SimRecording still = sim::recordDrive(day1->world, drive, sim::SimRunnerOptions{});
   const sim::SimRecording moved = sim::recordDrive(moving, drive, sim::SimRunnerOptions{});
   ASSERT_TRUE(still.finished && moved.finished);
-  const Mapped a = mapRecording(still), b = mapRecording(moved), first_lap = mapRecording(one_lap);
+  const Mapped a = mapRecording(still), b = mapRecording(moved);
 
   for (const Landmark& l : a.landmarks) EXPECT_TRUE(l.moves.empty()) << "static tag " << l.tag_id << " taken as moved";
   EXPECT_GT(a.tag_edges, 0);  // the static run's returns are loop closures
@@ -90,18 +92,13 @@ TEST(MovedTags, StaticTagsCloseLoopsMovedTagsAreRelocatedAndThePathIsNotBent) {
       continue;
     }
     ASSERT_EQ(l->moves.size(), 1u) << "moved tag " << tag.id << " not detected";
-    // The centre-finding itself is off by up to ~0.45 m on the large generated cabinets even when nothing moves
-    // (it sees one face of a box against a wall). The relocated object is seen for one lap, so it is held to the
-    // error of a first placement seen for one lap plus 80 mm. Issue 18 asks for 50 mm: not met yet, the
-    // relocated outline grid gets fewer hits than a first read's (measured +0.07 m on both moved cabinets here).
-    const Landmark* before = landmarkOf(first_lap.landmarks, tag.id);
-    ASSERT_TRUE(before);
-    const sim::Vec2 old_centre = inMapFrame(day1->world, sim::findObject(day1->world, tag.object)->centre);
-    const sim::Vec2 new_centre = inMapFrame(day1->world, move->centre);
-    const double static_error_m = std::hypot(before->x_m - old_centre.x_m, before->y_m - old_centre.y_m);
-    const double moved_error_m = std::hypot(l->x_m - new_centre.x_m, l->y_m - new_centre.y_m);
-    EXPECT_LT(moved_error_m, static_error_m + 0.080) << "moved tag " << tag.id << ": " << moved_error_m
-                                                     << " m off its new centre, " << static_error_m << " m unmoved";
+    // Issue 18: relocated within 50 mm of the object's new centre.
+    const double moved_error_m = errorInWorld_m(b, *l, move->centre);
+    std::printf("%s carried %.2f m: relocated centre %.3f m from the new centre\n", tag.id.c_str(),
+                std::hypot(move->centre.x_m - sim::findObject(day1->world, tag.object)->centre.x_m,
+                           move->centre.y_m - sim::findObject(day1->world, tag.object)->centre.y_m),
+                moved_error_m);
+    EXPECT_LT(moved_error_m, 0.050) << "moved tag " << tag.id << ": " << moved_error_m << " m off its new centre";
     EXPECT_GT(l->moves[0].distance_m(), 0.45);
   }
   std::printf("ATE rms: %.4f m with nothing moved, %.4f m with the moves\n", a.ate.rms_m, b.ate.rms_m);

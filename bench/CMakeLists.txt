@@ -37,3 +37,7 @@ target_link_libraries(distribution_plot PRIVATE ${OpenCV_LIBS} slamr_warnings)
 # Issue 18: relocalisation from random starts of a saved map, checked on the simulator's truth (relocalisation.sh).
 add_executable(relocalisation_trials relocalisation_trials.cpp)
 target_link_libraries(relocalisation_trials PRIVATE slamr_cli slamr_warnings)
+
+# Issue 18: tagged objects carried during a run or between sessions, scored on the simulator's truth (moved_objects.sh).
+add_executable(moved_objects_trials moved_objects_trials.cpp)
+target_link_libraries(moved_objects_trials PRIVATE slamr_cli slamr_warnings)

@@ -27,6 +27,8 @@ add_library(slamr_cli STATIC
   navigate_pty.cpp
   navigate_command.cpp
   relocalisation_trial.cpp
+  moved_objects_trial.cpp
+  old_footprint.cpp
   relocalisation_drive.cpp
   continue_job.cpp
   continue_command.cpp

@@ -45,6 +45,7 @@ endif()
 
 slamr_add_gtest(cli_test SOURCES cli_numbers_test.cpp command_line_test.cpp closure_job_test.cpp slam_option_args_test.cpp LIBS slamr_cli)
 slamr_add_gtest(moved_tags_test SOURCES moved_tags_test.cpp LIBS slamr_cli)
+slamr_add_gtest(old_footprint_test SOURCES old_footprint_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocalisation_test SOURCES relocalisation_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocaliser_test SOURCES relocaliser_test.cpp LIBS slamr_cli)
 slamr_add_gtest(relocalisation_drive_test SOURCES relocalisation_drive_test.cpp LIBS slamr_cli)

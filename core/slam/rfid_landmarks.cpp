@@ -84,13 +84,11 @@ LandmarkTracker::Track LandmarkTracker::newTrack(Landmark lm, const Pose2D& robo
   Track t{std::move(lm),
           path_length_m,
           OccupancyGrid(m_options.hit_grid_resolution_m, side_m, seen.x_m, seen.y_m),
-          OccupancyGrid(m_options.hit_grid_resolution_m, side_m, seen.x_m, seen.y_m),
           robot_pose * m_options.reader_mount,
           -1,
           Pose2D{},
           Pose2D{}};
   std::fill_n(&t.hits.at(0, 0), static_cast<std::size_t>(t.hits.width()) * t.hits.height(), 0);
-  std::fill_n(&t.passes.at(0, 0), static_cast<std::size_t>(t.passes.width()) * t.passes.height(), 0);
   return t;
 }
 
@@ -136,7 +134,7 @@ void LandmarkTracker::followGraph(const PoseGraph& graph) {
   }
 }
 
-void LandmarkTracker::addHits(Track& t, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) const {
+void LandmarkTracker::addHits(Track& t, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) {
   const Pose2D centre = t.frame * Pose2D{t.landmark.x_m, t.landmark.y_m, 0.0};
   const double reach = 0.5 * t.hits.width() * t.hits.resolution_m();
   if (std::hypot(robot_pose.x_m - centre.x_m, robot_pose.y_m - centre.y_m) > reach + 6.0) return;
@@ -145,32 +143,8 @@ void LandmarkTracker::addHits(Track& t, const Pose2D& robot_pose, const std::vec
     double x = 0.0, y = 0.0;
     in_frame.transformPoint(p.x_m, p.y_m, x, y);
     const int col = static_cast<int>(std::floor(t.hits.cellX(x))), row = static_cast<int>(std::floor(t.hits.cellY(y)));
-    if (!t.hits.contains(col, row)) continue;
-    if (t.hits.at(col, row) < 65535) ++t.hits.at(col, row);
-    addPassesBefore(t, x, y, in_frame.x_m, in_frame.y_m);
+    if (t.hits.contains(col, row) && t.hits.at(col, row) < 65535) ++t.hits.at(col, row);
   }
-}
-
-// The cells the beam crossed between pass_from_m and pass_band_m before its hit (grid frame), each once.
-void LandmarkTracker::addPassesBefore(Track& t, double hit_x_m, double hit_y_m, double from_x_m,
-                                      double from_y_m) const {
-  const double dx = from_x_m - hit_x_m, dy = from_y_m - hit_y_m, length_m = std::hypot(dx, dy);
-  if (length_m <= 0.0) return;
-  const double step_m = 0.5 * t.passes.resolution_m(), ux = dx / length_m, uy = dy / length_m;
-  int last_col = -1, last_row = -1;
-  for (double s = m_options.pass_from_m; s < std::min(m_options.pass_band_m, length_m); s += step_m) {
-    const int col = static_cast<int>(std::floor(t.passes.cellX(hit_x_m + ux * s)));
-    const int row = static_cast<int>(std::floor(t.passes.cellY(hit_y_m + uy * s)));
-    if (col == last_col && row == last_row) continue;
-    last_col = col, last_row = row;
-    if (!t.passes.contains(col, row)) return;
-    if (t.passes.at(col, row) < 65535) ++t.passes.at(col, row);
-  }
-}
-
-bool LandmarkTracker::isObstacleCell(const Track& t, int col, int row) const {
-  const int hits = t.hits.at(col, row);
-  return hits >= m_options.hits_for_obstacle && hits >= m_options.hits_per_pass * t.passes.at(col, row);
 }
 
 void LandmarkTracker::addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) {
@@ -189,7 +163,7 @@ std::optional<ObjectCentre> LandmarkTracker::centreFromHits(const Track& t) cons
   bool any = false;
   for (int row = 0; row < obstacles.height(); ++row) {
     for (int col = 0; col < obstacles.width(); ++col) {
-      const bool hit = isObstacleCell(t, col, row);
+      const bool hit = t.hits.at(col, row) >= m_options.hits_for_obstacle;
       obstacles.at(col, row) = hit ? OccupancyGrid::kObstacle : OccupancyGrid::kFree;
       any = any || hit;
     }

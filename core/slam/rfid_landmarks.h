@@ -30,15 +30,6 @@ struct RfidOptions {
   ObjectCentreOptions object;
   double hit_grid_resolution_m = 0.01;
   int hits_for_obstacle = 2;  // one stray hit (noise, a passing leg) does not make an obstacle
-  // A beam also passes through the cells before its hit: counted from pass_from_m to pass_band_m back from each
-  // hit, a cell is an obstacle only when it was hit at least hits_per_pass times as often as passed through.
-  // Without it every cell that ever caught two hits stays an obstacle, and over a few laps the range noise and the
-  // laps' pose differences thicken each face to a 0.2 m band that joins boxes to their walls and neighbours
-  // (centres then found up to 1.6 m off after four laps, BENCHMARKS.md section 12). The first 4 cm are skipped so
-  // that a face's own range noise (1 cm) and a slanted face's neighbouring hits do not wear the face away.
-  double pass_from_m = 0.04;
-  double pass_band_m = 0.20;
-  double hits_per_pass = 0.5;
 };
 
 RfidOptions rfidOptionsFrom(const TagOptions& options);
@@ -99,7 +90,6 @@ class LandmarkTracker {
     Landmark landmark;           // x_m/y_m here: the fused tag position
     double path_at_fix_m = 0.0;  // path length when the landmark was last fixed
     OccupancyGrid hits;          // local laser-hit grid around the tag (obstacle where hits landed repeatedly)
-    OccupancyGrid passes;        // the same cells: beams that passed through them, just short of their hit
     Pose2D reader;               // the antenna at the first read: the side of the object that was seen
     // The landmark and its hits are kept in the frame they were drawn in; `frame` maps it to the current map
     // frame (identity until the anchor keyframe is moved by an optimisation).
@@ -110,9 +100,7 @@ class LandmarkTracker {
   std::optional<ObjectCentre> centreFromHits(const Track& track) const;
   Pose2D placedCentre(const Track& track, const OccupancyGrid* grid) const;
   Track newTrack(Landmark landmark, const Pose2D& robot_pose, double path_length_m, const Pose2D& lead) const;
-  void addHits(Track& track, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) const;
-  void addPassesBefore(Track& track, double hit_x_m, double hit_y_m, double from_x_m, double from_y_m) const;
-  bool isObstacleCell(const Track& track, int col, int row) const;
+  static void addHits(Track& track, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
 
   RfidOptions m_options;
   std::vector<Track> m_tracks;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/slamr/moved_objects_trial.h"
 #include "core/eval/trajectory_error.h"
 #include "core/sim/next_day.h"
 #include "core/sim/sim_recording.h"
@@ -16,19 +17,6 @@
 
 namespace slamr::cli {
 namespace {
-
-// The loop `laps` times: the vias again before the closing goto.
-sim::DriveScript laps(const sim::DriveScript& one, int count) {
-  sim::DriveScript two = one;
-  std::vector<sim::DriveStep> vias;
-  for (const sim::DriveStep& s : one.steps)
-    if (s.kind == sim::DriveStepKind::Via) vias.push_back(s);
-  auto closing = std::find_if(two.steps.begin(), two.steps.end(),
-                              [](const sim::DriveStep& s) { return s.kind == sim::DriveStepKind::Goto; });
-  for (int k = 1; k < count; ++k)
-    closing = two.steps.insert(closing, vias.begin(), vias.end()) + static_cast<std::ptrdiff_t>(vias.size());
-  return two;
-}
 
 struct Mapped {
   std::vector<Landmark> landmarks;
@@ -70,7 +58,7 @@ TEST(MovedTags, StaticTagsCloseLoopsMovedTagsAreRelocatedAndThePathIsNotBent) {
   ASSERT_TRUE(day1) << day1.error().message;
   auto next = sim::makeNextDay(day1->world, day1->drive, 7, sim::NextDayOptions{.moved = 2});
   ASSERT_TRUE(next) << next.error().message;
-  const sim::DriveScript drive = laps(day1->drive, 2);
+  const sim::DriveScript drive = repeatedLaps(day1->drive, 2);
   const sim::SimRecording one_lap = sim::recordDrive(day1->world, day1->drive, sim::SimRunnerOptions{});
   const sim::World moving = sim::withMovesDuringRun(day1->world, *next, one_lap.duration_s);
 
@@ -104,6 +92,35 @@ TEST(MovedTags, StaticTagsCloseLoopsMovedTagsAreRelocatedAndThePathIsNotBent) {
   std::printf("ATE rms: %.4f m with nothing moved, %.4f m with the moves\n", a.ate.rms_m, b.ate.rms_m);
   EXPECT_LE(b.ate.rms_m, 1.10 * a.ate.rms_m) << "static " << a.ate.rms_m << " m, moved " << b.ate.rms_m << " m";
 }
+
+// The benchmark's run (moved_objects_trial.h) on the same room, one pass after the move, both ways the objects can
+// be carried: every move found and relocated within 50 mm, no static tag taken for moved, the path not bent, and
+// each old footprint read free after the pass (issue 18 allows three).
+void expectIssue18Met(MoveWhen when) {
+  auto day1 = sim::generateWorld(7, sim::WorldKind::Room);
+  ASSERT_TRUE(day1) << day1.error().message;
+  auto score = runMovedObjects(day1->world, day1->drive, {.moved = 2, .passes = 1, .seed = 7, .when = when});
+  ASSERT_TRUE(score) << score.error().message;
+  ASSERT_EQ(score->moved_tags.size(), 2u);
+  for (const MovedTagScore& t : score->moved_tags) {
+    EXPECT_TRUE(t.detected) << t.tag_id;
+    EXPECT_GE(t.centre_error_m, 0.0) << t.tag_id << " not read after the move";
+    EXPECT_LT(t.centre_error_m, 0.050) << t.tag_id;
+  }
+  EXPECT_GT(score->static_tags_read, 0);
+  EXPECT_EQ(score->static_taken_as_moved, 0);
+  EXPECT_LE(score->ate_moved_m, 1.10 * score->ate_still_m);
+  ASSERT_EQ(score->footprints.size(), 2u);
+  for (const FootprintScore& f : score->footprints) {
+    EXPECT_GT(f.cells, 50) << f.object;
+    EXPECT_EQ(f.passes_to_clear, 1) << f.object << ": " << (f.free_after_pass.empty() ? 0 : f.free_after_pass[0])
+                                    << " of " << f.cells << " cells free";
+  }
+}
+
+TEST(MovedTags, MovedDuringTheRunIssue18IsMetAfterOnePass) { expectIssue18Met(MoveWhen::kDuringRun); }
+
+TEST(MovedTags, MovedBetweenSessionsIssue18IsMetAfterOnePass) { expectIssue18Met(MoveWhen::kBetweenSessions); }
 
 }  // namespace
 }  // namespace slamr::cli

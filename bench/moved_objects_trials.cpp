@@ -39,8 +39,8 @@ void print(const std::string& world, const Args& args, const slamr::cli::MovedOb
   int detected = 0, cleared = 0, worst_passes = 0;
   double worst_error = 0.0;
   for (const auto& t : s.moved_tags) {
-    std::printf("tag %s object %s carried_m %.3f detected %d centre_error_m %.3f\n", t.tag_id.c_str(),
-                t.object.c_str(), t.carried_m, t.detected ? 1 : 0, t.centre_error_m);
+    std::printf("tag %s object %s carried_m %.3f detected %d centre_error_m %.3f\n", t.tag_id.c_str(), t.object.c_str(),
+                t.carried_m, t.detected ? 1 : 0, t.centre_error_m);
     detected += t.detected ? 1 : 0;
     worst_error = std::max(worst_error, t.centre_error_m < 0.0 ? 99.0 : t.centre_error_m);
   }
@@ -54,11 +54,12 @@ void print(const std::string& world, const Args& args, const slamr::cli::MovedOb
     worst_passes = std::max(worst_passes, f.passes_to_clear > 0 ? f.passes_to_clear : 99);
   }
   // Fixed fields, read by position in bench/moved_objects.sh.
-  std::printf("summary world %s when %s moved %zu detected %d static_read %d static_moved %d max_centre_error_m "
-              "%.3f ate_moved_m %.4f ate_still_m %.4f footprints %zu cleared %d worst_passes %d still_centre_error_max_m %.3f\n",
-              world.c_str(), args.trial.when == slamr::cli::MoveWhen::kDuringRun ? "during" : "between",
-              s.moved_tags.size(), detected, s.static_tags_read, s.static_taken_as_moved, worst_error, s.ate_moved_m,
-              s.ate_still_m, s.footprints.size(), cleared, worst_passes, s.still_centre_error_max_m);
+  std::printf(
+      "summary world %s when %s moved %zu detected %d static_read %d static_moved %d max_centre_error_m "
+      "%.3f ate_moved_m %.4f ate_still_m %.4f footprints %zu cleared %d worst_passes %d still_centre_error_max_m %.3f\n",
+      world.c_str(), args.trial.when == slamr::cli::MoveWhen::kDuringRun ? "during" : "between", s.moved_tags.size(),
+      detected, s.static_tags_read, s.static_taken_as_moved, worst_error, s.ate_moved_m, s.ate_still_m,
+      s.footprints.size(), cleared, worst_passes, s.still_centre_error_max_m);
 }
 
 }  // namespace
@@ -66,8 +67,9 @@ void print(const std::string& world, const Args& args, const slamr::cli::MovedOb
 int main(int argc, char** argv) {
   Args args;
   if (!parseArgs(argc, argv, args)) {
-    std::fprintf(stderr, "usage: moved_objects_trials --seed 1..1000 [--kind K] [--moved 1-3] [--passes P] "
-                         "[--when during|between]\n");
+    std::fprintf(stderr,
+                 "usage: moved_objects_trials --seed 1..1000 [--kind K] [--moved 1-3] [--passes P] "
+                 "[--when during|between]\n");
     return 2;
   }
   const auto kind = slamr::sim::worldKindFromName(args.kind);

@@ -133,8 +133,8 @@ void scoreTags(const sim::World& day1, const sim::NextDay& next, const Mapped& m
   for (const sim::WorldTag& tag : day1.tags) {
     if (const Landmark* st = landmarkOf(still.landmarks, tag.id)) {
       const Pose2D w = still.ate.alignment * Pose2D{st->x_m, st->y_m, 0.0};
-      out.still_centre_error_max_m = std::max(out.still_centre_error_max_m,
-                                              distance_m({w.x_m, w.y_m}, sim::findObject(day1, tag.object)->centre));
+      out.still_centre_error_max_m =
+          std::max(out.still_centre_error_max_m, distance_m({w.x_m, w.y_m}, sim::findObject(day1, tag.object)->centre));
     }
     const Landmark* l = landmarkOf(moved.landmarks, tag.id);
     const sim::ObjectMove* move = moveOf(next, tag.object);

@@ -19,8 +19,8 @@ namespace slamr::cli {
 enum class MoveWhen { kDuringRun, kBetweenSessions };
 
 struct MovedObjectsOptions {
-  int moved = 2;          // objects carried (1-3)
-  int passes = 3;         // laps driven after the move
+  int moved = 2;           // objects carried (1-3)
+  int passes = 3;          // laps driven after the move
   std::uint64_t seed = 1;  // makeNextDay's seed: which objects, how far
   MoveWhen when = MoveWhen::kDuringRun;
 };
@@ -35,10 +35,10 @@ struct MovedTagScore {
 
 struct FootprintScore {
   std::string object;
-  int cells = 0;                      // cells of the old footprint that should read free (old_footprint.h)
-  std::vector<int> free_after_pass;   // free cells after each pass by the old place
+  int cells = 0;                     // cells of the old footprint that should read free (old_footprint.h)
+  std::vector<int> free_after_pass;  // free cells after each pass by the old place
   std::vector<int> obstacle_after_pass;
-  int passes_to_clear = -1;           // the first pass after which every cell reads free; -1 none
+  int passes_to_clear = -1;  // the first pass after which every cell reads free; -1 none
 };
 
 struct MovedObjectsScore {

@@ -12,16 +12,16 @@
 namespace slamr::cli {
 
 struct OldFootprintOptions {
-  double face_band_m = 0.03;     // a cell this close outside a face is still the face (its hits, their blur)
-  double clear_of_now_m = 0.10;  // and it counts only this far from every surface of the world now
+  double face_band_m = 0.03;               // a cell this close outside a face is still the face (its hits, their blur)
+  double clear_of_now_m = 0.10;            // and it counts only this far from every surface of the world now
   double free_below_occupancy = 0.196;     // map_server's free_thresh: the exported map shows the cell free
   double obstacle_above_occupancy = 0.65;  // map_server's occupied_thresh: it still shows an obstacle
 };
 
 struct OldFootprintCells {
-  int cells = 0;      // map cells of the old footprint that should read free now
-  int free = 0;       // of those, read free
-  int obstacle = 0;   // still read as an obstacle
+  int cells = 0;     // map cells of the old footprint that should read free now
+  int free = 0;      // of those, read free
+  int obstacle = 0;  // still read as an obstacle
   bool gone() const { return cells > 0 && free == cells; }
 };
 

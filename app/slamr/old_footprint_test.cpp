@@ -42,7 +42,8 @@ sim::World roomNow() {
 }
 
 TEST(OldFootprint, AFreeMapHasTheOldPlaceGone) {
-  const OldFootprintCells c = oldFootprintCells(uniformMap(GridSnapshot::kFree), {}, box("cabinet", 2.0, 2.0), roomNow());
+  const OldFootprintCells c =
+      oldFootprintCells(uniformMap(GridSnapshot::kFree), {}, box("cabinet", 2.0, 2.0), roomNow());
   EXPECT_GT(c.cells, 80);  // 0.6 x 0.4 m and its face band at 5 cm cells: about 12 x 8 cells and more
   EXPECT_EQ(c.free, c.cells);
   EXPECT_EQ(c.obstacle, 0);
@@ -59,8 +60,8 @@ TEST(OldFootprint, OneFaceStillMappedIsNotGone) {
 }
 
 TEST(OldFootprint, UnknownCellsAreNotFree) {
-  const OldFootprintCells c = oldFootprintCells(uniformMap(GridSnapshot::kUnknown), {}, box("cabinet", 2.0, 2.0),
-                                                roomNow());
+  const OldFootprintCells c =
+      oldFootprintCells(uniformMap(GridSnapshot::kUnknown), {}, box("cabinet", 2.0, 2.0), roomNow());
   EXPECT_GT(c.cells, 0);
   EXPECT_EQ(c.free, 0);
   EXPECT_EQ(c.obstacle, 0);
@@ -85,7 +86,8 @@ TEST(OldFootprint, CellsOfTheWorldAsItIsNowDoNotCount) {
 TEST(OldFootprint, TheMapIsReadThroughTheAlignment) {
   GridSnapshot map = uniformMap(GridSnapshot::kFree);
   const Pose2D map_to_world{1.0, -0.5, 0.0};
-  for (double x = 0.725; x < 1.3; x += kRes_m) setCell(map, x, 2.325, GridSnapshot::kOccupied);  // the -y face - (1, -0.5)
+  for (double x = 0.725; x < 1.3; x += kRes_m)
+    setCell(map, x, 2.325, GridSnapshot::kOccupied);  // the -y face - (1, -0.5)
   EXPECT_EQ(oldFootprintCells(map, map_to_world, box("cabinet", 2.0, 2.0), roomNow()).obstacle, 12);
   EXPECT_EQ(oldFootprintCells(map, {}, box("cabinet", 2.0, 2.0), roomNow()).obstacle, 0);
 }

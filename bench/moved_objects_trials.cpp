@@ -9,7 +9,6 @@
 #include <string>
 
 #include "app/slamr/moved_objects_trial.h"
-#include "core/sim/world_generator.h"
 
 namespace {
 
@@ -72,13 +71,9 @@ int main(int argc, char** argv) {
                  "[--when during|between]\n");
     return 2;
   }
-  const auto kind = slamr::sim::worldKindFromName(args.kind);
-  if (!kind) return std::fprintf(stderr, "unknown kind %s\n", args.kind.c_str()), 2;
-  auto world = slamr::sim::generateWorld(args.seed, *kind);
-  if (!world) return std::fprintf(stderr, "%s\n", world.error().message.c_str()), 1;
   args.trial.seed = args.seed;
-  auto score = slamr::cli::runMovedObjects(world->world, world->drive, args.trial);
-  if (!score) return std::fprintf(stderr, "%s: %s\n", world->name.c_str(), score.error().message.c_str()), 1;
-  print(world->name, args, *score);
+  auto run = slamr::cli::runMovedObjectsOnGenerated(args.seed, args.kind, args.trial);
+  if (!run) return std::fprintf(stderr, "%s\n", run.error().message.c_str()), 1;
+  print(run->world_name, args, run->score);
   return 0;
 }

@@ -9,6 +9,7 @@
 #include "core/eval/trajectory_error.h"
 #include "core/sim/next_day.h"
 #include "core/sim/sim_recording.h"
+#include "core/sim/world_generator.h"
 #include "core/slam/estimator_factory.h"
 #include "core/slam/estimator_runner.h"
 
@@ -231,6 +232,17 @@ Result<MovedObjectsScore> runMovedObjects(const sim::World& day1, const sim::Dri
   for (const auto& [object, ends] : ends_by_object)
     out.footprints.push_back(scoreFootprint(*sim::findObject(day1, object), now, moved, ends));
   return out;
+}
+
+Result<GeneratedMovedObjects> runMovedObjectsOnGenerated(std::uint64_t world_seed, const std::string& kind,
+                                                         const MovedObjectsOptions& options) {
+  const auto kind_value = sim::worldKindFromName(kind);
+  if (!kind_value) return makeError("moved objects: unknown world kind '" + kind + "'");
+  auto world = sim::generateWorld(world_seed, *kind_value);
+  if (!world) return std::unexpected(world.error());
+  auto score = runMovedObjects(world->world, world->drive, options);
+  if (!score) return makeError(world->name + ": " + score.error().message);
+  return GeneratedMovedObjects{world->name, std::move(*score)};
 }
 
 }  // namespace slamr::cli

@@ -55,6 +55,15 @@ struct MovedObjectsScore {
 // The loop driven `count` times: the vias again before the closing goto.
 sim::DriveScript repeatedLaps(const sim::DriveScript& one, int count);
 
+struct GeneratedMovedObjects {
+  std::string world_name;  // "gen_mixed_7"
+  MovedObjectsScore score;
+};
+
+// The generated world of world_seed and kind ("room" ... "mixed", world_generator.h), run as above.
+Result<GeneratedMovedObjects> runMovedObjectsOnGenerated(std::uint64_t world_seed, const std::string& kind,
+                                                         const MovedObjectsOptions& options);
+
 Result<MovedObjectsScore> runMovedObjects(const sim::World& day1, const sim::DriveScript& drive,
                                           const MovedObjectsOptions& options);
 

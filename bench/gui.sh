@@ -2,9 +2,11 @@
 # GUI responsiveness (issue 5): builds bench/gui_stall and bench/canvas_frame, runs each RUNS times under
 # the offscreen platform and under a real X server (xvfb-run, 1920x1080x24), and prints the medians.
 #   bash bench/gui.sh [BUILD_DIR] [OUT_DIR]
-# env: RUNS (3), STALL_SECONDS (60), PLATFORMS ("offscreen xcb"), STAGES ("canvas stall machine"; the summary
+# env: RUNS (3), STALL_SECONDS (60), PLATFORMS ("offscreen xcb"), STAGES ("canvas stall navigate machine"; the summary
 # reads whatever OUT_DIR holds, so one stage can be rerun alone). "machine" is the baseline: how late a plain 2 ms
 # sleep loop wakes on this machine (bench/wakeup_latency.py), no Qt and no project code.
+# "navigate" is the stall stage with the window's Explore driving the robot instead of a drive script (issue 17:
+# the stall budget holds while navigating).
 # Targets: longest GUI-thread stall < 20 ms during live mapping at sensor rate (1× simulator, 10 scans/s);
 # canvas frame < 8 ms zoomed and panned over a 4000 × 4000 map. Raw outputs go to OUT_DIR (not committed).
 set -euo pipefail
@@ -14,7 +16,7 @@ out=${2:-bench/out/gui}
 runs=${RUNS:-3}
 stall_s=${STALL_SECONDS:-60}
 platforms=${PLATFORMS:-offscreen xcb}
-stages=${STAGES:-canvas stall machine}
+stages=${STAGES:-canvas stall navigate machine}
 mkdir -p "$out"
 
 [ -f "$build/build.ninja" ] || cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
@@ -56,11 +58,23 @@ done
 
 for platform in $platforms; do
   [[ " $stages " == *" stall "* ]] || break
-  rm -f "$out"/stall-"$platform"-*
+  rm -f "$out"/stall-"$platform"-square_8_objects-* "$out"/stall-"$platform"-office_loop-*
   for drive in square_8_objects office_loop; do
     for run in $(seq 1 "$runs"); do
       on "$platform" "$build/bench/gui_stall" --world "$drive" --drive "$drive" --seconds "$stall_s" \
         > "$out/stall-$platform-$drive-$run.txt"
+    done
+  done
+done
+
+# Explore from each world's start: no drive script, the robot is the navigator's from the first scan.
+for platform in $platforms; do
+  [[ " $stages " == *" navigate "* ]] || break
+  rm -f "$out"/stall-"$platform"-explore_*
+  for world in office_loop; do  # the longest explore: still navigating when a 60 s recording ends
+    for run in $(seq 1 "$runs"); do
+      on "$platform" "$build/bench/gui_stall" --world "$world" --explore --seconds "$stall_s" \
+        > "$out/stall-$platform-explore_$world-$run.txt"
     done
   done
 done
@@ -97,7 +111,7 @@ echo
 echo "| platform | drive | scans | longest dispatch (ms) | dispatch p99 (ms) | dispatches > 20 ms | longest heartbeat gap (ms) | gap p99 (ms) | gaps > 20 ms | most CPU in one dispatch (ms) | longest dispatch, less CPU wait (ms) | longest gap, less CPU wait (ms) | such gaps > 20 ms | longest gap per run (ms) |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for platform in $platforms; do
-  for drive in square_8_objects office_loop; do
+  for drive in square_8_objects office_loop explore_office_loop; do
     files=("$out"/stall-$platform-$drive-*.txt)
     [ -e "${files[0]}" ] || continue
     echo "| $platform | $drive | $(median scans "${files[@]}") | $(median dispatch_max_ms "${files[@]}") | $(median dispatch_p99_ms "${files[@]}") | $(median dispatch_stalls "${files[@]}") | $(median gap_max_ms "${files[@]}") | $(median gap_p99_ms "${files[@]}") | $(median gap_stalls "${files[@]}") | $(median dispatch_cpu_max_ms "${files[@]}") | $(median dispatch_own_max_ms "${files[@]}") | $(median gap_own_max_ms "${files[@]}") | $(median gap_own_stalls "${files[@]}") | $(values gap_max_ms "${files[@]}") |"

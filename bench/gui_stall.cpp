@@ -4,7 +4,9 @@
 // how long each GUI-thread dispatch takes and how late a 2 ms heartbeat timer fires, each split into
 // the time the thread waited for a CPU and the rest, plus what the kernel says the thread is doing
 // whenever a heartbeat is 20 ms late (see gui_thread_probe.h, stall_watchdog.h).
-//   gui_stall [--world W] [--drive D] [--seconds S] [--speed X] [--warmup S]
+//   gui_stall [--world W] [--drive D | --explore] [--seconds S] [--speed X] [--warmup S]
+// --explore: no drive script; once the laser streams the window's Explore drives the robot (the navigator's
+// planning and path drawing on the GUI side, as an operator's click runs them), and the recording starts.
 // Run under xvfb-run (a real X server and window) or QT_QPA_PLATFORM=offscreen. Never a ctest:
 // timings belong in BENCHMARKS.md (bench/gui.sh runs it).
 #include <QCommandLineParser>
@@ -21,9 +23,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "app/workstation/device_controller.h"
 #include "app/workstation/main_window.h"
+#include "app/workstation/navigation_controller.h"
+#include "app/workstation/workstation_app.h"
 #include "bench/gui_thread_probe.h"
 #include "bench/sample_stats.h"
 #include "core/runtime/runtime_types.h"
@@ -41,6 +46,7 @@ struct Options {
   double seconds = 60.0;
   double speed = 1.0;
   double warmup_s = 2.0;
+  bool explore = false;
 };
 
 Options parseOptions(const QCoreApplication& app) {
@@ -56,11 +62,14 @@ Options parseOptions(const QCoreApplication& app) {
                                  QStringLiteral("1"));
   const QCommandLineOption warmup(QStringLiteral("warmup"), QStringLiteral("seconds after the laser streams before recording"),
                                   QStringLiteral("s"), QStringLiteral("2"));
-  parser.addOptions({world, drive, seconds, speed, warmup});
+  const QCommandLineOption explore(QStringLiteral("explore"),
+                                   QStringLiteral("navigate (Explore) instead of following a drive script"));
+  parser.addOptions({world, drive, seconds, speed, warmup, explore});
   parser.process(app);
   Options options;
   options.world = parser.value(world);
-  options.drive = parser.isSet(drive) ? parser.value(drive) : options.world;
+  options.explore = parser.isSet(explore);
+  options.drive = options.explore ? QString() : parser.isSet(drive) ? parser.value(drive) : options.world;
   options.seconds = std::max(1.0, parser.value(seconds).toDouble());
   options.speed = std::max(0.1, parser.value(speed).toDouble());
   options.warmup_s = std::max(0.0, parser.value(warmup).toDouble());
@@ -102,11 +111,17 @@ void report(const ProbeApplication& app, const slamr::MainWindow& window, const 
   const slamr::DeviceStatus laser = window.devices()->status(slamr::DeviceRole::Laser);
   const QWidget* canvas = window.findChild<slamr::MapCanvas*>();
   std::printf("gui_stall world=%s drive=%s platform=%s seconds=%g speed=%g window=%dx%d canvas=%dx%d\n",
-              qPrintable(options.world), qPrintable(options.drive), qPrintable(QGuiApplication::platformName()),
+              qPrintable(options.world), options.explore ? "explore" : qPrintable(options.drive),
+              qPrintable(QGuiApplication::platformName()),
               options.seconds, options.speed, window.width(), window.height(), canvas->width(), canvas->height());
   std::printf("laser scans=%llu rate_hz=%.1f; %s; %s\n", static_cast<unsigned long long>(laser.messages),
               laser.message_rate_hz, qPrintable(statusText(window, QStringLiteral("map "))),
               qPrintable(statusText(window, QStringLiteral("queue "))));
+  if (options.explore) {  // a run whose Explore ended early was not navigating the whole time
+    const slamr::NavigationStatus& nav = window.workstation()->navigation()->status();
+    std::printf("explore at the end: %s%s%s\n", std::string(slamr::nav::toString(nav.state)).c_str(),
+                nav.reason.empty() ? "" : ": ", nav.reason.c_str());
+  }
   std::printf("dispatch: %s\n", slamr::bench::describe(dispatch, kStall_ms).c_str());
   std::printf("dispatch, GUI-thread CPU: %s\n", slamr::bench::describe(dispatch_cpu, kStall_ms).c_str());
   std::printf("heartbeat (%d ms) gap: %s\n", app.heartbeatInterval_ms(), slamr::bench::describe(gaps, kStall_ms).c_str());
@@ -146,6 +161,7 @@ int main(int argc, char** argv) {
                      if (recording || role != slamr::DeviceRole::Laser || status.state != slamr::DeviceState::Connected) return;
                      recording = true;
                      QTimer::singleShot(int(options.warmup_s * 1000), &app, [&] {
+                       if (options.explore) window.workstation()->navigation()->explore();
                        app.startRecording();
                        QTimer::singleShot(int(options.seconds * 1000), &app, [&] {
                          app.stopRecording();

@@ -131,6 +131,7 @@ void Workstation::onDeviceSessionStarting(const QString& description) {
   // Where the robot stands in the session's map is found before anything maps: never a second copy.
   if (continues) {
     m_run_first_measurement = m_session->measurementCount();
+    m_run_start_measurement = m_run_first_measurement;
     worker().beginRelocalisationAndWait();
   }
   emit liveSessionStarting(description, continues);
@@ -148,8 +149,10 @@ void Workstation::onRelocalised(bool localised, const QString& text, double scor
                                 double start_time_s) {
   emit relocalisationFinished(localised, text, score);
   if (localised) {
-    // The session keeps where the run joined its map, so the continued run can be placed again (session format v3).
-    m_session->recordRelocalisation(RelocalisationRecord{m_run_first_measurement, start_time_s, start_map, score});
+    // The session keeps where the run joined its map, so the continued run can be placed again (session format v3),
+    // and where the run began (v4): a rebuild skips what it recorded before a Retry, as the worker dropped it.
+    m_session->recordRelocalisation(
+        RelocalisationRecord{m_run_first_measurement, start_time_s, start_map, score, m_run_start_measurement});
     return;
   }
   if (!m_not_localised) return;

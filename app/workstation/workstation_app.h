@@ -91,6 +91,7 @@ class Workstation : public QObject {
   SlamOptions m_options;
   std::function<RelocalisationChoice(const QString&)> m_not_localised;  // the session prompts' question
   std::uint64_t m_run_first_measurement = 0;  // the session's row where the run being localised begins (or after)
+  std::uint64_t m_run_start_measurement = 0;  // where the run itself began: before the above after a Retry
   std::unique_ptr<SlamWorkerHost> m_host;
   // Children of this object, deleted in ~Workstation in the order that keeps the worker fed by none of them.
   TagTableModel* m_tags = nullptr;

@@ -3,6 +3,7 @@
 // is relocalised before it maps on, and the session keeps that decision so the run can be placed again when the
 // session is reopened. Stored in table `relocalisations` from format version 3 (docs/session_format.md).
 #include <cstdint>
+#include <optional>
 
 #include "core/common/pose2d.h"
 
@@ -15,6 +16,11 @@ struct RelocalisationRecord {
   double start_time_s = 0.0;  // data time of the run's first scan: the anchor at or after first_measurement
   Pose2D start_map;           // where that scan was taken, in the session's map frame
   double score = 0.0;         // the accepted search's score (core/slam/global_localizer.h)
+  // (v4) The row where the run itself began. After a Retry it is before first_measurement: the rows between were
+  // recorded but never mapped (the run was not localised), and a rebuild skips them. Unknown in a v3 file.
+  std::optional<std::uint64_t> run_first_measurement;
+
+  std::uint64_t runStart() const { return run_first_measurement.value_or(first_measurement); }
 };
 
 }  // namespace slamr

@@ -66,21 +66,29 @@ Result<void> readTagMoves(const SqliteDb& db, SessionData& out) {
                     });
 }
 
-// Version 3's continued runs; a file migrated from v2 has the table, empty.
+// Version 3's continued runs, with version 4's run start; a file migrated from v2 has the table, empty.
 Result<void> readRelocalisations(const SqliteDb& db, SessionData& out) {
   if (out.format_version < 3) return {};  // a v2 file never continued a run in its map
-  return forEachRow(
-      db, "SELECT first_measurement, start_time_s, x_m, y_m, heading_rad, score FROM relocalisations ORDER BY seq",
-      [&](const Statement& row) -> Result<void> {
-        const std::int64_t first = row.columnInt(0);
-        if (first < 0)
-          return makeError(db.path() + ": relocalisations: first_measurement " + std::to_string(first) + " < 0");
-        out.relocalisations.push_back(
-            RelocalisationRecord{static_cast<std::uint64_t>(first), row.columnDouble(1),
-                                 Pose2D{row.columnDouble(2), row.columnDouble(3), row.columnDouble(4)},
-                                 row.columnDouble(5)});
-        return {};
-      });
+  const bool has_run_start = out.format_version >= 4;
+  const char* sql = has_run_start ? "SELECT first_measurement, start_time_s, x_m, y_m, heading_rad, score, "
+                                    "run_first_measurement FROM relocalisations ORDER BY seq"
+                                  : "SELECT first_measurement, start_time_s, x_m, y_m, heading_rad, score "
+                                    "FROM relocalisations ORDER BY seq";
+  return forEachRow(db, sql, [&](const Statement& row) -> Result<void> {
+    const std::int64_t first = row.columnInt(0);
+    if (first < 0) return makeError(db.path() + ": relocalisations: first_measurement " + std::to_string(first) + " < 0");
+    RelocalisationRecord record{static_cast<std::uint64_t>(first), row.columnDouble(1),
+                                Pose2D{row.columnDouble(2), row.columnDouble(3), row.columnDouble(4)},
+                                row.columnDouble(5), std::nullopt};
+    // -1 is a record migrated from v3, which did not know where its run began; past first_measurement is nonsense.
+    const std::int64_t run_first = has_run_start ? row.columnInt(6) : -1;
+    if (run_first > first)
+      return makeError(db.path() + ": relocalisations: run_first_measurement " + std::to_string(run_first) +
+                       " > first_measurement " + std::to_string(first));
+    if (run_first >= 0) record.run_first_measurement = static_cast<std::uint64_t>(run_first);
+    out.relocalisations.push_back(record);
+    return {};
+  });
 }
 
 Result<void> readTrajectory(const SqliteDb& db, SessionData& out) {

@@ -31,9 +31,10 @@ TEST(SessionRoundTrip, EveryPartComesBack) {
     ASSERT_TRUE((*writer)->setMap(grid));
     ASSERT_TRUE((*writer)->setOptions(options));
     ASSERT_TRUE((*writer)->setParam("source", "carmen:fr079.log"));
-    // Two continued runs (format version 3): a refused first look is not recorded, only decisions that mapped.
-    ASSERT_TRUE((*writer)->addRelocalisation({20, 7.5, Pose2D{2.9, 1.6, 2.0}, 0.8125}));
-    ASSERT_TRUE((*writer)->addRelocalisation({40, 0.1 / 3.0, Pose2D{-1.0, 0.5, -3.0}, 0.5}));
+    // Two continued runs (format version 3): a refused first look is not recorded, only decisions that mapped. The
+    // first began at row 12 and was localised after a Retry (v4); the second's start is unknown (as a v3 record's).
+    ASSERT_TRUE((*writer)->addRelocalisation({20, 7.5, Pose2D{2.9, 1.6, 2.0}, 0.8125, 12}));
+    ASSERT_TRUE((*writer)->addRelocalisation({40, 0.1 / 3.0, Pose2D{-1.0, 0.5, -3.0}, 0.5, std::nullopt}));
     auto closed = (*writer)->close();
     ASSERT_TRUE(closed) << closed.error().message;
   }
@@ -65,6 +66,8 @@ TEST(SessionRoundTrip, EveryPartComesBack) {
   EXPECT_EQ(data->relocalisations[1].first_measurement, 40u);
   EXPECT_EQ(data->relocalisations[1].start_time_s, 0.1 / 3.0);
   EXPECT_EQ(data->relocalisations[1].start_map.x_m, -1.0);
+  EXPECT_EQ(data->relocalisations[0].run_first_measurement, std::optional<std::uint64_t>{12});
+  EXPECT_FALSE(data->relocalisations[1].run_first_measurement);
   ASSERT_EQ(data->params.size(), 1u);
   EXPECT_EQ(data->params[0].second, "carmen:fr079.log");
   auto recovery = needsRecovery(path);

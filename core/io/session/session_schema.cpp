@@ -34,21 +34,28 @@ CREATE TABLE relocalisations (seq INTEGER PRIMARY KEY, first_measurement INTEGER
                               x_m REAL NOT NULL, y_m REAL NOT NULL, heading_rad REAL NOT NULL, score REAL NOT NULL);
 )sql";
 
+// Version 4: the row where each continued run began (before first_measurement after a Retry); -1 for a record
+// written by v3, which did not know it.
+constexpr const char* kRunFirstMeasurementV4 = R"sql(
+ALTER TABLE relocalisations ADD COLUMN run_first_measurement INTEGER NOT NULL DEFAULT -1;
+)sql";
+
 // migrations[v - 1] turns a version-v file into version v + 1. 1 → 2: a v1 file has no moved tags, so the new
-// table starts empty. 2 → 3: a v2 file never continued a run in its map, so it has no relocalisations.
+// table starts empty. 2 → 3: a v2 file never continued a run in its map, so it has no relocalisations. 3 → 4: a v3
+// record does not say where its run began (-1: unknown, read as its first_measurement).
 using Migration = std::function<Result<void>(SqliteDb&)>;
 const std::array<Migration, kSessionFormatVersion - 1>& migrations() {
-  static const std::array<Migration, kSessionFormatVersion - 1> steps{[](SqliteDb& db) { return db.exec(kTagMovesV2); },
-                                                                      [](SqliteDb& db) {
-                                                                        return db.exec(kRelocalisationsV3);
-                                                                      }};
+  static const std::array<Migration, kSessionFormatVersion - 1> steps{
+      [](SqliteDb& db) { return db.exec(kTagMovesV2); },
+      [](SqliteDb& db) { return db.exec(kRelocalisationsV3); },
+      [](SqliteDb& db) { return db.exec(kRunFirstMeasurementV4); }};
   return steps;
 }
 
 }  // namespace
 
 Result<void> createSessionSchema(SqliteDb& db) {
-  if (auto ok = db.exec(std::string("BEGIN;") + kSchemaV1 + kTagMovesV2 + kRelocalisationsV3); !ok) {
+  if (auto ok = db.exec(std::string("BEGIN;") + kSchemaV1 + kTagMovesV2 + kRelocalisationsV3 + kRunFirstMeasurementV4); !ok) {
     (void)db.exec("ROLLBACK");
     return ok;
   }

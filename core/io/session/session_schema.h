@@ -8,8 +8,8 @@
 
 namespace slamr {
 
-// 2 added tag_moves, 3 relocalisations (docs/session_format.md)
-inline constexpr int kSessionFormatVersion = 3;
+// 2 added tag_moves, 3 relocalisations, 4 their run_first_measurement (docs/session_format.md)
+inline constexpr int kSessionFormatVersion = 4;
 inline constexpr const char* kSessionApplication = "slamr-workstation";
 
 // On a fresh, empty database: every table plus meta (clean_shutdown = 1 until a writer opens it).

@@ -132,15 +132,70 @@ TEST(SessionVersion, Version2IsMigratedToRelocalisations) {
     ASSERT_TRUE(migrated) << migrated.error().message;
     EXPECT_TRUE(migrated->relocalisations.empty());
     EXPECT_EQ(migrated->measurements.size(), 1u);
-    ASSERT_TRUE((*writer)->addRelocalisation({1, 0.25, Pose2D{1.5, -2.0, 0.5}, 0.8}));
+    ASSERT_TRUE((*writer)->addRelocalisation({1, 0.25, Pose2D{1.5, -2.0, 0.5}, 0.8, std::nullopt}));
     ASSERT_TRUE((*writer)->close());
   }
   auto data = SessionReader::open(path);
   ASSERT_TRUE(data) << data.error().message;
-  EXPECT_EQ(data->format_version, 3);
+  EXPECT_EQ(data->format_version, kSessionFormatVersion);
   ASSERT_EQ(data->relocalisations.size(), 1u);
   EXPECT_EQ(data->relocalisations[0].first_measurement, 1u);
   EXPECT_DOUBLE_EQ(data->relocalisations[0].start_map.y_m, -2.0);
+}
+
+// A version 3 file's relocalisations do not say where their runs began: read as it is, or migrated, the run start
+// is unknown (a rebuild then takes first_measurement); a record written after the migration keeps its own.
+TEST(SessionVersion, Version3IsMigratedToRunFirstMeasurement) {
+  testing::TempDir dir;
+  const std::string path = closedSession(dir);
+  {
+    auto writer = SessionWriter::openExisting(path);
+    ASSERT_TRUE(writer) << writer.error().message;
+    ASSERT_TRUE((*writer)->addRelocalisation({1, 0.25, Pose2D{1.5, -2.0, 0.5}, 0.8, std::nullopt}));
+    ASSERT_TRUE((*writer)->close());
+  }
+  makeOlderVersion(path, "ALTER TABLE relocalisations DROP COLUMN run_first_measurement", "3");
+  {
+    auto as_it_is = SessionReader::open(path);
+    ASSERT_TRUE(as_it_is) << as_it_is.error().message;
+    EXPECT_EQ(as_it_is->format_version, 3);
+    ASSERT_EQ(as_it_is->relocalisations.size(), 1u);
+    EXPECT_EQ(as_it_is->relocalisations[0].first_measurement, 1u);
+    EXPECT_FALSE(as_it_is->relocalisations[0].run_first_measurement);
+    EXPECT_EQ(as_it_is->relocalisations[0].runStart(), 1u);
+  }
+  {
+    auto writer = SessionWriter::openExisting(path);
+    ASSERT_TRUE(writer) << writer.error().message;
+    ASSERT_TRUE((*writer)->addRelocalisation({5, 2.5, Pose2D{0.5, 1.0, -0.5}, 0.9, 3}));
+    ASSERT_TRUE((*writer)->close());
+  }
+  auto data = SessionReader::open(path);
+  ASSERT_TRUE(data) << data.error().message;
+  EXPECT_EQ(data->format_version, 4);
+  ASSERT_EQ(data->relocalisations.size(), 2u);
+  EXPECT_FALSE(data->relocalisations[0].run_first_measurement);
+  EXPECT_DOUBLE_EQ(data->relocalisations[0].start_map.y_m, -2.0);
+  ASSERT_TRUE(data->relocalisations[1].run_first_measurement);
+  EXPECT_EQ(*data->relocalisations[1].run_first_measurement, 3u);
+  EXPECT_EQ(data->relocalisations[1].first_measurement, 5u);
+}
+
+// A run cannot begin after the row it was localised at: the file is refused, naming the table.
+TEST(SessionVersion, RunStartAfterItsLocalisationIsRefused) {
+  testing::TempDir dir;
+  const std::string path = closedSession(dir);
+  {
+    auto writer = SessionWriter::openExisting(path);
+    ASSERT_TRUE(writer) << writer.error().message;
+    ASSERT_TRUE((*writer)->addRelocalisation({1, 0.25, Pose2D{}, 0.8, 2}));
+    ASSERT_TRUE((*writer)->close());
+  }
+  auto data = SessionReader::open(path);
+  ASSERT_FALSE(data);
+  EXPECT_NE(data.error().message.find("relocalisations: run_first_measurement 2 > first_measurement 1"),
+            std::string::npos)
+      << data.error().message;
 }
 
 TEST(SessionVersion, GarbageFileIsNotASession) {

@@ -143,8 +143,8 @@ Result<void> SessionWriter::addRelocalisation(const RelocalisationRecord& record
   if (auto ok = guard(); !ok) return ok;
   if (auto ok = beginIfNeeded(); !ok) return ok;
   auto ok = execStatement(
-      "INSERT INTO relocalisations (first_measurement, start_time_s, x_m, y_m, heading_rad, score) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
+      "INSERT INTO relocalisations (first_measurement, start_time_s, x_m, y_m, heading_rad, score, "
+      "run_first_measurement) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
       [&record](Statement& s) {
         s.bind(1, static_cast<std::int64_t>(record.first_measurement));
         s.bind(2, record.start_time_s);
@@ -152,6 +152,8 @@ Result<void> SessionWriter::addRelocalisation(const RelocalisationRecord& record
         s.bind(4, record.start_map.y_m);
         s.bind(5, record.start_map.heading_rad);
         s.bind(6, record.score);
+        s.bind(7, record.run_first_measurement ? static_cast<std::int64_t>(*record.run_first_measurement)
+                                               : std::int64_t{-1});
       });
   if (!ok) return ok;
   return commitIfDue();

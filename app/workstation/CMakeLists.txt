@@ -20,6 +20,7 @@ add_library(slamr_workstation_ui STATIC
   session_recorder.cpp
   session_prompts.cpp
   session_controller.cpp
+  rebuild_stream.cpp
   recent_files.cpp
   session_menu.cpp
   app_icon.cpp
@@ -63,6 +64,7 @@ add_library(slamr_workstation_testing STATIC testing/session_test_support.cpp te
 target_link_libraries(slamr_workstation_testing PUBLIC slamr_workstation_ui slamr_core_testing
                       PRIVATE slamr_warnings)
 
+slamr_add_gtest(rebuild_stream_test SOURCES rebuild_stream_test.cpp rebuild_stream.cpp LIBS slamr_session)
 slamr_add_qtest(language_test SOURCES language_test.cpp language.cpp LIBS Qt6::Core)
 slamr_add_qtest(status_bar_controller_test SOURCES status_bar_controller_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(main_window_test SOURCES main_window_test.cpp LIBS slamr_workstation_testing)

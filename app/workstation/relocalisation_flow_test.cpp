@@ -89,6 +89,20 @@ void feedAll(testing::SessionRig& rig, const std::vector<Measurement>& measureme
   QMetaObject::invokeMethod(rig.host->worker(), &SlamWorker::finishInput, Qt::BlockingQueuedConnection);
 }
 
+// The saved session opened again in a fresh workstation: true when its rebuild gives back the trajectory the live
+// session stored ("same within 1 mm"), every stored pose compared.
+bool reopensAsItWasMapped(const QString& autosave_dir, const QString& path, std::size_t stored_poses) {
+  Operator none;
+  testing::SessionRig rig(autosave_dir, none.prompts());
+  if (!rig.sessions->start()) return false;
+  QSignalSpy checked(rig.sessions, &SessionController::rebuildChecked);
+  QSignalSpy opened(rig.sessions, &SessionController::openFinished);
+  if (!rig.sessions->open(path) || !opened.wait(30000) || !checked.wait(180000)) return false;
+  qInfo("rebuild: same %d, %.6f m, %.6f rad, %llu poses (stored %zu)", checked[0][0].toBool(),
+        checked[0][1].toDouble(), checked[0][2].toDouble(), checked[0][3].toULongLong(), stored_poses);
+  return checked[0][0].toBool() && checked[0][3].toULongLong() == stored_poses;
+}
+
 }  // namespace
 
 class RelocalisationFlowTest : public QObject {
@@ -131,6 +145,60 @@ class RelocalisationFlowTest : public QObject {
     QVERIFY2(distance_m(record.start_map, inLapFrame(start)) < 0.15,
              qPrintable(QString("%1 %2").arg(record.start_map.x_m).arg(record.start_map.y_m)));
     QCOMPARE(record.score, finished[0][2].toDouble());
+    QCOMPARE(record.run_first_measurement, std::optional<std::uint64_t>{lap});  // (v4) no Retry: the same row
+  }
+
+  // Reopened, the continued session is rebuilt as it was mapped: the second run from where it was localised (far
+  // from where the lap ended), not from the lap's end (issue 18).
+  void aContinuedSessionReopensAsItWasMapped() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lap.slamr");
+    QVERIFY(writeLapSession(path));
+    Operator op;
+    std::optional<SessionData> saved;
+    {
+      testing::SessionRig rig(dir.filePath("live"), op.prompts());
+      QVERIFY(rig.sessions->start());
+      QSignalSpy finished(rig.app.get(), &Workstation::relocalisationFinished);
+      QVERIFY(openThenStartTheRobot(rig, path));
+      feedAll(rig, simulated("semi_rectangular", Pose2D{2.9, 1.6, 2.0}, true));
+      QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 120000);
+      QVERIFY(finished[0][0].toBool());
+      saved = savedCopy(rig, dir.filePath("continued.slamr"));
+      QVERIFY(saved && saved->relocalisations.size() == 1 && !saved->trajectory.empty());
+    }
+    QVERIFY(reopensAsItWasMapped(dir.filePath("reopen"), dir.filePath("continued.slamr"), saved->trajectory.size()));
+  }
+
+  // After a Retry, what the run recorded before it was localised was never mapped (format v4 says from which row):
+  // the rebuild leaves it out too.
+  void aSessionContinuedAfterARetryReopensAsItWasMapped() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lap.slamr");
+    const std::size_t lap = writeLapSession(path);
+    QVERIFY(lap > 0);
+    Operator op;
+    op.choices = {RelocalisationChoice::Retry};
+    std::optional<SessionData> saved;
+    {
+      testing::SessionRig rig(dir.filePath("live"), op.prompts());
+      QVERIFY(rig.sessions->start());
+      QSignalSpy finished(rig.app.get(), &Workstation::relocalisationFinished);
+      QVERIFY(openThenStartTheRobot(rig, path));
+      const std::vector<Measurement> elsewhere = simulated("square_8_objects", std::nullopt, true);
+      feedAll(rig, elsewhere);
+      QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 120000);
+      QVERIFY(!finished[0][0].toBool());  // refused; the operator chose Retry
+      feedAll(rig, simulated("semi_rectangular", Pose2D{2.9, 1.6, 2.0}, true));
+      QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 120000);
+      QVERIFY(finished[1][0].toBool());
+      saved = savedCopy(rig, dir.filePath("retried.slamr"));
+      QVERIFY(saved && saved->relocalisations.size() == 1 && !saved->trajectory.empty());
+      const RelocalisationRecord& record = saved->relocalisations[0];
+      QCOMPARE(record.run_first_measurement, std::optional<std::uint64_t>{lap});
+      QCOMPARE(record.first_measurement, std::uint64_t{lap + elsewhere.size()});
+    }
+    QVERIFY(reopensAsItWasMapped(dir.filePath("reopen"), dir.filePath("retried.slamr"), saved->trajectory.size()));
   }
 
   void aRobotInAnotherRoomIsRefusedThenRetriedThenANewMapIsStarted() {

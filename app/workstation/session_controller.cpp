@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "app/workstation/export_jobs.h"
+#include "app/workstation/rebuild_stream.h"
 #include "app/workstation/session_recorder.h"
 #include "core/io/session/session_reader.h"
 #include "core/io/session/session_save_as.h"
@@ -358,21 +359,20 @@ void SessionController::restore(SessionData data) {
   m_stored_measurements = data.measurements.size();
   m_holding_view = map != nullptr || !data.trajectory.empty() || !data.measurements.empty();
   emit restored(map, trajectory);
-  if (!data.measurements.empty()) startRebuild(std::move(data.measurements));
+  if (!data.measurements.empty()) startRebuild(std::move(data.measurements), std::move(data.relocalisations));
 }
 
-void SessionController::startRebuild(std::vector<Measurement> measurements) {
-  struct Stream {
-    std::vector<Measurement> items;
-    std::size_t next = 0;
-  };
-  auto stream = std::make_shared<Stream>(Stream{std::move(measurements), 0});
+// The stored runs in the order the live session mapped them: each continued run from where it was localised
+// (rebuild_stream.h). The hand-over blocks the replay thread, never this one.
+void SessionController::startRebuild(std::vector<Measurement> measurements, std::vector<RelocalisationRecord> records) {
+  SlamWorker* worker = &m_worker;
+  auto stream = std::make_shared<RebuildStream>(std::move(measurements), std::move(records),
+                                                [worker](const Pose2D& start_map) {
+                                                  return worker->continueAtAndWait(start_map);
+                                                });
   MeasurementSource source;
-  source.next = [stream]() -> std::optional<Measurement> {
-    if (stream->next >= stream->items.size()) return std::nullopt;
-    return stream->items[stream->next++];
-  };
-  source.fraction = [stream] { return static_cast<double>(stream->next) / static_cast<double>(stream->items.size()); };
+  source.next = [stream] { return stream->next(); };
+  source.fraction = [stream] { return stream->fraction(); };
   m_rebuilding = true;
   ++m_rebuilds_pending;
   m_rebuild->start(std::move(source));

@@ -123,7 +123,7 @@ class SessionController : public QObject {
   void discardLive();
   void finishOpen(Loaded& loaded);
   void restore(SessionData data);
-  void startRebuild(std::vector<Measurement> measurements);
+  void startRebuild(std::vector<Measurement> measurements, std::vector<RelocalisationRecord> records);
   void onRebuildFinished(quint64 measurements, bool cancelled);
   void releaseViewWhenIdle();
   void checkRebuild();

@@ -102,6 +102,27 @@ void SlamWorker::beginRelocalisationAndWait() {
       this, [this] { beginRelocalisation(); }, Qt::BlockingQueuedConnection);
 }
 
+bool SlamWorker::continueAtAndWait(const Pose2D& start_map) {
+  if (QThread::currentThread() == thread()) return continueAt(start_map);
+  bool continued = false;
+  QMetaObject::invokeMethod(
+      this, [this, &continued, start_map] { continued = continueAt(start_map); }, Qt::BlockingQueuedConnection);
+  return continued;
+}
+
+bool SlamWorker::continueAt(const Pose2D& start_map) {
+  if (!m_runner) return false;
+  // The same order as the live path: the earlier run's input ends (beginRelocalisation), then the estimator
+  // re-anchors and the new run's measurements follow (settleRelocalisation).
+  while (auto item = m_queue.pop()) process(*item);
+  if (!m_not_localised) m_runner->finish();
+  m_relocaliser.reset();
+  m_held.clear();
+  m_not_localised = !m_runner->continueAt(start_map);
+  if (m_not_localised) emit warning(QStringLiteral("slam worker: the estimator cannot continue a run at a given pose"));
+  return !m_not_localised;
+}
+
 void SlamWorker::beginRelocalisation() {
   if (!m_runner) return;
   // What was queued before belongs to the map searched (an opened session's rebuild may still be queued when the

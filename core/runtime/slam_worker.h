@@ -50,6 +50,9 @@ class SlamWorker : public QObject {
   void resetAndWait(const SlamOptions& options);
   // The same blocking hand-over for beginRelocalisation(): what is submitted afterwards relocalises.
   void beginRelocalisationAndWait();
+  // The same blocking hand-over for continueAt(): what was submitted before maps first, what is submitted
+  // afterwards maps from start_map. For a rebuild's replay thread (the worker never waits on it).
+  bool continueAtAndWait(const slamr::Pose2D& start_map);
 
  public slots:
   // Thread-safe; call directly or through a Qt::DirectConnection so the bound applies.
@@ -70,6 +73,9 @@ class SlamWorker : public QObject {
   // (core/slam/relocaliser.h) and are held; localised, they map on from the pose found; not localised, they and
   // what follows are dropped until this is called again (Retry) or reset() (Start new map). Never a second copy.
   void beginRelocalisation();
+  // A run already localised (a reopened session's record, issue 18): what is queued maps and ends the earlier
+  // run, then the estimator continues at start_map, as settleRelocalisation() does once a search accepts.
+  bool continueAt(const slamr::Pose2D& start_map);
 
  signals:
   void poseUpdated(double time_s, slamr::Pose2D pose);

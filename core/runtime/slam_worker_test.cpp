@@ -27,6 +27,8 @@ class FakeEstimator final : public SlamEstimator {
     std::mutex mutex;
     std::vector<double> scan_times_s;
     std::atomic<QThread*> thread{nullptr};
+    bool can_continue = true;
+    std::vector<std::size_t> continued_after_scans;  // how many scans it had when each run was continued
   };
   explicit FakeEstimator(Shared& shared) : m_shared(shared) {}
 
@@ -39,6 +41,11 @@ class FakeEstimator final : public SlamEstimator {
     return {scan.time_s, m_pose, true, true, 0.0, false};
   }
   void addTagRead(const TagRead&) override {}
+  bool continueAt(const Pose2D&) override {
+    std::lock_guard lock(m_shared.mutex);
+    if (m_shared.can_continue) m_shared.continued_after_scans.push_back(m_shared.scan_times_s.size());
+    return m_shared.can_continue;
+  }
   Pose2D pose() const override { return m_pose; }
   GridSnapshot mapSnapshot() const override {
     GridSnapshot grid;
@@ -206,6 +213,38 @@ class SlamWorkerTest : public QObject {
     host.worker()->addScan(scanAt(7));
     QTRY_COMPARE_WITH_TIMEOUT(host.worker()->stats().scans, std::uint64_t{1}, 10000);
     host.stop();
+  }
+
+  // A reopened session's rebuild continues a run at its recorded pose from the replay's thread: everything
+  // submitted before is mapped first, everything after it maps in the continued run.
+  void continueAtAndWaitFallsBetweenWhatCameBeforeAndAfter() {
+    FakeEstimator::Shared shared;
+    SlamWorkerHost host([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); }, SlamOptions{});
+    host.start();
+    for (int i = 0; i < 40; ++i) host.worker()->addScan(scanAt(i));
+    QVERIFY(host.worker()->continueAtAndWait(Pose2D{3.0, 1.0, 0.5}));
+    for (int i = 0; i < 3; ++i) host.worker()->addScan(scanAt(i));  // the new run's own clock
+    QMetaObject::invokeMethod(host.worker(), &SlamWorker::finishInput, Qt::BlockingQueuedConnection);
+    std::lock_guard lock(shared.mutex);
+    QCOMPARE(shared.continued_after_scans, (std::vector<std::size_t>{40}));
+    QCOMPARE(shared.scan_times_s.size(), std::size_t{43});
+    QCOMPARE(shared.scan_times_s.back(), 2.0);
+    host.stop();
+  }
+
+  // An estimator that cannot continue a run: said so, and the run maps nowhere (never from the wrong place).
+  void continueAtThatTheEstimatorRefusesMapsNothingOfTheRun() {
+    FakeEstimator::Shared shared;
+    shared.can_continue = false;
+    SlamWorker worker([&](const SlamOptions&) { return std::make_unique<FakeEstimator>(shared); }, SlamOptions{});
+    QStringList warnings;
+    connect(&worker, &SlamWorker::warning, this, [&](const QString& w) { warnings << w; });
+    worker.addScan(scanAt(0));
+    QVERIFY(!worker.continueAtAndWait(Pose2D{}));  // on the worker's own thread: at once
+    worker.addScan(scanAt(1));
+    worker.finishInput();
+    QCOMPARE(shared.scan_times_s, (std::vector<double>{0.0}));
+    QCOMPARE(warnings.size(), 1);
   }
 
   void resetAndWaitOnTheWorkersThreadResetsAtOnce() {

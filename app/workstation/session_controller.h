@@ -3,7 +3,8 @@
 // autosave file (crash-safe, see docs/session_format.md); Save and Save As copy it atomically to the
 // user's file, Open copies the user's file into a new autosave file and continues it there, so the
 // user's file changes only when they save. Opening shows the stored map, trajectory and tags at once and
-// replays the stored measurements through the worker to rebuild the estimator, so mapping can go on.
+// replays the stored measurements through the worker to rebuild the estimator, so mapping can go on (each
+// continued run from where it was localised, as live: rebuild_stream.h).
 // Every write to the live file (tags, map, trajectory, Save's copy) runs on the recorder's thread, in
 // order with the measurements: Save returns at once and the window keeps working while the copy is made.
 #include <QObject>

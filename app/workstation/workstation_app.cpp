@@ -42,7 +42,9 @@ Workstation::~Workstation() {
   delete m_devices;
   // The worker stops before anything that takes its signals goes: deleting a receiver on this thread while the
   // worker thread emits to it races on the connection (ThreadSanitizer saw it for the tag table and the session).
-  // Only the session's rebuild still feeds it, and that stops waiting for room once cancelled.
+  // Only the session's rebuild still feeds it: it is joined while the worker runs, since its hand-over to a
+  // continued run (SlamWorker::continueAtAndWait) waits for the worker.
+  m_session->cancelRebuild();
   m_host->stop();
   delete m_session;
   delete m_evaluate;

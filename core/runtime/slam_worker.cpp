@@ -104,6 +104,7 @@ void SlamWorker::beginRelocalisationAndWait() {
 
 bool SlamWorker::continueAtAndWait(const Pose2D& start_map) {
   if (QThread::currentThread() == thread()) return continueAt(start_map);
+  if (!thread()->isRunning()) return false;  // a stopped worker would never answer, and maps nothing more anyway
   bool continued = false;
   QMetaObject::invokeMethod(
       this, [this, &continued, start_map] { continued = continueAt(start_map); }, Qt::BlockingQueuedConnection);

@@ -51,7 +51,8 @@ class SlamWorker : public QObject {
   // The same blocking hand-over for beginRelocalisation(): what is submitted afterwards relocalises.
   void beginRelocalisationAndWait();
   // The same blocking hand-over for continueAt(): what was submitted before maps first, what is submitted
-  // afterwards maps from start_map. For a rebuild's replay thread (the worker never waits on it).
+  // afterwards maps from start_map. For a rebuild's replay thread (the worker never waits on it); the worker's
+  // thread must be running (false at once if it has stopped), so join the replay before stopping the worker.
   bool continueAtAndWait(const slamr::Pose2D& start_map);
 
  public slots:

@@ -35,9 +35,7 @@ RelocalisationRecord record(std::uint64_t first, double x_m, std::optional<std::
 
 using Events = std::vector<std::string>;
 
-TEST(RebuildStream, WithoutRecordsEverythingInOrder) {
-  EXPECT_EQ(drain({}, 3), (Events{"0", "1", "2"}));
-}
+TEST(RebuildStream, WithoutRecordsEverythingInOrder) { EXPECT_EQ(drain({}, 3), (Events{"0", "1", "2"})); }
 
 TEST(RebuildStream, ContinuesAtTheRecordBeforeItsFirstMeasurement) {
   EXPECT_EQ(drain({record(2, 7)}, 4), (Events{"0", "1", "@7", "2", "3"}));

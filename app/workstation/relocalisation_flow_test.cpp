@@ -98,8 +98,8 @@ bool reopensAsItWasMapped(const QString& autosave_dir, const QString& path, std:
   QSignalSpy checked(rig.sessions, &SessionController::rebuildChecked);
   QSignalSpy opened(rig.sessions, &SessionController::openFinished);
   if (!rig.sessions->open(path) || !opened.wait(30000) || !checked.wait(180000)) return false;
-  qInfo("rebuild: same %d, %.6f m, %.6f rad, %llu poses (stored %zu)", checked[0][0].toBool(),
-        checked[0][1].toDouble(), checked[0][2].toDouble(), checked[0][3].toULongLong(), stored_poses);
+  qInfo("rebuild: same %d, %.6f m, %.6f rad, %llu poses (stored %zu)", checked[0][0].toBool(), checked[0][1].toDouble(),
+        checked[0][2].toDouble(), checked[0][3].toULongLong(), stored_poses);
   return checked[0][0].toBool() && checked[0][3].toULongLong() == stored_poses;
 }
 

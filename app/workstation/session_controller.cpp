@@ -366,10 +366,10 @@ void SessionController::restore(SessionData data) {
 // (rebuild_stream.h). The hand-over blocks the replay thread, never this one.
 void SessionController::startRebuild(std::vector<Measurement> measurements, std::vector<RelocalisationRecord> records) {
   SlamWorker* worker = &m_worker;
-  auto stream = std::make_shared<RebuildStream>(std::move(measurements), std::move(records),
-                                                [worker](const Pose2D& start_map) {
-                                                  return worker->continueAtAndWait(start_map);
-                                                });
+  auto stream =
+      std::make_shared<RebuildStream>(std::move(measurements), std::move(records), [worker](const Pose2D& start_map) {
+        return worker->continueAtAndWait(start_map);
+      });
   MeasurementSource source;
   source.next = [stream] { return stream->next(); };
   source.fraction = [stream] { return stream->fraction(); };

@@ -19,7 +19,10 @@ TEST(TrajectoryCompare, PairsPosesByTimeAndReportsTheWorst) {
 // A continued run whose clock started again: its poses pair with the same run's, not with the earlier run's at the
 // same times.
 TEST(TrajectoryCompare, ARepeatedTimePairsRunWithRun) {
-  const std::vector<std::pair<double, Pose2D>> two_runs{{0.0, {0, 0, 0}}, {0.1, {1, 0, 0}}, {0.0, {5, 5, 2}}, {0.1, {6, 5, 2}}};
+  const std::vector<std::pair<double, Pose2D>> two_runs{{0.0, {0, 0, 0}},
+                                                        {0.1, {1, 0, 0}},
+                                                        {0.0, {5, 5, 2}},
+                                                        {0.1, {6, 5, 2}}};
   EXPECT_TRUE(compareByTime(two_runs, two_runs).within(kSameRunPosition_m, kSameRunHeading_rad));
   EXPECT_EQ(compareByTime(two_runs, two_runs).matched, 4u);
   const std::vector<std::pair<double, Pose2D>> first_run_only(two_runs.begin(), two_runs.begin() + 2);

@@ -76,7 +76,8 @@ Result<void> readRelocalisations(const SqliteDb& db, SessionData& out) {
                                     "FROM relocalisations ORDER BY seq";
   return forEachRow(db, sql, [&](const Statement& row) -> Result<void> {
     const std::int64_t first = row.columnInt(0);
-    if (first < 0) return makeError(db.path() + ": relocalisations: first_measurement " + std::to_string(first) + " < 0");
+    if (first < 0)
+      return makeError(db.path() + ": relocalisations: first_measurement " + std::to_string(first) + " < 0");
     RelocalisationRecord record{static_cast<std::uint64_t>(first), row.columnDouble(1),
                                 Pose2D{row.columnDouble(2), row.columnDouble(3), row.columnDouble(4)},
                                 row.columnDouble(5), std::nullopt};

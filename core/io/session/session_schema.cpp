@@ -46,8 +46,7 @@ ALTER TABLE relocalisations ADD COLUMN run_first_measurement INTEGER NOT NULL DE
 using Migration = std::function<Result<void>(SqliteDb&)>;
 const std::array<Migration, kSessionFormatVersion - 1>& migrations() {
   static const std::array<Migration, kSessionFormatVersion - 1> steps{
-      [](SqliteDb& db) { return db.exec(kTagMovesV2); },
-      [](SqliteDb& db) { return db.exec(kRelocalisationsV3); },
+      [](SqliteDb& db) { return db.exec(kTagMovesV2); }, [](SqliteDb& db) { return db.exec(kRelocalisationsV3); },
       [](SqliteDb& db) { return db.exec(kRunFirstMeasurementV4); }};
   return steps;
 }
@@ -55,7 +54,8 @@ const std::array<Migration, kSessionFormatVersion - 1>& migrations() {
 }  // namespace
 
 Result<void> createSessionSchema(SqliteDb& db) {
-  if (auto ok = db.exec(std::string("BEGIN;") + kSchemaV1 + kTagMovesV2 + kRelocalisationsV3 + kRunFirstMeasurementV4); !ok) {
+  if (auto ok = db.exec(std::string("BEGIN;") + kSchemaV1 + kTagMovesV2 + kRelocalisationsV3 + kRunFirstMeasurementV4);
+      !ok) {
     (void)db.exec("ROLLBACK");
     return ok;
   }

@@ -42,7 +42,9 @@ Workstation::~Workstation() {
   delete m_devices;
   // The worker stops before anything that takes its signals goes: deleting a receiver on this thread while the
   // worker thread emits to it races on the connection (ThreadSanitizer saw it for the tag table and the session).
-  // Only the session's rebuild still feeds it, and that stops waiting for room once cancelled.
+  // Only the session's rebuild still feeds it: it is joined while the worker runs, since its hand-over to a
+  // continued run (SlamWorker::continueAtAndWait) waits for the worker.
+  m_session->cancelRebuild();
   m_host->stop();
   delete m_session;
   delete m_evaluate;
@@ -131,6 +133,7 @@ void Workstation::onDeviceSessionStarting(const QString& description) {
   // Where the robot stands in the session's map is found before anything maps: never a second copy.
   if (continues) {
     m_run_first_measurement = m_session->measurementCount();
+    m_run_start_measurement = m_run_first_measurement;
     worker().beginRelocalisationAndWait();
   }
   emit liveSessionStarting(description, continues);
@@ -148,8 +151,10 @@ void Workstation::onRelocalised(bool localised, const QString& text, double scor
                                 double start_time_s) {
   emit relocalisationFinished(localised, text, score);
   if (localised) {
-    // The session keeps where the run joined its map, so the continued run can be placed again (session format v3).
-    m_session->recordRelocalisation(RelocalisationRecord{m_run_first_measurement, start_time_s, start_map, score});
+    // The session keeps where the run joined its map, so the continued run can be placed again (session format v3),
+    // and where the run began (v4): a rebuild skips what it recorded before a Retry, as the worker dropped it.
+    m_session->recordRelocalisation(
+        RelocalisationRecord{m_run_first_measurement, start_time_s, start_map, score, m_run_start_measurement});
     return;
   }
   if (!m_not_localised) return;

@@ -14,6 +14,19 @@ namespace {
 constexpr double kFar_m = std::numeric_limits<double>::infinity();
 constexpr double kStraightRadius_m = 100.0;  // arcs wider than this are driven as straight lines
 
+// Calls on_hit(x_m, y_m) with each hit of the scan in the base frame (the laser's mount applied): what every
+// clearance here is measured against.
+template <typename OnHit>
+void forEachHitInBaseFrame(const LaserScan& scan, OnHit&& on_hit) {
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    if (!scan.isHit(i)) continue;
+    double x = 0.0, y = 0.0;
+    const double r = scan.ranges_m[i], b = scan.bearing_rad(i);
+    scan.laser_offset.transformPoint(r * std::cos(b), r * std::sin(b), x, y);
+    on_hit(x, y);
+  }
+}
+
 }  // namespace
 
 SafetyLayer::SafetyLayer(const SafetyOptions& options) : m_options(options) {}
@@ -96,15 +109,11 @@ double SafetyLayer::coastClearance_m(const LaserScan& scan, const VelocityComman
     reach_m += std::hypot(path[i].x_m - path[i - 1].x_m, path[i].y_m - path[i - 1].y_m);
   const double near_m = reach_m + m_options.robot_radius_m + m_options.coast_clearance_m;
   double least_m = kFar_m;
-  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
-    if (!scan.isHit(i)) continue;
-    double x = 0.0, y = 0.0;
-    const double r = scan.ranges_m[i], b = scan.bearing_rad(i);
-    scan.laser_offset.transformPoint(r * std::cos(b), r * std::sin(b), x, y);
-    if (std::hypot(x, y) > near_m) continue;
+  forEachHitInBaseFrame(scan, [&](double x, double y) {
+    if (std::hypot(x, y) > near_m) return;
     for (const Pose2D& pose : path)
       least_m = std::min(least_m, std::hypot(x - pose.x_m, y - pose.y_m) - m_options.robot_radius_m);
-  }
+  });
   return least_m;
 }
 
@@ -122,15 +131,11 @@ double SafetyLayer::freeDistance_m(const LaserScan& scan, double linear_mps, dou
   const bool straight = std::abs(angular_radps) < 1e-9 || std::abs(linear_mps / angular_radps) > kStraightRadius_m;
   const double radius_m = straight ? 0.0 : linear_mps / angular_radps;  // signed: > 0 turns left of the motion
   double free_m = kFar_m;
-  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
-    if (!scan.isHit(i)) continue;
-    double x = 0.0, y = 0.0;
-    const double r = scan.ranges_m[i], b = scan.bearing_rad(i);
-    scan.laser_offset.transformPoint(r * std::cos(b), r * std::sin(b), x, y);
+  forEachHitInBaseFrame(scan, [&](double x, double y) {
     const double d = straight ? clearanceStraight_m(x, y, direction)
                               : clearanceOnArc_m(x, y, radius_m, angular_radps >= 0.0 ? 1.0 : -1.0);
     free_m = std::min(free_m, d);
-  }
+  });
   return free_m;
 }
 

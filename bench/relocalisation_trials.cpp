@@ -100,9 +100,9 @@ int main(int argc, char** argv) {
                                                cli::ExploringDriveOptions{}.duration_s, 1000 * args.seed + k)
                         : cli::relocaliseFrom(*room, starts[k], 1000 * args.seed + k);
     wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("start %zu (%.2f %.2f %.2f): %s; error %.3f m %.2f deg%s\n", k, starts[k].x_m, starts[k].y_m,
-                starts[k].heading_rad, out.result.describe().c_str(), out.error_m, out.error_rad * 57.29578,
-                out.wrong() ? " WRONG" : "");
+    std::printf("start %zu (%.2f %.2f %.2f): %s; error %.3f m %.2f deg (%.3f m against the first start alone)%s\n", k,
+                starts[k].x_m, starts[k].y_m, starts[k].heading_rad, out.result.describe().c_str(), out.error_m,
+                out.error_rad * 57.29578, out.rigid_error_m, out.wrong() ? " WRONG" : "");
     if (!out.accepted()) continue;
     ++accepted;
     wrong += out.wrong() ? 1 : 0;

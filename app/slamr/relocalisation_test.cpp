@@ -12,6 +12,7 @@
 #include "core/sim/sim_recording.h"
 #include "core/sim/world_catalog.h"
 #include "core/sim/world_geometry.h"
+#include "core/sim/world_parser.h"
 #include "core/slam/estimator_runner.h"
 #include "core/slam/estimator_factory.h"
 #include "core/slam/global_localizer.h"
@@ -25,15 +26,20 @@ struct SavedSession {
   std::vector<Landmark> tags;
 };
 
-SavedSession mapRoom(const char* world_name, const char* drive_name) {
-  auto world = sim::loadWorldByName(world_name);
+SavedSession mapRoom(const sim::World& world, const char* drive_name) {
   auto drive = sim::loadDriveByName(drive_name);
-  EXPECT_TRUE(world && drive);
-  const sim::SimRecording rec = sim::recordDrive(*world, *drive, sim::SimRunnerOptions{});
+  EXPECT_TRUE(drive);
+  const sim::SimRecording rec = sim::recordDrive(world, *drive, sim::SimRunnerOptions{});
   EstimatorRunner runner(createSlamEstimator(SlamOptions{}));
   for (const Measurement& m : rec.measurements) runner.push(m);
   runner.finish();
-  return {*world, runner.estimator().mapSnapshot(), runner.estimator().landmarks()};
+  return {world, runner.estimator().mapSnapshot(), runner.estimator().landmarks()};
+}
+
+SavedSession mapRoom(const char* world_name, const char* drive_name) {
+  auto world = sim::loadWorldByName(world_name);
+  EXPECT_TRUE(world);
+  return mapRoom(*world, drive_name);
 }
 
 // One scan from the true pose (world frame), as the robot sees it on arrival.
@@ -91,8 +97,8 @@ bool isRight(const GlobalLocalization& found, const Pose2D& truth) {
 }
 
 // Random starts, one scan each, no guess; every accepted result checked against the truth.
-Tally localiseRandomStarts(const SavedSession& session, int count) {
-  const GlobalLocalizer localizer(session.map);
+Tally localiseRandomStarts(const SavedSession& session, int count, const GlobalLocalizerOptions& options = {}) {
+  const GlobalLocalizer localizer(session.map, options);
   Tally t;
   const std::vector<Pose2D> starts = randomFreePoses(session, count, 11);
   for (std::size_t k = 0; k < starts.size(); ++k) {
@@ -127,6 +133,27 @@ TEST(Relocalisation, InAnAsymmetricRoomMostRandomStartsAreFoundAndNoneIsWrong) {
   const Tally t = localiseRandomStarts(mapRoom("semi_rectangular", "semi_rectangular"), 20);
   EXPECT_EQ(t.wrong, 0);
   EXPECT_GE(t.accepted, 14);  // 70 %
+}
+
+// The paper's square room with its eight objects taken out but two boxes, in a corner and against a wall: from
+// most starts a quarter or half turn fits the walls as well, and the scores alone cannot choose; but the turned
+// copies put the boxes' hits on floor the map saw free. That tells them apart, and none may be taken wrongly.
+TEST(Relocalisation, HitsOnOpenFloorRuleOutTheTurnedCopiesOfARoom) {
+  auto world = sim::parseWorld(
+      "slamr-world 1\nname \"square room, two boxes\"\nstart 1.2 1.2 0\n"
+      "wall 0 0 4 0\nwall 4 0 4 4\nwall 4 4 0 4\nwall 0 4 0 0\n"
+      "box corner 0.45 0.45 0.5 0.5\nbox shelf 2.0 3.55 0.8 0.3\n",
+      "two boxes");
+  ASSERT_TRUE(world) << world.error().message;
+  const SavedSession session = mapRoom(*world, "square_8_objects");
+  GlobalLocalizerOptions scores_only;
+  scores_only.min_contradicted_more = 1000000;  // no place ever contradicts that many more hits
+  const Tally without = localiseRandomStarts(session, 20, scores_only);
+  const Tally with = localiseRandomStarts(session, 20);
+  EXPECT_EQ(without.wrong, 0);
+  EXPECT_EQ(with.wrong, 0);
+  EXPECT_GE(with.accepted, without.accepted + 5);
+  EXPECT_GE(with.accepted, 17);  // measured 19 of 20 (8 by the scores alone)
 }
 
 // Beside a tagged object the reader's read is a strong prior: the search shrinks to the object's surroundings,

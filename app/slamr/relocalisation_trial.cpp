@@ -36,7 +36,28 @@ Result<SavedRoom> mapRoomOnce(const sim::World& world, const sim::DriveScript& d
   EstimatorRunner runner(createSlamEstimator(options));
   for (const Measurement& m : rec.measurements) runner.push(m);
   runner.finish();
-  return SavedRoom{world, runner.estimator().mapSnapshot(), runner.estimator().landmarks(), options};
+  SavedRoom room{world, runner.estimator().mapSnapshot(), runner.estimator().landmarks(), options, {}, {}};
+  // Pair each estimated scan pose with the true pose of the scan at the same time.
+  std::size_t t = 0;
+  for (const auto& [time_s, pose] : runner.estimator().trajectory()) {
+    while (t < rec.true_path.size() && rec.true_path[t].time_s < time_s - 1e-6) ++t;
+    if (t == rec.true_path.size()) break;
+    if (std::abs(rec.true_path[t].time_s - time_s) > 1e-6) continue;
+    room.path_world.push_back(rec.true_path[t].pose);
+    room.path_map.push_back(pose);
+  }
+  return room;
+}
+
+Pose2D placeInSavedMap(const SavedRoom& room, const Pose2D& start_world) {
+  if (room.path_world.empty()) return room.world.start.inverse() * start_world;
+  std::size_t nearest = 0;
+  double best = 1e300;
+  for (std::size_t k = 0; k < room.path_world.size(); ++k) {
+    const double d = std::hypot(room.path_world[k].x_m - start_world.x_m, room.path_world[k].y_m - start_world.y_m);
+    if (d < best) best = d, nearest = k;
+  }
+  return room.path_map[nearest] * (room.path_world[nearest].inverse() * start_world);
 }
 
 std::vector<Pose2D> randomMappedStarts(const SavedRoom& room, int count, std::uint64_t seed) {
@@ -82,8 +103,10 @@ TrialOutcome relocaliseAlong(const SavedRoom& room, const Pose2D& start_world, c
   relocaliser.finish();
   TrialOutcome out;
   out.result = relocaliser.result();
-  out.truth_map = room.world.start.inverse() * start_world;
+  out.truth_map = placeInSavedMap(room, start_world);
+  out.rigid_map = room.world.start.inverse() * start_world;
   const Pose2D& found = out.result.start_map;
+  out.rigid_error_m = std::hypot(found.x_m - out.rigid_map.x_m, found.y_m - out.rigid_map.y_m);
   out.error_m = std::hypot(found.x_m - out.truth_map.x_m, found.y_m - out.truth_map.y_m);
   out.error_rad = std::abs(normalizeAngle(found.heading_rad - out.truth_map.heading_rad));
   return out;

@@ -22,6 +22,10 @@ struct SavedRoom {
   GridSnapshot map;  // in the first session's frame: the world moved by its start's inverse
   std::vector<Landmark> tags;
   SlamOptions options;
+  // The mapping run's scans, where each truly was (world frame) and where the saved session put it (map frame):
+  // the saved map's own local error, which a right localisation shares.
+  std::vector<Pose2D> path_world;
+  std::vector<Pose2D> path_map;
 };
 
 Result<SavedRoom> mapRoomOnce(const sim::World& world, const sim::DriveScript& drive, const SlamOptions& options);
@@ -30,11 +34,18 @@ Result<SavedRoom> mapRoomOnce(const sim::World& world, const sim::DriveScript& d
 // a cell the saved map saw as free.
 std::vector<Pose2D> randomMappedStarts(const SavedRoom& room, int count, std::uint64_t seed);
 
+// Where the saved map has the place start_world: the start seen from the mapping run's nearest true pose, put on
+// that pose as the saved session estimated it. The map is off the world by its own drift (0.2-0.3 m in places of
+// the larger generated worlds); a right localisation lands where the map has the place, not where the world has it.
+Pose2D placeInSavedMap(const SavedRoom& room, const Pose2D& start_world);
+
 struct TrialOutcome {
   Relocalisation result;
-  Pose2D truth_map;  // the drive's true start pose in the saved map's frame
+  Pose2D truth_map;  // where the saved map has the drive's true start (placeInSavedMap): what is scored
+  Pose2D rigid_map;  // the true start in the saved map's frame by the first session's start alone
   double error_m = 0.0;
   double error_rad = 0.0;
+  double rigid_error_m = 0.0;  // against rigid_map: the map's own drift included
   bool accepted() const { return result.state == RelocaliserState::kLocalised; }
   bool wrong() const { return accepted() && (error_m > kWrongBeyond_m || error_rad > kWrongBeyond_rad); }
 };

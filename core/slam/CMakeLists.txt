@@ -27,6 +27,7 @@ add_library(slamr_slam
   slam_r_estimator.cpp
   tag_edges.cpp
   tag_consistency.cpp
+  free_space_contradiction.cpp
   global_localizer.cpp
   scan_submap.cpp
   relocaliser.cpp)
@@ -64,4 +65,5 @@ slamr_add_gtest(slam_test
     tag_edges_test.cpp
     tag_consistency_test.cpp
     relocaliser_test.cpp
+    free_space_contradiction_test.cpp
   LIBS slamr_slam slamr_core_testing)

@@ -8,6 +8,8 @@ namespace slamr {
 
 namespace {
 
+constexpr double kPi = 3.141592653589793;
+
 // Bearing step so that the farthest hit moves by about one cell between rotations.
 double angularStep_rad(const std::vector<Point2f>& hits, double resolution_m) {
   double max_range = resolution_m;
@@ -82,13 +84,21 @@ float BranchAndBoundMatcher::levelScore(int level, const RotatedPoints& points, 
   return sum;
 }
 
+bool BranchAndBoundMatcher::Exclusions::excludes(int rotation, int dx, int dy) const {
+  for (int k = 0; k < count; ++k) {
+    const Exclusion& e = items[k];
+    double turn = std::abs(rotation - e.rotation);
+    if (wrap_rotations > 0.0) turn = std::min(turn, std::abs(wrap_rotations - turn));
+    if (turn <= e.rotation_cells && std::abs(dx - e.dx) <= e.xy_cells && std::abs(dy - e.dy) <= e.xy_cells) return true;
+  }
+  return false;
+}
+
 void BranchAndBoundMatcher::search(const CellPoints& points, Candidate candidate, int level,
-                                   const Exclusion& exclusion, Candidate& best) const {
+                                   const Exclusions& exclusions, Candidate& best) const {
   if (level == 0) {
-    const bool excluded = exclusion.active && std::abs(candidate.rotation - exclusion.rotation) <= exclusion.rotation_cells &&
-                          std::abs(candidate.dx - exclusion.dx) <= exclusion.xy_cells &&
-                          std::abs(candidate.dy - exclusion.dy) <= exclusion.xy_cells;
-    if (!excluded && candidate.score > best.score) best = candidate;
+    if (candidate.score > best.score && !exclusions.excludes(candidate.rotation, candidate.dx, candidate.dy))
+      best = candidate;
     return;
   }
   const int half = 1 << (level - 1);
@@ -108,12 +118,12 @@ void BranchAndBoundMatcher::search(const CellPoints& points, Candidate candidate
   }
   for (int k = 0; k < count; ++k) {
     if (children[k].score <= best.score) break;  // bounds only shrink downwards: the rest cannot win
-    search(points, children[k], level - 1, exclusion, best);
+    search(points, children[k], level - 1, exclusions, best);
   }
 }
 
 BranchAndBoundMatcher::Candidate BranchAndBoundMatcher::run(const CellPoints& points, float min_total,
-                                                            const Exclusion& exclusion) const {
+                                                            const Exclusions& exclusions) const {
   const int top = m_levels - 1, step = 1 << top;
   std::vector<Candidate> roots;
   for (int r = 0; r < static_cast<int>(points.size()); ++r) {
@@ -128,13 +138,13 @@ BranchAndBoundMatcher::Candidate BranchAndBoundMatcher::run(const CellPoints& po
   Candidate best{-1, 0, 0, min_total};
   for (const Candidate& root : roots) {
     if (root.score <= best.score) break;
-    search(points, root, top, exclusion, best);
+    search(points, root, top, exclusions, best);
   }
   return best;
 }
 
 BranchAndBoundResult BranchAndBoundMatcher::match(const std::vector<Point2f>& hits_robot, const Pose2D& guess,
-                                                  double rival_ratio) const {
+                                                  double rival_ratio, int max_rivals, double more_rivals_ratio) const {
   BranchAndBoundResult result;
   if (hits_robot.empty()) return result;
   const double res = m_field.resolution_m();
@@ -158,23 +168,36 @@ BranchAndBoundResult BranchAndBoundMatcher::match(const std::vector<Point2f>& hi
     }
   }
   const double n = static_cast<double>(hits_robot.size());
-  const Candidate best = run(points, static_cast<float>(m_options.min_score * n), Exclusion{});
+  Exclusions exclusions;
+  // A window of a whole turn or more holds the same heading at both ends: without the wrap a winner near the
+  // window's edge is its own rival there, and a whole-map search calls every such place ambiguous.
+  if (2.0 * rotations * step >= 2.0 * kPi) exclusions.wrap_rotations = 2.0 * kPi / step;
+  const Candidate best = run(points, static_cast<float>(m_options.min_score * n), exclusions);
   if (best.rotation < 0) return result;
   result.found = true;
   result.score = best.score / n;
-  const double heading = guess.heading_rad + (best.rotation - rotations) * step;
-  result.pose = {guess.x_m + best.dx * res, guess.y_m + best.dy * res, normalizeAngle(heading)};
-  if (rival_ratio > 0.0) {
-    Exclusion ex;
-    ex.active = true;
-    ex.rotation = best.rotation;
-    ex.dx = best.dx;
-    ex.dy = best.dy;
-    ex.rotation_cells = static_cast<int>(std::ceil(m_options.exclusion_heading_rad / step));
-    ex.xy_cells = static_cast<int>(std::ceil(m_options.exclusion_xy_m / res));
-    const Candidate rival = run(points, static_cast<float>(rival_ratio * best.score), ex);
-    if (rival.rotation >= 0) result.rival_score = rival.score / n;
+  const auto poseOf = [&](const Candidate& c) {
+    const double heading = guess.heading_rad + (c.rotation - rotations) * step;
+    return Pose2D{guess.x_m + c.dx * res, guess.y_m + c.dy * res, normalizeAngle(heading)};
+  };
+  result.pose = poseOf(best);
+  const int rotation_cells = static_cast<int>(std::ceil(m_options.exclusion_heading_rad / step));
+  const int xy_cells = static_cast<int>(std::ceil(m_options.exclusion_xy_m / res));
+  const auto exclude = [&](const Candidate& c) {
+    exclusions.items[exclusions.count++] = {c.rotation, c.dx, c.dy, rotation_cells, xy_cells};
+  };
+  if (rival_ratio <= 0.0) return result;
+  exclude(best);
+  const int wanted = std::clamp(max_rivals, 1, kMaxExclusions - 1);
+  for (int k = 0; k < wanted; ++k) {
+    const double ratio = k == 0 ? rival_ratio : more_rivals_ratio;
+    if (ratio <= 0.0) break;
+    const Candidate rival = run(points, static_cast<float>(ratio * best.score), exclusions);
+    if (rival.rotation < 0) break;
+    result.rivals.push_back({poseOf(rival), rival.score / n});
+    exclude(rival);
   }
+  if (!result.rivals.empty()) result.rival_score = result.rivals.front().score;
   return result;
 }
 

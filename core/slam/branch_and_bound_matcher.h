@@ -18,11 +18,19 @@ struct BranchAndBoundOptions {
   double exclusion_heading_rad = 0.06;  // ...or turned more than this
 };
 
+struct ScoredPose {
+  Pose2D pose;
+  double score = 0.0;  // mean field value, in [0, 1]
+};
+
 struct BranchAndBoundResult {
   bool found = false;
   Pose2D pose;
   double score = 0.0;        // mean field value, in [0, 1]
   double rival_score = 0.0;  // best score away from the winner (0 when none reaches the ambiguity threshold)
+  // The distinct rivals found, best first (rivals[0] scores rival_score): each lies apart from the winner and
+  // from every rival before it.
+  std::vector<ScoredPose> rivals;
 };
 
 class BranchAndBoundMatcher {
@@ -34,7 +42,10 @@ class BranchAndBoundMatcher {
                         std::vector<std::vector<float>>* pyramid_storage = nullptr);
 
   // rival_ratio: a second search looks for rivals scoring at least rival_ratio × best (0 = skip that search).
-  BranchAndBoundResult match(const std::vector<Point2f>& hits_robot, const Pose2D& guess, double rival_ratio) const;
+  // max_rivals > 1 goes on looking, each time apart from every place found so far, for rivals scoring at least
+  // more_rivals_ratio × best (a symmetric room has three at once), until none is left or max_rivals are found.
+  BranchAndBoundResult match(const std::vector<Point2f>& hits_robot, const Pose2D& guess, double rival_ratio,
+                             int max_rivals = 1, double more_rivals_ratio = 0.0) const;
 
  private:
   struct Candidate {
@@ -44,8 +55,16 @@ class BranchAndBoundMatcher {
     float score;
   };
   struct Exclusion {
-    bool active = false;
     int rotation = 0, dx = 0, dy = 0, rotation_cells = 0, xy_cells = 0;
+  };
+  static constexpr int kMaxExclusions = 8;
+  struct Exclusions {
+    int count = 0;
+    Exclusion items[kMaxExclusions];
+    // Rotations per full turn when the window wraps round (a whole-map search): the first and last rotations are
+    // then neighbours. 0 when it does not.
+    double wrap_rotations = 0.0;
+    bool excludes(int rotation, int dx, int dy) const;
   };
   struct RotatedPoints {
     std::vector<int> cells;   // flat (col, row) pairs in padded cells
@@ -56,9 +75,9 @@ class BranchAndBoundMatcher {
 
   void buildLevel(int level);
   float levelScore(int level, const RotatedPoints& points, int dx, int dy) const;
-  void search(const CellPoints& points, Candidate candidate, int level, const Exclusion& exclusion,
+  void search(const CellPoints& points, Candidate candidate, int level, const Exclusions& exclusions,
               Candidate& best) const;
-  Candidate run(const CellPoints& points, float min_total, const Exclusion& exclusion) const;
+  Candidate run(const CellPoints& points, float min_total, const Exclusions& exclusions) const;
 
   const LikelihoodField& m_field;
   BranchAndBoundOptions m_options;

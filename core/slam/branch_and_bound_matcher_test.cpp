@@ -90,5 +90,53 @@ TEST(BranchAndBound, PointsOffTheFieldScoreNothing) {
   EXPECT_NEAR(r.score * static_cast<double>(hits.size()), sum, 1.0);
 }
 
+// A whole-turn window (relocalisation's) holds the same heading at both of its ends: a winner near the window's
+// edge must not find itself again as its rival there, or every such place would look ambiguous.
+TEST(BranchAndBound, AWholeTurnWindowDoesNotFindTheWinnerAgainAcrossTheWrap) {
+  const LikelihoodField field = roomField(-4.0, -3.0, 5.0, 4.0);
+  const Pose2D truth{0.3, 0.1, 3.1};  // heading 3.1 from a guess of 0: at the window's +pi end
+  BranchAndBoundOptions options;
+  options.window_xy_m = 0.5;
+  options.window_heading_rad = 3.14159265358979;
+  options.exclusion_xy_m = 0.5;
+  options.exclusion_heading_rad = 0.35;
+  const BranchAndBoundResult r =
+      BranchAndBoundMatcher(field, options).match(hitsFrom(truth), {truth.x_m, truth.y_m, 0.0}, 0.5);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(std::abs(normalizeAngle(r.pose.heading_rad - truth.heading_rad)), 0.0, 0.03);
+  EXPECT_LT(r.rival_score, 0.9 * r.score);
+  for (const ScoredPose& rival : r.rivals) {
+    const Pose2D apart = relativePose(r.pose, rival.pose);
+    EXPECT_TRUE(apart.translationNorm_m() > 0.5 || std::abs(apart.heading_rad) > 0.35);
+  }
+}
+
+// Asked for several rivals, each lies apart from the winner and from every rival found before it, best first.
+TEST(BranchAndBound, SeveralRivalsAreDistinctPlacesBestFirst) {
+  const LikelihoodField field = roomField(-4.0, -3.0, 5.0, 4.0);
+  const Pose2D truth{0.3, 0.1, -0.4};
+  BranchAndBoundOptions options;
+  options.window_xy_m = 1.5;
+  options.window_heading_rad = 1.0;
+  const std::vector<Point2f> hits = hitsFrom(truth);
+  const BranchAndBoundResult one = BranchAndBoundMatcher(field, options).match(hits, truth, 0.3);
+  const BranchAndBoundResult r = BranchAndBoundMatcher(field, options).match(hits, truth, 0.3, 4, 0.3);
+  ASSERT_TRUE(r.found);
+  ASSERT_EQ(r.rivals.size(), 4u);
+  EXPECT_EQ(r.rival_score, one.rival_score);  // the first rival is the one a single-rival search finds
+  std::vector<Pose2D> places{r.pose};
+  for (std::size_t k = 0; k < r.rivals.size(); ++k) {
+    if (k > 0) {
+      EXPECT_LE(r.rivals[k].score, r.rivals[k - 1].score);
+    }
+    for (const Pose2D& earlier : places) {
+      const Pose2D d = relativePose(earlier, r.rivals[k].pose);
+      EXPECT_TRUE(d.translationNorm_m() > options.exclusion_xy_m ||
+                  std::abs(d.heading_rad) > options.exclusion_heading_rad);
+    }
+    places.push_back(r.rivals[k].pose);
+  }
+}
+
 }  // namespace
 }  // namespace slamr

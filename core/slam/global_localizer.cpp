@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
-#include "core/slam/branch_and_bound_matcher.h"
+#include "core/slam/free_space_contradiction.h"
 
 namespace slamr {
 namespace {
@@ -29,6 +30,10 @@ const char* verdictText(LocalizationVerdict v) {
 std::string GlobalLocalization::describe() const {
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s (score %.2f, rival %.2f)", verdictText(verdict), score, rival_score);
+  // A close rival that the free space ruled out says why the near tie was not refused.
+  if (rivals_ruled_out > 0)
+    return std::string(buf) + ", " + std::to_string(rivals_ruled_out) + " close rival" +
+           (rivals_ruled_out == 1 ? "" : "s") + " ruled out by hits on open floor";
   return buf;
 }
 
@@ -58,84 +63,132 @@ bool GlobalLocalizer::standsOnFree(const Pose2D& pose) const {
   int free = 0, total = 0;
   for (int dr = -1; dr <= 1; ++dr) {
     for (int dc = -1; dc <= 1; ++dc) {
-      const int c = col + dc, r = row + dr;
       ++total;
-      if (c >= 0 && r >= 0 && c < m_map.width_cells && r < m_map.height_cells &&
-          m_map.at(c, r) > GridSnapshot::kUnknown + (GridSnapshot::kFree - GridSnapshot::kUnknown) / 2)
-        ++free;
+      if (seenFree(m_map, col + dc, row + dr)) ++free;
     }
   }
   return free >= m_options.min_free_fraction * total;
 }
 
-// Verdict on a search's best pose and its best distinct rival.
-GlobalLocalization GlobalLocalizer::judge(const std::vector<Point2f>& hits_robot, const Pose2D& best, double score,
-                                          double rival_score) const {
+// Among the winner and its close rivals (each polished), the one that puts the fewest hits on seen-free floor,
+// when it puts almost none there and every other puts clearly more; none when they tie.
+std::optional<std::size_t> GlobalLocalizer::leastContradicted(const std::vector<Point2f>& hits_robot,
+                                                              const std::vector<ScoredPose>& candidates) const {
+  const double n = static_cast<double>(hits_robot.size());
+  std::vector<int> counts;
+  for (const ScoredPose& c : candidates)
+    counts.push_back(contradictedHits(m_map, *m_field, hits_robot, c.pose, m_options.contradiction));
+  const std::size_t least = static_cast<std::size_t>(std::min_element(counts.begin(), counts.end()) - counts.begin());
+  if (counts[least] > m_options.max_winner_contradicted_fraction * n) return std::nullopt;
+  const double more = std::max<double>(m_options.min_contradicted_more, m_options.min_contradicted_more_fraction * n);
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    if (k != least && counts[k] - counts[least] < more) return std::nullopt;
+  }
+  return least;
+}
+
+// Verdict on a search's best pose and its distinct rivals. A rival within the margin makes the result ambiguous
+// unless the free space tells them apart; then the place it picks (not always the best-scoring one) is taken.
+GlobalLocalization GlobalLocalizer::judge(const std::vector<Point2f>& hits_robot, const Search& search) const {
   GlobalLocalization out;
-  out.score = score;
-  out.rival_score = rival_score;
-  out.pose = best;
-  if (score < m_options.min_score) {
+  out.score = search.best.score;
+  out.rival_score = search.rivals.empty() ? 0.0 : search.rivals.front().score;
+  out.pose = search.best.pose;
+  if (out.score < m_options.min_score) {
     out.verdict = LocalizationVerdict::kLowScore;
     return out;
   }
-  out.pose = refineOnField(*m_field, hits_robot, best, 10);
-  if (rival_score >= m_options.max_rival_ratio * score) {
-    out.verdict = LocalizationVerdict::kAmbiguous;
-  } else if (!standsOnFree(out.pose)) {
-    out.verdict = LocalizationVerdict::kNotFree;
-  } else {
-    out.verdict = LocalizationVerdict::kAccepted;
+  std::vector<ScoredPose> candidates{{refineOnField(*m_field, hits_robot, search.best.pose, 10), out.score}};
+  for (const ScoredPose& rival : search.rivals) {
+    if (rival.score >= m_options.max_rival_ratio * out.score)
+      candidates.push_back({refineOnField(*m_field, hits_robot, rival.pose, 10), rival.score});
   }
+  out.pose = candidates.front().pose;
+  const int close = static_cast<int>(candidates.size()) - 1;
+  if (close > 0) {
+    // With max_rivals close ones there may be more the search did not go on to find.
+    const auto pick = close < m_options.max_rivals ? leastContradicted(hits_robot, candidates) : std::nullopt;
+    if (!pick) {
+      out.verdict = LocalizationVerdict::kAmbiguous;
+      return out;
+    }
+    out.pose = candidates[*pick].pose;
+    out.score = candidates[*pick].score;
+    out.rival_score = 0.0;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      if (k != *pick) out.rival_score = std::max(out.rival_score, candidates[k].score);
+    }
+    out.rivals_ruled_out = close;
+  }
+  out.verdict = standsOnFree(out.pose) ? LocalizationVerdict::kAccepted : LocalizationVerdict::kNotFree;
+  if (!out.accepted()) out.rivals_ruled_out = 0;
   return out;
 }
 
 // One branch-and-bound search of ±window_xy_m × ±window_heading_rad around centre; the pose is not refined.
-GlobalLocalization GlobalLocalizer::searchWindow(const std::vector<Point2f>& hits_robot, const Pose2D& centre,
-                                                 double window_xy_m, double window_heading_rad) const {
-  BranchAndBoundOptions search;
-  search.window_xy_m = window_xy_m;
-  search.window_heading_rad = window_heading_rad;
-  search.min_score = m_options.min_score;
-  search.exclusion_xy_m = m_options.exclusion_xy_m;
-  search.exclusion_heading_rad = m_options.exclusion_heading_rad;
-  const BranchAndBoundMatcher matcher(*m_field, search);
-  // Rivals down to a fraction of the winner are searched for, so the margin is measured, not assumed.
-  const BranchAndBoundResult match = matcher.match(hits_robot, centre, 0.5 * m_options.max_rival_ratio);
-  GlobalLocalization out;
-  out.verdict = match.found ? LocalizationVerdict::kAccepted : LocalizationVerdict::kLowScore;
-  out.pose = match.pose;
-  out.score = match.found ? match.score : 0.0;
-  out.rival_score = match.found ? match.rival_score : 0.0;
+GlobalLocalizer::Search GlobalLocalizer::searchWindow(const std::vector<Point2f>& hits_robot, const Pose2D& centre,
+                                                      double window_xy_m, double window_heading_rad) const {
+  BranchAndBoundOptions options;
+  options.window_xy_m = window_xy_m;
+  options.window_heading_rad = window_heading_rad;
+  options.min_score = m_options.min_score;
+  options.exclusion_xy_m = m_options.exclusion_xy_m;
+  options.exclusion_heading_rad = m_options.exclusion_heading_rad;
+  const BranchAndBoundMatcher matcher(*m_field, options);
+  // Rivals down to a fraction of the winner are searched for, so the margin is measured, not assumed; after the
+  // first, only the close ones (those that could make the result ambiguous) are.
+  const BranchAndBoundResult match = matcher.match(hits_robot, centre, 0.5 * m_options.max_rival_ratio,
+                                                   m_options.max_rivals, m_options.max_rival_ratio);
+  Search out;
+  if (!match.found) return out;
+  out.found = true;
+  out.best = {match.pose, match.score};
+  out.rivals = match.rivals;
   return out;
+}
+
+// Whether two poses are distinct places by the rival exclusion.
+bool GlobalLocalizer::apart(const Pose2D& a, const Pose2D& b) const {
+  const Pose2D d = relativePose(a, b);
+  return d.translationNorm_m() > m_options.exclusion_xy_m || std::abs(d.heading_rad) > m_options.exclusion_heading_rad;
 }
 
 // The tag prior with the reader's side known, as sectors round the saved tag: a robot standing in the sector at
 // direction phi from the tag sees it at bearing phi + pi - heading, so each sector's headings are the ones that
-// put the tag on the reader's side. The best sector wins; the rival is its own sector's, or another sector's best
-// when that lies apart from the winner (a neighbouring sector's best is often the winner itself).
+// put the tag on the reader's side. The best sector wins; its rivals are its own sector's and the other sectors'
+// best and rivals that lie apart from the winner (a neighbouring sector's best is often the winner itself).
 GlobalLocalization GlobalLocalizer::searchReaderSide(const std::vector<Point2f>& hits_robot,
                                                      const TagPrior& tag) const {
   constexpr int kSectors = 8;
   const double half_sector = kPi / kSectors;
   const double reach_m = m_options.tag_window_m;
-  std::vector<GlobalLocalization> sectors;
+  std::vector<Search> sectors;
   for (int k = 0; k < kSectors; ++k) {
     const double phi = 2.0 * kPi * k / kSectors;
     const Pose2D centre{tag.x_m + 0.5 * reach_m * std::cos(phi), tag.y_m + 0.5 * reach_m * std::sin(phi),
                         normalizeAngle(phi + kPi - *tag.bearing_rad)};
     sectors.push_back(searchWindow(hits_robot, centre, 0.5 * reach_m, tag.bearing_tolerance_rad + half_sector));
   }
-  const auto best =
-      std::max_element(sectors.begin(), sectors.end(), [](const auto& a, const auto& b) { return a.score < b.score; });
-  double rival = best->rival_score;
-  for (const GlobalLocalization& other : sectors) {
-    const Pose2D apart = relativePose(best->pose, other.pose);
-    if (apart.translationNorm_m() > m_options.exclusion_xy_m ||
-        std::abs(apart.heading_rad) > m_options.exclusion_heading_rad)
-      rival = std::max(rival, other.score);
+  const auto best = std::max_element(sectors.begin(), sectors.end(),
+                                     [](const Search& a, const Search& b) { return a.best.score < b.best.score; });
+  Search merged = *best;
+  for (const Search& other : sectors) {
+    if (&other == &*best || !other.found) continue;
+    if (apart(best->best.pose, other.best.pose)) merged.rivals.push_back(other.best);
+    for (const ScoredPose& rival : other.rivals) {
+      if (apart(best->best.pose, rival.pose)) merged.rivals.push_back(rival);
+    }
   }
-  return judge(hits_robot, best->pose, best->score, rival);
+  std::stable_sort(merged.rivals.begin(), merged.rivals.end(),
+                   [](const ScoredPose& a, const ScoredPose& b) { return a.score > b.score; });
+  // Neighbouring sectors find the same rival place: keep each place once, at its best score.
+  std::vector<ScoredPose> places;
+  for (const ScoredPose& rival : merged.rivals) {
+    if (std::all_of(places.begin(), places.end(), [&](const ScoredPose& kept) { return apart(kept.pose, rival.pose); }))
+      places.push_back(rival);
+  }
+  merged.rivals = std::move(places);
+  return judge(hits_robot, merged);
 }
 
 GlobalLocalization GlobalLocalizer::localize(const std::vector<Point2f>& hits_robot,
@@ -147,7 +200,7 @@ GlobalLocalization GlobalLocalizer::localize(const std::vector<Point2f>& hits_ro
     return out;
   }
   if (tag && tag->bearing_rad) return searchReaderSide(hits_robot, *tag);
-  GlobalLocalization found;
+  Search found;
   if (tag) {
     found = searchWindow(hits_robot, {tag->x_m, tag->y_m, 0.0}, m_options.tag_window_m, kPi);
   } else {
@@ -156,7 +209,7 @@ GlobalLocalization GlobalLocalizer::localize(const std::vector<Point2f>& hits_ro
     const Pose2D centre{m_field->originX_m() + half_w, m_field->originY_m() + half_h, 0.0};
     found = searchWindow(hits_robot, centre, std::max(half_w, half_h), kPi);
   }
-  return judge(hits_robot, found.pose, found.score, found.rival_score);
+  return judge(hits_robot, found);
 }
 
 }  // namespace slamr

@@ -4,12 +4,16 @@
 // over every position of the map × every heading, scored as loop closure scores (the mean likelihood of the hits).
 // A tag read whose tag the saved session knows is a strong prior: the search shrinks to the ring the reader can
 // be in around that tag. A result is accepted only above a score AND clearly ahead of the best distinct rival, so
-// a symmetric room or a scan of one bare wall is refused rather than localised wrongly.
+// a symmetric room or a scan of one bare wall is refused rather than localised wrongly. A rival that scores close
+// is still ruled out when it puts clearly more hits on floor the map saw free than the winner does (a room that
+// is symmetric but for its furniture).
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/common/pose2d.h"
+#include "core/slam/branch_and_bound_matcher.h"
+#include "core/slam/free_space_contradiction.h"
 #include "core/slam/likelihood_field.h"
 #include "core/slam/scan_points.h"
 #include "core/types/grid_snapshot.h"
@@ -24,6 +28,14 @@ struct GlobalLocalizerOptions {
   double exclusion_heading_rad = 0.35;  // ...or turned more than this
   double tag_window_m = 0.6;       // with a tag prior: search ±this around the tag (the robot is 0.25-0.4 m off it)
   double min_free_fraction = 0.5;  // the pose found must stand on a cell the map saw as free (not in a wall)
+  // Close places (the winner and rivals within max_rival_ratio) are told apart by the hits each puts on seen-free
+  // floor (free_space_contradiction.h): the least contradicted is taken when every other puts at least this many
+  // more there, and this fraction of the hits.
+  int max_rivals = 5;  // rivals looked for at once; with this many close ones there may be more: ambiguous
+  int min_contradicted_more = 10;
+  double min_contradicted_more_fraction = 0.015;
+  double max_winner_contradicted_fraction = 0.05;  // and the winner itself must contradict almost nothing
+  ContradictionOptions contradiction;
 };
 
 struct TagPrior {
@@ -45,6 +57,7 @@ struct GlobalLocalization {
   Pose2D pose;  // best pose (map frame), also when refused
   double score = 0.0;
   double rival_score = 0.0;  // best distinct rival (0 when none came near)
+  int rivals_ruled_out = 0;  // close places the free space ruled out (0: the scores alone decided)
   bool accepted() const { return verdict == LocalizationVerdict::kAccepted; }
   std::string describe() const;  // "localised (score 0.81, rival 0.52)" / "not localised: ambiguous (…)"
 };
@@ -58,11 +71,18 @@ class GlobalLocalizer {
                               const std::optional<TagPrior>& tag = std::nullopt) const;
 
  private:
+  struct Search {
+    bool found = false;
+    ScoredPose best;
+    std::vector<ScoredPose> rivals;  // best first
+  };
   bool standsOnFree(const Pose2D& pose) const;
-  GlobalLocalization judge(const std::vector<Point2f>& hits_robot, const Pose2D& best, double score,
-                           double rival_score) const;
-  GlobalLocalization searchWindow(const std::vector<Point2f>& hits_robot, const Pose2D& centre, double window_xy_m,
-                                  double window_heading_rad) const;
+  bool apart(const Pose2D& a, const Pose2D& b) const;
+  std::optional<std::size_t> leastContradicted(const std::vector<Point2f>& hits_robot,
+                                               const std::vector<ScoredPose>& candidates) const;
+  GlobalLocalization judge(const std::vector<Point2f>& hits_robot, const Search& search) const;
+  Search searchWindow(const std::vector<Point2f>& hits_robot, const Pose2D& centre, double window_xy_m,
+                      double window_heading_rad) const;
   GlobalLocalization searchReaderSide(const std::vector<Point2f>& hits_robot, const TagPrior& tag) const;
 
   GridSnapshot m_map;

@@ -70,25 +70,25 @@ bool GlobalLocalizer::standsOnFree(const Pose2D& pose) const {
   return free >= m_options.min_free_fraction * total;
 }
 
-// Among the winner and its close rivals (each polished), the one that puts the fewest hits on seen-free floor,
-// when it puts almost none there and every other puts clearly more; none when they tie.
-std::optional<std::size_t> GlobalLocalizer::leastContradicted(const std::vector<Point2f>& hits_robot,
-                                                              const std::vector<ScoredPose>& candidates) const {
+// Whether the free space confirms the winner over its close rivals (each polished): the winner puts almost no hits
+// on seen-free floor, and every rival clearly more. It only ever confirms the best-scoring place: letting it pick
+// a lower-scoring rival took a quarter-turn copy of a near-symmetric room once in 280 random starts (the true
+// place's submap, blurred by the drive, contradicted more there).
+bool GlobalLocalizer::freeSpaceConfirmsWinner(const std::vector<Point2f>& hits_robot,
+                                              const std::vector<ScoredPose>& candidates) const {
   const double n = static_cast<double>(hits_robot.size());
-  std::vector<int> counts;
-  for (const ScoredPose& c : candidates)
-    counts.push_back(contradictedHits(m_map, *m_field, hits_robot, c.pose, m_options.contradiction));
-  const std::size_t least = static_cast<std::size_t>(std::min_element(counts.begin(), counts.end()) - counts.begin());
-  if (counts[least] > m_options.max_winner_contradicted_fraction * n) return std::nullopt;
+  const auto contradicted = [&](const ScoredPose& c) {
+    return contradictedHits(m_map, *m_field, hits_robot, c.pose, m_options.contradiction);
+  };
+  const int own = contradicted(candidates.front());
+  if (own > m_options.max_winner_contradicted_fraction * n) return false;
   const double more = std::max<double>(m_options.min_contradicted_more, m_options.min_contradicted_more_fraction * n);
-  for (std::size_t k = 0; k < counts.size(); ++k) {
-    if (k != least && counts[k] - counts[least] < more) return std::nullopt;
-  }
-  return least;
+  return std::all_of(candidates.begin() + 1, candidates.end(),
+                     [&](const ScoredPose& rival) { return contradicted(rival) - own >= more; });
 }
 
 // Verdict on a search's best pose and its distinct rivals. A rival within the margin makes the result ambiguous
-// unless the free space tells them apart; then the place it picks (not always the best-scoring one) is taken.
+// unless the free space rules every such rival out.
 GlobalLocalization GlobalLocalizer::judge(const std::vector<Point2f>& hits_robot, const Search& search) const {
   GlobalLocalization out;
   out.score = search.best.score;
@@ -105,23 +105,13 @@ GlobalLocalization GlobalLocalizer::judge(const std::vector<Point2f>& hits_robot
   }
   out.pose = candidates.front().pose;
   const int close = static_cast<int>(candidates.size()) - 1;
-  if (close > 0) {
-    // With max_rivals close ones there may be more the search did not go on to find.
-    const auto pick = close < m_options.max_rivals ? leastContradicted(hits_robot, candidates) : std::nullopt;
-    if (!pick) {
-      out.verdict = LocalizationVerdict::kAmbiguous;
-      return out;
-    }
-    out.pose = candidates[*pick].pose;
-    out.score = candidates[*pick].score;
-    out.rival_score = 0.0;
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      if (k != *pick) out.rival_score = std::max(out.rival_score, candidates[k].score);
-    }
-    out.rivals_ruled_out = close;
+  // With max_rivals close ones there may be more the search did not go on to find.
+  if (close > 0 && (close >= m_options.max_rivals || !freeSpaceConfirmsWinner(hits_robot, candidates))) {
+    out.verdict = LocalizationVerdict::kAmbiguous;
+    return out;
   }
   out.verdict = standsOnFree(out.pose) ? LocalizationVerdict::kAccepted : LocalizationVerdict::kNotFree;
-  if (!out.accepted()) out.rivals_ruled_out = 0;
+  if (out.accepted()) out.rivals_ruled_out = close;
   return out;
 }
 

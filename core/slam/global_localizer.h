@@ -28,9 +28,9 @@ struct GlobalLocalizerOptions {
   double exclusion_heading_rad = 0.35;  // ...or turned more than this
   double tag_window_m = 0.6;       // with a tag prior: search ±this around the tag (the robot is 0.25-0.4 m off it)
   double min_free_fraction = 0.5;  // the pose found must stand on a cell the map saw as free (not in a wall)
-  // Close places (the winner and rivals within max_rival_ratio) are told apart by the hits each puts on seen-free
-  // floor (free_space_contradiction.h): the least contradicted is taken when every other puts at least this many
-  // more there, and this fraction of the hits.
+  // Close rivals (within max_rival_ratio) are ruled out by the hits each puts on seen-free floor
+  // (free_space_contradiction.h): when every one puts at least this many more there than the winner, and this
+  // fraction of the hits.
   int max_rivals = 5;  // rivals looked for at once; with this many close ones there may be more: ambiguous
   int min_contradicted_more = 10;
   double min_contradicted_more_fraction = 0.015;
@@ -78,8 +78,7 @@ class GlobalLocalizer {
   };
   bool standsOnFree(const Pose2D& pose) const;
   bool apart(const Pose2D& a, const Pose2D& b) const;
-  std::optional<std::size_t> leastContradicted(const std::vector<Point2f>& hits_robot,
-                                               const std::vector<ScoredPose>& candidates) const;
+  bool freeSpaceConfirmsWinner(const std::vector<Point2f>& hits_robot, const std::vector<ScoredPose>& candidates) const;
   GlobalLocalization judge(const std::vector<Point2f>& hits_robot, const Search& search) const;
   Search searchWindow(const std::vector<Point2f>& hits_robot, const Pose2D& centre, double window_xy_m,
                       double window_heading_rad) const;

@@ -6,7 +6,8 @@
 # (app/slamr/relocalisation_drive.h: turns to the longest free way its laser sees, goes straight at 0.3 m/s, stops
 # 0.45 m short, turns again) and the Relocaliser (core/slam/relocaliser.h) is fed what it sees and reads. It succeeds when it accepts
 # within 10 s of data. The rule for a wrong localisation: the start pose it reports is further than 0.3 m or
-# 10 degrees from the simulator's true start (in the saved map's frame). bench/out/relocalisation/table.md holds
+# 10 degrees from where the saved map has the simulator's true start (the start seen from the mapping run's nearest
+# true pose, put on that pose as the saved session estimated it: the map's own drift is not the localisation's). bench/out/relocalisation/table.md holds
 # the table for BENCHMARKS.md section 12.
 #
 #   bash bench/relocalisation.sh [BUILD_DIR] [OUT_DIR] [JOBS] [SEEDS] [STARTS] [KINDS] [PASSES]

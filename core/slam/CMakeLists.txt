@@ -10,6 +10,7 @@ add_library(slamr_slam
   map_update.cpp
   object_centre.cpp
   occupancy_grid.cpp
+  outline_cells.cpp
   odometry_smoothing.cpp
   pose_graph.cpp
   read_time_motion.cpp
@@ -49,6 +50,7 @@ slamr_add_gtest(slam_test
     map_update_test.cpp
     object_centre_test.cpp
     occupancy_grid_test.cpp
+    outline_cells_test.cpp
     odometry_smoothing_test.cpp
     pattern_reusing_solver_test.cpp
     pose_graph_back_end_test.cpp

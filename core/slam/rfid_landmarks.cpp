@@ -159,15 +159,8 @@ void LandmarkTracker::addEarlierScan(const std::string& tag_id, const Pose2D& ro
 
 // The hit counts become an obstacle/free grid so the map's blob finder and shape fits serve both.
 std::optional<ObjectCentre> LandmarkTracker::centreFromHits(const Track& t) const {
-  OccupancyGrid obstacles = t.hits;
   bool any = false;
-  for (int row = 0; row < obstacles.height(); ++row) {
-    for (int col = 0; col < obstacles.width(); ++col) {
-      const bool hit = t.hits.at(col, row) >= m_options.hits_for_obstacle;
-      obstacles.at(col, row) = hit ? OccupancyGrid::kObstacle : OccupancyGrid::kFree;
-      any = any || hit;
-    }
-  }
+  const OccupancyGrid obstacles = outlineFromHits(t.hits, m_options.outline, any);
   if (!any) return std::nullopt;
   return findObjectCentre(obstacles, t.landmark.x_m, t.landmark.y_m, m_options.object, t.reader);
 }

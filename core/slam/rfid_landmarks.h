@@ -12,6 +12,7 @@
 #include "core/types/measurements.h"
 #include "core/slam/object_centre.h"
 #include "core/slam/occupancy_grid.h"
+#include "core/slam/outline_cells.h"
 #include "core/slam/pose_graph.h"
 #include "core/slam/scan_points.h"
 #include "core/types/tag_options.h"
@@ -29,7 +30,7 @@ struct RfidOptions {
   bool correct_pose = true;        // false: tags are placed and labelled but never move the robot
   ObjectCentreOptions object;
   double hit_grid_resolution_m = 0.01;
-  int hits_for_obstacle = 2;  // one stray hit (noise, a passing leg) does not make an obstacle
+  OutlineOptions outline;  // which counted cells are the object's outline (outline_cells.h)
 };
 
 RfidOptions rfidOptionsFrom(const TagOptions& options);
@@ -89,7 +90,7 @@ class LandmarkTracker {
   struct Track {
     Landmark landmark;           // x_m/y_m here: the fused tag position
     double path_at_fix_m = 0.0;  // path length when the landmark was last fixed
-    OccupancyGrid hits;          // local laser-hit grid around the tag (obstacle where hits landed repeatedly)
+    OccupancyGrid hits;          // laser-hit counts around the tag (its outline: outline_cells.h)
     Pose2D reader;               // the antenna at the first read: the side of the object that was seen
     // The landmark and its hits are kept in the frame they were drawn in; `frame` maps it to the current map
     // frame (identity until the anchor keyframe is moved by an optimisation).

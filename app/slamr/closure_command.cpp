@@ -23,8 +23,8 @@ const char* kClosureDescription =
     "       slamr closure --world NAME|FILE --drive NAME|FILE -o DIR [options]\n"
     "The paper's cycle-closure test: the readings forward, then reversed, through the same algorithm; prints the\n"
     "distance (mm) between the forward start and the reversed end, and writes DIR/closure.txt, closure.png\n"
-    "(forward solid, backward dotted), forward.txt, backward.txt, map.pgm/.yaml, map.png/.svg (labelled) and\n"
-    "tags.csv.\n"
+    "(forward solid, backward dotted), forward.txt, backward.txt, truth.txt (a simulated run's true pose per scan),\n"
+    "map.pgm/.yaml, map.png/.svg (labelled) and tags.csv.\n"
     "With --world the run is simulated in-process and scored against ground truth (ATE of the forward and backward\n"
     "runs and of the raw odometry, tag position error).";
 
@@ -54,6 +54,13 @@ Result<void> writeOutputs(const std::string& dir, const ClosureResult& r, const 
   if (auto w = writeWholeFile(sinks, (base / "closure.txt").string(), describeClosure(r)); !w) return w;
   if (auto w = exportTrajectory(r.forward, (base / "forward.txt").string(), sinks); !w) return w;
   if (auto w = exportTrajectory(r.backward, (base / "backward.txt").string(), sinks); !w) return w;
+  // The true pose of every scan on the forward run's clock, so that a run can be compared scan by scan.
+  if (input.true_path.size() == r.forward.size()) {
+    std::vector<TimedPose> truth;
+    truth.reserve(r.forward.size());
+    for (std::size_t i = 0; i < r.forward.size(); ++i) truth.push_back({r.forward[i].time_s, input.true_path[i]});
+    if (auto w = exportTrajectory(truth, (base / "truth.txt").string(), sinks); !w) return w;
+  }
   auto plot = plotClosurePng(r, title, kPrintedPlotPx);
   if (!plot) return std::unexpected(plot.error());
   if (auto w = writeWholeFile(sinks, (base / "closure.png").string(), *plot); !w) return w;

@@ -10,6 +10,8 @@ add_library(slamr_nav
   distance_field.cpp
   frontiers.cpp
   frontier_memory.cpp
+  frontier_watch.cpp
+  line_of_sight.cpp
   tag_goal.cpp
   recovery.cpp
   navigator.cpp
@@ -26,6 +28,7 @@ slamr_add_gtest(nav_test
     base_motion_test.cpp
     frontiers_test.cpp
     frontier_memory_test.cpp
+    frontier_watch_test.cpp
     tag_goal_test.cpp
     navigator_test.cpp
     truth_measures_test.cpp

@@ -6,11 +6,12 @@
 #include <unordered_map>
 
 #include "core/nav/distance_field.h"
+#include "core/nav/frontier_watch.h"
+#include "core/nav/line_of_sight.h"
 
 namespace slamr::nav {
-namespace {
 
-bool isFrontier(const CostMap& map, int col, int row) {
+bool isFrontierCell(const CostMap& map, int col, int row) {
   if (map.cellClass(col, row) != CellClass::Free) return false;
   constexpr int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
   for (int k = 0; k < 4; ++k) {
@@ -20,15 +21,17 @@ bool isFrontier(const CostMap& map, int col, int row) {
   return false;
 }
 
+namespace {
+
 struct Cluster {
   std::vector<std::pair<int, int>> cells;
 };
 
-std::vector<Cluster> clusterFrontierCells(const CostMap& map) {
+std::vector<Cluster> clusterFrontierCells(const CostMap& map, const FrontierWatch* watch) {
   std::vector<std::uint8_t> state(static_cast<std::size_t>(map.width()) * static_cast<std::size_t>(map.height()), 0);
   for (int row = 0; row < map.height(); ++row)
     for (int col = 0; col < map.width(); ++col)
-      if (isFrontier(map, col, row)) state[map.index(col, row)] = 1;
+      if (isFrontierCell(map, col, row) && !(watch && watch->retired(map, col, row))) state[map.index(col, row)] = 1;
   std::vector<Cluster> clusters;
   for (int row = 0; row < map.height(); ++row)
     for (int col = 0; col < map.width(); ++col) {
@@ -50,19 +53,6 @@ std::vector<Cluster> clusterFrontierCells(const CostMap& map) {
       clusters.push_back(std::move(cluster));
     }
   return clusters;
-}
-
-// Whether a robot standing at (c0, r0) could see (c1, r1): no occupied cell on the straight line between them
-// (sampled every half cell, so a wall's diagonal gaps do not let it through).
-bool inSight(const CostMap& map, int c0, int r0, int c1, int r1) {
-  const int steps = 2 * std::max(std::abs(c1 - c0), std::abs(r1 - r0));
-  for (int k = 1; k < steps; ++k) {
-    const double t = static_cast<double>(k) / steps;
-    const int c = static_cast<int>(std::lround(c0 + t * (c1 - c0))),
-              r = static_cast<int>(std::lround(r0 + t * (r1 - r0)));
-    if ((c != c1 || r != r1) && map.cellClass(c, r) == CellClass::Occupied) return false;
-  }
-  return true;
 }
 
 // The reached cell nearest the centroid among the cluster's cells and the cells within the search radius of
@@ -123,26 +113,42 @@ double informationGain_m2(const CostMap& map, const Cluster& cluster, double rad
   return static_cast<double>(steps.size()) * cell_m2;
 }
 
+// The cluster's cells within the view radius of the goal and in sight of it: what standing there shows.
+Cluster cellsSeenFromGoal(const CostMap& map, const Cluster& cluster, const Frontier& f, double view_radius_m) {
+  Cluster seen;
+  int gc = 0, gr = 0;
+  if (!map.worldToCell(f.goal_x_m, f.goal_y_m, gc, gr)) return seen;
+  const double reach = view_radius_m / map.resolution_m();
+  for (const auto& [c, r] : cluster.cells)
+    if (std::hypot(c - gc, r - gr) <= reach && inSight(map, gc, gr, c, r)) seen.cells.push_back({c, r});
+  return seen;
+}
+
 }  // namespace
 
-std::vector<Frontier> findFrontiers(const CostMap& map, const Pose2D& robot, const FrontierOptions& options) {
+std::vector<Frontier> findFrontiers(const CostMap& map, const Pose2D& robot, const FrontierOptions& options,
+                                    const FrontierWatch* watch) {
   const DistanceField field = pathDistances(map, robot.x_m, robot.y_m);
   std::vector<Frontier> out;
-  for (const Cluster& cluster : clusterFrontierCells(map)) {
-    if (static_cast<int>(cluster.cells.size()) < options.min_cells) continue;
+  for (const Cluster& cluster : clusterFrontierCells(map, watch)) {
+    if (static_cast<int>(cluster.cells.size()) < options.min_cells ||
+        static_cast<double>(cluster.cells.size()) * map.resolution_m() < options.min_size_m)
+      continue;
     Frontier f;
-    f.cells = static_cast<int>(cluster.cells.size());
-    f.size_m = f.cells * map.resolution_m();
-    if (f.size_m < options.min_size_m) continue;
-    f.gain_m2 = informationGain_m2(map, cluster, options.gain_radius_m, options.min_gain_m2);
-    if (f.gain_m2 < options.min_gain_m2) continue;
     for (const auto& [c, r] : cluster.cells) {
       double x = 0.0, y = 0.0;
       map.cellCentre(c, r, x, y);
-      f.centroid_x_m += x / f.cells;
-      f.centroid_y_m += y / f.cells;
+      f.centroid_x_m += x / static_cast<double>(cluster.cells.size());
+      f.centroid_y_m += y / static_cast<double>(cluster.cells.size());
     }
     if (!chooseGoal(map, field, cluster, options.goal_search_radius_m, f)) continue;
+    // Size and gain of what the goal sees, not of the whole cluster.
+    const Cluster seen = cellsSeenFromGoal(map, cluster, f, options.view_radius_m);
+    f.cells = static_cast<int>(seen.cells.size());
+    f.size_m = f.cells * map.resolution_m();
+    if (f.cells < options.min_cells || f.size_m < options.min_size_m) continue;
+    f.gain_m2 = informationGain_m2(map, seen, options.gain_radius_m, options.min_gain_m2);
+    if (f.gain_m2 < options.min_gain_m2) continue;
     f.score = options.size_weight * f.size_m - options.distance_weight * f.path_distance_m;
     out.push_back(f);
   }

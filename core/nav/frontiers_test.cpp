@@ -102,6 +102,22 @@ TEST(Frontiers, NoneBehindAWallThatNoStandingPlaceSeesPast) {
   for (const Frontier& f : frontiers) ADD_FAILURE() << "frontier at " << f.centroid_x_m << ", " << f.centroid_y_m;
 }
 
+// The same band behind the east wall, but the wall stops 0.3 m short of the north wall: the band's frontier runs
+// the wall's whole length and round its end into the gap, where the room sees a little of it. Its size is what
+// the goal sees, a few decimetres at the gap (too few to count here), not the 3 m of the band (which outscored every real opening and sent
+// gen_mixed_1's explore the length of its corridor for a glimpse through a gap).
+TEST(Frontiers, ALongFrontierMostlyHiddenBehindAWallCountsOnlyWhatItsGoalSees) {
+  GridSnapshot grid = makeGrid(160, 120, 0.025, GridSnapshot::kUnknown);
+  paintBox(grid, 0.0, 0.0, 3.05, 3.0, GridSnapshot::kFree);
+  paintOccupied(grid, 0.0, 0.0, 0.025, 3.0);
+  paintOccupied(grid, 0.0, 0.0, 3.0, 0.025);
+  paintOccupied(grid, 0.0, 2.975, 3.0, 3.0);
+  paintOccupied(grid, 2.95, 0.0, 3.0, 2.65);  // the east wall, a gap to the north wall, the band beyond
+  const CostMap map = build(grid);
+  for (const Frontier& f : findFrontiers(map, {1.5, 1.5, 0.0}))
+    EXPECT_LT(f.size_m, 1.0) << "frontier at " << f.centroid_x_m << ", " << f.centroid_y_m << ", " << f.size_m << " m";
+}
+
 TEST(Frontiers, NoneOnAFullyMappedRoom) {
   GridSnapshot grid = makeGrid(60, 60, 0.1);
   testing::paintBorderWalls(grid);

@@ -70,7 +70,8 @@ Navigator::Navigator(const NavigatorOptions& options)
       m_follower(options.follower),
       m_safety(options.safety),
       m_recovery(options.recovery),
-      m_base(options.follower.limits) {}
+      m_base(options.follower.limits),
+      m_frontier_watch(options.frontier_watch) {}
 
 void Navigator::setGoal(const NavGoal& goal) {
   m_goal = goal;
@@ -85,6 +86,8 @@ void Navigator::setGoal(const NavGoal& goal) {
   m_returning = false;
   m_frontiers.clear();
   m_failed_frontiers.clear();
+  m_frontier_watch.clear();
+  m_looked_s.reset();
   m_target_centroid.reset();
   m_planned_s = -1e300;
 }
@@ -112,6 +115,7 @@ NavOutput Navigator::step(const NavInput& input) {
 NavOutput Navigator::decide(const NavInput& input) {
   if (m_state == NavState::Idle || m_state == NavState::Reached || m_state == NavState::Failed) return hold();
   const bool map_changed = updateMap(input);
+  if (map_changed) watchFrontiers(input);
   if (!m_cost_map) {
     if (blockedTooLong(input)) return fail("no map to navigate on");
     return hold();
@@ -220,13 +224,28 @@ std::optional<Pose2D> Navigator::steppedBack(const Pose2D& approach) const {
   return std::nullopt;
 }
 
+// Each new map while exploring: what the laser has in view counts towards retiring the frontier cells it cannot
+// map (frontier_watch.h).
+void Navigator::watchFrontiers(const NavInput& input) {
+  if (!m_goal || m_goal->kind != NavGoal::Kind::Explore || m_returning) return;
+  if (m_looked_s) m_frontier_watch.look(*m_cost_map, input.pose, input.time_s - *m_looked_s);
+  m_looked_s = input.time_s;
+}
+
 // Keeps the frontier being driven to until it is explored; then the best one not given up on; when none is
-// left, back to where exploring began.
+// left, back to where exploring began. A kept goal that the map has since put inside an inflation (the frontier
+// lay beside a wall that filled in) moves to the traversable cell nearest it: planning to it would fail "inside
+// an obstacle", and giving the frontier up for that dropped half of office_loop's frontiers while the robot was on
+// its way to them; choosing afresh instead sent the robot to and fro between goals on either side of a long
+// frontier (gen_mixed_3).
 std::optional<Navigator::Target> Navigator::nextFrontier(const NavInput& input) {
   if (!m_explore_start) m_explore_start = input.pose;
   if (m_returning) return Target{returnPoint(*m_explore_start), false};
-  if (m_target && !frontierExplored(*m_target)) return Target{*m_target, false};
-  m_frontiers = findFrontiers(*m_cost_map, input.pose, m_options.frontiers);
+  if (m_target && !frontierExplored(*m_target)) {
+    const auto kept = nearestTraversable(*m_target, m_options.return_search_m);
+    if (kept) return Target{*m_target = *kept, false};
+  }
+  m_frontiers = findFrontiers(*m_cost_map, input.pose, m_options.frontiers, &m_frontier_watch);
   for (const Frontier& f : m_frontiers) {
     if (m_failed_frontiers.givenUp(f)) continue;
     m_target_centroid = {f.centroid_x_m, f.centroid_y_m};
@@ -247,18 +266,26 @@ void Navigator::giveUpFrontier() {
 // stood there, yet the inflation keeps a margin beyond the body), the traversable cell nearest it. Driving into
 // the inflation to reach the start exactly failed "the goal is inside an obstacle" or never got within tolerance.
 Pose2D Navigator::returnPoint(const Pose2D& start) const {
+  return nearestTraversable(start, m_options.return_search_m).value_or(start);
+}
+
+// The pose itself when traversable, else the traversable cell nearest it within radius_m; none when there is none
+// (or the pose is off the map).
+std::optional<Pose2D> Navigator::nearestTraversable(const Pose2D& pose, double radius_m) const {
   const CostMap& map = *m_cost_map;
   int col = 0, row = 0;
-  if (!map.worldToCell(start.x_m, start.y_m, col, row) || map.traversable(col, row)) return start;
-  const int reach = static_cast<int>(std::ceil(m_options.return_search_m / map.resolution_m()));
-  Pose2D best = start;
+  if (!map.worldToCell(pose.x_m, pose.y_m, col, row)) return std::nullopt;
+  if (map.traversable(col, row)) return pose;
+  const int reach = static_cast<int>(std::ceil(radius_m / map.resolution_m()));
+  std::optional<Pose2D> best;
   double best_d = 1e300;
   for (int r = row - reach; r <= row + reach; ++r)
     for (int c = col - reach; c <= col + reach; ++c) {
       const double d = std::hypot(c - col, r - row);
       if (d > reach || d >= best_d || !map.traversable(c, r)) continue;
       best_d = d;
-      map.cellCentre(c, r, best.x_m, best.y_m);
+      best = pose;
+      map.cellCentre(c, r, best->x_m, best->y_m);
     }
   return best;
 }

@@ -18,6 +18,7 @@
 #include "core/nav/base_motion.h"
 #include "core/nav/cost_map.h"
 #include "core/nav/frontier_memory.h"
+#include "core/nav/frontier_watch.h"
 #include "core/nav/frontiers.h"
 #include "core/nav/global_planner.h"
 #include "core/nav/path_follower.h"
@@ -56,6 +57,7 @@ struct NavigatorOptions {
   RecoveryOptions recovery;
   TagGoalOptions tag_goal;
   FrontierOptions frontiers;
+  FrontierWatchOptions frontier_watch;
   double map_update_period_s = 1.0;     // a new snapshot rebuilds the cost map at most this often
   double replan_period_s = 2.0;         // and the path is replanned on it at most this often
   double blocked_check_m = 2.5;         // path cells this far ahead are checked against each new cost map
@@ -116,6 +118,7 @@ class Navigator {
   std::optional<Pose2D> steppedBack(const Pose2D& approach) const;
   std::optional<Target> nextFrontier(const NavInput& input);
   Pose2D returnPoint(const Pose2D& start) const;
+  std::optional<Pose2D> nearestTraversable(const Pose2D& pose, double radius_m) const;
   bool planTo(const NavInput& input, const Target& target);
   std::expected<NavPath, PlanFailure> planFor(const NavInput& input, const Pose2D& target);
   bool pathBlocked() const;
@@ -158,6 +161,9 @@ class Navigator {
   bool m_returning = false;
   std::vector<Frontier> m_frontiers;
   FrontierMemory m_failed_frontiers;
+  FrontierWatch m_frontier_watch;        // frontier cells the laser looked at and could not map
+  std::optional<double> m_looked_s;      // when the watch last looked
+  void watchFrontiers(const NavInput& input);
   std::optional<std::pair<double, double>> m_target_centroid;  // the frontier driven to now
   void giveUpFrontier();
 };

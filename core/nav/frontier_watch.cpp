@@ -40,8 +40,7 @@ double FrontierWatch::watched_s(const CostMap& map, int col, int row) const {
 }
 
 // The laser would have had to cross no occupied cell to reach the unknown beyond the frontier cell.
-bool FrontierWatch::unknownNeighbourInSight(const CostMap& map, int robot_col, int robot_row, int col,
-                                            int row) const {
+bool FrontierWatch::unknownNeighbourInSight(const CostMap& map, int robot_col, int robot_row, int col, int row) const {
   constexpr int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
   for (int k = 0; k < 4; ++k) {
     const int c = col + dx[k], r = row + dy[k];

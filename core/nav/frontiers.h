@@ -34,7 +34,7 @@ struct Frontier {
   double goal_y_m = 0.0;
   double centroid_x_m = 0.0;
   double centroid_y_m = 0.0;
-  int cells = 0;       // the cells its goal sees (FrontierOptions::view_radius_m)
+  int cells = 0;  // the cells its goal sees (FrontierOptions::view_radius_m)
   double size_m = 0.0;
   double gain_m2 = 0.0;          // unknown area behind it (see FrontierOptions)
   double path_distance_m = 0.0;  // from the robot to the goal

@@ -104,8 +104,8 @@ TEST(Frontiers, NoneBehindAWallThatNoStandingPlaceSeesPast) {
 
 // The same band behind the east wall, but the wall stops 0.3 m short of the north wall: the band's frontier runs
 // the wall's whole length and round its end into the gap, where the room sees a little of it. Its size is what
-// the goal sees, a few decimetres at the gap (too few to count here), not the 3 m of the band (which outscored every real opening and sent
-// gen_mixed_1's explore the length of its corridor for a glimpse through a gap).
+// the goal sees, a few decimetres at the gap (too few to count here), not the 3 m of the band (which outscored every
+// real opening and sent gen_mixed_1's explore the length of its corridor for a glimpse through a gap).
 TEST(Frontiers, ALongFrontierMostlyHiddenBehindAWallCountsOnlyWhatItsGoalSees) {
   GridSnapshot grid = makeGrid(160, 120, 0.025, GridSnapshot::kUnknown);
   paintBox(grid, 0.0, 0.0, 3.05, 3.0, GridSnapshot::kFree);

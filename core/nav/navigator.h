@@ -161,8 +161,8 @@ class Navigator {
   bool m_returning = false;
   std::vector<Frontier> m_frontiers;
   FrontierMemory m_failed_frontiers;
-  FrontierWatch m_frontier_watch;        // frontier cells the laser looked at and could not map
-  std::optional<double> m_looked_s;      // when the watch last looked
+  FrontierWatch m_frontier_watch;    // frontier cells the laser looked at and could not map
+  std::optional<double> m_looked_s;  // when the watch last looked
   void watchFrontiers(const NavInput& input);
   std::optional<std::pair<double, double>> m_target_centroid;  // the frontier driven to now
   void giveUpFrontier();

@@ -280,6 +280,32 @@ TEST(Navigator, ExploreGivesUpAFrontierBehindAWallOnceItsGoalIsReached) {
   EXPECT_GT(h.minGapToBoxes_m(), 0.0);
 }
 
+// The map fills in while the robot drives to a frontier: an object appears beside the goal, whose inflation now
+// covers it. The goal moves to the nearest cell the robot can stand on; planning to the old one failed "inside an
+// obstacle" and the frontier was given up half way (57 of office_loop's 120 frontier choices).
+TEST(Navigator, ExploreMovesAKeptFrontierGoalTheInflationGrowsOver) {
+  Harness h({1.0, 3.0, 0.0}, 6.0);
+  h.paintUnknown(4.5, 0.05, 5.95, 5.95);  // unmapped beyond x = 4.5: one long frontier
+  h.navigator().setGoal(NavGoal::explore());
+  h.runFor(1.0);
+  ASSERT_EQ(h.navigator().state(), NavState::Following);
+  ASSERT_TRUE(h.navigator().target().has_value());
+  const Pose2D before = *h.navigator().target();
+  const auto object = [&] {
+    h.addBox(before.x_m - 0.2, before.y_m + 0.05, before.x_m + 0.02, before.y_m + 0.25, true, false);
+  };
+  object();
+  h.runFor(2.5);
+  object();  // a later snapshot (the map changes every second while the robot drives): the replan is due
+  h.runFor(0.5);
+  ASSERT_TRUE(h.navigator().target().has_value());
+  const Pose2D after = *h.navigator().target();
+  EXPECT_NE(h.navigator().state(), NavState::Failed) << h.navigator().reason();
+  EXPECT_LT(std::hypot(after.x_m - before.x_m, after.y_m - before.y_m), NavigatorOptions{}.return_search_m)
+      << "target moved from " << before.x_m << ", " << before.y_m << " to " << after.x_m << ", " << after.y_m;
+  EXPECT_TRUE(h.navigator().costMap()->traversableAt(after.x_m, after.y_m));
+}
+
 // Explore ends back at its start; when the start lies inside an object's inflation (gen_mixed_4's and
 // gen_mixed_10's do: the robot stood there, the inflation keeps a margin beyond the body), the return goal is the
 // traversable cell nearest it, which the planner can reach and the robot can stop at.

@@ -148,11 +148,14 @@ double contactSetback_m(double radius_m, double lateral_m) {
 // body's width is met after along − setback. One in the lateral margin (just outside the width) is never met on
 // this arc: ahead of the body's front it counts, grazing, at its own distance (the arc may tighten); alongside
 // the body it does not, since the body passes it with the clearance it has now. Counting those stopped a robot
-// that the mapping lap had left 6 cm beside an object: every arc out grazed it, and nothing moved.
-double SafetyLayer::clearanceInBand_m(double along_m, double lateral_m) const {
+// that the mapping lap had left 6 cm beside an object: every arc out grazed it, and nothing moved. The exception,
+// margin_alongside_counts, is the inner side of a tight arc: the base's turn rate ramps up faster than its speed,
+// so the path starts tighter than the arc and the body swings into that margin (gen_mixed_2's explore touched a
+// cabinet 9 cm to its right on a tight right arc out).
+double SafetyLayer::clearanceInBand_m(double along_m, double lateral_m, bool margin_alongside_counts) const {
   const double radius_m = m_options.robot_radius_m;
   if (std::abs(lateral_m) < radius_m) return std::max(0.0, along_m - contactSetback_m(radius_m, lateral_m));
-  return along_m >= radius_m ? along_m : kFar_m;
+  return along_m >= radius_m || margin_alongside_counts ? along_m : kFar_m;
 }
 
 // A point in the robot frame against the band the body sweeps driving straight (forwards or back).
@@ -160,7 +163,7 @@ double SafetyLayer::clearanceStraight_m(double x_m, double y_m, double direction
   const double half_width = m_options.robot_radius_m + m_options.lateral_margin_m;
   const double ahead = direction * x_m;
   if (ahead <= 0.0 || std::abs(y_m) >= half_width) return kFar_m;
-  return clearanceInBand_m(ahead, y_m);
+  return clearanceInBand_m(ahead, y_m, false);
 }
 
 // The centre drives a circle of radius |radius_m| round (0, radius_m); every point of the body turns about it at
@@ -176,7 +179,8 @@ double SafetyLayer::clearanceOnArc_m(double x_m, double y_m, double radius_m, do
   double swept = angular_sign * (point_angle - robot_angle);
   swept = std::fmod(swept + 4.0 * std::numbers::pi, 2.0 * std::numbers::pi);
   if (swept > std::numbers::pi) return kFar_m;  // behind on the circle: the robot moves away from it
-  return clearanceInBand_m(std::abs(radius_m) * swept, off_track);
+  const bool inner_of_a_tight_arc = off_track < 0.0 && std::abs(radius_m) < m_options.tight_arc_radius_m;
+  return clearanceInBand_m(std::abs(radius_m) * swept, off_track, inner_of_a_tight_arc);
 }
 
 // Whether the scan covers the rear (a full-circle laser): otherwise backing off is blind.

@@ -28,6 +28,10 @@ struct SafetyOptions {
   // hold_gain_m over the commanded one (else the command stands: nothing the turn rate can do is better).
   double coast_clearance_m = 0.05;
   double hold_gain_m = 0.01;
+  // An arc tighter than this turns the body into its inner lateral margin as the base ramps its turn rate up
+  // faster than its speed, so an object there alongside the body counts (on a wider arc, or on the outer side,
+  // it does not: no arc out of a tight spot would be allowed).
+  double tight_arc_radius_m = 1.0;
   double max_hold_turn_radps = 0.75;  // the fastest turn a held turn may take instead (BaseLimits)
 };
 
@@ -66,7 +70,7 @@ class SafetyLayer {
   double latency_s(const LaserScan& scan, double time_s) const;
   double clearanceStraight_m(double x_m, double y_m, double direction) const;
   double clearanceOnArc_m(double x_m, double y_m, double radius_m, double angular_sign) const;
-  double clearanceInBand_m(double along_m, double lateral_m) const;
+  double clearanceInBand_m(double along_m, double lateral_m, bool margin_alongside_counts) const;
   double allowedSpeed_mps(double free_m, double latency_s) const;
   bool seesBehind(const LaserScan& scan) const;
 

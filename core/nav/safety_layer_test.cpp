@@ -85,6 +85,19 @@ TEST(SafetyLayer, AnObjectAlongsideInTheLateralMarginDoesNotStopTheRobot) {
   EXPECT_NEAR(safety.freeDistance_m(ahead, 0.3, 0.0), 0.5, 0.02);
 }
 
+// The exception: on the inner side of a tight arc the body does swing into the margin, since the base's turn rate
+// ramps up faster than its speed and the path starts tighter than the arc (gen_mixed_2's explore touched a
+// cabinet 9 cm to its right on a tight right arc out). The same face stops a tight arc towards it, not one away
+// from it, nor a wide arc towards it.
+TEST(SafetyLayer, AnObjectAlongsideOnTheInnerSideOfATightArcStopsIt) {
+  const SafetyLayer safety;
+  const LaserScan beside = fakeScan({}, {{-0.1, -0.31, 0.1, -0.31}}, 0.0);  // 5 cm right of the body
+  const SafetyVerdict tight_towards = safety.apply({0.24, -0.4}, &beside, 0.0);  // radius 0.6 m, turning right
+  EXPECT_TRUE(tight_towards.stopped) << "free " << tight_towards.free_distance_m;
+  EXPECT_FALSE(safety.apply({0.24, 0.4}, &beside, 0.0).limited);   // the same arc turning left, away
+  EXPECT_FALSE(safety.apply({0.24, -0.16}, &beside, 0.0).limited);  // radius 1.5 m towards it
+}
+
 // The base goes on with a command until the next one takes effect: the stopping distance includes that stretch,
 // v·latency, so a slower or later control loop (the live path's serial links) stops as short of a wall.
 TEST(SafetyLayer, TheStoppingDistanceIncludesTheControlLatency) {

@@ -178,9 +178,27 @@ double SafetyLayer::clearanceOnArc_m(double x_m, double y_m, double radius_m, do
   const double point_angle = std::atan2(y_m - cy, x_m);
   double swept = angular_sign * (point_angle - robot_angle);
   swept = std::fmod(swept + 4.0 * std::numbers::pi, 2.0 * std::numbers::pi);
+  if (std::abs(radius_m) < m_options.robot_radius_m + m_options.lateral_margin_m)
+    return clearanceOnTightArc_m(from_centre, std::abs(radius_m), swept);
   if (swept > std::numbers::pi) return kFar_m;  // behind on the circle: the robot moves away from it
   const bool inner_of_a_tight_arc = off_track < 0.0 && std::abs(radius_m) < m_options.tight_arc_radius_m;
   return clearanceInBand_m(std::abs(radius_m) * swept, off_track, inner_of_a_tight_arc);
+}
+
+// An arc tighter than the body is wide (a pivot about a point inside or just outside the body): the band
+// approximation (contact a setback short of the point's own angle, nothing behind) no longer holds, since the
+// body's far side swings round the centre. Exact instead, with the body grown by the lateral margin: the centre
+// runs a circle of radius_m, a point from_centre_m from the turn centre is touched when the angle between the two
+// (seen from the turn centre) falls to the contact angle, after travelling radius_m × (swept − contact).
+double SafetyLayer::clearanceOnTightArc_m(double from_centre_m, double radius_m, double swept_rad) const {
+  const double body_m = m_options.robot_radius_m + m_options.lateral_margin_m;
+  if (from_centre_m >= radius_m + body_m) return kFar_m;  // outside what the body sweeps
+  if (from_centre_m <= body_m - radius_m) return 0.0;     // the body covers it at every angle: already there
+  const double c =
+      (from_centre_m * from_centre_m + radius_m * radius_m - body_m * body_m) / (2.0 * from_centre_m * radius_m);
+  const double contact_rad = std::acos(std::clamp(c, -1.0, 1.0));
+  if (swept_rad <= contact_rad || swept_rad >= 2.0 * std::numbers::pi - contact_rad) return 0.0;
+  return radius_m * (swept_rad - contact_rad);
 }
 
 // Whether the scan covers the rear (a full-circle laser): otherwise backing off is blind.

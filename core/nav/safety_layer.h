@@ -70,6 +70,7 @@ class SafetyLayer {
   double latency_s(const LaserScan& scan, double time_s) const;
   double clearanceStraight_m(double x_m, double y_m, double direction) const;
   double clearanceOnArc_m(double x_m, double y_m, double radius_m, double angular_sign) const;
+  double clearanceOnTightArc_m(double from_centre_m, double radius_m, double swept_rad) const;
   double clearanceInBand_m(double along_m, double lateral_m, bool margin_alongside_counts) const;
   double allowedSpeed_mps(double free_m, double latency_s) const;
   bool seesBehind(const LaserScan& scan) const;

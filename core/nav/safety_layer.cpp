@@ -187,11 +187,13 @@ double SafetyLayer::clearanceOnArc_m(double x_m, double y_m, double radius_m, do
 
 // An arc tighter than the body is wide (a pivot about a point inside or just outside the body): the band
 // approximation (contact a setback short of the point's own angle, nothing behind) no longer holds, since the
-// body's far side swings round the centre. Exact instead, with the body grown by the lateral margin: the centre
-// runs a circle of radius_m, a point from_centre_m from the turn centre is touched when the angle between the two
-// (seen from the turn centre) falls to the contact angle, after travelling radius_m × (swept − contact).
+// body's far side swings round the centre. Exact instead, for the body itself: the centre runs a circle of
+// radius_m, a point from_centre_m from the turn centre is touched when the angle between the two (seen from the
+// turn centre) falls to the contact angle, after travelling radius_m × (swept − contact). Not grown by the lateral
+// margin: that also stopped pivots out of tight places, and gen_mixed_7's explore, sent another way by them, crept
+// into a cabinet alongside (the margin's alongside exemption, clearanceInBand_m).
 double SafetyLayer::clearanceOnTightArc_m(double from_centre_m, double radius_m, double swept_rad) const {
-  const double body_m = m_options.robot_radius_m + m_options.lateral_margin_m;
+  const double body_m = m_options.robot_radius_m;
   if (from_centre_m >= radius_m + body_m) return kFar_m;  // outside what the body sweeps
   if (from_centre_m <= body_m - radius_m) return 0.0;     // the body covers it at every angle: already there
   const double c =

@@ -100,13 +100,13 @@ TEST(SafetyLayer, AnObjectAlongsideOnTheInnerSideOfATightArcStopsIt) {
 
 // An arc tighter than the body is wide pivots the body about a point inside it: its side swings round the centre
 // into what was behind on the circle (gen_mixed_2's explore, on a 0.15 m left arc out of a corner, closed 9 cm to
-// 2 cm while the layer saw nothing in the way). The contact is exact there, with the margin.
+// 0.5 cm while the layer saw nothing in the way). The contact is exact there.
 TEST(SafetyLayer, ATightPivotSeesWhatTheBodySwingsInto) {
   const SafetyLayer safety;
   const LaserScan behind_left = fakeScan({}, {{-0.03, 0.34, -0.01, 0.34}}, 0.0);  // 8 cm off the body's left side
   const double free_m = safety.freeDistance_m(behind_left, 0.09, 0.6);            // radius 0.15 m, turning left
   EXPECT_GT(free_m, 0.1);
-  EXPECT_LT(free_m, 0.2);  // about 1 rad of the pivot, 0.15 m of the centre's arc
+  EXPECT_LT(free_m, 0.3);  // about 1.5 rad of the pivot, 0.23 m of the centre's arc
   const LaserScan far_left = fakeScan({}, {{-0.03, 0.70, -0.01, 0.70}}, 0.0);  // beyond all the body sweeps
   EXPECT_GT(safety.freeDistance_m(far_left, 0.09, 0.6), 10.0);
 }

@@ -14,7 +14,7 @@ using testing::makeGrid;
 using testing::paintBox;
 using testing::paintOccupied;
 
-CostMap build(const GridSnapshot& grid) {
+CostMap watchCostMap(const GridSnapshot& grid) {
   auto map = CostMap::build(grid, {});
   EXPECT_TRUE(map) << map.error().message;
   return std::move(*map);
@@ -39,7 +39,7 @@ int frontierCellsRetired(const CostMap& map, const FrontierWatch& watch) {
 }
 
 TEST(FrontierWatch, AFrontierTheLaserLookedAtFromCloseAndCouldNotMapIsRetired) {
-  const CostMap map = build(roomWithAnUnmappablePatch());
+  const CostMap map = watchCostMap(roomWithAnUnmappablePatch());
   const Pose2D robot{2.6, 2.0, 0.0};  // 0.4 m before the patch, facing it: all of its edge within 1.5 m
   ASSERT_EQ(findFrontiers(map, robot).size(), 1u);
   FrontierWatch watch;
@@ -54,7 +54,7 @@ TEST(FrontierWatch, AFrontierTheLaserLookedAtFromCloseAndCouldNotMapIsRetired) {
 TEST(FrontierWatch, OnlyCellsInViewCloseByAndInSightCount) {
   GridSnapshot grid = roomWithAnUnmappablePatch();
   paintOccupied(grid, 3.5, 0.0, 3.55, 1.4);  // a wall south of the patch: its south edge is hidden behind it
-  const CostMap map = build(grid);
+  const CostMap map = watchCostMap(grid);
   FrontierWatch watch;
   // Facing away: the patch is behind the laser.
   watch.look(map, {2.0, 2.0, std::numbers::pi}, 10.0);
@@ -82,10 +82,10 @@ TEST(FrontierWatch, AFrontierTheMapFillsInLeavesNothingRetiredBehindIt) {
   paintBox(grid, 0.0, 0.0, 3.0, 4.0, GridSnapshot::kFree);
   testing::paintBorderWalls(grid);
   FrontierWatch watch;
-  watch.look(build(grid), {2.0, 2.0, 0.0}, 1.0);
+  watch.look(watchCostMap(grid), {2.0, 2.0, 0.0}, 1.0);
   paintBox(grid, 3.0, 0.0, 4.5, 4.0, GridSnapshot::kFree);
   testing::paintBorderWalls(grid);
-  const CostMap later = build(grid);
+  const CostMap later = watchCostMap(grid);
   watch.look(later, {2.0, 2.0, 0.0}, 1.0);
   watch.look(later, {2.0, 2.0, 0.0}, 1.0);
   EXPECT_EQ(frontierCellsRetired(later, watch), 0);
@@ -93,7 +93,7 @@ TEST(FrontierWatch, AFrontierTheMapFillsInLeavesNothingRetiredBehindIt) {
 }
 
 TEST(FrontierWatch, ALongGapBetweenLooksCountsAsOneLookAndClearForgets) {
-  const CostMap map = build(roomWithAnUnmappablePatch());
+  const CostMap map = watchCostMap(roomWithAnUnmappablePatch());
   FrontierWatch watch;
   watch.look(map, {2.0, 2.0, 0.0}, 100.0);
   EXPECT_EQ(frontierCellsRetired(map, watch), 0);

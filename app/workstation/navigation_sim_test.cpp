@@ -85,15 +85,27 @@ class NavigationSimTest : public QObject {
              qPrintable(stateOf(navigation) + ": " + reasonOf(navigation)));
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(linear_mps) < 0.005 && std::abs(angular_radps) < 0.005, 20000);
 
-    // The simulator's truth of this run (flushed once a simulated second): where the robot really stands.
+    // The simulator's truth of this run (flushed once a simulated second): where the robot really stands. Its last
+    // pose when the navigator finishes can be up to a second old, from before the final turn ended (on a loaded
+    // machine the check then saw the robot 23 degrees short of facing the object): only poses written two
+    // simulated seconds later, with the base at rest, are its end pose.
     const std::string truth_path = (app.sessions()->livePath() + QStringLiteral(".truth.txt")).toStdString();
     const sim::WorldObject* object = sim::findObject(*world, "obj3");
     QVERIFY(object);
-    Pose2D truth;
+    double finished_s = 0.0;
     QTRY_VERIFY_WITH_TIMEOUT(
         [&] {
           auto poses = readTrajectoryFile(truth_path, {});
           if (!poses || poses->empty()) return false;
+          finished_s = poses->back().time_s;
+          return true;
+        }(),
+        10000);
+    Pose2D truth;
+    QTRY_VERIFY_WITH_TIMEOUT(
+        [&] {
+          auto poses = readTrajectoryFile(truth_path, {});
+          if (!poses || poses->empty() || poses->back().time_s < finished_s + 2.0) return false;
           truth = poses->back().pose;
           return std::abs(boxSurfaceDistance_m(*object, truth) - 0.4) < 0.15;
         }(),

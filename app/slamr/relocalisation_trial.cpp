@@ -9,16 +9,16 @@
 #include "core/sim/world_geometry.h"
 #include "core/slam/estimator_factory.h"
 #include "core/slam/estimator_runner.h"
+#include "core/slam/free_space_contradiction.h"
 
 namespace slamr::cli {
 
 namespace {
 
-bool seenFree(const GridSnapshot& map, const Pose2D& pose_map) {
+bool seenFreeAt(const GridSnapshot& map, const Pose2D& pose_map) {
   const int col = static_cast<int>(std::floor((pose_map.x_m - map.origin_x_m) / map.resolution_m));
   const int row = static_cast<int>(std::floor((pose_map.y_m - map.origin_y_m) / map.resolution_m));
-  if (col < 0 || row < 0 || col >= map.width_cells || row >= map.height_cells) return false;
-  return map.at(col, row) > GridSnapshot::kUnknown + (GridSnapshot::kFree - GridSnapshot::kUnknown) / 2;
+  return seenFree(map, col, row);
 }
 
 bool enclosed(const sim::WorldGeometry& geometry, const Pose2D& p) {
@@ -75,7 +75,7 @@ std::vector<Pose2D> randomMappedStarts(const SavedRoom& room, int count, std::ui
   for (int tries = 0; static_cast<int>(out.size()) < count && tries < 100000; ++tries) {
     const Pose2D p{x(rng), y(rng), heading(rng)};
     if (geometry.clearance_m({p.x_m, p.y_m}) < 0.45 || !enclosed(geometry, p)) continue;
-    if (!seenFree(room.map, room.world.start.inverse() * p)) continue;
+    if (!seenFreeAt(room.map, room.world.start.inverse() * p)) continue;
     out.push_back(p);
   }
   return out;

@@ -5,20 +5,16 @@
 #include <numbers>
 
 #include "core/nav/frontiers.h"
+#include "core/nav/testing/cost_map_of.h"
 #include "core/nav/testing/synthetic_grid.h"
 
 namespace slamr::nav {
 namespace {
 
+using testing::costMapOf;
 using testing::makeGrid;
 using testing::paintBox;
 using testing::paintOccupied;
-
-CostMap watchCostMap(const GridSnapshot& grid) {
-  auto map = CostMap::build(grid, {});
-  EXPECT_TRUE(map) << map.error().message;
-  return std::move(*map);
-}
 
 // A mapped 6 x 4 m room (2.5 cm cells) with a 1 x 1 m patch in the middle the laser never maps (glass, or a
 // shiny object that gives no echo): its edge is a frontier onto a square metre of unknown, well worth a visit
@@ -39,7 +35,7 @@ int frontierCellsRetired(const CostMap& map, const FrontierWatch& watch) {
 }
 
 TEST(FrontierWatch, AFrontierTheLaserLookedAtFromCloseAndCouldNotMapIsRetired) {
-  const CostMap map = watchCostMap(roomWithAnUnmappablePatch());
+  const CostMap map = costMapOf(roomWithAnUnmappablePatch());
   const Pose2D robot{2.6, 2.0, 0.0};  // 0.4 m before the patch, facing it: all of its edge within 1.5 m
   ASSERT_EQ(findFrontiers(map, robot).size(), 1u);
   FrontierWatch watch;
@@ -54,7 +50,7 @@ TEST(FrontierWatch, AFrontierTheLaserLookedAtFromCloseAndCouldNotMapIsRetired) {
 TEST(FrontierWatch, OnlyCellsInViewCloseByAndInSightCount) {
   GridSnapshot grid = roomWithAnUnmappablePatch();
   paintOccupied(grid, 3.5, 0.0, 3.55, 1.4);  // a wall south of the patch: its south edge is hidden behind it
-  const CostMap map = watchCostMap(grid);
+  const CostMap map = costMapOf(grid);
   FrontierWatch watch;
   // Facing away: the patch is behind the laser.
   watch.look(map, {2.0, 2.0, std::numbers::pi}, 10.0);
@@ -82,10 +78,10 @@ TEST(FrontierWatch, AFrontierTheMapFillsInLeavesNothingRetiredBehindIt) {
   paintBox(grid, 0.0, 0.0, 3.0, 4.0, GridSnapshot::kFree);
   testing::paintBorderWalls(grid);
   FrontierWatch watch;
-  watch.look(watchCostMap(grid), {2.0, 2.0, 0.0}, 1.0);
+  watch.look(costMapOf(grid), {2.0, 2.0, 0.0}, 1.0);
   paintBox(grid, 3.0, 0.0, 4.5, 4.0, GridSnapshot::kFree);
   testing::paintBorderWalls(grid);
-  const CostMap later = watchCostMap(grid);
+  const CostMap later = costMapOf(grid);
   watch.look(later, {2.0, 2.0, 0.0}, 1.0);
   watch.look(later, {2.0, 2.0, 0.0}, 1.0);
   EXPECT_EQ(frontierCellsRetired(later, watch), 0);
@@ -93,7 +89,7 @@ TEST(FrontierWatch, AFrontierTheMapFillsInLeavesNothingRetiredBehindIt) {
 }
 
 TEST(FrontierWatch, ALongGapBetweenLooksCountsAsOneLookAndClearForgets) {
-  const CostMap map = watchCostMap(roomWithAnUnmappablePatch());
+  const CostMap map = costMapOf(roomWithAnUnmappablePatch());
   FrontierWatch watch;
   watch.look(map, {2.0, 2.0, 0.0}, 100.0);
   EXPECT_EQ(frontierCellsRetired(map, watch), 0);

@@ -3,25 +3,21 @@
 #include <gtest/gtest.h>
 
 #include "core/nav/distance_field.h"
+#include "core/nav/testing/cost_map_of.h"
 #include "core/nav/testing/synthetic_grid.h"
 
 namespace slamr::nav {
 namespace {
 
+using testing::costMapOf;
 using testing::makeGrid;
 using testing::paintBox;
 using testing::paintOccupied;
 
-CostMap frontierCostMap(const GridSnapshot& grid) {
-  auto map = CostMap::build(grid, {});
-  EXPECT_TRUE(map) << map.error().message;
-  return std::move(*map);
-}
-
 TEST(DistanceField, MeasuresAroundWalls) {
   GridSnapshot grid = makeGrid(100, 100, 0.1);
   paintOccupied(grid, 5.0, 0.0, 5.0, 8.0);  // a wall with the way round at the top
-  const CostMap map = frontierCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const DistanceField field = pathDistances(map, 2.05, 2.05);
   int col = 0, row = 0;
   ASSERT_TRUE(map.worldToCell(8.05, 2.05, col, row));
@@ -38,7 +34,7 @@ TEST(Frontiers, FindsTheOpeningsOfAPartlyMappedRoom) {
   testing::paintBorderWalls(grid);
   paintOccupied(grid, 5.0, 0.0, 5.0, 4.0);
   paintOccupied(grid, 5.0, 6.0, 5.0, 10.0);
-  const CostMap map = frontierCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const auto frontiers = findFrontiers(map, {2.0, 5.0, 0.0});
   ASSERT_EQ(frontiers.size(), 1u);
   const Frontier& f = frontiers.front();
@@ -58,7 +54,7 @@ TEST(Frontiers, PrefersTheLargeNearOneAndDropsTheUnreachable) {
   // The robot's side opens to unknown space on the left wall through a wide gap, and through a small one.
   paintBox(grid, 0.0, 2.0, 0.1, 6.0, GridSnapshot::kUnknown);
   paintBox(grid, 3.0, 9.9, 3.6, 10.0, GridSnapshot::kUnknown);
-  const CostMap map = frontierCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const auto frontiers = findFrontiers(map, {4.0, 4.0, 0.0});
   ASSERT_GE(frontiers.size(), 1u);
   EXPECT_LT(frontiers.front().centroid_x_m, 0.5);  // the wide opening on the left
@@ -76,7 +72,7 @@ TEST(Frontiers, AnObjectsClosedInInsideIsNotWorthVisiting) {
   paintOccupied(grid, 2.0, 2.0, 2.6, 2.0);
   paintOccupied(grid, 2.0, 2.0, 2.0, 2.4);
   paintOccupied(grid, 2.6, 2.0, 2.6, 2.4);
-  const CostMap map = frontierCostMap(grid);
+  const CostMap map = costMapOf(grid);
   EXPECT_TRUE(findFrontiers(map, {1.0, 4.0, 0.0}).empty());
   FrontierOptions any_gain;
   any_gain.min_gain_m2 = 0.0;
@@ -97,7 +93,7 @@ TEST(Frontiers, NoneBehindAWallThatNoStandingPlaceSeesPast) {
   paintOccupied(grid, 0.0, 0.0, 3.0, 0.025);
   paintOccupied(grid, 0.0, 2.975, 3.0, 3.0);
   paintOccupied(grid, 2.95, 0.0, 3.0, 3.0);  // the east wall, the band beyond it
-  const CostMap map = frontierCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const auto frontiers = findFrontiers(map, {1.5, 1.5, 0.0});
   for (const Frontier& f : frontiers) ADD_FAILURE() << "frontier at " << f.centroid_x_m << ", " << f.centroid_y_m;
 }
@@ -113,7 +109,7 @@ TEST(Frontiers, ALongFrontierMostlyHiddenBehindAWallCountsOnlyWhatItsGoalSees) {
   paintOccupied(grid, 0.0, 0.0, 3.0, 0.025);
   paintOccupied(grid, 0.0, 2.975, 3.0, 3.0);
   paintOccupied(grid, 2.95, 0.0, 3.0, 2.65);  // the east wall, a gap to the north wall, the band beyond
-  const CostMap map = frontierCostMap(grid);
+  const CostMap map = costMapOf(grid);
   for (const Frontier& f : findFrontiers(map, {1.5, 1.5, 0.0}))
     EXPECT_LT(f.size_m, 1.0) << "frontier at " << f.centroid_x_m << ", " << f.centroid_y_m << ", " << f.size_m << " m";
 }
@@ -121,7 +117,7 @@ TEST(Frontiers, ALongFrontierMostlyHiddenBehindAWallCountsOnlyWhatItsGoalSees) {
 TEST(Frontiers, NoneOnAFullyMappedRoom) {
   GridSnapshot grid = makeGrid(60, 60, 0.1);
   testing::paintBorderWalls(grid);
-  EXPECT_TRUE(findFrontiers(frontierCostMap(grid), {3.0, 3.0, 0.0}).empty());
+  EXPECT_TRUE(findFrontiers(costMapOf(grid), {3.0, 3.0, 0.0}).empty());
 }
 
 }  // namespace

@@ -7,20 +7,16 @@
 #include <queue>
 #include <random>
 
+#include "core/nav/testing/cost_map_of.h"
 #include "core/nav/testing/synthetic_grid.h"
 
 namespace slamr::nav {
 namespace {
 
+using testing::costMapOf;
 using testing::makeGrid;
 using testing::paintBox;
 using testing::paintOccupied;
-
-CostMap plannerCostMap(const GridSnapshot& grid, const CostMapOptions& options = {}) {
-  auto map = CostMap::build(grid, options);
-  EXPECT_TRUE(map) << map.error().message;
-  return std::move(*map);
-}
 
 // The cell-centre world coordinate of a column or row on a grid with origin 0.
 double centre(int cell, double resolution_m) { return (cell + 0.5) * resolution_m; }
@@ -56,7 +52,7 @@ double referenceShortest_cells(const CostMap& map, int sc, int sr, int gc, int g
 }
 
 TEST(GlobalPlanner, OpenFieldPathHasTheOctileLength) {
-  const CostMap map = plannerCostMap(makeGrid(100, 100, 0.1));
+  const CostMap map = costMapOf(makeGrid(100, 100, 0.1));
   GlobalPlanner planner;
   const auto path = planner.plan(map, centre(10, 0.1), centre(10, 0.1), centre(60, 0.1), centre(30, 0.1));
   ASSERT_TRUE(path) << describe(path.error());
@@ -78,7 +74,7 @@ TEST(GlobalPlanner, MatchesAReferenceDijkstraAroundObstacles) {
   }
   paintBox(grid, 0.2, 0.2, 0.9, 0.9, GridSnapshot::kFree);  // keep start and goal corners open
   paintBox(grid, 5.1, 5.1, 5.8, 5.8, GridSnapshot::kFree);
-  const CostMap map = plannerCostMap(grid);
+  const CostMap map = costMapOf(grid);
   GlobalPlanner optimal(PlannerOptions{.cost_weight = 0.0, .coarse_heuristic = false, .heuristic_weight = 1.0});
   const auto path = optimal.plan(map, centre(12, 0.05), centre(12, 0.05), centre(108, 0.05), centre(108, 0.05));
   ASSERT_TRUE(path) << describe(path.error());
@@ -98,7 +94,7 @@ TEST(GlobalPlanner, GoesThroughTheGapInAWall) {
   GridSnapshot grid = makeGrid(100, 100, 0.1);
   paintOccupied(grid, 5.0, 0.0, 5.0, 3.0);
   paintOccupied(grid, 5.0, 7.0, 5.0, 10.0);
-  const CostMap map = plannerCostMap(grid);
+  const CostMap map = costMapOf(grid);
   GlobalPlanner planner;
   const auto path = planner.plan(map, 2.05, 1.05, 8.05, 1.05);
   ASSERT_TRUE(path) << describe(path.error());
@@ -118,7 +114,7 @@ TEST(GlobalPlanner, GoesThroughTheGapInAWall) {
 TEST(GlobalPlanner, NoPathThroughAClosedWall) {
   GridSnapshot grid = makeGrid(100, 100, 0.1);
   paintOccupied(grid, 5.0, 0.0, 5.0, 10.0);
-  const CostMap map = plannerCostMap(grid);
+  const CostMap map = costMapOf(grid);
   GlobalPlanner planner;
   const auto path = planner.plan(map, 2.05, 1.05, 8.05, 1.05);
   ASSERT_FALSE(path);
@@ -129,7 +125,7 @@ TEST(GlobalPlanner, NoPathThroughAClosedWall) {
 TEST(GlobalPlanner, GoalInUnknownSpace) {
   GridSnapshot grid = makeGrid(100, 100, 0.1);
   paintBox(grid, 6.0, 6.0, 9.0, 9.0, GridSnapshot::kUnknown);
-  const CostMap map = plannerCostMap(grid);
+  const CostMap map = costMapOf(grid);
   GlobalPlanner planner;
   const auto path = planner.plan(map, 1.05, 1.05, 7.55, 7.55);
   ASSERT_FALSE(path);
@@ -141,13 +137,13 @@ TEST(GlobalPlanner, GoalInUnknownSpace) {
   // Exploring, the same goal is reachable across unknown cells.
   CostMapOptions exploring;
   exploring.allow_unknown = true;
-  EXPECT_TRUE(planner.plan(plannerCostMap(grid, exploring), 1.05, 1.05, 7.55, 7.55));
+  EXPECT_TRUE(planner.plan(costMapOf(grid, exploring), 1.05, 1.05, 7.55, 7.55));
 }
 
 TEST(GlobalPlanner, GoalInsideAnObstacleOrItsInflation) {
   GridSnapshot grid = makeGrid(100, 100, 0.1);
   paintOccupied(grid, 5.0, 5.0, 5.5, 5.5);
-  const CostMap map = plannerCostMap(grid);
+  const CostMap map = costMapOf(grid);
   GlobalPlanner planner;
   const auto inside = planner.plan(map, 1.05, 1.05, 5.25, 5.25);
   ASSERT_FALSE(inside);
@@ -166,7 +162,7 @@ TEST(GlobalPlanner, NeverCutsACorner) {
   CostMapOptions bare;
   bare.robot_radius_m = 0.0;
   bare.inflation_margin_m = 0.0;
-  const CostMap map = plannerCostMap(grid, bare);
+  const CostMap map = costMapOf(grid, bare);
   GlobalPlanner planner(PlannerOptions{.cost_weight = 0.0, .heuristic_weight = 1.0});
   const auto path = planner.plan(map, centre(5, 0.1), centre(6, 0.1), centre(6, 0.1), centre(5, 0.1));
   ASSERT_TRUE(path) << describe(path.error());
@@ -177,7 +173,7 @@ TEST(GlobalPlanner, LeavesAStartInsideTheInflation) {
   // The robot stands 0.2 m from a wall (inside the 0.36 m inflation): it may back out, and the path is found.
   GridSnapshot grid = makeGrid(100, 100, 0.1);
   paintOccupied(grid, 5.0, 0.0, 5.0, 10.0);
-  const CostMap map = plannerCostMap(grid);
+  const CostMap map = costMapOf(grid);
   ASSERT_FALSE(map.traversableAt(4.75, 5.05));
   GlobalPlanner planner;
   const auto path = planner.plan(map, 4.75, 5.05, 1.05, 5.05);
@@ -194,7 +190,7 @@ TEST(GlobalPlanner, LeavesATraversableStartBoxedInByLethalCells) {
   GridSnapshot grid = makeGrid(100, 100, 0.05);
   paintBox(grid, 2.4, 2.4, 2.64, 2.64, GridSnapshot::kUnknown);
   paintBox(grid, 2.5, 2.5, 2.54, 2.54, GridSnapshot::kFree);
-  const CostMap map = plannerCostMap(grid);
+  const CostMap map = costMapOf(grid);
   ASSERT_TRUE(map.traversableAt(2.525, 2.525));
   ASSERT_FALSE(map.traversableAt(2.475, 2.525));
   ASSERT_FALSE(map.traversableAt(2.525, 2.475));
@@ -207,7 +203,7 @@ TEST(GlobalPlanner, LeavesATraversableStartBoxedInByLethalCells) {
   GridSnapshot walled = makeGrid(100, 100, 0.05);
   paintBox(walled, 1.5, 1.5, 3.5, 3.5, GridSnapshot::kUnknown);
   paintBox(walled, 2.45, 2.45, 2.6, 2.6, GridSnapshot::kFree);
-  const CostMap walled_map = plannerCostMap(walled);
+  const CostMap walled_map = costMapOf(walled);
   ASSERT_TRUE(walled_map.traversableAt(2.525, 2.525));
   const auto none = planner.plan(walled_map, 2.525, 2.525, 4.0, 2.525);
   ASSERT_FALSE(none);
@@ -217,7 +213,7 @@ TEST(GlobalPlanner, LeavesATraversableStartBoxedInByLethalCells) {
 TEST(GlobalPlanner, RepeatedPlansAgree) {
   GridSnapshot grid = makeGrid(100, 100, 0.1);
   paintOccupied(grid, 3.0, 2.0, 3.2, 9.0);
-  const CostMap map = plannerCostMap(grid);
+  const CostMap map = costMapOf(grid);
   GlobalPlanner planner;
   const auto first = planner.plan(map, 1.05, 5.05, 8.05, 5.05);
   const auto second = planner.plan(map, 1.05, 5.05, 8.05, 5.05);

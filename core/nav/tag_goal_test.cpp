@@ -5,26 +5,22 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/nav/testing/cost_map_of.h"
 #include "core/nav/testing/synthetic_grid.h"
 
 namespace slamr::nav {
 namespace {
 
+using testing::costMapOf;
 using testing::makeGrid;
 using testing::paintOccupied;
-
-CostMap tagGoalCostMap(const GridSnapshot& grid) {
-  auto map = CostMap::build(grid, {});
-  EXPECT_TRUE(map) << map.error().message;
-  return std::move(*map);
-}
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(TagGoal, ApproachesAFreeStandingObjectFacingIt) {
   GridSnapshot grid = makeGrid(80, 80, 0.05);
   paintOccupied(grid, 1.8, 1.8, 2.2, 2.2);  // a 0.4 m box at (2, 2)
-  const CostMap map = tagGoalCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const auto pose = tagApproachPose(map, 2.0, 2.0);
   ASSERT_TRUE(pose) << pose.error().message;
   EXPECT_TRUE(map.traversableAt(pose->x_m, pose->y_m));
@@ -41,7 +37,7 @@ TEST(TagGoal, ChoosesTheOpenSideOfAnObjectAgainstAWall) {
   GridSnapshot grid = makeGrid(80, 80, 0.05);
   testing::paintBorderWalls(grid);
   paintOccupied(grid, 1.4, 0.52, 1.8, 0.88);
-  const CostMap map = tagGoalCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const auto pose = tagApproachPose(map, 1.6, 0.7);
   ASSERT_TRUE(pose) << pose.error().message;
   EXPECT_GT(pose->y_m, 0.88 + 0.35);                                           // north of the box...
@@ -58,7 +54,7 @@ TEST(TagGoal, FailsWhenNoSideCanBeStoodOn) {
   paintOccupied(grid, 2.5, 1.5, 2.5, 2.5);
   paintOccupied(grid, 1.5, 2.5, 2.5, 2.5);
   paintOccupied(grid, 1.9, 1.9, 2.1, 2.1);
-  const CostMap map = tagGoalCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const auto pose = tagApproachPose(map, 2.0, 2.0);
   ASSERT_FALSE(pose);
   EXPECT_NE(pose.error().message.find("no free side"), std::string::npos);
@@ -73,7 +69,7 @@ TEST(TagGoal, FindsTheObjectsFreeSideWhenTheLandmarkLiesBehindTheWall) {
   testing::paintBox(grid, 0.0, 0.0, 5.0, 0.99, GridSnapshot::kUnknown);
   paintOccupied(grid, 0.5, 1.0, 4.5, 1.05);   // the wall
   paintOccupied(grid, 1.9, 1.05, 3.1, 1.32);  // the cabinet against it
-  const CostMap map = tagGoalCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const auto pose = tagApproachPose(map, 2.5, 0.8);
   ASSERT_TRUE(pose) << pose.error().message;
   EXPECT_TRUE(map.traversableAt(pose->x_m, pose->y_m));
@@ -88,7 +84,7 @@ TEST(TagGoal, FindsTheObjectsFreeSideWhenTheLandmarkLiesBeyondItsFace) {
   GridSnapshot grid = makeGrid(100, 100, 0.05);
   testing::paintBox(grid, 0.0, 2.45, 5.0, 5.0, GridSnapshot::kUnknown);
   paintOccupied(grid, 1.9, 2.0, 3.1, 2.27);
-  const CostMap map = tagGoalCostMap(grid);
+  const CostMap map = costMapOf(grid);
   const auto pose = tagApproachPose(map, 2.4, 2.6);
   ASSERT_TRUE(pose) << pose.error().message;
   EXPECT_TRUE(map.traversableAt(pose->x_m, pose->y_m));
@@ -97,7 +93,7 @@ TEST(TagGoal, FindsTheObjectsFreeSideWhenTheLandmarkLiesBeyondItsFace) {
 }
 
 TEST(TagGoal, FailsOutsideTheMap) {
-  const CostMap map = tagGoalCostMap(makeGrid(20, 20, 0.05));
+  const CostMap map = costMapOf(makeGrid(20, 20, 0.05));
   const auto pose = tagApproachPose(map, 5.0, 5.0);
   ASSERT_FALSE(pose);
   EXPECT_NE(pose.error().message.find("outside the map"), std::string::npos);

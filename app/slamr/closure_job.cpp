@@ -51,6 +51,7 @@ std::optional<Run> runThrough(It begin, It end, const SlamOptions& options, cons
     run.closures->searches = slam_r->backEndStats().loop_searches;
     run.closures->low_score = slam_r->backEndStats().loops_low_score;
     run.closures->ambiguous = slam_r->backEndStats().loops_ambiguous;
+    run.closures->seen_through = slam_r->backEndStats().loops_seen_through;
   }
   return run;
 }
@@ -205,8 +206,8 @@ std::string describeClosure(const ClosureResult& r) {
                     c->truth_checked);
       out += buf;
     }
-    std::snprintf(buf, sizeof buf, "; %d searches, refused: %d low score, %d ambiguous", c->searches, c->low_score,
-                  c->ambiguous);
+    std::snprintf(buf, sizeof buf, "; %d searches, refused: %d low score, %d ambiguous, %d seen through", c->searches,
+                  c->low_score, c->ambiguous, c->seen_through);
     out += buf;
     out += "\n";
   }

@@ -31,7 +31,8 @@ add_library(slamr_slam
   free_space_contradiction.cpp
   global_localizer.cpp
   scan_submap.cpp
-  relocaliser.cpp)
+  relocaliser.cpp
+  view_free_space.cpp)
 find_package(Threads REQUIRED)  # the background loop search (loop_search_worker.h)
 target_link_libraries(slamr_slam PUBLIC slamr_types slamr_common PRIVATE slamr_warnings Threads::Threads)
 
@@ -48,6 +49,7 @@ slamr_add_gtest(slam_test
     loop_closure_report_test.cpp
     local_trajectory_builder_test.cpp
     loop_closure_test.cpp
+    view_free_space_test.cpp
     map_update_test.cpp
     object_centre_test.cpp
     occupancy_grid_test.cpp

@@ -9,6 +9,7 @@ struct BackEndStats {
   int loops_accepted = 0;
   int loops_ambiguous = 0;
   int loops_low_score = 0;
+  int loops_seen_through = 0;  // refused: the match put walls on floor an old scan saw through
   int optimizations = 0;
   int map_rebuilds = 0;
   int tag_edges = 0;         // returns to a known RFID tag that became pose-graph edges

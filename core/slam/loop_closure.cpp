@@ -95,6 +95,30 @@ std::vector<Point2f> buildQueryPoints(const std::vector<Keyframe>& keyframes, co
 
 namespace {
 
+// How many query points the pose puts on open floor one of the old scans saw through: well away from every old
+// hit (a ray grazing along a wall passes a few centimetres from the wall's hits, which are not open floor).
+int seenThroughPoints(const LikelihoodField& field, const LoopSearchInput& input, const Pose2D& pose,
+                      const LoopClosureOptions& options) {
+  std::vector<std::pair<Pose2D, ViewFreeSpace>> views;  // world → the old robot frame, and what it saw
+  views.reserve(input.candidates.size());
+  for (const LoopSearchInput::View& old : input.candidates) {
+    views.emplace_back(old.pose.inverse(), ViewFreeSpace(old.hits, old.laser_offset, options.free_space));
+  }
+  int seen = 0;
+  for (const Point2f& p : input.query) {
+    double wx = 0.0, wy = 0.0, d_dx = 0.0, d_dy = 0.0;
+    pose.transformPoint(p.x_m, p.y_m, wx, wy);
+    if (field.sample(wx, wy, d_dx, d_dy) >= options.seen_through_field_below) continue;
+    const bool through = std::any_of(views.begin(), views.end(), [wx, wy](const auto& view) {
+      double x = 0.0, y = 0.0;
+      view.first.transformPoint(wx, wy, x, y);
+      return view.second.sawThrough(x, y);
+    });
+    seen += through ? 1 : 0;
+  }
+  return seen;
+}
+
 // Renders the candidates into the field, searches it, and judges the match.
 LoopClosureResult matchOnField(LikelihoodField& field, const LoopSearchInput& input, const LoopClosureOptions& options,
                                std::vector<std::vector<float>>& pyramid) {
@@ -111,6 +135,11 @@ LoopClosureResult matchOnField(LikelihoodField& field, const LoopSearchInput& in
   if (result.score < options.search.min_score) return result;
   if (match.rival_score >= options.rival_ratio * match.score) {
     result.verdict = LoopVerdict::kAmbiguous;
+    return result;
+  }
+  result.seen_through = seenThroughPoints(field, input, refined, options);
+  if (result.seen_through > options.max_seen_through_fraction * static_cast<double>(input.query.size())) {
+    result.verdict = LoopVerdict::kSeenThrough;
     return result;
   }
   const LoopSearchInput::View& anchor = input.candidates.front();
@@ -139,7 +168,8 @@ LoopSearchInput prepareLoopSearch(const std::vector<Keyframe>& keyframes, const 
   if (input.query.empty()) return input;
   for (const int k : candidates) {
     const Keyframe& old = keyframes[static_cast<std::size_t>(k)];
-    input.candidates.push_back({old.node, graph.node(old.node), withinRange(old.hits_robot, options.max_point_range_m)});
+    input.candidates.push_back(
+        {old.node, graph.node(old.node), withinRange(old.hits_robot, options.max_point_range_m), old.laser_offset});
   }
   return input;
 }

@@ -8,6 +8,7 @@
 #include "core/slam/keyframe.h"
 #include "core/slam/loop_search_scratch.h"
 #include "core/slam/pose_graph.h"
+#include "core/slam/view_free_space.h"
 
 namespace slamr {
 
@@ -21,18 +22,24 @@ struct LoopClosureOptions {
   double field_sigma_m = 0.05;      // Gaussian spread of each hit in the field
   BranchAndBoundOptions search;     // window, minimum score, rival exclusion zone
   double rival_ratio = 0.9;         // reject when a rival scores at least this fraction of the winner
+  // Reject when more than this fraction of the query lands on floor an old scan saw through (view_free_space.h):
+  // a pose the field scores well can still put a wall in the middle of a room no candidate saw hits in.
+  double max_seen_through_fraction = 0.05;
+  double seen_through_field_below = 0.01;  // ...and lies this far from every old hit (field 0.01: about 3 sigma)
+  ViewFreeSpaceOptions free_space;
   int refine_iterations = 10;       // Gauss-Newton polish on the field after the discrete search
   double sigma_xy_m = 0.05;         // the edge's assumed standard deviations
   double sigma_heading_rad = 0.02;
 };
 
-enum class LoopVerdict { kAccepted, kNoCandidates, kLowScore, kAmbiguous };
+enum class LoopVerdict { kAccepted, kNoCandidates, kLowScore, kAmbiguous, kSeenThrough };
 
 struct LoopClosureResult {
   LoopVerdict verdict = LoopVerdict::kNoCandidates;
   PoseGraphEdge edge;        // valid when accepted: from = nearest old keyframe's node, to = current's
   double score = 0.0;
   double rival_score = 0.0;
+  int seen_through = 0;      // query points on floor an old scan saw through (when the score and rivals passed)
   Pose2D matched_pose;       // the current keyframe's pose as the old map sees it
 };
 
@@ -48,6 +55,7 @@ struct LoopSearchInput {
     int node = 0;
     Pose2D pose;                // the old keyframe's estimated pose when the search was prepared
     std::vector<Point2f> hits;  // its hits within max_point_range_m
+    Pose2D laser_offset;        // the rays' origin in its robot frame
   };
   int current_node = -1;
   Pose2D guess;                  // the current keyframe's estimated pose

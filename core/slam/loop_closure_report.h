@@ -27,6 +27,7 @@ struct LoopClosureReport {
   int searches = 0;
   int low_score = 0;  // no pose fit the old map well enough
   int ambiguous = 0;  // a different pose fitted almost as well
+  int seen_through = 0;  // the fit put walls on floor the old scans saw through (view_free_space.h)
 };
 
 // Ground-truth robot pose at a time, when known.

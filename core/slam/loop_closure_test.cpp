@@ -60,6 +60,24 @@ TEST(LoopClosure, FindsTheTruePoseDespiteDrift) {
   EXPECT_NEAR(implied.x_m, truth.x_m, 0.03);
   EXPECT_EQ(r.edge.to, 4);
   EXPECT_EQ(r.edge.kind, EdgeKind::kLoopClosure);
+  EXPECT_EQ(r.seen_through, 0);  // at the true pose every hit lies where the old scans ended or never looked
+}
+
+// The current scan sees the room and a partition the old scans saw straight through (as a wrong pose would put a
+// wall across open floor). The field scores the room's walls well and finds no rival, so only the free space
+// refuses it: more than 5 % of the query lies well inside what the old scans saw free.
+TEST(LoopClosure, RefusesAMatchThatPutsWallsOnFloorTheOldScansSawThrough) {
+  const auto room = testing::syntheticRoom();
+  auto partitioned = room;
+  partitioned.push_back({-2.0, 1.8, 2.5, 1.8});
+  const std::vector<Pose2D> old_truth = {{-1.0, 0.5, 0.0}, {0.0, 0.3, 0.2}, {1.0, -0.6, 0.5}, {2.5, 0.0, 1.2}};
+  const Pose2D truth{0.3, 0.1, -0.4};
+  Scene s = sceneWithDrift(room, old_truth, truth, Pose2D{0.1, -0.1, 0.03});
+  s.keyframes.back().hits_robot = hitsFrom(partitioned, truth);
+  const LoopClosureResult r = findLoopClosure(s.keyframes, s.graph, 4, LoopClosureOptions{});
+  EXPECT_EQ(r.verdict, LoopVerdict::kSeenThrough);
+  EXPECT_GT(r.score, LoopClosureOptions{}.search.min_score);
+  EXPECT_GT(r.seen_through, 20);
 }
 
 void expectSameResult(const LoopClosureResult& a, const LoopClosureResult& b) {

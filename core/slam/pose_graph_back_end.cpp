@@ -85,7 +85,7 @@ std::optional<GraphCorrection> PoseGraphBackEnd::addKeyframe(double time_s, cons
     edge.kind = EdgeKind::kSequential;
     m_graph.addEdge(edge);
   }
-  m_keyframes.push_back({time_s, node, travel_m, points.hits_robot});
+  m_keyframes.push_back({time_s, node, travel_m, points.hits_robot, points.laser_offset});
   ++m_stats.keyframes;
   const int current = static_cast<int>(m_keyframes.size()) - 1;
   std::optional<GraphCorrection> correction;
@@ -154,6 +154,7 @@ std::optional<GraphCorrection> PoseGraphBackEnd::applyLoopSearch(const LoopClosu
   ++m_stats.loop_searches;
   if (found.verdict == LoopVerdict::kAmbiguous) ++m_stats.loops_ambiguous;
   if (found.verdict == LoopVerdict::kLowScore) ++m_stats.loops_low_score;
+  if (found.verdict == LoopVerdict::kSeenThrough) ++m_stats.loops_seen_through;
   if (found.verdict != LoopVerdict::kAccepted) return std::nullopt;
   ++m_stats.loops_accepted;
   m_last_closure_keyframe = current;

@@ -3,11 +3,13 @@
 # seeds, each through `slamr closure --world FILE --drive FILE`, with RFID tags and without. Writes a markdown table
 # (median, 95th percentile and worst of each figure) and a PNG of the distributions.
 #
-#   bash bench/generalisation.sh [BUILD_DIR] [OUT_DIR] [SPLIT] [NOISE] [JOBS] [WORLDS]
+#   bash bench/generalisation.sh [BUILD_DIR] [OUT_DIR] [SPLIT] [NOISE] [JOBS] [WORLDS] [SLAM_OPTIONS]
 #     SPLIT   tuning (default) or reporting
 #     NOISE   the simulator's noise profile: realistic (default) or ideal (docs/simulator.md)
 #     JOBS    closure runs at once (default 2; the machine's cores are shared, keep it at 2 or less)
 #     WORLDS  run only the split's first WORLDS worlds (a quick look; default all)
+#     SLAM_OPTIONS  estimator options for every run, one word each (e.g. "--short-range-hole-width 0.1"): to compare
+#             a choice on the tuning split; the shipped defaults when empty
 # Runs already in OUT_DIR are kept, so an interrupted run resumes; delete OUT_DIR to start afresh.
 #
 # The two splits. Options of the estimator may be chosen by looking at the TUNING split only. The REPORTING split
@@ -27,6 +29,7 @@ split=${3:-tuning}
 noise=${4:-realistic}
 jobs=${5:-2}
 limit=${6:-0}
+slam_options=${7:-}
 slamr="$build/app/slamr/slamr"
 plot="$build/bench/distribution_plot"
 [ -x "$slamr" ] || { echo "no $slamr: build first (ninja -C $build slamr distribution_plot)" >&2; exit 1; }
@@ -59,12 +62,14 @@ run_one() {  # NAME NOISE_SEED tags|notags; a run whose figures are already ther
   local name=$1 n=$2 t=$3 extra=()
   grep -q '^cycle closure error' "$OUT/runs/$name-s$n-$t.txt" 2>/dev/null && return 0
   [ "$t" = notags ] && extra=(--no-tags)
+  # shellcheck disable=SC2206  # one option or value per word, by design
+  extra+=($SLAM_OPTIONS)
   "$SLAMR" closure --world "$OUT/worlds/$name.world" --drive "$OUT/worlds/$name.drive" --sim-seed "$n" \
     --noise "$NOISE" "${extra[@]}" -o "$OUT/runs/$name-s$n-$t" > "$OUT/runs/$name-s$n-$t.txt" 2>&1 ||
     echo "FAILED $name $n $t" >&2
 }
 export -f run_one
-export SLAMR="$slamr" OUT="$out" NOISE="$noise"
+export SLAMR="$slamr" OUT="$out" NOISE="$noise" SLAM_OPTIONS="$slam_options"
 xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ < "$runs"
 
 # 3. One line per run and per tag, then the table and the plot.

@@ -6,7 +6,6 @@
 #include <QEventLoop>
 #include <QTimer>
 
-#include <algorithm>
 #include <chrono>
 #include <mutex>
 
@@ -14,6 +13,7 @@
 #include "app/slamr/navigate_goal.h"
 #include "app/slamr/navigate_job.h"
 #include "core/nav/navigator.h"
+#include "core/nav/scan_age.h"
 #include "core/runtime/device_feed.h"
 #include "core/runtime/slam_worker_host.h"
 #include "core/sim/world_geometry.h"
@@ -81,9 +81,7 @@ struct PtyRun {
   std::optional<double> goal_start_s;
   std::optional<double> goal_end_s;
   nav::NavOutput last;
-  double scan_age_sum_s = 0.0;  // how old the scan was at each step (sim time): the measured part of the latency
-  double scan_age_max_s = 0.0;
-  int steps = 0;
+  nav::ScanAgeMeter scan_age;  // how old the scan was at each step (sim time): the measured part of the latency
   bool timed_out = false;
   std::string error;
 };
@@ -133,11 +131,8 @@ bool tick(PtyRun& run, const NavigateSetup& setup, sim::SimDeviceServer& server,
   // Stepped at the sim clock's now, not the scan's time: the scan's age (serial link, the worker's queue and
   // matching) is then part of the safety layer's latency, as it is of the robot's motion.
   // scan->time_s is the host's stamp (on the workstation's clock, scaled); the sensor's own stamp is sim time.
-  const double age_s = std::max(0.0, sim_s - scan->sensor_time_s);
-  run.scan_age_sum_s += age_s;
-  run.scan_age_max_s = std::max(run.scan_age_max_s, age_s);
-  ++run.steps;
-  run.last = navigator.step({scan->time_s + age_s, view.pose, scan.get(), view.map});
+  const double age_s = run.scan_age.measure(sim_s, scan->sensor_time_s);
+  run.last = navigator.step({nav::agedStepTime_s(*scan, age_s), view.pose, scan.get(), view.map});
   hub.setVelocity(run.last.command.linear_mps, run.last.command.angular_radps);
   if (terminal(run.last.state)) run.goal_end_s = sim_s;
   return true;
@@ -225,7 +220,7 @@ Result<NavigateResult> runNavigateOverPtys(const NavigateOptions& options) {
   if (view.map) result.map = *view.map;
   if (view.landmarks) result.landmarks = *view.landmarks;
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (run.steps > 0) result.scan_age_s = std::pair{run.scan_age_sum_s / run.steps, run.scan_age_max_s};
+  if (run.scan_age.count() > 0) result.scan_age_s = std::pair{run.scan_age.mean_s(), run.scan_age.max_s()};
   return result;
 }
 

@@ -15,6 +15,7 @@ add_library(slamr_nav
   tag_goal.cpp
   recovery.cpp
   navigator.cpp
+  scan_age.cpp
   truth_measures.cpp)
 target_link_libraries(slamr_nav PUBLIC slamr_types slamr_common PRIVATE opencv_core opencv_imgproc slamr_warnings)
 
@@ -31,6 +32,7 @@ slamr_add_gtest(nav_test
     frontier_watch_test.cpp
     tag_goal_test.cpp
     navigator_test.cpp
+    scan_age_test.cpp
     truth_measures_test.cpp
   LIBS slamr_nav)
 

@@ -70,6 +70,10 @@
         <source> (slowed by the laser)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>, scan %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
     <message numerus="yes">
         <source>Exploring, %n frontier(s): %1 m to go</source>
         <translation>

@@ -70,6 +70,10 @@
         <source> (slowed by the laser)</source>
         <translation> (frenado por el láser)</translation>
     </message>
+    <message>
+        <source>, scan %1 ms</source>
+        <translation>, barrido de %1 ms</translation>
+    </message>
     <message numerus="yes">
         <source>Exploring, %n frontier(s): %1 m to go</source>
         <translation>

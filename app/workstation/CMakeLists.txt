@@ -108,8 +108,9 @@ add_dependencies(session_save_kill_test session_record_helper)
 add_test(NAME workstation_no_display
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_display_test.sh $<TARGET_FILE:slamr-workstation> ${PROJECT_VERSION})
 
-# Navigation (issue 17): the controller on synthetic rooms, the window's menus and keys, and end to end on
-# `slamr sim` (a tag goal after the mapping lap).
+# Navigation (issue 17): the worker (its scans' age) and the controller on synthetic rooms, the window's menus and
+# keys, and end to end on `slamr sim` (a tag goal after the mapping lap).
+slamr_add_qtest(navigation_worker_test SOURCES navigation_worker_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(navigation_controller_test SOURCES navigation_controller_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(navigation_ui_test SOURCES navigation_ui_test.cpp LIBS slamr_workstation_ui)
 slamr_add_qtest(navigation_sim_test SOURCES navigation_sim_test.cpp LIBS slamr_workstation_ui)

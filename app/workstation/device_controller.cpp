@@ -84,6 +84,12 @@ bool DeviceController::anyConnected() const {
   return false;
 }
 
+ScanClock DeviceController::laserClock() const {
+  const auto& hub = m_hubs[index(DeviceRole::Laser)];
+  if (!hub) return {};
+  return [clock = hub->clock()] { return clock.now_s(); };
+}
+
 void DeviceController::connectDevice(DeviceRole role, const QString& port, int baud_rate, double time_scale) {
   connectDevice(role, port, baud_rate, time_scale, m_laser_mount);
 }
@@ -119,6 +125,7 @@ void DeviceController::connectDevice(DeviceRole role, const QString& port, int b
   setStatus(role, status);
   hub->start();
   m_hubs[index(role)] = std::move(hub);
+  if (role == DeviceRole::Laser) emit laserClockChanged(laserClock());
   logTo(m_log, LogLevel::Info, tr("Connecting to %1").arg(port).toStdString());
 }
 
@@ -177,6 +184,7 @@ void DeviceController::disconnectDevice(DeviceRole role) {
   if (!hub) return;
   hub->stop();  // says goodbye (the base stops) and joins the device thread
   hub.reset();
+  if (role == DeviceRole::Laser) emit laserClockChanged({});
   // The last device gone ends the live input: the scans the runner still holds for their odometry are mapped.
   if (!anyConnected()) QMetaObject::invokeMethod(&m_worker, &SlamWorker::finishInput, Qt::QueuedConnection);
   DeviceStatus status;

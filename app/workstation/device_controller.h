@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 
+#include "app/workstation/scan_clock.h"
 #include "app/workstation/sim_launcher.h"
 #include "core/common/log_sink.h"
 #include "core/devices/device_types.h"
@@ -67,6 +68,9 @@ class DeviceController : public QObject {
   void stopSimulation();
   bool isSimulating() const { return m_sim.isRunning(); }
   bool isConnected(DeviceRole role) const;
+  // The connected laser's host clock, which stamps its scans (a copy: readable from any thread, whatever becomes
+  // of the link); empty while no laser is connected.
+  ScanClock laserClock() const;
   DeviceStatus status(DeviceRole role) const { return m_status[index(role)]; }
   // The simulator's three ptys while it runs (empty otherwise): port detection probes them too.
   QStringList simulatorPorts() const;
@@ -85,6 +89,8 @@ class DeviceController : public QObject {
   void simulationStopped();
   void statusChanged(slamr::DeviceRole role, const slamr::DeviceStatus& status);
   void measuredVelocity(double linear_mps, double angular_radps);
+  // A laser was connected (its clock) or disconnected (empty): the scans from now on are stamped on this clock.
+  void laserClockChanged(const slamr::ScanClock& clock);
 
  private:
   static int index(DeviceRole role) { return static_cast<int>(role); }

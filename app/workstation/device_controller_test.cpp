@@ -1,5 +1,6 @@
 // DeviceController end to end: `slamr sim` on square_8_objects with its drive script, the real drivers,
 // the SLAM worker and the tag table, as the workstation wires them (without the window).
+#include <QDateTime>
 #include <QFile>
 #include <QImage>
 #include <QSettings>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "app/workstation/device_controller.h"
 #include "app/workstation/export_controller.h"
@@ -126,6 +128,30 @@ class DeviceControllerTest : public QObject {
     QCOMPARE(after.checksum_errors, quint64(3));
     QCOMPARE(after.message_rate_hz, 9.5);
     QCOMPARE(after.port, before.port);
+  }
+
+  // Navigation measures each scan's age on the clock that stamps the laser's scans: connecting the laser hands it
+  // (a copy, reading the host's epoch seconds), disconnecting takes it back. No device needs to answer.
+  void theLaserClockComesAndGoesWithTheLaser() {
+    SlamWorkerHost host(&createSlamEstimator, SlamOptions{});
+    DeviceController devices(*host.worker(), {});
+    std::vector<ScanClock> clocks;
+    connect(&devices, &DeviceController::laserClockChanged, this,
+            [&clocks](const ScanClock& clock) { clocks.push_back(clock); });
+    QVERIFY(!devices.laserClock());
+    devices.connectDevice(DeviceRole::Rfid, QStringLiteral("/dev/slamr-no-such-port-1"), 9600);
+    QVERIFY(clocks.empty());  // another device's link: the scans' clock is unchanged
+    devices.connectDevice(DeviceRole::Laser, QStringLiteral("/dev/slamr-no-such-port-0"), 115200);
+    QCOMPARE(clocks.size(), std::size_t{1});
+    QVERIFY(clocks.back());
+    const double epoch_s = static_cast<double>(QDateTime::currentMSecsSinceEpoch()) * 1e-3;
+    QVERIFY2(std::abs(clocks.back()() - epoch_s) < 5.0, "not the host's clock");
+    QVERIFY(devices.laserClock());
+    devices.disconnectDevice(DeviceRole::Laser);
+    QCOMPARE(clocks.size(), std::size_t{2});
+    QVERIFY(!clocks.back());
+    QVERIFY(!devices.laserClock());
+    devices.disconnectAll();
   }
 
   // The operator's whole loop: simulate, connect, drive the script, watch the map grow and named tags appear,

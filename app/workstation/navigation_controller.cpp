@@ -43,6 +43,11 @@ void NavigationController::onMap(GridSnapshotPtr map) {
       m_worker.get(), [worker = m_worker.get(), map] { worker->onMap(map); }, Qt::QueuedConnection);
 }
 
+void NavigationController::setScanClock(const ScanClock& clock) {
+  QMetaObject::invokeMethod(
+      m_worker.get(), [worker = m_worker.get(), clock] { worker->setScanClock(clock); }, Qt::QueuedConnection);
+}
+
 void NavigationController::waitForWorker() {
   // A scan posts its step behind whatever is queued: the second barrier comes after that step.
   for (int barrier = 0; barrier < 2; ++barrier)

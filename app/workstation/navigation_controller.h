@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "app/workstation/navigation_status.h"
+#include "app/workstation/scan_clock.h"
 #include "core/common/log_sink.h"
 #include "core/runtime/runtime_types.h"
 
@@ -33,6 +34,9 @@ class NavigationController : public QObject {
   void connectWorker(SlamWorker& worker);
   // Whether a base can be driven now; a goal without one is refused with a message. Unset: always.
   void setBaseCheck(std::function<bool()> base_ready) { m_base_ready = std::move(base_ready); }
+  // The clock the laser stamps its scans on (empty: none, scans are taken as of their own time): the navigator
+  // then measures each scan's age at its step, and the safety layer counts it (scan_clock.h).
+  void setScanClock(const ScanClock& clock);
 
   // Blocks until the navigator's thread has handled what was posted to it, and the steps that posted in turn;
   // what it sent back is then queued here, not yet delivered. For tests that need a command in flight.

@@ -4,6 +4,8 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <atomic>
+
 #include "app/workstation/navigation_controller.h"
 #include "app/workstation/testing/navigation_test_util.h"
 #include "widgets/tag_table_model.h"
@@ -72,6 +74,26 @@ class NavigationControllerTest : public QObject {
     for (int i = 0; i < 10; ++i) postRoomScan(navigation, time_s += 0.1);
     QTest::qWait(200);
     for (qsizetype i = before; i < commands.count(); ++i) QVERIFY2(!isMotion(commands.at(i)), "moved after the stop");
+  }
+
+  // The laser's clock given to the controller reaches the navigator's thread: each step there measures its scan's
+  // age on it, and a scan 0.8 s old (past max_scan_age_s) moves nothing but the heading.
+  void aScanClockMakesAnOldScanStopTranslation() {
+    std::atomic<double> now_s{0.0};  // read on the navigator's thread
+    NavigationController navigation(nullptr, {});
+    navigation.setScanClock([&now_s] { return now_s.load(); });
+    QSignalSpy commands(&navigation, &NavigationController::velocityCommanded);
+    navigation.onMap(navigationRoomMap());
+    navigation.goTo(1.5, 0.0);
+    for (double time_s = 100.0; time_s < 102.0; time_s += 0.1) {
+      now_s = time_s + 0.8;
+      postRoomScan(navigation, time_s);
+      navigation.waitForWorker();  // each scan stepped with the clock at its age
+    }
+    QTRY_VERIFY(navigation.status().scan_age_s.has_value());
+    QCOMPARE(qRound(*navigation.status().scan_age_s * 1000.0), 800);
+    QVERIFY(navigation.status().safety_limited);
+    for (const QList<QVariant>& command : commands) QCOMPARE(command.at(0).toDouble(), 0.0);
   }
 
   void aTagNotReadYetFailsWithItsReason() {

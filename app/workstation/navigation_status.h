@@ -25,6 +25,7 @@ struct NavigationStatus {
   std::vector<QPointF> frontiers_m;  // the frontier goals of the last explore choice
   double remaining_m = 0.0;          // along the path from the robot
   bool safety_limited = false;       // the laser slowed or stopped the last command
+  std::optional<double> scan_age_s;  // how old the last step's scan was (live devices only: scan_clock.h)
 
   bool active() const {
     return state == nav::NavState::Planning || state == nav::NavState::Following || state == nav::NavState::Recovering;

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 
+#include <cmath>
 #include <string_view>
 
 namespace slamr {
@@ -24,15 +25,22 @@ QString goalText(const NavigationStatus& status) {
   return {};
 }
 
+// How old the scan the last step stood on was (live only): a large one explains a robot that slows or only turns.
+QString scanAgeText(const NavigationStatus& status) {
+  if (!status.scan_age_s) return {};
+  return NavigationText::tr(", scan %1 ms").arg(std::lround(*status.scan_age_s * 1000.0));
+}
+
 QString movingText(const NavigationStatus& status) {
   const bool exploring = status.goal == nav::NavGoal::Kind::Explore;
-  const QString slowed = status.safety_limited ? NavigationText::tr(" (slowed by the laser)") : QString();
+  const QString notes =
+      (status.safety_limited ? NavigationText::tr(" (slowed by the laser)") : QString()) + scanAgeText(status);
   if (exploring)
     return NavigationText::tr("Exploring, %n frontier(s): %1 m to go", nullptr,
                               static_cast<int>(status.frontiers_m.size()))
                .arg(status.remaining_m, 0, 'f', 1) +
-           slowed;
-  return NavigationText::tr("To %1: %2 m left").arg(goalText(status)).arg(status.remaining_m, 0, 'f', 1) + slowed;
+           notes;
+  return NavigationText::tr("To %1: %2 m left").arg(goalText(status)).arg(status.remaining_m, 0, 'f', 1) + notes;
 }
 
 }  // namespace

@@ -12,7 +12,8 @@ namespace slamr {
 // "no path: the goal is in unknown space", "blocked for 10 s", "tag not on the map yet: planta", ... translated;
 // a reason this does not know stays as core/nav wrote it.
 QString navigationReasonText(const std::string& reason);
-// One line for the status bar: "To planta: 2.3 m left", "Reached planta", "Failed: blocked for 10 s", ...
+// One line for the status bar: "To planta: 2.3 m left", "Reached planta", "Failed: blocked for 10 s", ...; while
+// moving on live scans, their age too ("To planta: 2.3 m left, scan 40 ms").
 QString navigationStatusText(const NavigationStatus& status);
 
 }  // namespace slamr

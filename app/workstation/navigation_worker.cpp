@@ -21,6 +21,7 @@ void NavigationWorker::setGoal(const nav::NavGoal& goal, quint64 generation) {
   m_generation = generation;
   m_navigator.setGoal(goal);
   m_sent.reset();
+  m_scan_age.reset();
   publish({{}, m_navigator.state(), m_navigator.reason(), false}, true);
 }
 
@@ -56,7 +57,7 @@ void NavigationWorker::step() {
   const bool was_active =
       before == nav::NavState::Planning || before == nav::NavState::Following || before == nav::NavState::Recovering;
   if (!was_active || !m_scan) return;  // no goal: the base is the operator's
-  const nav::NavOutput out = m_navigator.step({m_scan->time_s, m_pose, m_scan.get(), m_map});
+  const nav::NavOutput out = m_navigator.step({stepTime_s(), m_pose, m_scan.get(), m_map});
   // A command goes out when it changes (the base keeps the last one; the driver's pulse keeps it alive).
   const bool changed =
       !m_sent || m_sent->linear_mps != out.command.linear_mps || m_sent->angular_radps != out.command.angular_radps;
@@ -65,6 +66,13 @@ void NavigationWorker::step() {
     emit velocityCommanded(m_generation, out.command.linear_mps, out.command.angular_radps);
   }
   publish(out, out.state != before);
+}
+
+// The scan's stamp plus its age read off the scan clock now, not when onScan ran: the age then holds the serial
+// link, the SLAM worker's queue and matching, and this thread's own backlog. Without a clock, the scan's own time.
+double NavigationWorker::stepTime_s() {
+  if (!m_clock) return m_scan->time_s;
+  return nav::agedStepTime_s(*m_scan, m_scan_age.measure(m_clock(), m_scan->time_s));
 }
 
 void NavigationWorker::publish(const nav::NavOutput& output, bool force) {
@@ -93,6 +101,7 @@ NavigationStatus NavigationWorker::status(const nav::NavOutput& output) const {
                          (s.goal == nav::NavGoal::Kind::Point && m_navigator.goal()->heading_rad.has_value());
   for (const nav::Frontier& f : m_navigator.frontiers()) s.frontiers_m.emplace_back(f.goal_x_m, f.goal_y_m);
   s.remaining_m = remaining_m();
+  s.scan_age_s = m_scan_age.last_s();
   return s;
 }
 

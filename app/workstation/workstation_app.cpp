@@ -112,6 +112,8 @@ void Workstation::connectControllers() {
 void Workstation::connectNavigation() {
   m_navigation->connectWorker(worker());
   m_navigation->setBaseCheck([this] { return m_devices->isConnected(DeviceRole::Base); });
+  // Each step measures its scan's age on the laser's clock (the safety layer refuses to translate on an old one).
+  connect(m_devices, &DeviceController::laserClockChanged, m_navigation, &NavigationController::setScanClock);
   connect(m_navigation, &NavigationController::velocityCommanded, m_devices, &DeviceController::setVelocity);
   connect(m_navigation, &NavigationController::emergencyStopRequested, m_devices, &DeviceController::emergencyStop);
   connect(m_session, &SessionController::aboutToReplace, m_navigation, &NavigationController::cancel);

@@ -22,16 +22,25 @@ inline GridSnapshotPtr navigationRoomMap() {
   return std::make_shared<const GridSnapshot>(std::move(grid));
 }
 
-// The robot standing at the origin facing +x: one scan of the room's walls, as the worker posts it.
-inline void postRoomScan(NavigationController& navigation, double time_s) {
+// The robot standing at the origin facing +x: one scan of the room's walls stamped time_s.
+inline LaserScanPtr roomScan(double time_s) {
   static const std::vector<nav::testing::Segment> walls = {{-2.45, -2.45, 2.45, -2.45},
                                                            {2.45, -2.45, 2.45, 2.45},
                                                            {2.45, 2.45, -2.45, 2.45},
                                                            {-2.45, 2.45, -2.45, -2.45}};
-  auto scan = std::make_shared<const LaserScan>(nav::testing::fakeScan({}, walls, time_s));
+  return std::make_shared<const LaserScan>(nav::testing::fakeScan({}, walls, time_s));
+}
+
+// The SLAM worker's update for a scan of time_s (the pose: the origin).
+inline ScanUpdate roomScanUpdate(double time_s) {
   ScanUpdate update;
   update.time_s = time_s;
-  navigation.onScan(scan, update);
+  return update;
+}
+
+// The room's scan, as the SLAM worker posts it.
+inline void postRoomScan(NavigationController& navigation, double time_s) {
+  navigation.onScan(roomScan(time_s), roomScanUpdate(time_s));
 }
 
 inline bool isMotion(const QList<QVariant>& command) {

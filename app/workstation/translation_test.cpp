@@ -90,6 +90,12 @@ class TranslationTest : public QObject {
     failed.state = nav::NavState::Failed;
     failed.reason = "blocked for 10 s";
     QCOMPARE(navigationStatusText(failed), QStringLiteral("Falló: bloqueado durante 10 s"));
+    NavigationStatus moving;
+    moving.state = nav::NavState::Following;
+    moving.goal = nav::NavGoal::Kind::Point;
+    moving.remaining_m = 2.0;
+    moving.scan_age_s = 0.04;
+    QCOMPARE(navigationStatusText(moving), QStringLiteral("Hacia el punto: faltan 2.0 m, barrido de 40 ms"));
     QCoreApplication::removeTranslator(&spanish);
     QCOMPARE(navigationStatusText(failed), QStringLiteral("Failed: blocked for 10 s"));
     QCOMPARE(navigationReasonText("something new"), QStringLiteral("something new"));  // unknown: as core/nav said

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "app/workstation/device_controller.h"
 #include "app/workstation/navigation_controller.h"
@@ -76,6 +77,11 @@ class NavigationSimTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(linear_mps) < 0.005 && std::abs(angular_radps) < 0.005, 30000);
 
     NavigationController& navigation = *app.navigation();
+    // The laser's clock reaches the navigator (Workstation wires it): every step measures its scan's age.
+    std::vector<double> scan_ages_s;
+    connect(&navigation, &NavigationController::statusChanged, this, [&](const NavigationStatus& status) {
+      if (status.scan_age_s) scan_ages_s.push_back(*status.scan_age_s);
+    });
     const QString tag_3 = QStringLiteral("0C000621A7");
     QCOMPARE(app.tags()->entries()[std::size_t(app.tags()->rowOf(tag_3))].label(), QStringLiteral("3"));
     navigation.goToTag(tag_3);
@@ -84,6 +90,11 @@ class NavigationSimTest : public QObject {
     QVERIFY2(stateOf(navigation) == QStringLiteral("reached"),
              qPrintable(stateOf(navigation) + ": " + reasonOf(navigation)));
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(linear_mps) < 0.005 && std::abs(angular_radps) < 0.005, 20000);
+    QVERIFY2(!scan_ages_s.empty(), "no status carried the scan's age");
+    std::vector<double> sorted_s = scan_ages_s;
+    std::sort(sorted_s.begin(), sorted_s.end());
+    qInfo("scan age at the %zu reported steps (host clock, sim speed): median %.0f ms, largest %.0f ms",
+          sorted_s.size(), sorted_s[sorted_s.size() / 2] * 1000.0, sorted_s.back() * 1000.0);
 
     // The simulator's truth of this run (flushed once a simulated second): where the robot really stands. Its last
     // pose when the navigator finishes can be up to a second old, from before the final turn ended (on a loaded

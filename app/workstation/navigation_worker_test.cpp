@@ -25,8 +25,9 @@ struct WorkerRig {
   std::vector<NavigationStatus> statuses;
 
   WorkerRig() {
-    QObject::connect(&worker, &NavigationWorker::velocityCommanded,
-                     [this](quint64, double v, double w) { commands.push_back({v, w}); });
+    QObject::connect(&worker, &NavigationWorker::velocityCommanded, [this](quint64, double v, double w) {
+      commands.push_back({v, w});
+    });
     QObject::connect(&worker, &NavigationWorker::statusChanged,
                      [this](quint64, const NavigationStatus& s) { statuses.push_back(s); });
     worker.onMap(navigationRoomMap());

@@ -93,10 +93,8 @@ std::vector<Point2f> buildQueryPoints(const std::vector<Keyframe>& keyframes, co
   return out;
 }
 
-namespace {
-
-// How many query points the pose puts on open floor one of the old scans saw through: well away from every old
-// hit (a ray grazing along a wall passes a few centimetres from the wall's hits, which are not open floor).
+// Away from every old hit: a ray grazing along a wall passes a few centimetres from the wall's hits, which are not
+// open floor.
 int seenThroughPoints(const LikelihoodField& field, const LoopSearchInput& input, const Pose2D& pose,
                       const LoopClosureOptions& options) {
   std::vector<std::pair<Pose2D, ViewFreeSpace>> views;  // world → the old robot frame, and what it saw
@@ -119,6 +117,8 @@ int seenThroughPoints(const LikelihoodField& field, const LoopSearchInput& input
   return seen;
 }
 
+namespace {
+
 // Renders the candidates into the field, searches it, and judges the match.
 LoopClosureResult matchOnField(LikelihoodField& field, const LoopSearchInput& input, const LoopClosureOptions& options,
                                std::vector<std::vector<float>>& pyramid) {
@@ -137,8 +137,12 @@ LoopClosureResult matchOnField(LikelihoodField& field, const LoopSearchInput& in
     result.verdict = LoopVerdict::kAmbiguous;
     return result;
   }
+  // Against where the robot already thinks it is: an object moved since the old scans (or a person) lies on their
+  // free floor from both poses, while a wrong match adds what the estimate does not have.
   result.seen_through = seenThroughPoints(field, input, refined, options);
-  if (result.seen_through > options.max_seen_through_fraction * static_cast<double>(input.query.size())) {
+  result.seen_through_at_guess = seenThroughPoints(field, input, input.guess, options);
+  if (result.seen_through - result.seen_through_at_guess >
+      options.max_seen_through_fraction * static_cast<double>(input.query.size())) {
     result.verdict = LoopVerdict::kSeenThrough;
     return result;
   }

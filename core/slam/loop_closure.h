@@ -22,8 +22,9 @@ struct LoopClosureOptions {
   double field_sigma_m = 0.05;      // Gaussian spread of each hit in the field
   BranchAndBoundOptions search;     // window, minimum score, rival exclusion zone
   double rival_ratio = 0.9;         // reject when a rival scores at least this fraction of the winner
-  // Reject when more than this fraction of the query lands on floor an old scan saw through (view_free_space.h):
-  // a pose the field scores well can still put a wall in the middle of a room no candidate saw hits in.
+  // Reject when the match puts more than this fraction of the query on floor an old scan saw through
+  // (view_free_space.h) than the estimate does: a pose the field scores well can still lay a wall across a room
+  // no candidate saw hits in.
   double max_seen_through_fraction = 0.05;
   double seen_through_field_below = 0.01;  // ...and lies this far from every old hit (field 0.01: about 3 sigma)
   ViewFreeSpaceOptions free_space;
@@ -40,6 +41,7 @@ struct LoopClosureResult {
   double score = 0.0;
   double rival_score = 0.0;
   int seen_through = 0;      // query points on floor an old scan saw through (when the score and rivals passed)
+  int seen_through_at_guess = 0;  // the same at the estimate the search started from
   Pose2D matched_pose;       // the current keyframe's pose as the old map sees it
 };
 
@@ -65,6 +67,11 @@ struct LoopSearchInput {
 
 LoopSearchInput prepareLoopSearch(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
                                   const LoopClosureOptions& options);
+// How many query points `pose` puts on open floor one of the candidates saw through (view_free_space.h), well away
+// from every old hit (`field`: the candidates' hits as solveLoopSearch renders them).
+int seenThroughPoints(const LikelihoodField& field, const LoopSearchInput& input, const Pose2D& pose,
+                      const LoopClosureOptions& options);
+
 // scratch (optional) lends buffers from the previous search; the result does not depend on it.
 LoopClosureResult solveLoopSearch(const LoopSearchInput& input, const LoopClosureOptions& options,
                                   LoopSearchScratch* scratch = nullptr);

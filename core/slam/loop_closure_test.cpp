@@ -63,21 +63,44 @@ TEST(LoopClosure, FindsTheTruePoseDespiteDrift) {
   EXPECT_EQ(r.seen_through, 0);  // at the true pose every hit lies where the old scans ended or never looked
 }
 
-// The current scan sees the room and a partition the old scans saw straight through (as a wrong pose would put a
-// wall across open floor). The field scores the room's walls well and finds no rival, so only the free space
-// refuses it: more than 5 % of the query lies well inside what the old scans saw free.
-TEST(LoopClosure, RefusesAMatchThatPutsWallsOnFloorTheOldScansSawThrough) {
+// A wall put up since the old scans were taken lies on their free floor from the true pose and from the estimate
+// alike: it does not refuse the closure, which the check only does when the match adds such points.
+TEST(LoopClosure, AWallPutUpSinceTheOldScansDoesNotRefuseARightClosure) {
   const auto room = testing::syntheticRoom();
   auto partitioned = room;
   partitioned.push_back({-2.0, 1.8, 2.5, 1.8});
   const std::vector<Pose2D> old_truth = {{-1.0, 0.5, 0.0}, {0.0, 0.3, 0.2}, {1.0, -0.6, 0.5}, {2.5, 0.0, 1.2}};
   const Pose2D truth{0.3, 0.1, -0.4};
-  Scene s = sceneWithDrift(room, old_truth, truth, Pose2D{0.1, -0.1, 0.03});
+  Scene s = sceneWithDrift(room, old_truth, truth, Pose2D{0.02, -0.02, 0.005});
   s.keyframes.back().hits_robot = hitsFrom(partitioned, truth);
   const LoopClosureResult r = findLoopClosure(s.keyframes, s.graph, 4, LoopClosureOptions{});
-  EXPECT_EQ(r.verdict, LoopVerdict::kSeenThrough);
-  EXPECT_GT(r.score, LoopClosureOptions{}.search.min_score);
-  EXPECT_GT(r.seen_through, 20);
+  EXPECT_EQ(r.verdict, LoopVerdict::kAccepted);
+  EXPECT_GT(r.seen_through, 20);  // the partition's hits
+  EXPECT_NEAR(r.seen_through, r.seen_through_at_guess, 5);
+}
+
+// The candidates' field, as solveLoopSearch renders it.
+LikelihoodField fieldOf(const LoopSearchInput& input, const LoopClosureOptions& options) {
+  LikelihoodField field(options.resolution_m, -6.0, -5.0, 7.0, 6.0);
+  for (const LoopSearchInput::View& old : input.candidates) field.addPoints(old.pose, old.hits, options.field_sigma_m);
+  return field;
+}
+
+// The measure the check stands on: at the true pose the query lies where the old scans ended or never looked; moved
+// 0.8 m into the room (office_loop's wrong closure was 0.78 m off) its walls lie on floor they saw through.
+TEST(LoopClosure, AQueryMovedIntoTheRoomPutsItsWallsOnFloorTheOldScansSawThrough) {
+  const auto room = testing::syntheticRoom();
+  const std::vector<Pose2D> old_truth = {{-1.0, 0.5, 0.0}, {0.0, 0.3, 0.2}, {1.0, -0.6, 0.5}, {2.5, 0.0, 1.2}};
+  const Pose2D truth{0.3, 0.1, -0.4};
+  const Scene s = sceneWithDrift(room, old_truth, truth, Pose2D{});
+  const LoopClosureOptions options;
+  const LoopSearchInput input = prepareLoopSearch(s.keyframes, s.graph, 4, options);
+  ASSERT_EQ(input.candidates.size(), 4u);
+  const LikelihoodField field = fieldOf(input, options);
+  const auto n = static_cast<double>(input.query.size());
+  EXPECT_LT(seenThroughPoints(field, input, truth, options), 0.01 * n);
+  const Pose2D moved = truth * Pose2D{0.8, 0.0, 0.0};
+  EXPECT_GT(seenThroughPoints(field, input, moved, options), options.max_seen_through_fraction * n);
 }
 
 void expectSameResult(const LoopClosureResult& a, const LoopClosureResult& b) {

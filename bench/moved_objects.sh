@@ -5,7 +5,8 @@
 # two sessions (the second continues the first's map from the known start, on the next day's world: the moves,
 # one object gone, one new). Each is scored on the simulator's truth against the same drive with nothing moved
 # (build/bench/moved_objects_trials, app/slamr/moved_objects_trial.h): moves detected, static tags taken for moved,
-# the worst relocated centre's distance from its object's new centre (through the run's ATE alignment), ATE with
+# the worst relocated centre's distance from its object's new centre (through the run's ATE alignment), the worst
+# move's "from" point (the tag history's) from its object's old centre, ATE with
 # and without the moves, and after which pass each old footprint reads free in the map (app/slamr/old_footprint.h).
 # OUT/table.md holds the table for BENCHMARKS.md section 12.
 #
@@ -54,33 +55,34 @@ xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ < "$list"
 
 # 2. The table: one row per run, then the totals per case. Summary fields are read by name.
 {
-  echo "| world | moved | when | moves detected | static taken for moved | worst relocated centre | worst static centre (nothing moved) | ATE moved / none | old footprints gone within $passes passes (worst pass) | wall |"
-  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  echo "| world | moved | when | moves detected | static taken for moved | worst relocated centre | worst \"from\" point | worst static centre (nothing moved) | ATE moved / none | old footprints gone within $passes passes (worst pass) | wall |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   for f in "$out"/runs/*.txt; do
     awk '$1 == "wall_s" { wall = $2 }
       $1 == "summary" { for (i = 2; i < NF; i += 2) v[$i] = $(i + 1) }
       END {
         worst = v["worst_passes"] == 99 ? "not all" : "pass " v["worst_passes"]
-        printf "| %s | %d | %s | %d of %d | %d of %d | %.3f m | %.3f m | %.4f / %.4f m (%+.0f %%) | %d of %d (%s) | %d s |\n",
+        printf "| %s | %d | %s | %d of %d | %d of %d | %.3f m | %.3f m | %.3f m | %.4f / %.4f m (%+.0f %%) | %d of %d (%s) | %d s |\n",
           v["world"], v["moved"], v["when"], v["detected"], v["moved"], v["static_moved"], v["static_read"],
-          v["max_centre_error_m"], v["still_centre_error_max_m"], v["ate_moved_m"], v["ate_still_m"],
+          v["max_centre_error_m"], v["max_from_error_m"], v["still_centre_error_max_m"], v["ate_moved_m"], v["ate_still_m"],
           (v["ate_still_m"] > 0 ? 100 * (v["ate_moved_m"] / v["ate_still_m"] - 1) : 0),
           v["cleared"], v["footprints"], worst, wall }' "$f"
   done
   echo
-  echo "| case | runs | moves detected | static taken for moved | relocated centres within 50 mm | worst relocated centre | runs with ATE within 10 % | old footprints gone within $passes passes |"
-  echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+  echo "| case | runs | moves detected | static taken for moved | relocated centres within 50 mm | worst relocated centre | \"from\" points within 50 mm | worst \"from\" point | runs with ATE within 10 % | old footprints gone within $passes passes |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   for when in during between all; do
     awk -v when="$when" '$1 == "tag" && (when == "all" || FILENAME ~ "_" when ".txt$") {
-        tags++; if ($10 >= 0 && $10 <= 0.050) near++ }
+        tags++; if ($10 >= 0 && $10 <= 0.050) near++; if ($12 >= 0 && $12 <= 0.050) from_near++ }
       $1 == "summary" && (when == "all" || $5 == when) {
         for (i = 2; i < NF; i += 2) v[$i] = $(i + 1)
         runs++; moved += v["moved"]; det += v["detected"]; smoved += v["static_moved"]; sread += v["static_read"]
         if (v["max_centre_error_m"] > worst) worst = v["max_centre_error_m"]
+        if (v["max_from_error_m"] > worst_from) worst_from = v["max_from_error_m"]
         if (v["ate_moved_m"] <= 1.10 * v["ate_still_m"]) ate_ok++
         fp += v["footprints"]; gone += v["cleared"] }
-      END { printf "| %s | %d | %d of %d | %d of %d | %d of %d | %.3f m | %d of %d | %d of %d |\n",
-        when, runs, det, moved, smoved, sread, near, tags, worst, ate_ok, runs, gone, fp }' "$out"/runs/*.txt
+      END { printf "| %s | %d | %d of %d | %d of %d | %d of %d | %.3f m | %d of %d | %.3f m | %d of %d | %d of %d |\n",
+        when, runs, det, moved, smoved, sread, near, tags, worst, from_near, tags, worst_from, ate_ok, runs, gone, fp }' "$out"/runs/*.txt
   done
 } > "$out/table.md"
 cat "$out/table.md"

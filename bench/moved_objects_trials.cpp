@@ -36,12 +36,13 @@ bool parseArgs(int argc, char** argv, Args& out) {
 
 void print(const std::string& world, const Args& args, const slamr::cli::MovedObjectsScore& s) {
   int detected = 0, cleared = 0, worst_passes = 0;
-  double worst_error = 0.0;
+  double worst_error = 0.0, worst_from = 0.0;
   for (const auto& t : s.moved_tags) {
-    std::printf("tag %s object %s carried_m %.3f detected %d centre_error_m %.3f\n", t.tag_id.c_str(), t.object.c_str(),
-                t.carried_m, t.detected ? 1 : 0, t.centre_error_m);
+    std::printf("tag %s object %s carried_m %.3f detected %d centre_error_m %.3f from_error_m %.3f\n", t.tag_id.c_str(),
+                t.object.c_str(), t.carried_m, t.detected ? 1 : 0, t.centre_error_m, t.from_error_m);
     detected += t.detected ? 1 : 0;
     worst_error = std::max(worst_error, t.centre_error_m < 0.0 ? 99.0 : t.centre_error_m);
+    worst_from = std::max(worst_from, t.from_error_m < 0.0 ? 99.0 : t.from_error_m);
   }
   for (const auto& f : s.footprints) {
     std::printf("footprint %s cells %d passes_to_clear %d free_after_pass", f.object.c_str(), f.cells,
@@ -52,13 +53,14 @@ void print(const std::string& world, const Args& args, const slamr::cli::MovedOb
     cleared += f.passes_to_clear > 0 ? 1 : 0;
     worst_passes = std::max(worst_passes, f.passes_to_clear > 0 ? f.passes_to_clear : 99);
   }
-  // Fixed fields, read by position in bench/moved_objects.sh.
+  // Fixed fields, read by position in bench/moved_objects.sh (new fields go at the end).
   std::printf(
       "summary world %s when %s moved %zu detected %d static_read %d static_moved %d max_centre_error_m "
-      "%.3f ate_moved_m %.4f ate_still_m %.4f footprints %zu cleared %d worst_passes %d still_centre_error_max_m %.3f\n",
+      "%.3f ate_moved_m %.4f ate_still_m %.4f footprints %zu cleared %d worst_passes %d still_centre_error_max_m %.3f "
+      "max_from_error_m %.3f\n",
       world.c_str(), args.trial.when == slamr::cli::MoveWhen::kDuringRun ? "during" : "between", s.moved_tags.size(),
       detected, s.static_tags_read, s.static_taken_as_moved, worst_error, s.ate_moved_m, s.ate_still_m,
-      s.footprints.size(), cleared, worst_passes, s.still_centre_error_max_m);
+      s.footprints.size(), cleared, worst_passes, s.still_centre_error_max_m, worst_from);
 }
 
 }  // namespace

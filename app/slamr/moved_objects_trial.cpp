@@ -153,6 +153,11 @@ void scoreTags(const sim::World& day1, const sim::NextDay& next, const Mapped& m
       s.detected = l->moves.size() == 1;
       const Pose2D w = moved.ate.alignment * Pose2D{l->x_m, l->y_m, 0.0};
       s.centre_error_m = distance_m({w.x_m, w.y_m}, move->centre);
+      // The history's "from": where the object stood before it was carried (issue 18's "moved 1.2 m from X,Y").
+      if (!l->moves.empty()) {
+        const Pose2D from = moved.ate.alignment * Pose2D{l->moves[0].from_x_m, l->moves[0].from_y_m, 0.0};
+        s.from_error_m = distance_m({from.x_m, from.y_m}, sim::findObject(day1, tag.object)->centre);
+      }
     }
     out.moved_tags.push_back(std::move(s));
   }

@@ -31,6 +31,7 @@ struct MovedTagScore {
   double carried_m = 0.0;
   bool detected = false;         // the tag's landmark holds exactly one move
   double centre_error_m = -1.0;  // the landmark from the new centre, through the ATE alignment; -1 unread
+  double from_error_m = -1.0;    // the move's "from" point from the object's old centre, the same way; -1 no move
 };
 
 struct FootprintScore {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "app/slamr/moved_objects_trial.h"
 #include "core/eval/trajectory_error.h"
@@ -119,6 +120,34 @@ void expectIssue18Met(MoveWhen when) {
 }
 
 TEST(MovedTags, MovedDuringTheRunIssue18IsMetAfterOnePass) { expectIssue18Met(MoveWhen::kDuringRun); }
+
+// The history's "from" (the tag table's "moved 0.9 m ... from X,Y") is where the object stood, through the run's ATE
+// alignment as above. `mixed` names the carried object whose old place the robot saw again before reading it: the
+// tag's outline grid then holds the old footprint, the wall seen through the empty place and the object at its new
+// place, and a centre recomputed from it at the move lay far from the old centre (gen_room_7's cabinet_14 0.19 m,
+// gen_mixed_3's cabinet_6 0.70 m). Every other carried object is held to 60 mm: its label was already that far off
+// its centre before the move (gen_room_7's cabinet_15 55 mm, from one lap of its outline), and "from" is that label.
+void expectFromAtTheOldCentre(std::uint64_t world_seed, const std::string& kind, int moved, const std::string& mixed) {
+  auto run = runMovedObjectsOnGenerated(world_seed, kind,
+                                        {.moved = moved, .passes = 1, .seed = world_seed, .when = MoveWhen::kDuringRun});
+  ASSERT_TRUE(run) << run.error().message;
+  ASSERT_EQ(run->score.moved_tags.size(), static_cast<std::size_t>(moved));
+  bool saw_mixed = false;
+  for (const MovedTagScore& t : run->score.moved_tags) {
+    ASSERT_TRUE(t.detected) << t.tag_id;
+    std::printf("%s %s (%s): from %.3f m off the old centre\n", run->world_name.c_str(), t.tag_id.c_str(),
+                t.object.c_str(), t.from_error_m);
+    ASSERT_GE(t.from_error_m, 0.0) << t.tag_id;
+    saw_mixed = saw_mixed || t.object == mixed;
+    EXPECT_LT(t.from_error_m, t.object == mixed ? 0.050 : 0.060) << run->world_name << " " << t.object;
+  }
+  EXPECT_TRUE(saw_mixed) << mixed << " not carried";
+}
+
+TEST(MovedTags, TheMoveStartsWhereTheObjectWasLabelledBeforeItWasCarried) {
+  expectFromAtTheOldCentre(7, "room", 2, "cabinet_14");
+  expectFromAtTheOldCentre(3, "mixed", 3, "cabinet_6");
+}
 
 TEST(MovedTags, MovedBetweenSessionsIssue18IsMetAfterOnePass) { expectIssue18Met(MoveWhen::kBetweenSessions); }
 

@@ -87,7 +87,9 @@ LandmarkTracker::Track LandmarkTracker::newTrack(Landmark lm, const Pose2D& robo
           robot_pose * m_options.reader_mount,
           -1,
           Pose2D{},
-          Pose2D{}};
+          Pose2D{},
+          std::nullopt,
+          false};
   std::fill_n(&t.hits.at(0, 0), static_cast<std::size_t>(t.hits.width()) * t.hits.height(), 0);
   return t;
 }
@@ -110,7 +112,7 @@ void LandmarkTracker::relocate(const TagRead& read, const Pose2D& robot_pose, do
   const auto it = m_index.find(read.tag_id);
   if (it == m_index.end()) return;
   Track& old = m_tracks[it->second];
-  const Pose2D from = placedCentre(old, grid);
+  const Pose2D from = old.labelled ? old.frame * *old.labelled : placedCentre(old, grid);
   Landmark lm = old.landmark;
   ++lm.reads;
   lm.last_seen_s = read.time_s;
@@ -118,6 +120,23 @@ void LandmarkTracker::relocate(const TagRead& read, const Pose2D& robot_pose, do
   // "to" is where this read puts the tag; landmarks() reports the new object's centre once its outline is seen.
   fresh.landmark.moves.push_back({read.time_s, from.x_m, from.y_m, fresh.landmark.x_m, fresh.landmark.y_m});
   old = std::move(fresh);
+}
+
+void LandmarkTracker::keepLabelledCentre(const std::string& tag_id, const OccupancyGrid* grid) {
+  const auto it = m_index.find(tag_id);
+  if (it == m_index.end()) return;
+  Track& t = m_tracks[it->second];
+  t.labelled = t.frame.inverse() * placedCentre(t, grid);
+  t.following = true;
+}
+
+// The robot has just left the tag: the label as it stands now is what was seen of the object on this visit.
+void LandmarkTracker::followLabel(Track& t, const Pose2D& robot_pose, const OccupancyGrid* grid) const {
+  if (!t.following) return;
+  const Pose2D tag = t.frame * Pose2D{t.landmark.x_m, t.landmark.y_m, 0.0};
+  if (std::hypot(robot_pose.x_m - tag.x_m, robot_pose.y_m - tag.y_m) <= m_options.label_follow_m) return;
+  t.labelled = t.frame.inverse() * placedCentre(t, grid);
+  t.following = false;
 }
 
 void LandmarkTracker::anchorTo(const std::string& tag_id, int node, const Pose2D& node_pose) {
@@ -147,8 +166,12 @@ void LandmarkTracker::addHits(Track& t, const Pose2D& robot_pose, const std::vec
   }
 }
 
-void LandmarkTracker::addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot) {
-  for (Track& t : m_tracks) addHits(t, robot_pose, hits_robot);
+void LandmarkTracker::addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot,
+                              const OccupancyGrid* grid) {
+  for (Track& t : m_tracks) {
+    addHits(t, robot_pose, hits_robot);
+    followLabel(t, robot_pose, grid);
+  }
 }
 
 void LandmarkTracker::addEarlierScan(const std::string& tag_id, const Pose2D& robot_pose,

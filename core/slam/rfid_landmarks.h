@@ -31,6 +31,9 @@ struct RfidOptions {
   ObjectCentreOptions object;
   double hit_grid_resolution_m = 0.01;
   OutlineOptions outline;  // which counted cells are the object's outline (outline_cells.h)
+  // After a read, the label keeps following the object's outline until the robot is this far from the tag: a
+  // robot passing an object sees its far side within about this distance after the read.
+  double label_follow_m = 2.0;
 };
 
 RfidOptions rfidOptionsFrom(const TagOptions& options);
@@ -52,7 +55,8 @@ class LandmarkTracker {
 
   // Laser hits near known tags are kept in a fine local grid per tag, so the object's outline is seen from every
   // viewpoint the robot passes, without the map's hole-width blur.
-  void addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
+  // grid (may be null): the map, for the centre of an object whose outline the hit grid does not hold yet.
+  void addScan(const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot, const OccupancyGrid* grid = nullptr);
   // The same for one tag only: the scans seen before its first read (the keyframes), which often show the faces
   // of the object that the robot passes before it reaches the tag (a box's depth, seen on the approach).
   void addEarlierScan(const std::string& tag_id, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
@@ -85,6 +89,12 @@ class LandmarkTracker {
   // caller re-anchors it (anchorTo) and feeds it the recent scans (addEarlierScan).
   void relocate(const TagRead& read, const Pose2D& robot_pose, double path_length_m, const OccupancyGrid* grid,
                 const Pose2D& lead = {});
+  // A move's "from" is where the object was labelled while it still stood there: its centre at the last read that
+  // left the tag in place, as it stood when the robot left the tag (label_follow_m). Not the centre at the move:
+  // by then the outline grid also holds what the laser saw of the empty place and around it (the wall behind
+  // joins the old footprint into one outline; the object's new place may fall inside the grid), and its centre
+  // is neither the old nor the new one. Called after each such read (the object stands there now).
+  void keepLabelledCentre(const std::string& tag_id, const OccupancyGrid* grid);
 
  private:
   struct Track {
@@ -97,11 +107,14 @@ class LandmarkTracker {
     int node = -1;
     Pose2D node_at_anchor;
     Pose2D frame;
+    std::optional<Pose2D> labelled;  // the object's centre as last labelled in place (track frame: it follows the graph)
+    bool following = false;          // the robot has not left the tag since its last read in place
   };
   std::optional<ObjectCentre> centreFromHits(const Track& track) const;
   Pose2D placedCentre(const Track& track, const OccupancyGrid* grid) const;
   Track newTrack(Landmark landmark, const Pose2D& robot_pose, double path_length_m, const Pose2D& lead) const;
   static void addHits(Track& track, const Pose2D& robot_pose, const std::vector<Point2f>& hits_robot);
+  void followLabel(Track& track, const Pose2D& robot_pose, const OccupancyGrid* grid) const;
 
   RfidOptions m_options;
   std::vector<Track> m_tracks;

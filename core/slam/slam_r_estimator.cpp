@@ -37,7 +37,7 @@ ScanUpdate SlamREstimator::addScan(const LaserScan& scan) {
   if (odometry) m_read_motion.addScan(scan.time_s, *odometry);
   update.matched = placed.matched;
   update.match_score = placed.match_score;
-  m_tags.addScan(m_front.pose(), placed.points.hits_robot);  // outlines of tagged objects, for label placement
+  m_tags.addScan(m_front.pose(), placed.points.hits_robot, &m_front.grid());  // tagged objects' outlines, for labels
   keyframeIfNeeded(scan.time_s, placed.points);
   // Every scan is remembered relative to the newest keyframe, so later optimisations carry it along.
   const ScanAnchor anchor = m_back.addScanPose(scan.time_s, m_front.pose(), odometry);
@@ -86,10 +86,12 @@ void SlamREstimator::addTagRead(const TagRead& read) {
     return;
   const TagObservation seen = m_tags.observe(read, m_front.pose() * since_scan, m_front.travel_m(), lead);
   if (seen.corrected) m_front.setPose(seen.pose * since_scan.inverse());
-  if (m_back.keyframes().empty()) return;
-  if (seen.first_read) anchorNewTag(read.tag_id);
-  const Pose2D tag_world = m_tags.tagPositionFor(m_front.pose() * since_scan, lead);
-  follow(m_back.addTagRead(read, tag_world, m_front.travel_m(), m_front.layout()));
+  if (!m_back.keyframes().empty()) {
+    if (seen.first_read) anchorNewTag(read.tag_id);
+    const Pose2D tag_world = m_tags.tagPositionFor(m_front.pose() * since_scan, lead);
+    follow(m_back.addTagRead(read, tag_world, m_front.travel_m(), m_front.layout()));
+  }
+  m_tags.keepLabelledCentre(read.tag_id, &m_front.grid());  // read in place: a later move starts here
 }
 
 void SlamREstimator::anchorNewTag(const std::string& tag_id) {

@@ -240,6 +240,26 @@ class TagTableModelTest : public QObject {
     QCOMPARE(model.data(moved, TagTableModel::SortRole).toDouble(), 1.2);
     QCOMPARE(model.data(model.index(1, TagTableModel::MovedColumn)).toString(), QString());  // never moved
   }
+
+  // The moved text is the estimator's move as it is (its "from" is the object's last labelled centre before the
+  // move, core/slam/rfid_landmarks.h), not a distance from where the table last showed the tag; and as the new
+  // object's outline grows, only the move's end follows it.
+  void movedTextMeasuresFromTheMovesFromPoint() {
+    TagTableModel model;
+    model.mergeLandmarks({landmark("04AB", 0.80, 0.0, 1)});  // the table's position just before the moving read
+    Landmark pot = landmark("04AB", 1.82, 0.0, 2);
+    pot.moves = {{40.0, 0.62, 0.0, 1.82, 0.0}};
+    model.mergeLandmarks({pot});
+    const QModelIndex moved = model.index(0, TagTableModel::MovedColumn);
+    QCOMPARE(model.data(moved).toString(), QStringLiteral("moved 1.2 m at 40.0 s"));  // 1.02 m from the table's 0.80
+    QVERIFY2(model.data(moved, Qt::ToolTipRole).toString().contains(QLatin1String("from (0.62, 0.00) to (1.82, 0.00)")),
+             qPrintable(model.data(moved, Qt::ToolTipRole).toString()));
+    pot.x_m = 1.95;
+    pot.moves.back().to_x_m = 1.95;
+    model.mergeLandmarks({pot});
+    QCOMPARE(model.data(moved).toString(), QStringLiteral("moved 1.3 m at 40.0 s"));
+    QVERIFY(model.data(moved, Qt::ToolTipRole).toString().contains(QLatin1String("from (0.62, 0.00) to (1.95, 0.00)")));
+  }
 };
 
 }  // namespace slamr

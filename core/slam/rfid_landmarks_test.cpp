@@ -173,3 +173,50 @@ TEST(LandmarkTracker, OutlineSeenOnTheApproachGivesTheBoxItsDepth) {
 
 }  // namespace
 }  // namespace slamr
+
+namespace slamr {
+namespace {
+
+// What a robot at `pose` sees of a pot of radius 0.2 m at (cx, cy): the half facing it.
+std::vector<Point2f> potSeenFrom(const Pose2D& pose, double cx, double cy) {
+  std::vector<Point2f> hits;
+  for (double a = 0.0; a < 6.2832; a += 0.05) {
+    const double x = cx + 0.2 * std::cos(a), y = cy + 0.2 * std::sin(a);
+    if ((x - cx) * (pose.x_m - cx) + (y - cy) * (pose.y_m - cy) <= 0.0) continue;
+    const Pose2D local = relativePose(pose, Pose2D{x, y, 0.0});
+    hits.push_back({static_cast<float>(local.x_m), static_cast<float>(local.y_m)});
+  }
+  return hits;
+}
+
+// Issue 18: the pot is read at (0, -0.6), passed and left; then carried to (0.38, -0.6), touching its old place.
+// Coming back, the robot sees the pot at its new place before it reads the tag again, and the tag's outline grid
+// joins the old footprint and the new one into one outline: the centre recomputed from it is neither place. The
+// move starts where the pot was labelled in place. (The tracker is called directly: the gate is the caller's.)
+TEST(LandmarkTracker, AMoveStartsWhereTheObjectWasLabelledNotWhereTheMixedOutlinePutsIt) {
+  LandmarkTracker tracker{RfidOptions{}};
+  tracker.observe(readOf("AA", 1.0), Pose2D{0.0, 0.0, 0.0}, 0.0);
+  tracker.keepLabelledCentre("AA", nullptr);
+  for (int k = 0; k < 30; ++k) {
+    const Pose2D pose{-1.0 + 0.07 * k, 0.0, 0.0};  // driving past: the label follows the far side coming into view
+    tracker.addScan(pose, potSeenFrom(pose, 0.0, -0.6));
+  }
+  tracker.addScan(Pose2D{5.0, 0.0, 0.0}, {});  // gone: the label stays as it stands
+  const Landmark labelled = tracker.landmarks(nullptr).at(0);
+  ASSERT_NEAR(labelled.x_m, 0.0, 0.02);
+  ASSERT_NEAR(labelled.y_m, -0.6, 0.02);
+  for (int k = 0; k < 30; ++k) {  // back, with the pot carried
+    const Pose2D pose{-1.0 + 0.07 * k, 0.0, 0.0};
+    tracker.addScan(pose, potSeenFrom(pose, 0.38, -0.6));
+  }
+  const Landmark mixed = tracker.landmarks(nullptr).at(0);
+  EXPECT_GT(std::hypot(mixed.x_m - 0.0, mixed.y_m + 0.6), 0.05) << "the outline grid should mix old and new";
+  tracker.relocate(readOf("AA", 30.0), Pose2D{0.38, 0.0, 0.0}, 4.0, nullptr);
+  const Landmark moved = tracker.landmarks(nullptr).at(0);
+  ASSERT_EQ(moved.moves.size(), 1u);
+  EXPECT_NEAR(moved.moves[0].from_x_m, labelled.x_m, 1e-9);
+  EXPECT_NEAR(moved.moves[0].from_y_m, labelled.y_m, 1e-9);
+}
+
+}  // namespace
+}  // namespace slamr

@@ -112,7 +112,8 @@ void LandmarkTracker::relocate(const TagRead& read, const Pose2D& robot_pose, do
   const auto it = m_index.find(read.tag_id);
   if (it == m_index.end()) return;
   Track& old = m_tracks[it->second];
-  const Pose2D from = old.labelled ? old.frame * *old.labelled : placedCentre(old, grid);
+  // Read again before the robot left it: the label as it stands is this visit's.
+  const Pose2D from = old.labelled && !old.following ? old.frame * *old.labelled : placedCentre(old, grid);
   Landmark lm = old.landmark;
   ++lm.reads;
   lm.last_seen_s = read.time_s;
@@ -122,12 +123,9 @@ void LandmarkTracker::relocate(const TagRead& read, const Pose2D& robot_pose, do
   old = std::move(fresh);
 }
 
-void LandmarkTracker::keepLabelledCentre(const std::string& tag_id, const OccupancyGrid* grid) {
+void LandmarkTracker::keepLabelledCentre(const std::string& tag_id) {
   const auto it = m_index.find(tag_id);
-  if (it == m_index.end()) return;
-  Track& t = m_tracks[it->second];
-  t.labelled = t.frame.inverse() * placedCentre(t, grid);
-  t.following = true;
+  if (it != m_index.end()) m_tracks[it->second].following = true;  // the label is taken when the robot leaves
 }
 
 // The robot has just left the tag: the label as it stands now is what was seen of the object on this visit.

@@ -93,8 +93,9 @@ class LandmarkTracker {
   // left the tag in place, as it stood when the robot left the tag (label_follow_m). Not the centre at the move:
   // by then the outline grid also holds what the laser saw of the empty place and around it (the wall behind
   // joins the old footprint into one outline; the object's new place may fall inside the grid), and its centre
-  // is neither the old nor the new one. Called after each such read (the object stands there now).
-  void keepLabelledCentre(const std::string& tag_id, const OccupancyGrid* grid);
+  // is neither the old nor the new one. Called after each such read (the object stands there now); the centre is
+  // computed once per visit, when the robot leaves (addScan), as a read again before that takes the label as it is.
+  void keepLabelledCentre(const std::string& tag_id);
 
  private:
   struct Track {
@@ -108,7 +109,7 @@ class LandmarkTracker {
     Pose2D node_at_anchor;
     Pose2D frame;
     std::optional<Pose2D> labelled;  // the object's centre as last labelled in place (track frame: it follows the graph)
-    bool following = false;          // the robot has not left the tag since its last read in place
+    bool following = false;          // the robot has not left the tag since its last read in place: no label yet
   };
   std::optional<ObjectCentre> centreFromHits(const Track& track) const;
   Pose2D placedCentre(const Track& track, const OccupancyGrid* grid) const;

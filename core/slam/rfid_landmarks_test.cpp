@@ -196,7 +196,7 @@ std::vector<Point2f> potSeenFrom(const Pose2D& pose, double cx, double cy) {
 TEST(LandmarkTracker, AMoveStartsWhereTheObjectWasLabelledNotWhereTheMixedOutlinePutsIt) {
   LandmarkTracker tracker{RfidOptions{}};
   tracker.observe(readOf("AA", 1.0), Pose2D{0.0, 0.0, 0.0}, 0.0);
-  tracker.keepLabelledCentre("AA", nullptr);
+  tracker.keepLabelledCentre("AA");
   for (int k = 0; k < 30; ++k) {
     const Pose2D pose{-1.0 + 0.07 * k, 0.0, 0.0};  // driving past: the label follows the far side coming into view
     tracker.addScan(pose, potSeenFrom(pose, 0.0, -0.6));

@@ -91,7 +91,7 @@ void SlamREstimator::addTagRead(const TagRead& read) {
     const Pose2D tag_world = m_tags.tagPositionFor(m_front.pose() * since_scan, lead);
     follow(m_back.addTagRead(read, tag_world, m_front.travel_m(), m_front.layout()));
   }
-  m_tags.keepLabelledCentre(read.tag_id, &m_front.grid());  // read in place: a later move starts here
+  m_tags.keepLabelledCentre(read.tag_id);  // read in place: a later move starts here
 }
 
 void SlamREstimator::anchorNewTag(const std::string& tag_id) {

@@ -128,8 +128,9 @@ TEST(MovedTags, MovedDuringTheRunIssue18IsMetAfterOnePass) { expectIssue18Met(Mo
 // gen_mixed_3's cabinet_6 0.70 m). Every other carried object is held to 60 mm: its label was already that far off
 // its centre before the move (gen_room_7's cabinet_15 55 mm, from one lap of its outline), and "from" is that label.
 void expectFromAtTheOldCentre(std::uint64_t world_seed, const std::string& kind, int moved, const std::string& mixed) {
-  auto run = runMovedObjectsOnGenerated(world_seed, kind,
-                                        {.moved = moved, .passes = 1, .seed = world_seed, .when = MoveWhen::kDuringRun});
+  auto run =
+      runMovedObjectsOnGenerated(world_seed, kind,
+                                 {.moved = moved, .passes = 1, .seed = world_seed, .when = MoveWhen::kDuringRun});
   ASSERT_TRUE(run) << run.error().message;
   ASSERT_EQ(run->score.moved_tags.size(), static_cast<std::size_t>(moved));
   bool saw_mixed = false;

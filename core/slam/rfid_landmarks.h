@@ -108,7 +108,7 @@ class LandmarkTracker {
     int node = -1;
     Pose2D node_at_anchor;
     Pose2D frame;
-    std::optional<Pose2D> labelled;  // the object's centre as last labelled in place (track frame: it follows the graph)
+    std::optional<Pose2D> labelled;  // the object's last label in place (track frame: it follows the graph)
     bool following = false;          // the robot has not left the tag since its last read in place: no label yet
   };
   std::optional<ObjectCentre> centreFromHits(const Track& track) const;

@@ -93,17 +93,25 @@ std::vector<Point2f> buildQueryPoints(const std::vector<Keyframe>& keyframes, co
   return out;
 }
 
-// Away from every old hit: a ray grazing along a wall passes a few centimetres from the wall's hits, which are not
-// open floor.
-int seenThroughPoints(const LikelihoodField& field, const LoopSearchInput& input, const Pose2D& pose,
-                      const LoopClosureOptions& options) {
-  std::vector<std::pair<Pose2D, ViewFreeSpace>> views;  // world → the old robot frame, and what it saw
+namespace {
+
+using OldViews = std::vector<std::pair<Pose2D, ViewFreeSpace>>;  // world → each old robot frame, and what it saw
+
+OldViews oldViewsOf(const LoopSearchInput& input, const LoopClosureOptions& options) {
+  OldViews views;
   views.reserve(input.candidates.size());
   for (const LoopSearchInput::View& old : input.candidates) {
     views.emplace_back(old.pose.inverse(), ViewFreeSpace(old.hits, old.laser_offset, options.free_space));
   }
+  return views;
+}
+
+// Away from every old hit: a ray grazing along a wall passes a few centimetres from the wall's hits, which are not
+// open floor.
+int countSeenThrough(const LikelihoodField& field, const OldViews& views, const std::vector<Point2f>& query,
+                     const Pose2D& pose, const LoopClosureOptions& options) {
   int seen = 0;
-  for (const Point2f& p : input.query) {
+  for (const Point2f& p : query) {
     double wx = 0.0, wy = 0.0, d_dx = 0.0, d_dy = 0.0;
     pose.transformPoint(p.x_m, p.y_m, wx, wy);
     if (field.sample(wx, wy, d_dx, d_dy) >= options.seen_through_field_below) continue;
@@ -115,6 +123,13 @@ int seenThroughPoints(const LikelihoodField& field, const LoopSearchInput& input
     seen += through ? 1 : 0;
   }
   return seen;
+}
+
+}  // namespace
+
+int seenThroughPoints(const LikelihoodField& field, const LoopSearchInput& input, const Pose2D& pose,
+                      const LoopClosureOptions& options) {
+  return countSeenThrough(field, oldViewsOf(input, options), input.query, pose, options);
 }
 
 namespace {
@@ -139,8 +154,9 @@ LoopClosureResult matchOnField(LikelihoodField& field, const LoopSearchInput& in
   }
   // Against where the robot already thinks it is: an object moved since the old scans (or a person) lies on their
   // free floor from both poses, while a wrong match adds what the estimate does not have.
-  result.seen_through = seenThroughPoints(field, input, refined, options);
-  result.seen_through_at_guess = seenThroughPoints(field, input, input.guess, options);
+  const OldViews views = oldViewsOf(input, options);  // once for both poses
+  result.seen_through = countSeenThrough(field, views, input.query, refined, options);
+  result.seen_through_at_guess = countSeenThrough(field, views, input.query, input.guess, options);
   if (result.seen_through - result.seen_through_at_guess >
       options.max_seen_through_fraction * static_cast<double>(input.query.size())) {
     result.verdict = LoopVerdict::kSeenThrough;
